@@ -1,0 +1,43 @@
+# PathLab: an OMPL workbench for the Lab-Volt 5250 (see README.md).
+# This file is the table of contents; dependencies are found once in cmake/Dependencies.cmake.
+cmake_minimum_required(VERSION 3.22)
+project(pathlab VERSION 0.1.0 DESCRIPTION "OMPL path-planning workbench" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PATHLAB_BUILD_GUI "Build the Qt 6 desktop app and Qt Charts plots" ON)
+option(PATHLAB_BUILD_TESTS "Build the test suite" ON)
+option(PATHLAB_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(PATHLAB_WERROR "Treat compiler warnings as errors (CI)" OFF)
+
+include(GNUInstallDirs)
+# Everything lands in build/bin and build/lib so the CLI finds plugin libraries in its own library folder,
+# exactly as it does after installation.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+include(cmake/Dependencies.cmake)
+include(cmake/Warnings.cmake)
+
+add_subdirectory(plugins)
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(PATHLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PATHLAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/Install.cmake)

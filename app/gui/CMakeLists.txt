@@ -1,0 +1,1 @@
+# pathlab-gui: the Qt desktop app (issue 5). Nothing is built here yet.

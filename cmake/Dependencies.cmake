@@ -1,0 +1,34 @@
+# Every third-party dependency is found here, once, from Debian bookworm's packages.
+include_guard(GLOBAL)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# OMPL 1.5.2 exports variables, not a target: wrap them once in an imported interface target.
+find_package(ompl 1.5 REQUIRED)
+if(NOT TARGET ompl::ompl)
+  add_library(ompl::ompl INTERFACE IMPORTED)
+  target_include_directories(ompl::ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(ompl::ompl INTERFACE ${OMPL_LIBRARIES} Eigen3::Eigen)
+endif()
+
+if(PATHLAB_PLANNERS_ONLY)
+  return()
+endif()
+
+find_package(fcl 0.7 REQUIRED)          # exports the bare target `fcl`
+find_package(urdfdom REQUIRED)          # urdfdom::urdfdom_model
+find_package(yaml-cpp REQUIRED)         # yaml-cpp
+find_package(CLI11 REQUIRED)            # CLI11::CLI11
+find_package(Boost REQUIRED COMPONENTS serialization filesystem system program_options)
+find_package(Threads REQUIRED)
+
+if(PATHLAB_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Charts Test)
+endif()
+if(PATHLAB_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(PATHLAB_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()

@@ -1,0 +1,110 @@
+#pragma once
+/// @file
+/// A serial or tree-shaped robot read from URDF (urdfdom): joints, limits, link geometry and forward
+/// kinematics. Nothing here is specific to the Lab-Volt 5250.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace pathlab::core {
+
+/// Primitive shapes of URDF geometry (meshes are refused with a clear error).
+enum class ShapeType
+{
+    Box,
+    Sphere,
+    Cylinder
+};
+
+/// A primitive in metres: box uses size (x, y, z); sphere uses radius; cylinder uses radius and length
+/// (along its local z axis, as in URDF and FCL).
+struct Shape
+{
+    ShapeType type = ShapeType::Box;
+    Eigen::Vector3d size = Eigen::Vector3d::Zero();
+    double radius = 0.0;
+    double length = 0.0;
+};
+
+/// One collision or visual element of a link, placed in the link frame.
+struct LinkGeometry
+{
+    Shape shape;
+    Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+    Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};  ///< visual colour (collision elements keep the default)
+};
+
+/// An actuated joint (revolute, continuous or prismatic), in the order the planner's state uses.
+struct JointInfo
+{
+    std::string name;
+    std::string childLink;
+    bool continuous = false;
+    double lower = 0.0;          ///< rad (or m)
+    double upper = 0.0;          ///< rad (or m)
+    double velocity = 0.0;       ///< rad/s (or m/s), from the URDF `<limit velocity>`
+    double acceleration = 0.0;   ///< rad/s², 0 when the URDF does not say
+};
+
+/// A link, with the joint that connects it to its parent.
+struct Link
+{
+    std::string name;
+    int parent = -1;              ///< index in RobotModel::links(); -1 for the root
+    int joint = -1;               ///< index in RobotModel::joints(); -1 for fixed (or root)
+    std::string jointName;        ///< URDF joint name (fixed joints too); empty for the root
+    Eigen::Isometry3d jointOrigin = Eigen::Isometry3d::Identity();  ///< parent frame to joint frame
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();                ///< unit axis in the joint frame
+    bool prismatic = false;
+    std::vector<LinkGeometry> collision;
+    std::vector<LinkGeometry> visual;
+};
+
+/// A robot loaded from URDF, with forward kinematics over its actuated joints.
+///
+/// Links are stored parents-first, so one forward pass computes every pose. Thread-safe: all const
+/// methods may be called concurrently.
+class RobotModel
+{
+public:
+    /// Loads a URDF file. @p toolLink names the link whose origin is the tool point.
+    /// @throws Error naming the file (and the link or joint) when the URDF is unreadable, malformed, uses
+    ///         meshes, or lacks @p toolLink.
+    static RobotModel loadUrdfFile(const std::filesystem::path &path, const std::string &toolLink);
+
+    /// Loads URDF text; @p sourceName is used in error messages.
+    static RobotModel loadUrdfString(const std::string &xml, const std::string &toolLink,
+                                     const std::string &sourceName = "<urdf>");
+
+    const std::string &name() const { return name_; }
+    const std::filesystem::path &urdfPath() const { return urdfPath_; }
+    std::size_t dof() const { return joints_.size(); }
+    const std::vector<JointInfo> &joints() const { return joints_; }
+    const std::vector<Link> &links() const { return links_; }
+    int toolLink() const { return toolLink_; }
+    /// Index of the link called @p name, or -1.
+    int linkIndex(const std::string &name) const;
+
+    /// Pose of every link in the root frame: @p poses gets links().size() entries. @p q holds dof() values.
+    void linkPoses(const double *q, Eigen::Isometry3d *poses) const;
+    std::vector<Eigen::Isometry3d> linkPoses(const Eigen::VectorXd &q) const;
+    /// Pose of the tool link in the root frame.
+    Eigen::Isometry3d toolPose(const double *q) const;
+    Eigen::Isometry3d toolPose(const Eigen::VectorXd &q) const { return toolPose(q.data()); }
+
+    /// True when every joint value is within its limits (continuous joints always are), with tolerance.
+    bool withinLimits(const double *q, double tolerance = 1e-9) const;
+
+private:
+    std::string name_;
+    std::filesystem::path urdfPath_;
+    std::vector<JointInfo> joints_;
+    std::vector<Link> links_;
+    std::vector<int> toolChain_;  ///< link indices from the root to the tool link
+    int toolLink_ = -1;
+};
+
+}  // namespace pathlab::core

@@ -1,0 +1,27 @@
+# pathlab_planners: the paper's planners (AStar, Bezier, ...) as a shared OMPL plugin library.
+# Links OMPL and Eigen only, so any OMPL program can link it or dlopen it.
+file(GLOB PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(pathlab_planners SHARED ${PLANNER_SOURCES})
+add_library(pathlab::planners ALIAS pathlab_planners)
+include(GenerateExportHeader)
+generate_export_header(pathlab_planners
+  BASE_NAME PATHLAB_PLANNERS
+  EXPORT_FILE_NAME ${CMAKE_CURRENT_BINARY_DIR}/include/pathlab/planners/Export.h)
+set_target_properties(pathlab_planners PROPERTIES
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}
+  EXPORT_NAME planners)
+target_include_directories(pathlab_planners PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pathlab_planners PUBLIC ompl::ompl Eigen3::Eigen)
+pathlab_set_warnings(pathlab_planners)
+
+install(DIRECTORY include/ ${CMAKE_CURRENT_BINARY_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS pathlab_planners EXPORT pathlabTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

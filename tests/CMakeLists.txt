@@ -1,0 +1,38 @@
+# Every tests/<label>/test_*.cpp is one GoogleTest program; its tests carry the folder name as CTest label
+# (`ctest -L core`). Test data lives in tests/data (sources noted in tests/data/README.md).
+set(PATHLAB_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+function(pathlab_add_gtest source label)
+  get_filename_component(stem ${source} NAME_WE)
+  add_executable(${stem} ${source})
+  target_link_libraries(${stem} PRIVATE GTest::gtest GTest::gtest_main ${ARGN})
+  target_compile_definitions(${stem} PRIVATE
+    PATHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PATHLAB_TEST_DATA_DIR="${PATHLAB_TEST_DATA_DIR}"
+    PATHLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  pathlab_set_warnings(${stem})
+  gtest_discover_tests(${stem} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
+foreach(t ${CORE_TESTS})
+  pathlab_add_gtest(${t} core pathlab::core)
+endforeach()
+
+file(GLOB PLANNER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planners/test_*.cpp)
+foreach(t ${PLANNER_TESTS})
+  # Planner tests use only OMPL and the plugin library, as a third-party OMPL program would.
+  pathlab_add_gtest(${t} planners pathlab::planners)
+endforeach()
+
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
+foreach(t ${CLI_TESTS})
+  pathlab_add_gtest(${t} cli pathlab::core)
+  get_filename_component(stem ${t} NAME_WE)
+  # CLI tests run the real `pathlab` binary as a user would.
+  target_compile_definitions(${stem} PRIVATE PATHLAB_CLI="$<TARGET_FILE:pathlab>")
+  add_dependencies(${stem} pathlab)
+endforeach()
+
+add_subdirectory(architecture)
+add_subdirectory(package)
