@@ -37,4 +37,7 @@ struct PathlabPlannerPlugin
 
 /// Signature of the entry point.
 typedef const PathlabPlannerPlugin *(*PathlabPlannerPluginFunction)();
+
+/// The entry point of the pathlab_planners library itself (programs that link it may call it directly).
+const PathlabPlannerPlugin *pathlab_planner_plugin();
 }

@@ -1,0 +1,2 @@
+// `pathlab`: headless command line. Commands are added in Commands*.cpp.
+int main() { return 0; }

@@ -1,0 +1,143 @@
+#pragma once
+/// @file
+/// FCL-backed collision checking and clearance for a RobotModel among static obstacles.
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "pathlab/core/RobotModel.h"
+
+namespace pathlab::core {
+
+/// A static obstacle in the robot's root frame (metres).
+struct Obstacle
+{
+    std::string name;
+    Shape shape;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+/// Why a pair of links is never checked against each other (MoveIt setup assistant's categories).
+enum class DisabledReason
+{
+    Adjacent,  ///< joined by a joint (possibly through links without geometry)
+    Never,     ///< never touched in any sampled configuration
+    Always,    ///< touched in every sampled configuration
+    Declared   ///< disabled by the user
+};
+
+/// A pair of links excluded from self-collision checking.
+struct DisabledPair
+{
+    std::string first;
+    std::string second;
+    DisabledReason reason = DisabledReason::Adjacent;
+};
+
+/// How the checker is built.
+struct CollisionSettings
+{
+    double padding = 0.0;                  ///< m added around every robot collision primitive
+    bool selfCollision = true;             ///< check non-adjacent link pairs
+    int selfCollisionSamples = 10000;      ///< configurations sampled to find never/always pairs
+    unsigned int selfCollisionSeed = 1;    ///< fixed, so the matrix is the same on every run
+    std::vector<std::pair<std::string, std::string>> disabledPairs;  ///< declared by the user
+};
+
+/// What to compute in CollisionChecker::check().
+struct CollisionQuery
+{
+    bool allContacts = false;  ///< false: stop at the first colliding pair
+    bool self = true;          ///< include self-collision
+};
+
+/// One colliding pair: a robot link and an obstacle, or two robot links.
+struct CollisionPair
+{
+    std::string link;
+    std::string other;  ///< obstacle name, or the other link for self-collision
+    bool self = false;
+};
+
+/// Result of CollisionChecker::check().
+struct CollisionReport
+{
+    bool collision = false;
+    std::vector<CollisionPair> pairs;
+    /// "link 'forearm' hits obstacle 'box1'"; empty when free.
+    std::string describe() const;
+};
+
+/// Closest robot-obstacle pair (from FCL distance).
+struct DistanceReport
+{
+    double distance = 0.0;  ///< m; 0 when colliding
+    std::string link;
+    std::string obstacle;
+    Eigen::Vector3d pointOnLink = Eigen::Vector3d::Zero();
+    Eigen::Vector3d pointOnObstacle = Eigen::Vector3d::Zero();
+};
+
+/// Checks a RobotModel against static obstacles (through an FCL broadphase manager) and itself.
+///
+/// All const methods are thread-safe: each call borrows per-thread FCL objects from an internal pool, so
+/// OMPL's parallel planners and benchmark threads can share one checker.
+class CollisionChecker
+{
+public:
+    CollisionChecker(std::shared_ptr<const RobotModel> robot, std::vector<Obstacle> obstacles,
+                     CollisionSettings settings = {});
+    ~CollisionChecker();
+    CollisionChecker(const CollisionChecker &) = delete;
+    CollisionChecker &operator=(const CollisionChecker &) = delete;
+
+    const RobotModel &robot() const { return *robot_; }
+    const std::shared_ptr<const RobotModel> &robotPtr() const { return robot_; }
+    const std::vector<Obstacle> &obstacles() const { return obstacles_; }
+    const CollisionSettings &settings() const { return settings_; }
+
+    /// True when the configuration @p q (dof() values) touches an obstacle or itself. The fast path.
+    bool inCollision(const double *q) const;
+    /// Full report naming the colliding link(s) and obstacle(s).
+    CollisionReport check(const double *q, const CollisionQuery &query = {}) const;
+    /// Distance from the robot to the nearest obstacle (0 when colliding; +inf without obstacles).
+    double clearance(const double *q) const;
+    /// Like clearance(), naming the closest pair and the witness points.
+    DistanceReport distance(const double *q) const;
+
+    /// Link pairs excluded from self-collision, and why.
+    const std::vector<DisabledPair> &disabledPairs() const { return disabledPairs_; }
+    /// Link pairs that are checked (indices into robot().links()).
+    const std::vector<std::pair<int, int>> &selfCheckedPairs() const { return selfPairs_; }
+
+private:
+    struct Element;
+    struct Context;
+    struct ContextLease;
+
+    ContextLease lease() const;
+    void place(Context &context, const double *q) const;
+    bool selfCollide(Context &context, const CollisionQuery &query, CollisionReport *report) const;
+    void computeSelfCollisionPairs();
+
+    std::shared_ptr<const RobotModel> robot_;
+    std::vector<Obstacle> obstacles_;
+    CollisionSettings settings_;
+
+    struct Fcl;
+    std::unique_ptr<Fcl> fcl_;  ///< obstacle objects and their broadphase manager (read-only after build)
+    std::vector<Element> elements_;                 ///< robot collision primitives
+    std::vector<std::vector<int>> linkElements_;    ///< per link, indices into elements_
+    std::vector<std::pair<int, int>> selfPairs_;
+    std::vector<DisabledPair> disabledPairs_;
+
+    mutable std::mutex poolMutex_;
+    mutable std::vector<std::unique_ptr<Context>> pool_;
+};
+
+}  // namespace pathlab::core

@@ -1,0 +1,76 @@
+#pragma once
+/// @file
+/// Every planner PathLab can run, by name: OMPL 1.5.2's geometric planners, PathLab's own (from the
+/// pathlab_planners plugin library) and planners from plugin libraries found at run time.
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/SpaceInformation.h>
+
+namespace pathlab::core {
+
+/// Where a planner comes from.
+enum class PlannerOrigin
+{
+    Ompl,     ///< OMPL's own
+    PathLab,  ///< the pathlab_planners library PathLab ships
+    Plugin    ///< a plugin library found at run time
+};
+
+/// How to make one planner.
+struct PlannerFactory
+{
+    std::string name;         ///< OMPL's planner name ("RRTConnect") or the plugin's
+    std::string description;
+    PlannerOrigin origin = PlannerOrigin::Ompl;
+    std::string library;      ///< plugin library path (Plugin and PathLab origins)
+    std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &)> allocate;
+};
+
+/// A plugin library that could not be used, with the loader's message.
+struct PluginLoadError
+{
+    std::filesystem::path library;
+    std::string message;
+};
+
+/// Name-to-allocator table: a table, not a chain of string comparisons.
+class PlannerRegistry
+{
+public:
+    /// OMPL's planners and PathLab's own; plugins are added by discoverPlugins().
+    PlannerRegistry();
+
+    /// The registry with plugins discovered from PathLab's library folder and PATHLAB_PLUGIN_PATH; built once.
+    static const PlannerRegistry &global();
+
+    const std::vector<PlannerFactory> &planners() const { return planners_; }
+    /// nullptr when no planner has that name.
+    const PlannerFactory *find(const std::string &name) const;
+    /// Allocates @p name for @p si. @throws Error "unknown planner 'X'" listing the known names.
+    ompl::base::PlannerPtr allocate(const std::string &name, const ompl::base::SpaceInformationPtr &si) const;
+    std::vector<std::string> names() const;
+
+    /// Loads one plugin library; returns false and records the reason in loadErrors() on failure.
+    bool loadPlugin(const std::filesystem::path &library);
+    /// Scans PathLab's own library folder and every folder of PATHLAB_PLUGIN_PATH (colon-separated)
+    /// for plugin libraries (`libpathlab_*.so` in the own folder, any `*.so` in the named folders).
+    /// Never the current directory, never a scene file's folder.
+    void discoverPlugins();
+    const std::vector<PluginLoadError> &loadErrors() const { return errors_; }
+
+    /// Folders discoverPlugins() searches, in order.
+    static std::vector<std::filesystem::path> pluginSearchPath();
+
+private:
+    void add(PlannerFactory factory);
+    std::vector<PlannerFactory> planners_;
+    std::vector<PluginLoadError> errors_;
+    std::vector<std::filesystem::path> loaded_;
+};
+
+}  // namespace pathlab::core

@@ -1,0 +1,448 @@
+#include "pathlab/core/CollisionChecker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include "pathlab/core/Error.h"
+
+namespace pathlab::core {
+
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const Shape &shape, double padding)
+{
+    std::shared_ptr<fcl::CollisionGeometryd> geometry;
+    switch (shape.type)
+    {
+        case ShapeType::Box:
+            geometry = std::make_shared<fcl::Boxd>(shape.size.x() + 2 * padding, shape.size.y() + 2 * padding,
+                                                   shape.size.z() + 2 * padding);
+            break;
+        case ShapeType::Sphere:
+            geometry = std::make_shared<fcl::Sphered>(shape.radius + padding);
+            break;
+        case ShapeType::Cylinder:
+            geometry = std::make_shared<fcl::Cylinderd>(shape.radius + padding, shape.length + 2 * padding);
+            break;
+    }
+    geometry->computeLocalAABB();
+    return geometry;
+}
+
+// Tags stored in FCL user data so callbacks can tell robot primitives from obstacles.
+struct ObjectTag
+{
+    bool robot = false;
+    int index = -1;  // element index (robot) or obstacle index
+};
+
+}  // namespace
+
+struct CollisionChecker::Element
+{
+    int link = -1;
+    Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+    std::shared_ptr<fcl::CollisionGeometryd> geometry;
+    ObjectTag tag;
+};
+
+struct CollisionChecker::Fcl
+{
+    std::vector<ObjectTag> tags;
+    std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+    fcl::DynamicAABBTreeCollisionManagerd manager;
+};
+
+// Per-thread scratch: robot FCL objects placed at the queried configuration.
+struct CollisionChecker::Context
+{
+    std::vector<Eigen::Isometry3d> linkPoses;
+    std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+};
+
+// Returns the context to the pool when the query ends.
+struct CollisionChecker::ContextLease
+{
+    const CollisionChecker *owner = nullptr;
+    std::unique_ptr<Context> context;
+    ContextLease(const CollisionChecker *o, std::unique_ptr<Context> c) : owner(o), context(std::move(c)) {}
+    ContextLease(ContextLease &&) = default;
+    ~ContextLease()
+    {
+        if (context)
+        {
+            std::lock_guard<std::mutex> lock(owner->poolMutex_);
+            owner->pool_.push_back(std::move(context));
+        }
+    }
+    Context &operator*() const { return *context; }
+};
+
+std::string CollisionReport::describe() const
+{
+    if (!collision || pairs.empty())
+        return {};
+    const CollisionPair &p = pairs.front();
+    std::string text = "link '" + p.link + "' hits " + (p.self ? "link '" : "obstacle '") + p.other + "'";
+    if (pairs.size() > 1)
+        text += " (and " + std::to_string(pairs.size() - 1) + " more)";
+    return text;
+}
+
+CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, std::vector<Obstacle> obstacles,
+                                   CollisionSettings settings)
+  : robot_(std::move(robot)), obstacles_(std::move(obstacles)), settings_(std::move(settings)),
+    fcl_(std::make_unique<Fcl>())
+{
+    if (!robot_)
+        throw Error("CollisionChecker: no robot model");
+    if (!(settings_.padding >= 0.0) || !std::isfinite(settings_.padding))
+        throw Error("collision padding must be a finite length >= 0, got " + std::to_string(settings_.padding));
+
+    const auto &links = robot_->links();
+    linkElements_.resize(links.size());
+    for (std::size_t l = 0; l < links.size(); ++l)
+        for (const LinkGeometry &g : links[l].collision)
+        {
+            Element e;
+            e.link = static_cast<int>(l);
+            e.origin = g.origin;
+            e.geometry = makeGeometry(g.shape, settings_.padding);
+            e.tag = {true, static_cast<int>(elements_.size())};
+            linkElements_[l].push_back(static_cast<int>(elements_.size()));
+            elements_.push_back(std::move(e));
+        }
+
+    // Obstacles never move: one broadphase manager, built once, only read afterwards.
+    fcl_->tags.resize(obstacles_.size());
+    for (std::size_t i = 0; i < obstacles_.size(); ++i)
+    {
+        fcl_->tags[i] = {false, static_cast<int>(i)};
+        auto object = std::make_unique<fcl::CollisionObjectd>(makeGeometry(obstacles_[i].shape, 0.0),
+                                                              obstacles_[i].pose);
+        object->computeAABB();
+        object->setUserData(&fcl_->tags[i]);
+        fcl_->manager.registerObject(object.get());
+        fcl_->objects.push_back(std::move(object));
+    }
+    fcl_->manager.setup();
+
+    if (settings_.selfCollision)
+        computeSelfCollisionPairs();
+}
+
+CollisionChecker::~CollisionChecker() = default;
+
+CollisionChecker::ContextLease CollisionChecker::lease() const
+{
+    {
+        std::lock_guard<std::mutex> lock(poolMutex_);
+        if (!pool_.empty())
+        {
+            std::unique_ptr<Context> context = std::move(pool_.back());
+            pool_.pop_back();
+            return {this, std::move(context)};
+        }
+    }
+    auto context = std::make_unique<Context>();
+    context->linkPoses.resize(robot_->links().size());
+    for (const Element &e : elements_)
+    {
+        auto object = std::make_unique<fcl::CollisionObjectd>(e.geometry);
+        object->setUserData(const_cast<ObjectTag *>(&e.tag));
+        context->objects.push_back(std::move(object));
+    }
+    return {this, std::move(context)};
+}
+
+void CollisionChecker::place(Context &context, const double *q) const
+{
+    robot_->linkPoses(q, context.linkPoses.data());
+    for (std::size_t i = 0; i < elements_.size(); ++i)
+    {
+        const Element &e = elements_[i];
+        fcl::CollisionObjectd &object = *context.objects[i];
+        object.setTransform(context.linkPoses[e.link] * e.origin);
+        object.computeAABB();  // FCL keeps the old AABB until asked
+    }
+}
+
+namespace {
+
+struct CollideData
+{
+    const std::vector<Obstacle> *obstacles = nullptr;
+    const RobotModel *robot = nullptr;
+    const void *elements = nullptr;
+    bool allContacts = false;
+    CollisionReport *report = nullptr;
+    bool hit = false;
+    std::function<int(int)> elementLink;
+};
+
+bool collideCallback(fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *raw)
+{
+    auto *data = static_cast<CollideData *>(raw);
+    if (data->hit && !data->allContacts)
+        return true;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    if (fcl::collide(a, b, request, result) == 0)
+        return false;
+    data->hit = true;
+    if (data->report)
+    {
+        const auto *ta = static_cast<const ObjectTag *>(a->getUserData());
+        const auto *tb = static_cast<const ObjectTag *>(b->getUserData());
+        const ObjectTag *robotTag = ta->robot ? ta : tb;
+        const ObjectTag *obstacleTag = ta->robot ? tb : ta;
+        const std::string &link = data->robot->links()[data->elementLink(robotTag->index)].name;
+        const std::string &obstacle = (*data->obstacles)[obstacleTag->index].name;
+        bool seen = std::any_of(data->report->pairs.begin(), data->report->pairs.end(),
+                                [&](const CollisionPair &p) { return p.link == link && p.other == obstacle; });
+        if (!seen)
+            data->report->pairs.push_back({link, obstacle, false});
+        data->report->collision = true;
+    }
+    return !data->allContacts;
+}
+
+struct DistanceData
+{
+    double best = std::numeric_limits<double>::infinity();
+    const ObjectTag *robotTag = nullptr;
+    const ObjectTag *obstacleTag = nullptr;
+    Eigen::Vector3d pointRobot = Eigen::Vector3d::Zero();
+    Eigen::Vector3d pointObstacle = Eigen::Vector3d::Zero();
+};
+
+bool distanceCallback(fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *raw, double &dist)
+{
+    auto *data = static_cast<DistanceData *>(raw);
+    fcl::DistanceRequestd request;
+    request.enable_nearest_points = true;
+    fcl::DistanceResultd result;
+    double d = fcl::distance(a, b, request, result);
+    if (d < 0.0)
+        d = 0.0;  // penetrating: libccd reports -1; clearance is 0
+    if (d < data->best)
+    {
+        const auto *ta = static_cast<const ObjectTag *>(a->getUserData());
+        data->best = d;
+        data->robotTag = ta->robot ? ta : static_cast<const ObjectTag *>(b->getUserData());
+        data->obstacleTag = ta->robot ? static_cast<const ObjectTag *>(b->getUserData()) : ta;
+        data->pointRobot = ta->robot ? result.nearest_points[0] : result.nearest_points[1];
+        data->pointObstacle = ta->robot ? result.nearest_points[1] : result.nearest_points[0];
+    }
+    dist = data->best;
+    return data->best <= 0.0;
+}
+
+}  // namespace
+
+bool CollisionChecker::selfCollide(Context &context, const CollisionQuery &query, CollisionReport *report) const
+{
+    bool hit = false;
+    fcl::CollisionRequestd request;
+    for (const auto &[la, lb] : selfPairs_)
+    {
+        bool pairHit = false;
+        for (int ea : linkElements_[la])
+        {
+            for (int eb : linkElements_[lb])
+            {
+                const fcl::CollisionObjectd &oa = *context.objects[ea];
+                const fcl::CollisionObjectd &ob = *context.objects[eb];
+                if (!oa.getAABB().overlap(ob.getAABB()))
+                    continue;
+                fcl::CollisionResultd result;
+                if (fcl::collide(&oa, &ob, request, result) > 0)
+                {
+                    pairHit = true;
+                    break;
+                }
+            }
+            if (pairHit)
+                break;
+        }
+        if (pairHit)
+        {
+            hit = true;
+            if (report)
+            {
+                report->collision = true;
+                report->pairs.push_back({robot_->links()[la].name, robot_->links()[lb].name, true});
+            }
+            if (!query.allContacts)
+                return true;
+        }
+    }
+    return hit;
+}
+
+bool CollisionChecker::inCollision(const double *q) const
+{
+    ContextLease context = lease();
+    place(*context, q);
+    CollideData data;
+    for (auto &object : (*context).objects)
+    {
+        fcl_->manager.collide(object.get(), &data, collideCallback);
+        if (data.hit)
+            return true;
+    }
+    return settings_.selfCollision && selfCollide(*context, CollisionQuery{}, nullptr);
+}
+
+CollisionReport CollisionChecker::check(const double *q, const CollisionQuery &query) const
+{
+    CollisionReport report;
+    ContextLease context = lease();
+    place(*context, q);
+    CollideData data;
+    data.obstacles = &obstacles_;
+    data.robot = robot_.get();
+    data.allContacts = query.allContacts;
+    data.report = &report;
+    data.elementLink = [this](int element) { return elements_[element].link; };
+    for (auto &object : (*context).objects)
+    {
+        fcl_->manager.collide(object.get(), &data, collideCallback);
+        if (data.hit && !query.allContacts)
+            return report;
+    }
+    if (query.self && settings_.selfCollision)
+        selfCollide(*context, query, &report);
+    return report;
+}
+
+DistanceReport CollisionChecker::distance(const double *q) const
+{
+    DistanceReport out;
+    out.distance = std::numeric_limits<double>::infinity();
+    if (obstacles_.empty())
+        return out;
+    ContextLease context = lease();
+    place(*context, q);
+    DistanceData data;
+    for (auto &object : (*context).objects)
+    {
+        fcl_->manager.distance(object.get(), &data, distanceCallback);
+        if (data.best <= 0.0)
+            break;
+    }
+    out.distance = data.best;
+    if (data.robotTag)
+    {
+        out.link = robot_->links()[elements_[data.robotTag->index].link].name;
+        out.obstacle = obstacles_[data.obstacleTag->index].name;
+        out.pointOnLink = data.pointRobot;
+        out.pointOnObstacle = data.pointObstacle;
+    }
+    return out;
+}
+
+double CollisionChecker::clearance(const double *q) const
+{
+    return distance(q).distance;
+}
+
+void CollisionChecker::computeSelfCollisionPairs()
+{
+    const auto &links = robot_->links();
+    const int n = static_cast<int>(links.size());
+
+    // A link's geometric parent is its nearest ancestor that has collision geometry; links joined that way
+    // are adjacent (as in MoveIt's setup assistant, links without geometry are skipped over).
+    std::vector<int> geometricParent(n, -1);
+    for (int l = 0; l < n; ++l)
+    {
+        int p = links[l].parent;
+        while (p >= 0 && linkElements_[p].empty())
+            p = links[p].parent;
+        geometricParent[l] = p;
+    }
+
+    auto declared = [&](const std::string &a, const std::string &b) {
+        return std::any_of(settings_.disabledPairs.begin(), settings_.disabledPairs.end(), [&](const auto &p) {
+            return (p.first == a && p.second == b) || (p.first == b && p.second == a);
+        });
+    };
+    for (const auto &[a, b] : settings_.disabledPairs)
+        for (const std::string &name : {a, b})
+            if (robot_->linkIndex(name) < 0)
+                throw Error("self-collision: disabled pair names link '" + name + "', which robot '" +
+                            robot_->name() + "' does not have");
+
+    std::vector<std::pair<int, int>> candidates;
+    for (int a = 0; a < n; ++a)
+        for (int b = a + 1; b < n; ++b)
+        {
+            if (linkElements_[a].empty() || linkElements_[b].empty())
+                continue;
+            if (geometricParent[a] == b || geometricParent[b] == a)
+            {
+                disabledPairs_.push_back({links[a].name, links[b].name, DisabledReason::Adjacent});
+                continue;
+            }
+            if (declared(links[a].name, links[b].name))
+            {
+                disabledPairs_.push_back({links[a].name, links[b].name, DisabledReason::Declared});
+                continue;
+            }
+            candidates.push_back({a, b});
+        }
+    if (candidates.empty() || robot_->dof() == 0)
+    {
+        selfPairs_ = candidates;
+        return;
+    }
+
+    // Sample configurations uniformly within the limits, with a fixed seed, and count contacts per pair.
+    std::mt19937 rng(settings_.selfCollisionSeed);
+    const auto &joints = robot_->joints();
+    std::vector<double> q(joints.size());
+    std::vector<int> hits(candidates.size(), 0);
+    selfPairs_ = candidates;
+    ContextLease context = lease();
+    const int samples = std::max(1, settings_.selfCollisionSamples);
+    for (int s = 0; s < samples; ++s)
+    {
+        for (std::size_t j = 0; j < joints.size(); ++j)
+        {
+            double lo = joints[j].continuous ? -M_PI : joints[j].lower;
+            double hi = joints[j].continuous ? M_PI : joints[j].upper;
+            q[j] = std::uniform_real_distribution<double>(lo, hi)(rng);
+        }
+        place(*context, q.data());
+        for (std::size_t c = 0; c < candidates.size(); ++c)
+        {
+            selfPairs_ = {candidates[c]};
+            CollisionQuery query;
+            if (selfCollide(*context, query, nullptr))
+                ++hits[c];
+        }
+    }
+    selfPairs_.clear();
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+    {
+        const auto [a, b] = candidates[c];
+        if (hits[c] == 0)
+            disabledPairs_.push_back({links[a].name, links[b].name, DisabledReason::Never});
+        else if (hits[c] == samples)
+            disabledPairs_.push_back({links[a].name, links[b].name, DisabledReason::Always});
+        else
+            selfPairs_.push_back(candidates[c]);
+    }
+}
+
+}  // namespace pathlab::core

@@ -1,0 +1,282 @@
+#include "pathlab/core/PlannerRegistry.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <mutex>
+#include <sstream>
+
+#include <ompl/geometric/planners/cforest/CForest.h>
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/est/ProjEST.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/prm/SPARS.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
+#include <ompl/geometric/planners/rlrt/BiRLRT.h>
+#include <ompl/geometric/planners/rlrt/RLRT.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/SORRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/sst/SST.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
+
+#include "pathlab/core/Error.h"
+#include "pathlab/planners/Plugin.h"
+
+namespace pathlab::core {
+
+namespace og = ompl::geometric;
+namespace ob = ompl::base;
+
+namespace {
+
+template <class P>
+PlannerFactory stock(const char *name, const char *description)
+{
+    return {name, description, PlannerOrigin::Ompl, {},
+            [](const ob::SpaceInformationPtr &si) -> ob::PlannerPtr { return std::make_shared<P>(si); }};
+}
+
+// OMPL 1.5.2's geometric planners that work on a plain SpaceInformation (planners that need extra inputs,
+// such as TSRRT's task space or VFRRT's vector field, are left out).
+std::vector<PlannerFactory> stockPlanners()
+{
+    return {
+        stock<og::RRT>("RRT", "Rapidly-exploring Random Tree"),
+        stock<og::RRTConnect>("RRTConnect", "Bidirectional RRT with greedy connection"),
+        stock<og::RRTstar>("RRTstar", "Asymptotically optimal RRT"),
+        stock<og::InformedRRTstar>("InformedRRTstar", "RRT* with informed sampling"),
+        stock<og::SORRTstar>("SORRTstar", "Sorted informed RRT*"),
+        stock<og::RRTsharp>("RRTsharp", "RRT#"),
+        stock<og::RRTXstatic>("RRTXstatic", "RRTX for static environments"),
+        stock<og::LazyRRT>("LazyRRT", "RRT with lazy collision checking"),
+        stock<og::TRRT>("TRRT", "Transition-based RRT"),
+        stock<og::BiTRRT>("BiTRRT", "Bidirectional transition-based RRT"),
+        stock<og::LBTRRT>("LBTRRT", "Lower-bound tree RRT"),
+        stock<og::LazyLBTRRT>("LazyLBTRRT", "Lazy lower-bound tree RRT"),
+        stock<og::PRM>("PRM", "Probabilistic roadmap"),
+        stock<og::PRMstar>("PRMstar", "Asymptotically optimal PRM"),
+        stock<og::LazyPRM>("LazyPRM", "PRM with lazy collision checking"),
+        stock<og::LazyPRMstar>("LazyPRMstar", "Lazy asymptotically optimal PRM"),
+        stock<og::SPARS>("SPARS", "Sparse roadmap spanner"),
+        stock<og::SPARStwo>("SPARStwo", "Sparse roadmap spanner 2"),
+        stock<og::KPIECE1>("KPIECE1", "Kinodynamic planning by interior-exterior cell exploration"),
+        stock<og::BKPIECE1>("BKPIECE1", "Bidirectional KPIECE"),
+        stock<og::LBKPIECE1>("LBKPIECE1", "Lazy bidirectional KPIECE"),
+        stock<og::EST>("EST", "Expansive space trees"),
+        stock<og::BiEST>("BiEST", "Bidirectional EST"),
+        stock<og::ProjEST>("ProjEST", "EST with projections"),
+        stock<og::SBL>("SBL", "Single-query bidirectional lazy planner"),
+        stock<og::STRIDE>("STRIDE", "Search tree with resolution-independent density estimation"),
+        stock<og::PDST>("PDST", "Path-directed subdivision tree"),
+        stock<og::FMT>("FMT", "Fast marching tree"),
+        stock<og::BFMT>("BFMT", "Bidirectional fast marching tree"),
+        stock<og::BITstar>("BITstar", "Batch informed trees"),
+        stock<og::ABITstar>("ABITstar", "Advanced batch informed trees"),
+        stock<og::AITstar>("AITstar", "Adaptively informed trees"),
+        stock<og::SST>("SST", "Stable sparse RRT"),
+        stock<og::RLRT>("RLRT", "Range-limited random tree"),
+        stock<og::BiRLRT>("BiRLRT", "Bidirectional range-limited random tree"),
+        stock<og::CForest>("CForest", "Coupled forest of RRT* trees"),
+    };
+}
+
+std::string libraryOf(const void *symbol)
+{
+    Dl_info info{};
+    if (dladdr(symbol, &info) != 0 && info.dli_fname)
+        return info.dli_fname;
+    return {};
+}
+
+std::vector<PlannerFactory> factoriesFrom(const PathlabPlannerPlugin &plugin, PlannerOrigin origin,
+                                          const std::string &library)
+{
+    std::vector<PlannerFactory> out;
+    for (int i = 0; i < plugin.plannerCount; ++i)
+    {
+        const PathlabPlannerEntry &entry = plugin.planners[i];
+        if (!entry.name || !entry.allocate)
+            continue;
+        PathlabPlannerAllocator allocate = entry.allocate;
+        out.push_back({entry.name, entry.description ? entry.description : "", origin, library,
+                       [allocate](const ob::SpaceInformationPtr &si) { return allocate(si); }});
+    }
+    return out;
+}
+
+}  // namespace
+
+PlannerRegistry::PlannerRegistry()
+{
+    for (auto &factory : stockPlanners())
+        add(std::move(factory));
+    // PathLab's own planners come through the same entry point a run-time plugin exports.
+    const PathlabPlannerPlugin *own = pathlab_planner_plugin();
+    std::string library = libraryOf(reinterpret_cast<const void *>(&pathlab_planner_plugin));
+    for (auto &factory : factoriesFrom(*own, PlannerOrigin::PathLab, library))
+        add(std::move(factory));
+    if (!library.empty())
+        loaded_.push_back(std::filesystem::weakly_canonical(library));
+}
+
+const PlannerRegistry &PlannerRegistry::global()
+{
+    static const PlannerRegistry registry = [] {
+        PlannerRegistry r;
+        r.discoverPlugins();
+        return r;
+    }();
+    return registry;
+}
+
+void PlannerRegistry::add(PlannerFactory factory)
+{
+    auto existing = std::find_if(planners_.begin(), planners_.end(),
+                                 [&](const PlannerFactory &f) { return f.name == factory.name; });
+    if (existing != planners_.end())
+    {
+        errors_.push_back({factory.library, "planner '" + factory.name + "' is already provided by " +
+                                                (existing->library.empty() ? "OMPL" : existing->library) +
+                                                "; the later one is ignored"});
+        return;
+    }
+    planners_.push_back(std::move(factory));
+}
+
+const PlannerFactory *PlannerRegistry::find(const std::string &name) const
+{
+    auto it = std::find_if(planners_.begin(), planners_.end(), [&](const PlannerFactory &f) { return f.name == name; });
+    return it == planners_.end() ? nullptr : &*it;
+}
+
+std::vector<std::string> PlannerRegistry::names() const
+{
+    std::vector<std::string> out;
+    for (const auto &f : planners_)
+        out.push_back(f.name);
+    return out;
+}
+
+ob::PlannerPtr PlannerRegistry::allocate(const std::string &name, const ob::SpaceInformationPtr &si) const
+{
+    const PlannerFactory *factory = find(name);
+    if (!factory)
+    {
+        std::ostringstream known;
+        for (std::size_t i = 0; i < planners_.size(); ++i)
+            known << (i ? ", " : "") << planners_[i].name;
+        throw Error("unknown planner '" + name + "' (known: " + known.str() + ")");
+    }
+    ob::PlannerPtr planner = factory->allocate(si);
+    if (!planner)
+        throw Error("planner '" + name + "' from " + factory->library + " could not be allocated");
+    return planner;
+}
+
+bool PlannerRegistry::loadPlugin(const std::filesystem::path &library)
+{
+    std::error_code ec;
+    std::filesystem::path canonical = std::filesystem::weakly_canonical(library, ec);
+    if (std::find(loaded_.begin(), loaded_.end(), canonical) != loaded_.end())
+        return true;
+    // RTLD_LOCAL keeps a plugin's symbols to itself; RTLD_NOW reports missing symbols here, not mid-plan.
+    void *handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle)
+    {
+        const char *message = dlerror();
+        errors_.push_back({library, message ? message : "dlopen failed"});
+        return false;
+    }
+    auto entry = reinterpret_cast<PathlabPlannerPluginFunction>(dlsym(handle, PATHLAB_PLUGIN_ENTRY_POINT));
+    if (!entry)
+    {
+        errors_.push_back({library, std::string("not a PathLab plugin: no ") + PATHLAB_PLUGIN_ENTRY_POINT +
+                                        " entry point"});
+        dlclose(handle);
+        return false;
+    }
+    const PathlabPlannerPlugin *plugin = entry();
+    if (!plugin || plugin->abiVersion != PATHLAB_PLUGIN_ABI_VERSION)
+    {
+        errors_.push_back({library, "plugin ABI version " + std::to_string(plugin ? plugin->abiVersion : -1) +
+                                        ", this PathLab needs " + std::to_string(PATHLAB_PLUGIN_ABI_VERSION)});
+        dlclose(handle);
+        return false;
+    }
+    // The library stays loaded for the life of the process: its planners' code must outlive them.
+    for (auto &factory : factoriesFrom(*plugin, PlannerOrigin::Plugin, library.string()))
+        add(std::move(factory));
+    loaded_.push_back(canonical);
+    return true;
+}
+
+std::vector<std::filesystem::path> PlannerRegistry::pluginSearchPath()
+{
+    std::vector<std::filesystem::path> out;
+    std::string own = libraryOf(reinterpret_cast<const void *>(&pathlab_planner_plugin));
+    if (!own.empty())
+        out.push_back(std::filesystem::path(own).parent_path());
+    if (const char *env = std::getenv("PATHLAB_PLUGIN_PATH"))
+    {
+        std::stringstream stream(env);
+        std::string folder;
+        while (std::getline(stream, folder, ':'))
+            if (!folder.empty())  // an empty entry would mean the current directory: never searched
+                out.emplace_back(folder);
+    }
+    return out;
+}
+
+void PlannerRegistry::discoverPlugins()
+{
+    std::vector<std::filesystem::path> folders = pluginSearchPath();
+    for (std::size_t i = 0; i < folders.size(); ++i)
+    {
+        std::error_code ec;
+        if (!std::filesystem::is_directory(folders[i], ec))
+        {
+            if (i > 0)
+                errors_.push_back({folders[i], "PATHLAB_PLUGIN_PATH folder does not exist"});
+            continue;
+        }
+        std::vector<std::filesystem::path> candidates;
+        for (const auto &entry : std::filesystem::directory_iterator(folders[i], ec))
+        {
+            const std::string file = entry.path().filename().string();
+            bool shared = file.size() > 3 && file.compare(file.size() - 3, 3, ".so") == 0;
+            bool ours = i > 0 || file.rfind("libpathlab_", 0) == 0;
+            if (shared && ours && entry.is_regular_file(ec))
+                candidates.push_back(entry.path());
+        }
+        std::sort(candidates.begin(), candidates.end());  // deterministic order
+        for (const auto &library : candidates)
+            loadPlugin(library);
+    }
+}
+
+}  // namespace pathlab::core
