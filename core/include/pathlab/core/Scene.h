@@ -1,0 +1,247 @@
+#pragma once
+/// @file
+/// A planning scene as plain aggregates: robot, workspace bounds, obstacles, start and goal, an optional
+/// Bézier control polygon and planning settings. Read and written by SceneIO.h; the file format is
+/// described in docs/scene-format.md.
+///
+/// Every quantity is held in SI units (metres, radians) whatever the file says; `Scene::units` remembers the
+/// file's units so that saving writes the same units back. Start and goal are held as written (joint values,
+/// a tool target or a point): turning a tool target into joints is inverse kinematics, done elsewhere.
+///
+/// Planar scenes (a `point: 2` robot) use the same 3-vectors with z = 0.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace pathlab::core {
+
+/// Length unit of a scene file. The core always works in metres.
+enum class LengthUnit
+{
+    Metre,
+    Centimetre,
+    Millimetre
+};
+
+/// Angle unit of a scene file. The core always works in radians.
+enum class AngleUnit
+{
+    Radian,
+    Degree
+};
+
+/// The units a scene file is written in (`units: {length: mm, angle: deg}`); default metres and radians.
+struct SceneUnits
+{
+    LengthUnit length = LengthUnit::Metre;
+    AngleUnit angle = AngleUnit::Radian;
+
+    bool operator==(const SceneUnits &) const = default;
+};
+
+/// Where something was written in its source file: 1-based line and column, 0 when unknown (a scene built in
+/// code). Kept so later checks can cite the file (`scene.yaml:14:5: start: in collision ...`).
+///
+/// Provenance, not content: all marks compare equal, so a scene and its saved-and-reloaded copy are `==`.
+struct SourceMark
+{
+    int line = 0;
+    int column = 0;
+
+    bool known() const { return line > 0; }
+    bool operator==(const SourceMark &) const { return true; }
+};
+
+/// A robot described by a URDF file (`robot: {urdf: ..., tool_link: tcp}`).
+struct UrdfRobot
+{
+    std::string urdf;                 ///< the path as written in the file (relative to the scene file, or absolute)
+    std::filesystem::path urdfPath;   ///< @ref urdf resolved against the scene file's folder, absolute and normal
+    std::string toolLink = "tcp";     ///< link whose origin is the tool point
+
+    bool operator==(const UrdfRobot &) const = default;
+};
+
+/// A point (or ball) robot moving in the plane (`point: 2`) or in space (`point: 3`).
+struct PointRobot
+{
+    int dimension = 2;    ///< 2 or 3
+    double radius = 0.0;  ///< m; 0 is a true point
+
+    bool operator==(const PointRobot &) const = default;
+};
+
+/// The scene's robot: a URDF arm or a point robot.
+struct SceneRobot
+{
+    std::variant<UrdfRobot, PointRobot> model;
+    SourceMark mark;  ///< the `robot:` value
+
+    bool operator==(const SceneRobot &) const = default;
+};
+
+/// Axis-aligned bounds in metres. Required for point robots (their state space); for arms an optional
+/// workspace box for the tool point. Planar scenes leave z at 0 in both corners.
+struct WorkspaceBounds
+{
+    Eigen::Vector3d min = Eigen::Vector3d::Zero();
+    Eigen::Vector3d max = Eigen::Vector3d::Zero();
+    SourceMark mark;
+
+    bool operator==(const WorkspaceBounds &) const = default;
+};
+
+/// Box centred on the obstacle frame; edge lengths along its x, y, z axes (m).
+struct BoxShape
+{
+    Eigen::Vector3d size = Eigen::Vector3d::Zero();
+    bool operator==(const BoxShape &) const = default;
+};
+
+/// Sphere centred on the obstacle frame (m).
+struct SphereShape
+{
+    double radius = 0.0;
+    bool operator==(const SphereShape &) const = default;
+};
+
+/// Cylinder centred on the obstacle frame with its axis along local z, as in URDF, FCL and MoveIt (m).
+struct CylinderShape
+{
+    double radius = 0.0;
+    double length = 0.0;
+    bool operator==(const CylinderShape &) const = default;
+};
+
+/// A straight wall from @ref from to @ref to in the obstacle frame's x-y plane (m).
+///
+/// In a planar scene (@ref height 0) it is the 2-D rectangle of the segment thickened by @ref thickness. In
+/// 3-D it is a box standing on the obstacle frame's z = 0 plane, @ref height tall. See wallBox().
+struct WallShape
+{
+    Eigen::Vector2d from = Eigen::Vector2d::Zero();
+    Eigen::Vector2d to = Eigen::Vector2d::Zero();
+    double thickness = 0.0;
+    double height = 0.0;  ///< 0: planar wall (allowed only in planar scenes)
+    bool operator==(const WallShape &) const = default;
+};
+
+/// One of the obstacle shapes a scene file can hold.
+using ObstacleGeometry = std::variant<BoxShape, SphereShape, CylinderShape, WallShape>;
+
+/// A static obstacle of a scene (named SceneObstacle because collision's `Obstacle` is the placed FCL-ready
+/// primitive; collisionObstacles() in SceneIO.h converts).
+struct SceneObstacle
+{
+    std::string name;  ///< unique in the scene; "obstacle<N>" (N = 1-based list position) when not written
+    ObstacleGeometry geometry;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, in the robot's root (world) frame
+    Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       ///< rad; URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll)
+    std::optional<Eigen::Vector4d> color;                ///< RGBA in [0, 1]
+    SourceMark mark;                                     ///< the list entry
+
+    bool operator==(const SceneObstacle &) const = default;
+};
+
+/// Start or goal given as joint values (rad; for prismatic joints, m when the scene's angle unit is rad).
+struct JointTarget
+{
+    std::vector<double> joints;
+    bool operator==(const JointTarget &) const = default;
+};
+
+/// Start or goal given as a tool point, optionally with tool pitch and roll; resolved by inverse kinematics.
+/// Without a pitch, the IK searches one (position-only IK).
+struct ToolTarget
+{
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, robot root frame
+    std::optional<double> pitch;                         ///< rad
+    std::optional<double> roll;                          ///< rad
+    bool operator==(const ToolTarget &) const = default;
+};
+
+/// Start or goal of a point robot (m; z = 0 in planar scenes).
+struct PointTarget
+{
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    bool operator==(const PointTarget &) const = default;
+};
+
+/// A start or goal as written in the scene file (unresolved).
+struct SceneTarget
+{
+    std::variant<JointTarget, ToolTarget, PointTarget> value;
+    SourceMark mark;  ///< the `start:` / `goal:` value
+
+    bool operator==(const SceneTarget &) const = default;
+};
+
+/// The paper's Bézier control polygon: tool points P0 … Pn (m).
+struct BezierSpec
+{
+    std::vector<Eigen::Vector3d> controlPoints;
+    SourceMark mark;
+
+    bool operator==(const BezierSpec &) const = default;
+};
+
+/// Optional planning settings; unset fields take the planner set-up's documented defaults.
+struct ScenePlanning
+{
+    /// Motion-check resolution as a fraction of the state space's maximum extent: the meaning of OMPL's
+    /// `StateSpace::setLongestValidSegmentFraction` (what `SpaceInformation::setStateValidityCheckingResolution`
+    /// sets): the longest segment assumed valid between two checked states. Unitless, in (0, 1].
+    std::optional<double> motionResolution;
+    std::optional<double> padding;       ///< m added around the robot's collision geometry, >= 0
+    std::optional<double> timeLimit;     ///< s, > 0
+    std::optional<std::string> planner;  ///< OMPL planner name, e.g. "RRTConnect"
+    std::optional<unsigned int> seed;    ///< RNG seed for reproducible runs
+    SourceMark mark;
+
+    bool operator==(const ScenePlanning &) const = default;
+};
+
+/// A whole scene. Compare with `==` (source marks and file provenance are ignored).
+struct Scene
+{
+    std::string name;
+    std::string description;  ///< free text; empty when absent
+    SceneUnits units;         ///< units of the file (everything here is SI)
+    SceneRobot robot;
+    std::optional<WorkspaceBounds> bounds;
+    std::vector<SceneObstacle> obstacles;
+    std::optional<SceneTarget> start;
+    std::optional<SceneTarget> goal;
+    std::optional<BezierSpec> bezier;
+    ScenePlanning planning;
+
+    /// Name of the file the scene came from, as used in error messages ("scenes/paper/x.yaml"); provenance.
+    std::string sourceName;
+    /// Folder relative URDF paths were resolved against; provenance.
+    std::filesystem::path baseDir;
+
+    /// True for a `point: 2` robot: the scene lives in the x-y plane.
+    bool planar() const
+    {
+        const auto *point = std::get_if<PointRobot>(&robot.model);
+        return point != nullptr && point->dimension == 2;
+    }
+    const UrdfRobot *urdfRobot() const { return std::get_if<UrdfRobot>(&robot.model); }
+    const PointRobot *pointRobot() const { return std::get_if<PointRobot>(&robot.model); }
+
+    /// Content equality; ignores sourceName, baseDir and every SourceMark.
+    bool operator==(const Scene &other) const
+    {
+        return name == other.name && description == other.description && units == other.units &&
+               robot == other.robot && bounds == other.bounds && obstacles == other.obstacles &&
+               start == other.start && goal == other.goal && bezier == other.bezier &&
+               planning == other.planning;
+    }
+};
+
+}  // namespace pathlab::core

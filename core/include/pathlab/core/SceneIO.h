@@ -1,0 +1,100 @@
+#pragma once
+/// @file
+/// Reading and writing scene files (YAML, docs/scene-format.md), importing MoveIt `.scene` files, and turning
+/// scene obstacles into collision obstacles.
+///
+/// Every failure throws pathlab::core::Error with one line that names the file, line, column and field:
+/// `scene.yaml:12:5: obstacles[2].box.size: expected 3 positive numbers`.
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "pathlab/core/CollisionChecker.h"
+#include "pathlab/core/Scene.h"
+
+namespace pathlab::core {
+
+/// Scene and MoveIt files larger than this are refused before parsing (scenes are a few kilobytes).
+inline constexpr std::size_t kMaxSceneFileBytes = 8u * 1024u * 1024u;
+/// Deepest `[`/`{` nesting accepted in a scene file (the format itself needs 3).
+inline constexpr int kMaxSceneNesting = 32;
+/// Largest magnitude accepted for a length, in metres (10 km; anything bigger is a unit mistake).
+inline constexpr double kMaxSceneLength = 1.0e4;
+/// Largest magnitude accepted for an angle, in radians.
+inline constexpr double kMaxSceneAngle = 1.0e3;
+
+/// Reads a scene file. Relative URDF paths are resolved against the file's folder; error messages use
+/// @p file as given.
+/// @throws Error when the file is missing, unreadable, too big, not valid YAML or not a valid scene.
+Scene loadScene(const std::filesystem::path &file);
+
+/// Parses scene YAML text. @p sourceName names the text in error messages and is kept in Scene::sourceName;
+/// @p baseDir is the folder relative URDF paths are resolved against. When the text has no `name`, the
+/// stem of @p sourceName is used.
+/// @throws Error as loadScene() does.
+Scene parseScene(const std::string &yamlText, const std::string &sourceName,
+                 const std::filesystem::path &baseDir);
+
+/// Writes a scene as YAML in its own units, keys in the documented order, vectors in flow style; numbers in
+/// the shortest form (at most 17 significant digits, usually the digits originally written) that reads
+/// back to exactly the same SI value, so `parseScene(emitScene(s)) == s`.
+/// @throws Error when the scene cannot be written (a URDF robot without a URDF path).
+std::string emitScene(const Scene &scene);
+
+/// Writes @p bytes to the open file descriptor @p fd; throws on failure. Replaceable for tests.
+using SceneFileWriter = std::function<void(int fd, std::string_view bytes)>;
+
+/// Saves a scene atomically: writes a temporary file in the target's folder, fsyncs it, renames it over
+/// @p file and fsyncs the folder. On any failure the previous file is left intact and the temporary file is
+/// removed. A relative URDF path is rewritten relative to the new folder when the scene moves, so the saved
+/// file still finds its robot.
+/// @throws Error naming @p file.
+void saveScene(const Scene &scene, const std::filesystem::path &file);
+
+/// saveScene() with an injected writer (tests simulate a full disk or an interrupted write with it).
+void saveScene(const Scene &scene, const std::filesystem::path &file, const SceneFileWriter &writer);
+
+/// Imports a MoveIt `.scene` text file (PlanningScene::saveGeometryToStream), both the old layout (shape
+/// count right after `* name`) and the newer one (object pose first, subframes after the shapes). Boxes,
+/// spheres and cylinders are supported; other shapes are refused. MoveIt's metres and quaternions become
+/// SI positions and URDF roll-pitch-yaw; the scene's units are set to m and rad.
+///
+/// An object with one shape becomes one obstacle named like the object; an object with n > 1 shapes becomes
+/// obstacles `<object>_1` … `<object>_n`. A `.scene` file has no robot: the result's robot is an empty
+/// UrdfRobot that must be set before saving.
+/// @throws Error naming the file and line when the file is missing, truncated or malformed.
+Scene importMoveItScene(const std::filesystem::path &file);
+
+/// "file:line:column: field: what" for something in @p scene, citing @p mark (use for checks made after
+/// loading, e.g. a start in collision).
+std::string sceneLocation(const Scene &scene, const SourceMark &mark, const std::string &field,
+                          const std::string &what);
+
+/// Rotation of roll-pitch-yaw angles (rad), URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Matrix3d rpyToRotation(const Eigen::Vector3d &rpy);
+/// Inverse of rpyToRotation(): roll and yaw in (-pi, pi], pitch in [-pi/2, pi/2].
+Eigen::Vector3d rotationToRpy(const Eigen::Matrix3d &rotation);
+
+/// Pose of an obstacle's frame in the world: translation @ref SceneObstacle::position, rotation from rpy.
+Eigen::Isometry3d obstaclePose(const SceneObstacle &obstacle);
+
+/// A wall as a box: its size and its pose in the obstacle frame. The box runs along from → to, is
+/// `thickness` wide, and stands on z = 0 for `height` (3-D walls). A planar wall (height 0) is extruded
+/// @p planarHeight, centred on z = 0, so a point robot in the plane meets it exactly on the 2-D rectangle.
+struct WallBox
+{
+    Eigen::Vector3d size = Eigen::Vector3d::Zero();
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+WallBox wallBox(const WallShape &wall, double planarHeight = 1.0);
+
+/// The scene's obstacles as collision-checker obstacles (walls become boxes via wallBox()), in order.
+std::vector<Obstacle> collisionObstacles(const Scene &scene);
+
+}  // namespace pathlab::core

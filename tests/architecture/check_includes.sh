@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Module boundaries (STYLE.md §1): each folder may not include what it must not link.
+# Usage: check_includes.sh SOURCE_ROOT   (exit 1 and list every offending line)
+set -u
+root="$1"
+status=0
+# rule: folder @ forbidden include pattern (extended regex on #include lines) @ why
+rules=(
+  "core@#include *[<\"](Q[A-Za-z]*|QtCore|QtGui|QtWidgets|GL/|glad/|pathlab/render|pathlab/gui)@core knows no Qt and no GL"
+  "plugins@#include *[<\"](pathlab/core|fcl/|urdf|yaml-cpp|Q[A-Za-z]*|GL/|glad/)@planners know only OMPL and Eigen"
+  "render@#include *[<\"](Q[A-Za-z]*|ompl/|fcl/|urdf|pathlab/core|GL/osmesa)@the renderer knows GL only"
+  "app@#include *[<\"](fcl/|urdf_parser)@the app is thin: it goes through core"
+)
+for rule in "${rules[@]}"; do
+  IFS='@' read -r folder pattern why <<<"$rule"
+  [ -d "$root/$folder" ] || continue
+  hits=$(grep -rnE "$pattern" "$root/$folder" --include='*.h' --include='*.hpp' --include='*.cpp' --include='*.cc' || true)
+  if [ -n "$hits" ]; then
+    echo "architecture: $folder/ includes what it must not ($why):"
+    echo "$hits"
+    status=1
+  fi
+done
+[ $status -eq 0 ] && echo "architecture: include rules hold"
+exit $status
