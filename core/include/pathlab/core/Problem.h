@@ -1,0 +1,111 @@
+#pragma once
+/// @file
+/// A scene turned into an OMPL problem: the robot, its FCL collision checker, a joint state space with the
+/// URDF's bounds, a SimpleSetup with start and goal resolved to joint values.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include "pathlab/core/CollisionChecker.h"
+#include "pathlab/core/OmplGlue.h"
+#include "pathlab/core/RobotModel.h"
+#include "pathlab/core/Scene.h"
+#include "pathlab/planners/ToolKinematics.h"
+
+namespace pathlab::core {
+
+/// Default motion-check resolution for arms: the longest joint-space step (rad, Euclidean over all joints)
+/// assumed valid between two checked states. 0.005 rad moves the 5250's tool at most ~4 mm at full reach,
+/// a tenth of the paper's 40 mm obstacles.
+inline constexpr double kDefaultArmMotionStep = 0.005;
+/// Default for point robots: the longest step as a fraction of the bounds' diagonal (0.25 %; 0.35 units in
+/// the paper's 100-unit planar scenes, whose walls are 2 units thick).
+inline constexpr double kDefaultPointMotionFraction = 0.0025;
+
+/// Whether a start or goal can be planned from.
+struct EndpointStatus
+{
+    bool valid = false;
+    std::string message;  ///< why not, citing the scene file (empty when valid)
+    CollisionReport collision;
+};
+
+/// A scene as an OMPL problem. Built by PlanningProblem::fromScene(); cheap to pass around (shared parts).
+class PlanningProblem
+{
+public:
+    /// Builds the problem. Start and goal tool targets are solved with inverse kinematics; among the IK
+    /// branches the first collision-free one is used.
+    /// @throws Error (naming the file, line and field) for an unusable robot, joint values outside the limits,
+    ///         wrong joint counts or unreachable tool targets. A start or goal in collision does not throw: it is
+    ///         reported by startStatus()/goalStatus() so `pathlab check` can show it.
+    static PlanningProblem fromScene(const Scene &scene);
+    /// loadScene() then fromScene().
+    static PlanningProblem load(const std::filesystem::path &sceneFile);
+
+    const Scene &scene() const { return *scene_; }
+    const RobotModel &robot() const { return *robot_; }
+    std::shared_ptr<const RobotModel> robotPtr() const { return robot_; }
+    const CollisionChecker &collision() const { return *collision_; }
+    std::shared_ptr<const CollisionChecker> collisionPtr() const { return collision_; }
+    /// A fresh SimpleSetup for this problem (its own planner slot; shares space, checker and endpoints).
+    ompl::geometric::SimpleSetupPtr makeSetup() const;
+    const ompl::base::SpaceInformationPtr &spaceInformation() const { return si_; }
+    const std::shared_ptr<FclStateValidityChecker> &validityChecker() const { return validity_; }
+
+    const std::vector<double> &start() const { return start_; }
+    const std::vector<double> &goal() const { return goal_; }
+    const EndpointStatus &startStatus() const { return startStatus_; }
+    const EndpointStatus &goalStatus() const { return goalStatus_; }
+    /// True when both endpoints are valid: the problem can be planned.
+    bool usable() const { return startStatus_.valid && goalStatus_.valid; }
+
+    /// True for point robots (state = position).
+    bool pointRobot() const { return pointRobot_; }
+    /// 2 for planar scenes, 3 otherwise.
+    unsigned int workspaceDimension() const { return workspaceDimension_; }
+    /// Tool point (m) of a joint configuration.
+    Eigen::Vector3d toolPoint(const double *q) const;
+    /// The tool-point kinematics workspace planners use (closed-form IK for the 5250; identity for point
+    /// robots; damped least squares for other URDF arms).
+    const planners::ToolKinematicsPtr &toolKinematics() const { return toolKinematics_; }
+
+    /// Longest valid segment fraction in effect (OMPL's setLongestValidSegmentFraction), and the same as a
+    /// state-space distance.
+    double motionFraction() const { return motionFraction_; }
+    double motionStep() const;
+
+    /// Length in the scene's units, for output ("mm", "cm", "m").
+    std::string lengthUnitName() const;
+    /// Metres to the scene's length unit.
+    double toSceneLength(double metres) const;
+
+private:
+    PlanningProblem() = default;
+
+    std::shared_ptr<const Scene> scene_;
+    std::shared_ptr<const RobotModel> robot_;
+    std::shared_ptr<const CollisionChecker> collision_;
+    ompl::base::SpaceInformationPtr si_;
+    std::shared_ptr<FclStateValidityChecker> validity_;
+    planners::ToolKinematicsPtr toolKinematics_;
+    std::vector<double> start_;
+    std::vector<double> goal_;
+    EndpointStatus startStatus_;
+    EndpointStatus goalStatus_;
+    bool pointRobot_ = false;
+    unsigned int workspaceDimension_ = 3;
+    double motionFraction_ = 0.0;
+};
+
+/// URDF text of a point robot: prismatic joints x, y (and z) within @p min/@p max, a sphere of @p radius
+/// (a true point when 0) as the tool link `point`. Point robots then use the same model, FK and FCL path
+/// as arms.
+std::string pointRobotUrdf(int dimension, const Eigen::Vector3d &min, const Eigen::Vector3d &max, double radius);
+
+}  // namespace pathlab::core
