@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// Running one planner on a PlanningProblem and describing the result.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <ompl/base/Planner.h>
+
+#include "pathlab/core/Problem.h"
+
+namespace pathlab::core {
+
+/// What to plan with.
+struct PlanRequest
+{
+    std::string planner = "RRTConnect";
+    double timeLimit = 1.0;                 ///< s
+    std::optional<unsigned int> seed;       ///< OMPL's process-wide seed (set before the first sample)
+    bool simplify = false;                  ///< OMPL PathSimplifier after solving
+    /// Planner parameters by name, as OMPL's ParamSet takes them ("range" = "0.5").
+    std::vector<std::pair<std::string, std::string>> params;
+};
+
+/// The outcome of one plan.
+struct PlanResult
+{
+    std::string planner;
+    std::string status;                    ///< OMPL's PlannerStatus as text ("Exact solution", "Timeout", ...)
+    bool solved = false;                   ///< an exact solution was found
+    bool approximate = false;
+    double planningTime = 0.0;             ///< s, OMPL's measured solve time
+    double simplifyTime = 0.0;             ///< s
+    std::vector<std::vector<double>> jointPath;  ///< rad (point robots: m)
+    std::vector<Eigen::Vector3d> toolPath;       ///< m, tool point of every waypoint
+    double length = 0.0;                   ///< joint-space path length (rad; point robots m)
+    double toolPathLength = 0.0;           ///< m, polyline through the tool points of the densified path
+    bool recheckValid = false;             ///< independent re-check at 10x the planning resolution
+    std::string recheckMessage;            ///< the first invalid point when the re-check fails
+    std::uint64_t collisionChecks = 0;     ///< state validity checks during solve()
+};
+
+/// Allocates the planner through the registry, applies the parameters, solves with a timed termination
+/// condition, optionally simplifies, and re-checks the path independently.
+/// @throws Error for an unknown planner or parameter, or an unusable problem.
+PlanResult plan(const PlanningProblem &problem, const PlanRequest &request);
+
+/// Sets @p params on @p planner. @throws Error naming an unknown parameter or a rejected value (and the
+/// parameters the planner has).
+void applyPlannerParams(ompl::base::Planner &planner, const std::vector<std::pair<std::string, std::string>> &params);
+
+/// Re-checks a joint path at @p subdivisions times the problem's motion resolution, with the collision
+/// checker directly (not OMPL's motion validator). Returns an empty string when valid, else what failed where.
+std::string recheckPath(const PlanningProblem &problem, const std::vector<std::vector<double>> &path,
+                        int subdivisions = 10);
+
+/// Result as JSON: status, planning time, joint path (rad, or point coordinates in scene units), tool path in
+/// millimetres, lengths.
+std::string planResultJson(const PlanningProblem &problem, const PlanResult &result);
+
+}  // namespace pathlab::core

@@ -1,0 +1,179 @@
+#include "pathlab/core/Planning.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "pathlab/core/Error.h"
+#include "pathlab/core/JsonWriter.h"
+#include "pathlab/core/PlannerRegistry.h"
+
+namespace pathlab::core {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+void applyPlannerParams(ob::Planner &planner, const std::vector<std::pair<std::string, std::string>> &params)
+{
+    ob::ParamSet &set = planner.params();
+    for (const auto &[name, value] : params)
+    {
+        if (!set.hasParam(name))
+        {
+            std::vector<std::string> names;
+            set.getParamNames(names);
+            std::ostringstream known;
+            for (std::size_t i = 0; i < names.size(); ++i)
+                known << (i ? ", " : "") << names[i];
+            throw Error("planner '" + planner.getName() + "' has no parameter '" + name + "' (it has: " +
+                        (names.empty() ? std::string("none") : known.str()) + ")");
+        }
+        if (!set.setParam(name, value))
+            throw Error("planner '" + planner.getName() + "': parameter '" + name + "' rejected value '" + value +
+                        "' (range " + set[name].getRangeSuggestion() + ")");
+    }
+}
+
+std::string recheckPath(const PlanningProblem &problem, const std::vector<std::vector<double>> &path,
+                        int subdivisions)
+{
+    if (path.empty())
+        return "empty path";
+    const double step = problem.motionStep() / std::max(1, subdivisions);
+    const auto &joints = problem.robot().joints();
+    std::vector<double> q(joints.size());
+    auto bad = [&](const std::vector<double> &state, std::size_t segment, double t) -> std::string {
+        for (std::size_t j = 0; j < joints.size(); ++j)
+            if (!joints[j].continuous && (state[j] < joints[j].lower - 1e-9 || state[j] > joints[j].upper + 1e-9))
+                return "segment " + std::to_string(segment) + " at t=" + std::to_string(t) + ": joint '" +
+                       joints[j].name + "' outside its limits";
+        CollisionReport report = problem.collision().check(state.data());
+        if (report.collision)
+            return "segment " + std::to_string(segment) + " at t=" + std::to_string(t) + ": " + report.describe();
+        return {};
+    };
+    if (std::string why = bad(path.front(), 0, 0.0); !why.empty())
+        return why;
+    for (std::size_t s = 0; s + 1 < path.size(); ++s)
+    {
+        double d = 0.0;
+        for (std::size_t j = 0; j < q.size(); ++j)
+            d += (path[s + 1][j] - path[s][j]) * (path[s + 1][j] - path[s][j]);
+        d = std::sqrt(d);
+        const int n = std::max(1, static_cast<int>(std::ceil(d / step)));
+        for (int k = 1; k <= n; ++k)
+        {
+            const double t = static_cast<double>(k) / n;
+            for (std::size_t j = 0; j < q.size(); ++j)
+                q[j] = path[s][j] + t * (path[s + 1][j] - path[s][j]);
+            if (std::string why = bad(q, s, t); !why.empty())
+                return why;
+        }
+    }
+    return {};
+}
+
+PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
+{
+    if (!problem.usable())
+        throw Error(!problem.startStatus().valid ? problem.startStatus().message : problem.goalStatus().message);
+    if (!(request.timeLimit > 0.0) || !std::isfinite(request.timeLimit))
+        throw Error("time limit must be a positive number of seconds");
+    if (request.seed)
+        ompl::RNG::setSeed(*request.seed);
+
+    og::SimpleSetupPtr setup = problem.makeSetup();
+    ob::PlannerPtr planner = PlannerRegistry::global().allocate(request.planner, problem.spaceInformation());
+    applyPlannerParams(*planner, request.params);
+    setup->setPlanner(planner);
+    setup->setup();
+
+    PlanResult result;
+    result.planner = request.planner;
+    problem.validityChecker()->resetCheckCount();
+    // A timed condition, not solve(double): the latter adds a watcher thread that misstates fast planners.
+    ob::PlannerStatus status = setup->solve(ob::timedPlannerTerminationCondition(request.timeLimit));
+    result.collisionChecks = problem.validityChecker()->checkCount();
+    result.planningTime = setup->getLastPlanComputationTime();
+    result.status = status.asString();
+    result.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
+    result.approximate = status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+    if (!setup->haveSolutionPath())
+        return result;
+    if (request.simplify && result.solved)
+    {
+        setup->simplifySolution(ob::timedPlannerTerminationCondition(request.timeLimit));
+        result.simplifyTime = setup->getLastSimplificationTime();
+    }
+    og::PathGeometric &path = setup->getSolutionPath();
+    result.length = path.length();
+    const unsigned int dof = problem.spaceInformation()->getStateDimension();
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    {
+        const double *v = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
+        result.jointPath.emplace_back(v, v + dof);
+        result.toolPath.push_back(problem.toolPoint(v));
+    }
+    // Tool path length through a densified copy: straight joint segments curve in the workspace.
+    og::PathGeometric dense(path);
+    dense.interpolate();
+    Eigen::Vector3d previous = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < dense.getStateCount(); ++i)
+    {
+        Eigen::Vector3d p = problem.toolPoint(dense.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values);
+        if (i > 0)
+            result.toolPathLength += (p - previous).norm();
+        previous = p;
+    }
+    result.recheckMessage = recheckPath(problem, result.jointPath);
+    result.recheckValid = result.recheckMessage.empty();
+    return result;
+}
+
+std::string planResultJson(const PlanningProblem &problem, const PlanResult &result)
+{
+    JsonWriter json;
+    json.beginObject();
+    json.key("scene").value(problem.scene().name);
+    json.key("planner").value(result.planner);
+    json.key("status").value(result.status);
+    json.key("solved").value(result.solved);
+    json.key("approximate").value(result.approximate);
+    json.key("planning_time_s").value(result.planningTime);
+    json.key("simplify_time_s").value(result.simplifyTime);
+    json.key("collision_checks").value(static_cast<long long>(result.collisionChecks));
+    json.key("joint_names").beginArray();
+    for (const auto &j : problem.robot().joints())
+        json.value(j.name);
+    json.endArray();
+    const bool point = problem.pointRobot();
+    json.key("joint_path_units").value(point ? problem.lengthUnitName() : std::string("rad"));
+    json.key("joint_path").beginArray();
+    for (const auto &q : result.jointPath)
+    {
+        std::vector<double> row = q;
+        if (point)
+            for (double &x : row)
+                x = problem.toSceneLength(x);
+        json.array(row);
+    }
+    json.endArray();
+    json.key("tool_path_mm").beginArray();
+    for (const auto &p : result.toolPath)
+        json.array({p.x() * 1000.0, p.y() * 1000.0, p.z() * 1000.0});
+    json.endArray();
+    json.key("path_length").value(point ? problem.toSceneLength(result.length) : result.length);
+    json.key("path_length_units").value(point ? problem.lengthUnitName() : std::string("rad"));
+    json.key("tool_path_length_mm").value(result.toolPathLength * 1000.0);
+    json.key("recheck_valid").value(result.recheckValid);
+    if (!result.recheckValid)
+        json.key("recheck_message").value(result.recheckMessage);
+    json.endObject();
+    return json.str() + "\n";
+}
+
+}  // namespace pathlab::core
