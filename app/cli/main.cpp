@@ -1,2 +1,89 @@
-// `pathlab`: headless command line. Commands are added in Commands*.cpp.
-int main() { return 0; }
+// `pathlab`: the headless command line. It wires CLI11 options to core and maps errors to exit codes:
+//   0  success (check: scene usable; plan: exact solution)
+//   1  the job ran but failed (scene not usable, no solution, path failed its re-check)
+//   2  command-line usage error
+//   3  bad input (file, scene, URDF, planner or parameter), with a one-line message on stderr
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "Commands.h"
+#include "pathlab/core/Error.h"
+#include "pathlab/core/Log.h"
+
+int main(int argc, char **argv)
+{
+    using namespace pathlab;
+    CLI::App app{"PathLab: collision-free path planning for the Lab-Volt 5250 with OMPL"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "pathlab 0.1.0");
+    bool verbose = false;
+    app.add_flag("-v,--verbose", verbose, "Print OMPL's informational messages");
+
+    cli::CheckOptions check;
+    auto *checkCmd = app.add_subcommand("check", "Check a scene: robot, obstacles, start and goal validity");
+    checkCmd->add_option("scene", check.scene, "Scene file (YAML)")->required();
+
+    cli::PlanOptions planOpts;
+    auto *planCmd = app.add_subcommand("plan", "Plan one path in a scene");
+    planCmd->add_option("scene", planOpts.scene, "Scene file (YAML)")->required();
+    planCmd->add_option("--planner", planOpts.planner, "Planner name (see `pathlab planners`)")
+        ->capture_default_str();
+    planCmd->add_option("--time", planOpts.time, "Time limit in seconds")->capture_default_str()->check(
+        CLI::PositiveNumber);
+    planCmd->add_option("--seed", planOpts.seed, "OMPL random seed");
+    planCmd->add_flag("--simplify", planOpts.simplify, "Simplify the path with OMPL's PathSimplifier");
+    planCmd->add_option("--param", planOpts.params, "Planner parameter NAME=VALUE (repeatable)");
+    planCmd->add_option("--out", planOpts.out, "Write the result as JSON to this file");
+
+    cli::DemoOptions demo;
+    auto *demoCmd = app.add_subcommand("demo", "Check and plan every scene with RRTConnect; print a table");
+    demoCmd->add_option("scenes", demo.scenes, "Scene files")->required();
+    demoCmd->add_option("--planner", demo.planner, "Planner")->capture_default_str();
+    demoCmd->add_option("--time", demo.time, "Time limit per scene in seconds")->capture_default_str();
+    demoCmd->add_option("--seed", demo.seed, "OMPL random seed")->capture_default_str();
+
+    auto *plannersCmd = app.add_subcommand("planners", "List every planner with its parameters");
+    bool plannersNamesOnly = false;
+    plannersCmd->add_flag("--names", plannersNamesOnly, "Names only, one per line");
+
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::ParseError &e)
+    {
+        int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    }
+
+    core::setLogLevel(verbose ? core::LogLevel::Info : core::LogLevel::Warning);
+    core::installOmplForwarding();
+    try
+    {
+        if (*checkCmd)
+            return cli::runCheck(check);
+        if (*planCmd)
+            return cli::runPlan(planOpts);
+        if (*demoCmd)
+            return cli::runDemo(demo);
+        if (*plannersCmd)
+            return cli::runPlanners(plannersNamesOnly);
+    }
+    catch (const core::Error &e)
+    {
+        std::cerr << "pathlab: error: " << e.what() << "\n";
+        return 3;
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "pathlab: internal error: " << e.what() << "\n";
+        return 4;
+    }
+    return 2;
+}
