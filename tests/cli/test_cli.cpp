@@ -1,0 +1,274 @@
+// The `pathlab` command as a user runs it: exit codes, messages, and the JSON it writes.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run
+{
+    int code = -1;
+    std::string output;  // stdout and stderr together
+};
+
+Run pathlab(const std::string &args)
+{
+    Run run;
+    std::string command = std::string(PATHLAB_CLI) + " " + args + " 2>&1";
+    FILE *pipe = popen(command.c_str(), "r");
+    if (!pipe)
+        return run;
+    std::array<char, 4096> buffer{};
+    while (std::fgets(buffer.data(), buffer.size(), pipe))
+        run.output += buffer.data();
+    int status = pclose(pipe);
+    run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return run;
+}
+
+std::string paperScene(const std::string &name)
+{
+    return std::string(PATHLAB_SOURCE_DIR) + "/scenes/paper/" + name + ".yaml";
+}
+
+const std::string kUrdf = std::string(PATHLAB_SOURCE_DIR) + "/scenes/robots/labvolt5250/labvolt5250.urdf";
+
+class CliTest : public ::testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        dir_ = fs::temp_directory_path() / ("pathlab_cli_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::string write(const std::string &name, const std::string &text)
+    {
+        fs::path path = dir_ / name;
+        std::ofstream(path) << text;
+        return path.string();
+    }
+
+    // An arm scene around the 5250 with the given start, goal and obstacles lines.
+    std::string armScene(const std::string &name, const std::string &start, const std::string &goal,
+                         const std::string &obstacles = "obstacles: []\n", const std::string &urdf = kUrdf)
+    {
+        return write(name + ".yaml", "name: " + name + "\nunits: {length: mm, angle: deg}\nrobot: {urdf: " + urdf +
+                                         ", tool_link: tcp}\n" + obstacles + "start: " + start + "\ngoal: " + goal +
+                                         "\n");
+    }
+
+    fs::path dir_;
+};
+
+double jsonNumber(const std::string &json, const std::string &key)
+{
+    std::smatch m;
+    std::regex re("\"" + key + "\":(-?[0-9.eE+-]+)");
+    if (!std::regex_search(json, m, re))
+        return std::nan("");
+    return std::stod(m[1]);
+}
+
+}  // namespace
+
+TEST_F(CliTest, CheckAcceptsEveryPaperScene)
+{
+    for (const char *name : {"bezier_case1", "bezier_case2", "bezier_case3", "astar_case1", "astar_case2",
+                             "astar_case3", "astar_case1_arm", "astar_case2_arm", "astar_case3_arm"})
+    {
+        Run run = pathlab("check " + paperScene(name));
+        EXPECT_EQ(run.code, 0) << name << "\n" << run.output;
+        EXPECT_NE(run.output.find("usable"), std::string::npos) << run.output;
+        EXPECT_EQ(run.output.find("INVALID"), std::string::npos) << run.output;
+    }
+}
+
+TEST_F(CliTest, PlanWritesJsonWithToolPathInMillimetres)
+{
+    std::string out = (dir_ / "result.json").string();
+    Run run = pathlab("plan " + paperScene("bezier_case1") + " --planner RRTConnect --time 5 --seed 1 --out " + out);
+    ASSERT_EQ(run.code, 0) << run.output;
+    std::ifstream in(out);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string json = text.str();
+    EXPECT_NE(json.find("\"solved\":true"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"recheck_valid\":true"), std::string::npos) << json;
+    EXPECT_GT(jsonNumber(json, "planning_time_s"), 0.0);
+    EXPECT_GT(jsonNumber(json, "path_length"), 0.0);
+    // The tool path starts at the scene's start point P0 = (262.5, 80, 130) mm and ends at P3.
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(json, m, std::regex("\"tool_path_mm\":\\[\\[([^\\]]*)\\]")));
+    double x, y, z;
+    ASSERT_EQ(std::sscanf(m[1].str().c_str(), "%lf,%lf,%lf", &x, &y, &z), 3);
+    EXPECT_NEAR(x, 262.5, 1e-6);
+    EXPECT_NEAR(y, 80.0, 1e-6);
+    EXPECT_NEAR(z, 130.0, 1e-6);
+    ASSERT_TRUE(std::regex_search(json, m, std::regex("\\[([^\\[\\]]*)\\]\\],\"path_length\"")));
+    ASSERT_EQ(std::sscanf(m[1].str().c_str(), "%lf,%lf,%lf", &x, &y, &z), 3);
+    EXPECT_NEAR(x, 362.5, 1e-6);
+    EXPECT_NEAR(y, 280.0, 1e-6);
+    EXPECT_NEAR(z, 280.0, 1e-6);
+}
+
+TEST_F(CliTest, PlanPointRobotReportsSceneUnits)
+{
+    std::string out = (dir_ / "point.json").string();
+    Run run = pathlab("plan " + paperScene("astar_case1") + " --planner RRTConnect --time 2 --seed 3 --out " + out);
+    ASSERT_EQ(run.code, 0) << run.output;
+    std::ifstream in(out);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string json = text.str();
+    EXPECT_NE(json.find("\"joint_path_units\":\"cm\""), std::string::npos) << json;
+    EXPECT_NE(json.find("\"joint_path\":[[0,0]"), std::string::npos) << json;
+    // No path from (0,0) to (70,60) is shorter than the straight line, 92.2 units.
+    EXPECT_GE(jsonNumber(json, "path_length"), std::hypot(70.0, 60.0) - 1e-9);
+}
+
+TEST_F(CliTest, DemoPrintsATableAndSucceeds)
+{
+    Run run = pathlab("demo " + paperScene("bezier_case1") + " " + paperScene("astar_case2") + " --time 2");
+    EXPECT_EQ(run.code, 0) << run.output;
+    EXPECT_NE(run.output.find("bezier_case1"), std::string::npos);
+    EXPECT_NE(run.output.find("astar_case2"), std::string::npos);
+    EXPECT_NE(run.output.find("2 scenes, 2 solved"), std::string::npos) << run.output;
+}
+
+TEST_F(CliTest, PlannersListsOmplAndPathLabPlanners)
+{
+    Run run = pathlab("planners");
+    EXPECT_EQ(run.code, 0) << run.output;
+    for (const char *name : {"RRTConnect  [ompl]", "RRTstar", "PRMstar", "BITstar", "KPIECE1", "FMT"})
+        EXPECT_NE(run.output.find(name), std::string::npos) << name;
+    EXPECT_NE(run.output.find("range"), std::string::npos);
+}
+
+// ---- bad input: one line, a non-zero exit code, and a message that says what and where ----
+
+TEST_F(CliTest, MissingSceneFile)
+{
+    Run run = pathlab("check " + (dir_ / "nope.yaml").string());
+    EXPECT_EQ(run.code, 3);
+    EXPECT_NE(run.output.find("nope.yaml"), std::string::npos) << run.output;
+}
+
+TEST_F(CliTest, InvalidYamlNamesLine)
+{
+    std::string file = write("broken.yaml", "name: x\nrobot: {point: 2\nbounds: [\n");
+    Run run = pathlab("check " + file);
+    EXPECT_EQ(run.code, 3);
+    EXPECT_NE(run.output.find("broken.yaml:"), std::string::npos) << run.output;
+}
+
+TEST_F(CliTest, UnknownPlannerListsKnownOnes)
+{
+    Run run = pathlab("plan " + paperScene("astar_case1") + " --planner RRTConect");
+    EXPECT_EQ(run.code, 3);
+    EXPECT_NE(run.output.find("unknown planner 'RRTConect'"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("RRTConnect"), std::string::npos) << run.output;
+}
+
+TEST_F(CliTest, UnknownPlannerParameter)
+{
+    Run run = pathlab("plan " + paperScene("astar_case1") + " --planner RRTConnect --param RRTConnect.rnage=0.1");
+    EXPECT_EQ(run.code, 3);
+    EXPECT_NE(run.output.find("has no parameter 'rnage'"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("range"), std::string::npos) << run.output;
+}
+
+TEST_F(CliTest, BadParameterValue)
+{
+    Run run = pathlab("plan " + paperScene("astar_case1") + " --planner RRTConnect --param range=banana");
+    EXPECT_EQ(run.code, 3);
+    EXPECT_NE(run.output.find("'range'"), std::string::npos) << run.output;
+}
+
+TEST_F(CliTest, NegativeTimeIsAUsageError)
+{
+    Run run = pathlab("plan " + paperScene("astar_case1") + " --time -1");
+    EXPECT_EQ(run.code, 2) << run.output;
+}
+
+TEST_F(CliTest, StartInCollisionNamesLinkAndObstacle)
+{
+    // A cube around the start tool point: the gripper is inside it.
+    std::string file = armScene("hit", "{tool: {position: [300, 0, 150], pitch: -90}}",
+                                "{tool: {position: [300, 200, 150], pitch: -90}}",
+                                "obstacles:\n  - {name: crate, box: {size: [60, 60, 60]}, position: [300, 0, 150]}\n");
+    Run check = pathlab("check " + file);
+    EXPECT_EQ(check.code, 1) << check.output;
+    EXPECT_NE(check.output.find("hit.yaml:"), std::string::npos) << check.output;
+    EXPECT_NE(check.output.find("obstacle 'crate'"), std::string::npos) << check.output;
+    EXPECT_NE(check.output.find("start"), std::string::npos) << check.output;
+    Run plan = pathlab("plan " + file);
+    EXPECT_NE(plan.code, 0);
+    EXPECT_NE(plan.output.find("crate"), std::string::npos) << plan.output;
+}
+
+TEST_F(CliTest, JointsOutsideLimitsNameTheJoint)
+{
+    std::string file = armScene("limits", "{joints: [0, 45, -30, 0, 0]}", "{joints: [0, 45, -30, 0, 400]}");
+    Run run = pathlab("check " + file);
+    EXPECT_EQ(run.code, 3);
+    EXPECT_NE(run.output.find("limits.yaml:"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("goal.joints[4]"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("400 deg"), std::string::npos) << run.output;
+}
+
+TEST_F(CliTest, WrongJointCount)
+{
+    std::string file = armScene("count", "{joints: [0, 45, -30]}", "{joints: [0, 45, -30, 0, 0]}");
+    Run run = pathlab("check " + file);
+    EXPECT_EQ(run.code, 3);
+    EXPECT_NE(run.output.find("expected 5 joint values"), std::string::npos) << run.output;
+}
+
+TEST_F(CliTest, UnreachableToolTargetSaysWhy)
+{
+    // 2 m away: the 5250 reaches 0.76 m.
+    std::string file = armScene("far", "{tool: {position: [2000, 0, 300], pitch: 0}}", "{joints: [0, 45, -30, 0, 0]}");
+    Run run = pathlab("check " + file);
+    EXPECT_EQ(run.code, 3);
+    EXPECT_NE(run.output.find("far.yaml:"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("start.tool"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("reach"), std::string::npos) << run.output;
+}
+
+TEST_F(CliTest, UrdfWithoutToolLink)
+{
+    std::string file = write("tool.yaml", "name: tool\nrobot: {urdf: " + kUrdf +
+                                              ", tool_link: flange}\nstart: {joints: [0,0,0,0,0]}\n"
+                                              "goal: {joints: [0,0,0,0,0]}\n");
+    Run run = pathlab("check " + file);
+    EXPECT_EQ(run.code, 3);
+    EXPECT_NE(run.output.find("'flange'"), std::string::npos) << run.output;
+}
+
+TEST_F(CliTest, MalformedUrdf)
+{
+    std::string urdf = write("bad.urdf", "<robot name='x'><link name='a'></robot");
+    std::string file = armScene("badurdf", "{joints: [0,0,0,0,0]}", "{joints: [0,0,0,0,0]}", "obstacles: []\n", urdf);
+    Run run = pathlab("check " + file);
+    EXPECT_EQ(run.code, 3);
+    EXPECT_NE(run.output.find("bad.urdf"), std::string::npos) << run.output;
+    // One line, no console_bridge noise.
+    EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
+}

@@ -1,0 +1,230 @@
+// CollisionChecker against known answers on a small three-link arm whose geometry makes every distance
+// computable by hand, plus the Lab-Volt 5250 model for self-collision and thread safety.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <thread>
+
+#include "pathlab/core/CollisionChecker.h"
+#include "pathlab/core/Error.h"
+#include "pathlab/core/RobotModel.h"
+
+using namespace pathlab::core;
+
+namespace {
+
+// Three 0.5 m links (boxes 0.5 x 0.05 x 0.05) in the plane z = 0.2, turning about z; a small base box on the
+// floor. At q = 0 the arm lies along +x from x = 0 to 1.5.
+const char *kStickArm = R"(<?xml version="1.0"?>
+<robot name="stick">
+  <link name="base"><collision><origin xyz="0 0 0.05"/><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+  <link name="link1"><collision><origin xyz="0.25 0 0"/><geometry><box size="0.5 0.05 0.05"/></geometry></collision></link>
+  <link name="link2"><collision><origin xyz="0.25 0 0"/><geometry><box size="0.5 0.05 0.05"/></geometry></collision></link>
+  <link name="link3"><collision><origin xyz="0.25 0 0"/><geometry><box size="0.5 0.05 0.05"/></geometry></collision></link>
+  <link name="tip"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="link1"/><origin xyz="0 0 0.2"/>
+    <axis xyz="0 0 1"/><limit lower="-3.1" upper="3.1" velocity="1" effort="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="link1"/><child link="link2"/><origin xyz="0.5 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-3.1" upper="3.1" velocity="1" effort="1"/></joint>
+  <joint name="j3" type="revolute"><parent link="link2"/><child link="link3"/><origin xyz="0.5 0 0"/>
+    <axis xyz="0 0 1"/><limit lower="-3.1" upper="3.1" velocity="1" effort="1"/></joint>
+  <joint name="jtip" type="fixed"><parent link="link3"/><child link="tip"/><origin xyz="0.5 0 0"/></joint>
+</robot>)";
+
+std::shared_ptr<const RobotModel> stickArm()
+{
+    return std::make_shared<RobotModel>(RobotModel::loadUrdfString(kStickArm, "tip", "stick.urdf"));
+}
+
+Obstacle ball(const Eigen::Vector3d &centre, double radius, const std::string &name = "ball")
+{
+    Obstacle o;
+    o.name = name;
+    o.shape.type = ShapeType::Sphere;
+    o.shape.radius = radius;
+    o.pose.translation() = centre;
+    return o;
+}
+
+bool hasPair(const CollisionReport &report, const std::string &link, const std::string &other)
+{
+    for (const auto &p : report.pairs)
+        if ((p.link == link && p.other == other) || (p.self && p.link == other && p.other == link))
+            return true;
+    return false;
+}
+
+}  // namespace
+
+TEST(Collision, ClearanceMatchesHandComputedDistance)
+{
+    // Ball of radius 0.1 at (1, 1, 0.2). At q = 0 the nearest robot point is (1, 0.025, 0.2) on link2's
+    // side face: distance 1 - 0.025 - 0.1 = 0.875 m.
+    CollisionChecker checker(stickArm(), {ball({1.0, 1.0, 0.2}, 0.1)});
+    const double q[3] = {0, 0, 0};
+    const DistanceReport d = checker.distance(q);
+    EXPECT_NEAR(d.distance, 0.875, 1e-6);
+    EXPECT_EQ(d.link, "link2");
+    EXPECT_EQ(d.obstacle, "ball");
+    EXPECT_NEAR(checker.clearance(q), 0.875, 1e-6);
+    EXPECT_FALSE(checker.inCollision(q));
+}
+
+TEST(Collision, PaddingShrinksClearanceByThePadding)
+{
+    CollisionSettings settings;
+    settings.padding = 0.1;
+    CollisionChecker checker(stickArm(), {ball({1.0, 1.0, 0.2}, 0.1)}, settings);
+    const double q[3] = {0, 0, 0};
+    EXPECT_NEAR(checker.clearance(q), 0.775, 1e-6);
+    // A ball 0.05 from the bare link touches the padded one.
+    CollisionChecker near(stickArm(), {ball({1.0, 0.175 + 0.1 - 0.01, 0.2}, 0.1)}, settings);
+    EXPECT_TRUE(near.inCollision(q));
+    CollisionChecker bare(stickArm(), {ball({1.0, 0.175 + 0.1 - 0.01, 0.2}, 0.1)});
+    EXPECT_FALSE(bare.inCollision(q));
+}
+
+TEST(Collision, ReportNamesTheLinkAndObstacle)
+{
+    // Turning j1 by 45 degrees points the arm at the ball: its centre is sqrt(2) = 1.414 m out, inside link3.
+    CollisionChecker checker(stickArm(), {ball({1.0, 1.0, 0.2}, 0.1), ball({-1.0, -1.0, 0.2}, 0.1, "far")});
+    const double q[3] = {M_PI / 4, 0, 0};
+    EXPECT_TRUE(checker.inCollision(q));
+    const CollisionReport report = checker.check(q, CollisionQuery{true, true});
+    ASSERT_TRUE(report.collision);
+    EXPECT_TRUE(hasPair(report, "link3", "ball"));
+    EXPECT_FALSE(hasPair(report, "link3", "far"));
+    EXPECT_EQ(report.describe(), "link 'link3' hits obstacle 'ball'");
+    EXPECT_DOUBLE_EQ(checker.clearance(q), 0.0);
+}
+
+TEST(Collision, BoxAndCylinderObstacles)
+{
+    Obstacle box;
+    box.name = "crate";
+    box.shape.type = ShapeType::Box;
+    box.shape.size = {0.2, 0.2, 0.2};
+    box.pose.translation() = {0.75, 0.5, 0.2};  // 0.4 from the link's far side (0.5 - 0.1 - 0.025 = 0.375)
+    Obstacle post;
+    post.name = "post";
+    post.shape.type = ShapeType::Cylinder;
+    post.shape.radius = 0.05;
+    post.shape.length = 1.0;
+    post.pose.translation() = {0.25, -0.5, 0.5};  // vertical; 0.5 - 0.05 - 0.025 = 0.425 from link1
+    CollisionChecker checker(stickArm(), {box, post});
+    const double q[3] = {0, 0, 0};
+    const DistanceReport d = checker.distance(q);
+    EXPECT_NEAR(d.distance, 0.375, 1e-6);
+    EXPECT_EQ(d.obstacle, "crate");
+    // Swing link2 and link3 up by 90 degrees at j2: link2 then runs from (0.5, 0) to (0.5, 0.5) and its side
+    // face at x = 0.525 still clears the crate (x from 0.65); link3 turns back to -x and ends at (0, 0.5).
+    const double up[3] = {0, M_PI / 2, M_PI / 2};
+    const CollisionReport report = checker.check(up, CollisionQuery{true, true});
+    EXPECT_FALSE(hasPair(report, "link2", "crate"));
+    EXPECT_FALSE(checker.inCollision(q));
+}
+
+TEST(Collision, SelfCollisionMatrixAndFolding)
+{
+    CollisionChecker checker(stickArm(), {});
+    // base is on the floor, the links 0.1 m higher: base never meets link2 or link3.
+    bool baseLink2Never = false, link1Link2Adjacent = false;
+    for (const auto &p : checker.disabledPairs())
+    {
+        if (p.first == "base" && p.second == "link2")
+            baseLink2Never = p.reason == DisabledReason::Never;
+        if (p.first == "link1" && p.second == "link2")
+            link1Link2Adjacent = p.reason == DisabledReason::Adjacent;
+    }
+    EXPECT_TRUE(baseLink2Never);
+    EXPECT_TRUE(link1Link2Adjacent);
+    // link1 and link3 can meet: the pair stays checked.
+    bool checked = false;
+    for (const auto &[a, b] : checker.selfCheckedPairs())
+        checked |= checker.robot().links()[a].name == "link1" && checker.robot().links()[b].name == "link3";
+    EXPECT_TRUE(checked);
+    // Folding j2 and j3 by 170 degrees each brings link3 back across link1 (it crosses y = 0 near x = 0.24).
+    const double folded[3] = {0, 170 * M_PI / 180, 170 * M_PI / 180};
+    const CollisionReport report = checker.check(folded);
+    ASSERT_TRUE(report.collision);
+    EXPECT_TRUE(report.pairs.front().self);
+    EXPECT_TRUE(hasPair(report, "link1", "link3"));
+    const double straight[3] = {0, 0, 0};
+    EXPECT_FALSE(checker.inCollision(straight));
+}
+
+TEST(Collision, DeclaredPairsAreDisabledAndUnknownLinksRejected)
+{
+    CollisionSettings settings;
+    settings.disabledPairs = {{"link1", "link3"}};
+    CollisionChecker checker(stickArm(), {}, settings);
+    const double folded[3] = {0, 170 * M_PI / 180, 170 * M_PI / 180};
+    EXPECT_FALSE(checker.inCollision(folded));
+    settings.disabledPairs = {{"link1", "elbow_typo"}};
+    try
+    {
+        CollisionChecker bad(stickArm(), {}, settings);
+        FAIL() << "expected an error";
+    }
+    catch (const Error &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("'elbow_typo'"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Collision, RejectsNegativePadding)
+{
+    CollisionSettings settings;
+    settings.padding = -0.01;
+    EXPECT_THROW(CollisionChecker(stickArm(), {}, settings), Error);
+}
+
+TEST(Collision, ConcurrentQueriesMatchSequentialOnes)
+{
+    auto robot = std::make_shared<RobotModel>(
+        RobotModel::loadUrdfFile(PATHLAB_SOURCE_DIR "/scenes/robots/labvolt5250/labvolt5250.urdf", "tcp"));
+    std::vector<Obstacle> obstacles = {ball({0.3, 0.1, 0.2}, 0.05, "a"), ball({0.25, -0.2, 0.35}, 0.08, "b"),
+                                       ball({0.45, 0.25, 0.15}, 0.06, "c")};
+    CollisionChecker checker(robot, obstacles);
+    const std::size_t dof = robot->dof();
+    std::mt19937 rng(7);
+    const int n = 4000;
+    std::vector<double> qs(n * dof);
+    for (int i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < dof; ++j)
+            qs[i * dof + j] = std::uniform_real_distribution<double>(robot->joints()[j].lower,
+                                                                     robot->joints()[j].upper)(rng);
+    std::vector<int> expectedHit(n);
+    std::vector<double> expectedClearance(n);
+    for (int i = 0; i < n; ++i)
+    {
+        expectedHit[i] = checker.inCollision(&qs[i * dof]);
+        expectedClearance[i] = checker.clearance(&qs[i * dof]);
+    }
+    int collisions = 0;
+    for (int h : expectedHit)
+        collisions += h;
+    // The sample must exercise both outcomes, or the comparison below proves little.
+    EXPECT_GT(collisions, n / 50);
+    EXPECT_LT(collisions, n - n / 50);
+
+    std::vector<int> hit(n, -1);
+    std::vector<double> clearance(n, -1);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t)
+        threads.emplace_back([&, t] {
+            for (int i = t; i < n; i += 4)
+            {
+                hit[i] = checker.inCollision(&qs[i * dof]);
+                clearance[i] = checker.clearance(&qs[i * dof]);
+            }
+        });
+    for (auto &thread : threads)
+        thread.join();
+    for (int i = 0; i < n; ++i)
+    {
+        ASSERT_EQ(hit[i], expectedHit[i]) << "sample " << i;
+        ASSERT_DOUBLE_EQ(clearance[i], expectedClearance[i]) << "sample " << i;
+    }
+}
