@@ -120,8 +120,9 @@ struct CylinderShape
 
 /// A straight wall from @ref from to @ref to in the obstacle frame's x-y plane (m).
 ///
-/// In a planar scene (@ref height 0) it is the 2-D rectangle of the segment thickened by @ref thickness. In
-/// 3-D it is a box standing on the obstacle frame's z = 0 plane, @ref height tall. See wallBox().
+/// The segment thickened by @ref thickness with square caps (it reaches thickness/2 past each end). In a planar
+/// scene (@ref height 0) that is a 2-D rectangle; in 3-D a box standing on the obstacle frame's z = 0 plane,
+/// @ref height tall. See wallBox() in SceneIO.h.
 struct WallShape
 {
     Eigen::Vector2d from = Eigen::Vector2d::Zero();

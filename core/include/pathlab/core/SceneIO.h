@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 
+#include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/CollisionChecker.h"
 #include "pathlab/core/Scene.h"
 
@@ -47,13 +48,14 @@ Scene parseScene(const std::string &yamlText, const std::string &sourceName,
 /// @throws Error when the scene cannot be written (a URDF robot without a URDF path).
 std::string emitScene(const Scene &scene);
 
-/// Writes @p bytes to the open file descriptor @p fd; throws on failure. Replaceable for tests.
-using SceneFileWriter = std::function<void(int fd, std::string_view bytes)>;
+/// Writes bytes to an open file descriptor and throws on failure (AtomicFile.h's FileWriter); tests inject a
+/// failing one.
+using SceneFileWriter = FileWriter;
 
-/// Saves a scene atomically: writes a temporary file in the target's folder, fsyncs it, renames it over
-/// @p file and fsyncs the folder. On any failure the previous file is left intact and the temporary file is
-/// removed. A relative URDF path is rewritten relative to the new folder when the scene moves, so the saved
-/// file still finds its robot.
+/// Saves a scene atomically through writeFileAtomically(): a temporary file in the target's folder, fsync,
+/// rename over @p file, fsync of the folder. On any failure the previous file is left intact and the
+/// temporary file is removed. A relative URDF path is rewritten relative to the new folder when the scene
+/// moves, so the saved file still finds its robot.
 /// @throws Error naming @p file.
 void saveScene(const Scene &scene, const std::filesystem::path &file);
 
@@ -84,9 +86,11 @@ Eigen::Vector3d rotationToRpy(const Eigen::Matrix3d &rotation);
 /// Pose of an obstacle's frame in the world: translation @ref SceneObstacle::position, rotation from rpy.
 Eigen::Isometry3d obstaclePose(const SceneObstacle &obstacle);
 
-/// A wall as a box: its size and its pose in the obstacle frame. The box runs along from → to, is
-/// `thickness` wide, and stands on z = 0 for `height` (3-D walls). A planar wall (height 0) is extruded
-/// @p planarHeight, centred on z = 0, so a point robot in the plane meets it exactly on the 2-D rectangle.
+/// A wall as a box: its size and its pose in the obstacle frame. The box runs along from → to with square
+/// caps (length |to - from| + thickness: every point within thickness/2 of the segment, measured along and
+/// across it), is `thickness` wide, and stands on z = 0 for `height` (3-D walls). A planar wall (height 0) is
+/// extruded @p planarHeight, centred on z = 0, so a point robot in the plane meets it exactly on the 2-D
+/// rectangle.
 struct WallBox
 {
     Eigen::Vector3d size = Eigen::Vector3d::Zero();
