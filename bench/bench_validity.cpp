@@ -1,0 +1,113 @@
+// Cost of one full state validity check of the 5250 (bounds, robot-obstacle broadphase + narrowphase,
+// self-collision) in each paper scene, beside OMPL's own per-state costs on the same space.
+#include <benchmark/benchmark.h>
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "pathlab/core/Problem.h"
+
+namespace {
+
+using pathlab::core::PlanningProblem;
+
+const PlanningProblem &problem(const std::string &scene)
+{
+    static std::map<std::string, std::unique_ptr<PlanningProblem>> cache;
+    auto &slot = cache[scene];
+    if (!slot)
+        slot = std::make_unique<PlanningProblem>(
+            PlanningProblem::load(std::string(PATHLAB_SOURCE_DIR) + "/scenes/paper/" + scene + ".yaml"));
+    return *slot;
+}
+
+// 1,024 uniformly sampled configurations, cycled through so caches see a realistic mix.
+std::vector<ompl::base::State *> samples(const ompl::base::SpaceInformationPtr &si)
+{
+    ompl::RNG::setSeed(42);
+    auto sampler = si->allocStateSampler();
+    std::vector<ompl::base::State *> states(1024);
+    for (auto &s : states)
+    {
+        s = si->allocState();
+        sampler->sampleUniform(s);
+    }
+    return states;
+}
+
+void BM_ValidityCheck(benchmark::State &state, const std::string &scene)
+{
+    const PlanningProblem &p = problem(scene);
+    const auto &si = p.spaceInformation();
+    auto states = samples(si);
+    std::size_t i = 0, valid = 0;
+    for (auto _ : state)
+    {
+        valid += si->isValid(states[i]) ? 1 : 0;
+        i = (i + 1) & 1023;
+    }
+    state.counters["valid_fraction"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
+    for (auto *s : states)
+        si->freeState(s);
+}
+
+void BM_Clearance(benchmark::State &state, const std::string &scene)
+{
+    const PlanningProblem &p = problem(scene);
+    const auto &si = p.spaceInformation();
+    auto states = samples(si);
+    std::size_t i = 0;
+    for (auto _ : state)
+    {
+        benchmark::DoNotOptimize(p.validityChecker()->clearance(states[i]));
+        i = (i + 1) & 1023;
+    }
+    for (auto *s : states)
+        si->freeState(s);
+}
+
+// OMPL's own per-state work on the same 5-D space, for scale.
+void BM_OmplSampleUniform(benchmark::State &state)
+{
+    const auto &si = problem("bezier_case1").spaceInformation();
+    auto sampler = si->allocStateSampler();
+    ompl::base::State *s = si->allocState();
+    for (auto _ : state)
+    {
+        sampler->sampleUniform(s);
+        benchmark::DoNotOptimize(s);
+    }
+    si->freeState(s);
+}
+
+void BM_OmplInterpolateAndDistance(benchmark::State &state)
+{
+    const auto &si = problem("bezier_case1").spaceInformation();
+    auto states = samples(si);
+    ompl::base::State *out = si->allocState();
+    std::size_t i = 0;
+    for (auto _ : state)
+    {
+        si->getStateSpace()->interpolate(states[i], states[(i + 1) & 1023], 0.5, out);
+        benchmark::DoNotOptimize(si->distance(states[i], out));
+        i = (i + 1) & 1023;
+    }
+    si->freeState(out);
+    for (auto *s : states)
+        si->freeState(s);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_ValidityCheck, bezier_case1, std::string("bezier_case1"));
+BENCHMARK_CAPTURE(BM_ValidityCheck, bezier_case2, std::string("bezier_case2"));
+BENCHMARK_CAPTURE(BM_ValidityCheck, bezier_case3, std::string("bezier_case3"));
+BENCHMARK_CAPTURE(BM_ValidityCheck, astar_case1_arm, std::string("astar_case1_arm"));
+BENCHMARK_CAPTURE(BM_ValidityCheck, astar_case2_arm, std::string("astar_case2_arm"));
+BENCHMARK_CAPTURE(BM_ValidityCheck, astar_case3_arm, std::string("astar_case3_arm"));
+BENCHMARK_CAPTURE(BM_ValidityCheck, astar_case1_point, std::string("astar_case1"));
+BENCHMARK_CAPTURE(BM_Clearance, bezier_case1, std::string("bezier_case1"));
+BENCHMARK(BM_OmplSampleUniform);
+BENCHMARK(BM_OmplInterpolateAndDistance);
+BENCHMARK_MAIN();
