@@ -2,6 +2,9 @@
 // self-collision) in each paper scene, beside OMPL's own per-state costs on the same space.
 #include <benchmark/benchmark.h>
 
+#include <map>
+#include <memory>
+
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/RandomNumbers.h>
