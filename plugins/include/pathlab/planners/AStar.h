@@ -1,0 +1,245 @@
+#pragma once
+/// @file
+/// Lattice A* for OMPL (AStar) and the grid search core it shares with 2D grid users (GridAStar).
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+
+#include "pathlab/planners/Export.h"
+
+namespace pathlab::planners {
+
+// ---------------------------------------------------------------------------------------------------------
+// GridAStar: A* on a 2D occupancy grid, without OMPL states (Moving AI style benchmarks, speed tests).
+// ---------------------------------------------------------------------------------------------------------
+
+/// Moves allowed on a grid.
+enum class GridConnectivity
+{
+    Four,   ///< Cardinal moves, cost 1 per cell.
+    Eight,  ///< Cardinal and diagonal moves, diagonal cost √2 per cell.
+};
+
+/// A grid cell: x is the column, y the row (as in Moving AI maps).
+struct GridCell
+{
+    int x{0};
+    int y{0};
+
+    friend bool operator==(const GridCell &a, const GridCell &b)
+    {
+        return a.x == b.x && a.y == b.y;
+    }
+};
+
+/// Options of GridAStar::search().
+struct GridAStarSettings
+{
+    GridConnectivity connectivity{GridConnectivity::Eight};
+    /// When false, a diagonal move needs both cells it passes between to be free (the Moving AI rule);
+    /// when true, it needs only its target cell free.
+    bool cornerCutting{false};
+    /// Heuristic (Manhattan for Four, octile for Eight) times this; 1 is optimal, 0 is Dijkstra, more is
+    /// bounded-suboptimal weighted A*.
+    double heuristicWeight{1.0};
+    /// Side of one cell, so costs come out in world units.
+    double cellSize{1.0};
+};
+
+/// Result of one GridAStar::search().
+struct GridSearchResult
+{
+    bool found{false};
+    double cost{0.0};               ///< Path cost in world units (cellSize per cardinal move), when found.
+    std::vector<GridCell> path;     ///< Start to goal inclusive, when found.
+    std::size_t expansions{0};      ///< Nodes taken off the open list and expanded.
+    std::size_t generated{0};       ///< Distinct nodes created (reached at least once).
+};
+
+/**
+   @par Short description
+   A* on a 2D occupancy grid with 4- or 8-connectivity and an optional no-corner-cutting rule. It is the
+   low-level core of the AStar planner, used directly where the problem is a grid (benchmarks, tests) and
+   OMPL states would only cost time. It shares its open list (binary heap with lazy deletion) and node index
+   (dense array) with AStar.
+   @par External documentation
+   P. E. Hart, N. J. Nilsson and B. Raphael, A Formal Basis for the Heuristic Determination of Minimum Cost
+   Paths, <em>IEEE Trans. Systems Science and Cybernetics</em> 4(2):100–107, 1968.
+   DOI: [10.1109/TSSC.1968.300136](https://doi.org/10.1109/TSSC.1968.300136)<br>
+   N. Sturtevant, Benchmarks for Grid-Based Pathfinding, <em>IEEE Trans. Computational Intelligence and AI in
+   Games</em> 4(2):144–148, 2012. DOI: [10.1109/TCIAIG.2012.2197681](https://doi.org/10.1109/TCIAIG.2012.2197681)
+*/
+class PATHLAB_PLANNERS_EXPORT GridAStar
+{
+public:
+    GridAStar();
+    /// @p blocked is row-major (index y * width + x); non-zero means blocked.
+    GridAStar(int width, int height, std::vector<std::uint8_t> blocked);
+    ~GridAStar();
+    GridAStar(GridAStar &&) noexcept;
+    GridAStar &operator=(GridAStar &&) noexcept;
+    GridAStar(const GridAStar &) = delete;
+    GridAStar &operator=(const GridAStar &) = delete;
+
+    /// Replaces the grid. @p blocked is row-major, non-zero means blocked; its size must be width * height.
+    void setGrid(int width, int height, std::vector<std::uint8_t> blocked);
+
+    void setSettings(const GridAStarSettings &settings);
+    const GridAStarSettings &getSettings() const;
+
+    int getWidth() const;
+    int getHeight() const;
+    /// True for blocked cells and for cells outside the grid.
+    bool isBlocked(int x, int y) const;
+
+    /// Shortest path from @p start to @p goal. Not const: it reuses its buffers between calls, so the
+    /// cost of a search is proportional to the nodes it touches, not to the grid size.
+    GridSearchResult search(GridCell start, GridCell goal);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// ---------------------------------------------------------------------------------------------------------
+// AStar: lattice A* over an OMPL state space.
+// ---------------------------------------------------------------------------------------------------------
+
+/// Neighbour set of a lattice node.
+enum class AStarNeighbors
+{
+    Full,  ///< All 3^d − 1 nodes differing by at most one step in every dimension ("full").
+    Axis,  ///< The 2d nodes one step along a single axis ("axis").
+};
+
+/// Tunables of AStar; each is also an OMPL parameter (name in brackets).
+struct AStarSettings
+{
+    /// [resolution] Lattice step in every dimension, in the space's units (radians for SO2). 0 derives it per
+    /// dimension as extent × the space information's state validity checking resolution (the longest valid
+    /// segment fraction, 1% by default): 1 unit on a 100-unit-wide space.
+    double resolution{0.0};
+    /// [resolutions] Per-dimension steps; overrides `resolution` when non-empty (one value per dimension of
+    /// the flattened space, in value order: e.g. x, y, θ for SE2).
+    std::vector<double> resolutions{};
+    /// [neighbors] "full" or "axis".
+    AStarNeighbors neighbors{AStarNeighbors::Full};
+    /// [heuristic_weight] Heuristic (distance to the goal) times this. 1 is optimal on the lattice, more is
+    /// bounded-suboptimal weighted A*, 0 is Dijkstra.
+    double heuristicWeight{1.0};
+    /// [lazy_edges] Check a lattice edge only when its end node is expanded (lazy A*), not when the node is
+    /// reached. Saves motion checks when most edges are never used; the result is the same path.
+    bool lazyEdges{false};
+    /// [any_angle] Theta*-style parent shortcuts through checked motions (lazy Theta*), so paths are not bound
+    /// to lattice directions. Off gives the lattice-optimal path.
+    bool anyAngle{true};
+    /// [approximate_solutions] When no exact path is found (time out, or lattice exhausted), return the path to
+    /// the expanded node closest to the goal as an approximate solution.
+    bool approximateSolutions{false};
+    /// [goal_samples] For sampleable goal regions other than GoalState/GoalStates: how many goal states to
+    /// sample and join to the lattice (region membership of lattice nodes is tested besides).
+    unsigned int goalSamples{16};
+};
+
+/// How the last AStar::solve() ended, finer than PlannerStatus.
+enum class AStarOutcome
+{
+    None,                ///< No solve yet, or cleared.
+    ExactSolution,       ///< EXACT_SOLUTION.
+    ApproximateSolution, ///< APPROXIMATE_SOLUTION (approximate_solutions on).
+    NoPathAtResolution,  ///< ABORT: the open list emptied; no path exists on this lattice.
+    Timeout,             ///< TIMEOUT: the termination condition fired first.
+    InvalidStart,        ///< INVALID_START: no valid start state within the bounds.
+    InvalidGoal,         ///< INVALID_GOAL: every goal state is invalid.
+    UnsupportedSpace,    ///< ABORT: the space is not made of real vectors and SO2, or the lattice is too large.
+    MissingKinematics,   ///< ABORT: WorkspaceAStar without ToolKinematics (or with an unusable one).
+    UnrecognizedGoal,    ///< UNRECOGNIZED_GOAL_TYPE: WorkspaceAStar needs goal states (a sampleable goal).
+};
+
+/**
+   @anchor pathlabAStar
+   @par Short description
+   A* on a lattice over the problem's own state space: any RealVectorStateSpace, and compound spaces of real
+   vectors and SO2 (SE2, ...), SO2 with wrap-around. The lattice is anchored at the start state, so the start
+   is a node; other start states and the goal states are joined to the corners of the lattice cell that
+   contains them through checked motions. Edge cost is the space's distance, the heuristic is the goal's
+   distance (GoalRegion::distanceGoal minus the threshold) times a weight. With any_angle on (the default) it
+   runs lazy Theta*: a node's parent may be its predecessor's parent when the straight motion between them is
+   valid, checked when the node is expanded, so paths follow any direction; with any_angle off it returns the
+   lattice-optimal path (for heuristic_weight 1).
+
+   Goals may be a state (GoalState), several states (GoalStates), a sampleable region, or any region (lattice
+   nodes are tested with isSatisfied).
+
+   Outcomes: EXACT_SOLUTION; APPROXIMATE_SOLUTION (path to the expanded node closest to the goal) only when
+   approximate_solutions is on; otherwise TIMEOUT when the termination condition fires first, and ABORT with the
+   message "no path at this resolution" when the open list empties. ABORT rather than TIMEOUT there because
+   more time would not help: a finer resolution might. getLastOutcome() tells all cases apart.
+
+   Each solve() is a complete search from scratch (deterministic: the same problem gives the same path), so
+   solve/clear/solve and repeated solves return the same result. The termination condition is polled every few
+   expansions and every 64 neighbours, so solve() returns within about a millisecond of it.
+
+   Every segment of the returned path has passed SpaceInformation::checkMotion(); no extra densification is
+   needed for PathGeometric::check(), which interpolates the same way.
+   @par External documentation
+   P. E. Hart, N. J. Nilsson and B. Raphael, A Formal Basis for the Heuristic Determination of Minimum Cost
+   Paths, <em>IEEE Trans. Systems Science and Cybernetics</em> 4(2):100–107, 1968.
+   DOI: [10.1109/TSSC.1968.300136](https://doi.org/10.1109/TSSC.1968.300136)<br>
+   A. Nash, S. Koenig and C. Tovey, Lazy Theta*: Any-Angle Path Planning and Path Length Analysis in 3D,
+   <em>Proc. AAAI 2010</em>, pp. 147–154. DOI: [10.1609/aaai.v24i1.7566](https://doi.org/10.1609/aaai.v24i1.7566)
+*/
+class PATHLAB_PLANNERS_EXPORT AStar : public ompl::base::Planner
+{
+public:
+    explicit AStar(const ompl::base::SpaceInformationPtr &si);
+    ~AStar() override;
+
+    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+    void clear() override;
+    void setup() override;
+    /// Adds the expanded lattice: every expanded node as a vertex, with the edge from its parent.
+    void getPlannerData(ompl::base::PlannerData &data) const override;
+
+    void setSettings(const AStarSettings &settings);
+    const AStarSettings &getSettings() const;
+
+    void setResolution(double resolution);
+    double getResolution() const;
+    /// Space-separated per-dimension steps ("1 1 0.05"); empty to use `resolution`.
+    void setResolutions(const std::string &resolutions);
+    std::string getResolutions() const;
+    /// "full" or "axis".
+    void setNeighbors(const std::string &neighbors);
+    std::string getNeighbors() const;
+    void setHeuristicWeight(double weight);
+    double getHeuristicWeight() const;
+    void setLazyEdges(bool lazy);
+    bool getLazyEdges() const;
+    void setAnyAngle(bool anyAngle);
+    bool getAnyAngle() const;
+    void setApproximateSolutions(bool approximate);
+    bool getApproximateSolutions() const;
+    void setGoalSamples(unsigned int samples);
+    unsigned int getGoalSamples() const;
+
+    /// Lattice step used per flattened dimension (after setup(); SO2 steps are rounded so that a whole number
+    /// of steps makes a full turn).
+    std::vector<double> getLatticeResolution() const;
+    /// How the last solve() ended.
+    AStarOutcome getLastOutcome() const;
+    /// Nodes expanded by the last solve().
+    std::size_t getExpansionCount() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    AStarSettings settings_;
+};
+
+}  // namespace pathlab::planners

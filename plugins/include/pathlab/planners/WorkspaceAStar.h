@@ -1,0 +1,99 @@
+#pragma once
+/// @file
+/// A* over the tool point's workspace, the paper's formulation (WorkspaceAStar).
+
+#include <cstddef>
+#include <memory>
+
+#include <Eigen/Core>
+#include <ompl/base/Planner.h>
+
+#include "pathlab/planners/AStar.h"
+#include "pathlab/planners/Export.h"
+#include "pathlab/planners/ToolKinematics.h"
+
+namespace pathlab::planners {
+
+/// Tunables of WorkspaceAStar; each is also an OMPL parameter (name in brackets).
+struct WorkspaceAStarSettings
+{
+    /// [resolution] Grid step in workspace units. 0: 1/100 of the largest side of the workspace box.
+    double resolution{0.0};
+    /// [workspace_min_x, workspace_min_y, workspace_min_z] and [workspace_max_x, ...]: the grid's box.
+    /// When max <= min on an axis the planner uses (x, y for a planar workspace), the box is derived: the
+    /// bounding box of the start and goal tool points, padded on every side by their distance.
+    Eigen::Vector3d workspaceMin{0.0, 0.0, 0.0};
+    Eigen::Vector3d workspaceMax{0.0, 0.0, 0.0};
+    /// [heuristic_weight] Euclidean distance to the nearest goal tool point times this (1: shortest grid path).
+    double heuristicWeight{1.0};
+    /// [approximate_solutions] Without an exact path, return the one to the expanded node closest to the goal.
+    bool approximateSolutions{false};
+    /// [goal_samples] Goal states drawn from a sampleable region that is not GoalState/GoalStates.
+    unsigned int goalSamples{16};
+};
+
+/**
+   @anchor pathlabWorkspaceAStar
+   @par Short description
+   The paper's A*: a grid over the tool point's workspace (8-connected in the plane, 26-connected in space),
+   anchored at the start's tool point. A node's arm configuration is found by the host's inverse kinematics
+   (ToolKinematics) with its parent's configuration as the seed, so consecutive configurations stay on one
+   branch; the transition between them is checked with SpaceInformation::checkMotion(). Edge cost is the
+   tool point's travel, the heuristic the Euclidean distance to the goal's tool point. Goal states (GoalState,
+   GoalStates, or samples of a sampleable region) are joined from the grid nodes around their tool points by a
+   checked motion to the goal configuration itself, so the path ends exactly at the goal state.
+
+   Without kinematics (setToolKinematics()), setup() reports an error and solve() returns ABORT. Other
+   outcomes are as for AStar: EXACT_SOLUTION, APPROXIMATE_SOLUTION (only when asked), TIMEOUT, and ABORT with
+   "no path at this resolution" when the grid is exhausted.
+   @par External documentation
+   <em>Obstacle Avoidance Techniques for Robot Path Planning</em> (the paper PathLab reproduces; its sections 3
+   and 6 describe this A* for the Lab-Volt 5250).<br>
+   P. E. Hart, N. J. Nilsson and B. Raphael, A Formal Basis for the Heuristic Determination of Minimum Cost
+   Paths, <em>IEEE Trans. Systems Science and Cybernetics</em> 4(2):100–107, 1968.
+   DOI: [10.1109/TSSC.1968.300136](https://doi.org/10.1109/TSSC.1968.300136)
+*/
+class PATHLAB_PLANNERS_EXPORT WorkspaceAStar : public ompl::base::Planner
+{
+public:
+    explicit WorkspaceAStar(const ompl::base::SpaceInformationPtr &si, ToolKinematicsPtr kinematics = nullptr);
+    ~WorkspaceAStar() override;
+
+    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+    void clear() override;
+    void setup() override;
+    /// Adds the expanded grid: every expanded node's configuration as a vertex, with the edge from its parent.
+    void getPlannerData(ompl::base::PlannerData &data) const override;
+
+    void setToolKinematics(ToolKinematicsPtr kinematics);
+    const ToolKinematicsPtr &getToolKinematics() const;
+
+    void setSettings(const WorkspaceAStarSettings &settings);
+    const WorkspaceAStarSettings &getSettings() const;
+
+    void setResolution(double resolution);
+    double getResolution() const;
+    /// Sets the grid's box (both corners); max <= min on an axis means "derive it".
+    void setWorkspaceBounds(const Eigen::Vector3d &min, const Eigen::Vector3d &max);
+    void setHeuristicWeight(double weight);
+    double getHeuristicWeight() const;
+    void setApproximateSolutions(bool approximate);
+    bool getApproximateSolutions() const;
+    void setGoalSamples(unsigned int samples);
+    unsigned int getGoalSamples() const;
+
+    /// How the last solve() ended (MissingKinematics when no kinematics was set).
+    AStarOutcome getLastOutcome() const;
+    /// Nodes expanded by the last solve().
+    std::size_t getExpansionCount() const;
+    /// Grid step used by the last solve().
+    double getLastResolution() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+    ToolKinematicsPtr kinematics_;
+    WorkspaceAStarSettings settings_;
+};
+
+}  // namespace pathlab::planners

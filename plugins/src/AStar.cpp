@@ -1,0 +1,1270 @@
+#include "pathlab/planners/AStar.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <unordered_map>
+#include <utility>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+
+#include "LatticeSearch.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace pathlab::planners {
+
+using search::kNoNode;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kTwoPi = 2.0 * M_PI;
+
+// Slack when turning coordinates into lattice indices, so a value that is a whole number of steps away from the
+// anchor up to rounding (e.g. a bound 100 with step 1) is treated as exactly on the lattice.
+constexpr double kIndexSlack = 1e-9;
+
+// Key spaces up to this size use a dense key -> id array (4 MB); larger ones a hash map.
+constexpr std::uint64_t kDenseKeyLimit = std::uint64_t{1} << 20;
+
+// Keys must fit 63 bits; beyond that the lattice is too fine for this planner.
+constexpr std::uint64_t kMaxKeySpace = std::uint64_t{1} << 62;
+
+// Poll the termination condition every this many expansions (cheap; an expansion costs at least 2d validity
+// checks), and every this many neighbours inside an expansion (3^d - 1 of them in high dimensions).
+constexpr unsigned kPtcExpansionMask = 7;
+constexpr unsigned kPtcNeighbourMask = 63;
+
+double wrapAngle(double a)
+{
+    // SO2 values live in [-pi, pi).
+    a = std::fmod(a + M_PI, kTwoPi);
+    if (a < 0.0)
+        a += kTwoPi;
+    return a - M_PI;
+}
+
+std::string formatDouble(double v)
+{
+    // OMPL deduces parameter types from range strings: doubles need a decimal point.
+    std::ostringstream out;
+    out << std::showpoint << std::setprecision(6) << v;
+    return out.str();
+}
+
+}  // namespace
+
+// =========================================================================================================
+// GridAStar
+// =========================================================================================================
+
+struct GridAStar::Impl
+{
+    struct Record
+    {
+        double g;
+        std::uint32_t parent;
+        std::uint32_t cell;  // padded cell index
+        bool closed;
+    };
+
+    int width{0};
+    int height{0};
+    int paddedWidth{2};
+    // One blocked border around the grid, so neighbour loops need no bounds checks.
+    std::vector<std::uint8_t> blocked{1, 1, 1, 1};
+    GridAStarSettings settings;
+
+    search::OpenList open;
+    search::NodeIndex index;
+    std::vector<Record> records;
+
+    std::uint32_t cellOf(int x, int y) const
+    {
+        return static_cast<std::uint32_t>((y + 1) * paddedWidth + (x + 1));
+    }
+};
+
+GridAStar::GridAStar() : impl_(std::make_unique<Impl>())
+{
+}
+
+GridAStar::GridAStar(int width, int height, std::vector<std::uint8_t> blocked) : GridAStar()
+{
+    setGrid(width, height, std::move(blocked));
+}
+
+GridAStar::~GridAStar() = default;
+GridAStar::GridAStar(GridAStar &&) noexcept = default;
+GridAStar &GridAStar::operator=(GridAStar &&) noexcept = default;
+
+void GridAStar::setGrid(int width, int height, std::vector<std::uint8_t> blocked)
+{
+    if (width < 0 || height < 0 || blocked.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
+        throw ompl::Exception("GridAStar::setGrid: the grid must have width * height cells");
+    Impl &m = *impl_;
+    m.width = width;
+    m.height = height;
+    m.paddedWidth = width + 2;
+    m.blocked.assign(static_cast<std::size_t>(width + 2) * static_cast<std::size_t>(height + 2), 1);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            m.blocked[m.cellOf(x, y)] = blocked[static_cast<std::size_t>(y) * width + x] != 0 ? 1 : 0;
+}
+
+void GridAStar::setSettings(const GridAStarSettings &settings)
+{
+    impl_->settings = settings;
+}
+
+const GridAStarSettings &GridAStar::getSettings() const
+{
+    return impl_->settings;
+}
+
+int GridAStar::getWidth() const
+{
+    return impl_->width;
+}
+
+int GridAStar::getHeight() const
+{
+    return impl_->height;
+}
+
+bool GridAStar::isBlocked(int x, int y) const
+{
+    if (x < 0 || y < 0 || x >= impl_->width || y >= impl_->height)
+        return true;
+    return impl_->blocked[impl_->cellOf(x, y)] != 0;
+}
+
+GridSearchResult GridAStar::search(GridCell start, GridCell goal)
+{
+    Impl &m = *impl_;
+    GridSearchResult result;
+    if (isBlocked(start.x, start.y) || isBlocked(goal.x, goal.y))
+        return result;
+
+    const GridAStarSettings &s = m.settings;
+    const bool eight = s.connectivity == GridConnectivity::Eight;
+    const int pw = m.paddedWidth;
+    const double straight = s.cellSize;
+    const double diagonal = s.cellSize * std::sqrt(2.0);
+    const double w = s.heuristicWeight * s.cellSize;
+    const double octileExtra = std::sqrt(2.0) - 2.0;  // octile = dx + dy + (√2 − 2)·min(dx, dy)
+
+    // Neighbour table: padded-index delta, the two side cells a diagonal passes between, cost, dx, dy.
+    struct Move
+    {
+        int delta;
+        int sideA;
+        int sideB;
+        double cost;
+        int dx;
+        int dy;
+        bool diagonal;
+    };
+    std::vector<Move> moves;
+    const int dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+    for (int k = 0; k < (eight ? 8 : 4); ++k)
+    {
+        const int dx = dirs[k][0];
+        const int dy = dirs[k][1];
+        const bool diag = dx != 0 && dy != 0;
+        moves.push_back({dy * pw + dx, dx, dy * pw, diag ? diagonal : straight, dx, dy, diag});
+    }
+    const bool checkCorners = eight && !s.cornerCutting;
+    const std::uint8_t *blocked = m.blocked.data();
+
+    const int gx = goal.x + 1;
+    const int gy = goal.y + 1;
+    auto heuristic = [&](int x, int y) {
+        const double dx = std::abs(x - gx);
+        const double dy = std::abs(y - gy);
+        return eight ? w * (dx + dy + octileExtra * std::min(dx, dy)) : w * (dx + dy);
+    };
+
+    m.index.reset(m.blocked.size(), std::numeric_limits<std::uint64_t>::max());
+    m.records.clear();
+    m.open.clear();
+
+    const std::uint32_t startCell = m.cellOf(start.x, start.y);
+    const std::uint32_t goalCell = m.cellOf(goal.x, goal.y);
+    m.records.push_back({0.0, kNoNode, startCell, false});
+    m.index.insert(startCell, 0);
+    m.open.push(heuristic(start.x + 1, start.y + 1), 0.0, 0);
+
+    std::size_t expansions = 0;
+    while (!m.open.empty())
+    {
+        const search::OpenEntry e = m.open.pop();
+        Impl::Record &r = m.records[e.node];
+        if (r.closed || e.g != r.g)
+            continue;  // stale entry (lazy deletion)
+        r.closed = true;
+        ++expansions;
+        const std::uint32_t cell = r.cell;
+        const double g = r.g;
+        if (cell == goalCell)
+        {
+            result.found = true;
+            result.cost = g;
+            for (std::uint32_t id = e.node; id != kNoNode; id = m.records[id].parent)
+            {
+                const std::uint32_t c = m.records[id].cell;
+                result.path.push_back({static_cast<int>(c % pw) - 1, static_cast<int>(c / pw) - 1});
+            }
+            std::reverse(result.path.begin(), result.path.end());
+            break;
+        }
+        const int x = static_cast<int>(cell % pw);
+        const int y = static_cast<int>(cell / pw);
+        for (const Move &mv : moves)
+        {
+            const std::uint32_t next = cell + mv.delta;
+            if (blocked[next] != 0)
+                continue;
+            if (mv.diagonal && checkCorners && (blocked[cell + mv.sideA] != 0 || blocked[cell + mv.sideB] != 0))
+                continue;
+            const double ng = g + mv.cost;
+            std::uint32_t id = m.index.find(next);
+            if (id == kNoNode)
+            {
+                id = static_cast<std::uint32_t>(m.records.size());
+                m.records.push_back({ng, e.node, next, false});
+                m.index.insert(next, id);
+            }
+            else
+            {
+                Impl::Record &n = m.records[id];
+                if (n.closed || ng >= n.g)
+                    continue;
+                n.g = ng;
+                n.parent = e.node;
+            }
+            m.open.push(ng + heuristic(x + mv.dx, y + mv.dy), ng, id);
+        }
+    }
+    result.expansions = expansions;
+    result.generated = m.records.size();
+    return result;
+}
+
+// =========================================================================================================
+// AStar
+// =========================================================================================================
+
+struct AStar::Impl
+{
+    enum class Kind : std::uint8_t
+    {
+        Lattice,
+        Start,  // a start state off the lattice, joined to its cell's corners
+        Goal,   // a goal state, joined from its cell's corners
+    };
+
+    struct Node
+    {
+        ob::State *state{nullptr};  // nullptr: invalid lattice node (kept to remember the check)
+        std::uint64_t key{0};
+        double g{kInf};
+        double h{0.0};
+        double goalDistance{kInf};
+        std::uint32_t parent{kNoNode};
+        Kind kind{Kind::Lattice};
+        bool closed{false};
+        bool verified{true};  // the motion from the parent has passed checkMotion()
+        bool goal{false};     // satisfies the goal
+    };
+
+    struct Dimension
+    {
+        bool so2{false};
+        double low{0.0};
+        double high{0.0};
+        double step{1.0};
+        double anchor{0.0};
+        std::int64_t anchorIndex{0};
+        std::int64_t count{1};
+        std::uint64_t stride{1};
+    };
+
+    explicit Impl(AStar &owner) : planner(owner)
+    {
+    }
+
+    AStar &planner;
+
+    // Lattice.
+    std::vector<Dimension> dims;
+    bool realVectorOnly{false};
+    std::string spaceError;
+    std::uint64_t keySpace{0};
+    std::vector<std::int8_t> offsets;  // neighbour offsets, dims.size() per neighbour
+    std::size_t offsetCount{0};
+
+    // Search.
+    std::vector<Node> nodes;
+    search::NodeIndex index;
+    search::OpenList open;
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> goalCorners;   // corner key -> goal nodes
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> startCorners;  // corner key -> start nodes
+    std::unordered_map<std::uint32_t, std::vector<std::uint64_t>> cornersOf;     // start/goal node -> keys
+    ob::State *scratch{nullptr};
+    std::vector<std::int64_t> idx;
+    std::vector<std::int64_t> nidx;
+
+    // Goal.
+    const ob::Goal *goal{nullptr};
+    const ob::GoalRegion *goalRegion{nullptr};
+    double weight{1.0};
+    bool anyAngle{true};
+    bool lazy{false};
+
+    AStarOutcome outcome{AStarOutcome::None};
+    std::size_t expansions{0};
+    std::uint32_t solutionNode{kNoNode};
+
+    ~Impl()
+    {
+        release();
+    }
+
+    const ob::SpaceInformationPtr &si() const
+    {
+        return planner.si_;
+    }
+
+    // ---- state space --------------------------------------------------------------------------------
+
+    static bool collect(const ob::StateSpace *space, std::vector<Dimension> &out, std::string &error)
+    {
+        if (space->isCompound())
+        {
+            const auto *compound = space->as<ob::CompoundStateSpace>();
+            for (unsigned i = 0; i < compound->getSubspaceCount(); ++i)
+                if (!collect(compound->getSubspace(i).get(), out, error))
+                    return false;
+            return true;
+        }
+        if (dynamic_cast<const ob::SO2StateSpace *>(space) != nullptr)
+        {
+            Dimension d;
+            d.so2 = true;
+            d.low = -M_PI;
+            d.high = M_PI;
+            out.push_back(d);
+            return true;
+        }
+        if (const auto *rv = dynamic_cast<const ob::RealVectorStateSpace *>(space))
+        {
+            const ob::RealVectorBounds &b = rv->getBounds();
+            for (unsigned i = 0; i < rv->getDimension(); ++i)
+            {
+                Dimension d;
+                d.low = b.low[i];
+                d.high = b.high[i];
+                out.push_back(d);
+            }
+            return true;
+        }
+        error = "unsupported subspace '" + space->getName() +
+                "': AStar builds lattices over RealVectorStateSpace and SO2StateSpace components only";
+        return false;
+    }
+
+    /// Flattens the space into dimensions and sets their steps from the settings. False with @p error set
+    /// when the space or the settings cannot make a lattice. Const (and so safe from const getters): it only
+    /// writes its arguments.
+    bool analyseSpace(std::vector<Dimension> &out, bool &rvOnly, std::string &error) const
+    {
+        out.clear();
+        error.clear();
+        const ob::StateSpacePtr &space = si()->getStateSpace();
+        if (!collect(space.get(), out, error))
+            return false;
+        rvOnly = dynamic_cast<const ob::RealVectorStateSpace *>(space.get()) != nullptr;
+        if (out.empty())
+        {
+            error = "the state space has no dimensions";
+            return false;
+        }
+        if (!rvOnly && space->getValueLocations().size() != out.size())
+        {
+            error = "the state space's values do not match its RealVector and SO2 components";
+            return false;
+        }
+        const AStarSettings &s = planner.settings_;
+        if (!s.resolutions.empty() && s.resolutions.size() != out.size())
+        {
+            error = "resolutions has " + std::to_string(s.resolutions.size()) + " values for a space of " +
+                    std::to_string(out.size()) + " dimensions";
+            return false;
+        }
+        const double fraction = si()->getStateValidityCheckingResolution();
+        for (std::size_t i = 0; i < out.size(); ++i)
+        {
+            Dimension &d = out[i];
+            const double extent = d.so2 ? kTwoPi : d.high - d.low;
+            double step = !s.resolutions.empty() ? s.resolutions[i] : s.resolution;
+            if (step <= 0.0)
+                step = extent > 0.0 ? extent * fraction : 1.0;
+            if (!std::isfinite(step) || step <= 0.0)
+            {
+                error = "lattice resolution must be positive and finite";
+                return false;
+            }
+            if (d.so2)
+            {
+                // A whole number of steps per turn, so the lattice wraps onto itself at ±π.
+                d.count = std::max<std::int64_t>(1, std::llround(kTwoPi / step));
+                d.step = kTwoPi / static_cast<double>(d.count);
+            }
+            else
+                d.step = step;
+        }
+        return true;
+    }
+
+    bool analyseSpace()
+    {
+        return analyseSpace(dims, realVectorOnly, spaceError);
+    }
+
+    /// Places the lattice so that @p anchor is a node; computes counts, strides, the key space and offsets.
+    bool anchorLattice(const ob::State *anchor)
+    {
+        long double space = 1.0L;
+        std::uint64_t stride = 1;
+        for (std::size_t i = 0; i < dims.size(); ++i)
+        {
+            Dimension &d = dims[i];
+            const double v = value(anchor, i);
+            d.anchor = v;
+            if (d.so2)
+                d.anchorIndex = 0;
+            else if (d.high > d.low)
+            {
+                const auto below = static_cast<std::int64_t>(std::floor((v - d.low) / d.step + kIndexSlack));
+                const auto above = static_cast<std::int64_t>(std::floor((d.high - v) / d.step + kIndexSlack));
+                d.anchorIndex = std::max<std::int64_t>(0, below);
+                d.count = d.anchorIndex + std::max<std::int64_t>(0, above) + 1;
+            }
+            else
+            {
+                d.anchorIndex = 0;
+                d.count = 1;
+            }
+            d.stride = stride;
+            space *= static_cast<long double>(d.count);
+            if (space > static_cast<long double>(kMaxKeySpace))
+            {
+                spaceError = "the lattice has more than 2^62 nodes; use a coarser resolution";
+                return false;
+            }
+            stride *= static_cast<std::uint64_t>(d.count);
+        }
+        keySpace = stride;
+        buildOffsets();
+        return true;
+    }
+
+    void buildOffsets()
+    {
+        const std::size_t n = dims.size();
+        offsets.clear();
+        offsetCount = 0;
+        if (planner.settings_.neighbors == AStarNeighbors::Axis)
+        {
+            for (std::size_t i = 0; i < n; ++i)
+                for (const int sign : {1, -1})
+                {
+                    for (std::size_t j = 0; j < n; ++j)
+                        offsets.push_back(static_cast<std::int8_t>(j == i ? sign : 0));
+                    ++offsetCount;
+                }
+            return;
+        }
+        std::vector<std::int8_t> o(n, -1);
+        for (;;)
+        {
+            if (std::any_of(o.begin(), o.end(), [](std::int8_t v) { return v != 0; }))
+            {
+                offsets.insert(offsets.end(), o.begin(), o.end());
+                ++offsetCount;
+            }
+            std::size_t i = 0;
+            while (i < n && o[i] == 1)
+                o[i++] = -1;
+            if (i == n)
+                break;
+            ++o[i];
+        }
+    }
+
+    double value(const ob::State *s, std::size_t i) const
+    {
+        if (realVectorOnly)
+            return s->as<ob::RealVectorStateSpace::StateType>()->values[i];
+        return *si()->getStateSpace()->getValueAddressAtIndex(s, static_cast<unsigned>(i));
+    }
+
+    void setValue(ob::State *s, std::size_t i, double v) const
+    {
+        if (realVectorOnly)
+            s->as<ob::RealVectorStateSpace::StateType>()->values[i] = v;
+        else
+            *si()->getStateSpace()->getValueAddressAtIndex(s, static_cast<unsigned>(i)) = v;
+    }
+
+    double coordinate(std::size_t i, std::int64_t k) const
+    {
+        const Dimension &d = dims[i];
+        if (d.so2)
+            return wrapAngle(d.anchor + static_cast<double>(k) * d.step);
+        // Computed from the anchor, so the anchor node is exactly the start state.
+        return std::clamp(d.anchor + static_cast<double>(k - d.anchorIndex) * d.step, d.low, d.high);
+    }
+
+    std::uint64_t keyOf(const std::vector<std::int64_t> &k) const
+    {
+        std::uint64_t key = 0;
+        for (std::size_t i = 0; i < dims.size(); ++i)
+            key += static_cast<std::uint64_t>(k[i]) * dims[i].stride;
+        return key;
+    }
+
+    void decode(std::uint64_t key, std::vector<std::int64_t> &k) const
+    {
+        for (std::size_t i = 0; i < dims.size(); ++i)
+            k[i] = static_cast<std::int64_t>((key / dims[i].stride) % static_cast<std::uint64_t>(dims[i].count));
+    }
+
+    /// Keys of the corners of the lattice cell containing @p s (up to 2^d, without repeats).
+    std::vector<std::uint64_t> cornersOfState(const ob::State *s) const
+    {
+        std::vector<std::vector<std::int64_t>> choices(dims.size());
+        for (std::size_t i = 0; i < dims.size(); ++i)
+        {
+            const Dimension &d = dims[i];
+            const double v = value(s, i);
+            if (d.so2)
+            {
+                double t = std::fmod(v - d.anchor, kTwoPi);
+                if (t < 0.0)
+                    t += kTwoPi;
+                const auto k0 = static_cast<std::int64_t>(std::floor(t / d.step)) % d.count;
+                choices[i] = {k0, (k0 + 1) % d.count};
+            }
+            else
+            {
+                const double t = (v - d.anchor) / d.step + static_cast<double>(d.anchorIndex);
+                const auto k0 = static_cast<std::int64_t>(std::floor(t));
+                for (const std::int64_t k : {k0, k0 + 1})
+                    choices[i].push_back(std::clamp<std::int64_t>(k, 0, d.count - 1));
+            }
+            std::sort(choices[i].begin(), choices[i].end());
+            choices[i].erase(std::unique(choices[i].begin(), choices[i].end()), choices[i].end());
+        }
+        std::vector<std::uint64_t> keys{0};
+        for (std::size_t i = 0; i < dims.size(); ++i)
+        {
+            std::vector<std::uint64_t> next;
+            for (const std::uint64_t base : keys)
+                for (const std::int64_t k : choices[i])
+                    next.push_back(base + static_cast<std::uint64_t>(k) * dims[i].stride);
+            keys.swap(next);
+        }
+        return keys;
+    }
+
+    // ---- nodes --------------------------------------------------------------------------------------
+
+    void release()
+    {
+        resetSearch();
+        nodes = {};
+        index.release();
+        open = {};
+        if (scratch != nullptr)
+        {
+            si()->freeState(scratch);
+            scratch = nullptr;
+        }
+    }
+
+    void resetSearch()
+    {
+        for (Node &n : nodes)
+            if (n.state != nullptr)
+                si()->freeState(n.state);
+        nodes.clear();
+        open.clear();
+        goalCorners.clear();
+        startCorners.clear();
+        cornersOf.clear();
+        solutionNode = kNoNode;
+        expansions = 0;
+    }
+
+    /// Goal test and heuristic for a new valid node.
+    void evaluate(Node &n) const
+    {
+        double d = kInf;
+        n.goal = goal->isSatisfied(n.state, &d);
+        n.goalDistance = d;
+        n.h = goalRegion != nullptr ? weight * std::max(0.0, d - goalRegion->getThreshold()) : 0.0;
+        if (!std::isfinite(n.h))
+            n.h = 0.0;
+    }
+
+    std::uint32_t addNode(Node n)
+    {
+        nodes.push_back(n);
+        return static_cast<std::uint32_t>(nodes.size() - 1);
+    }
+
+    /// Id of the lattice node with @p key (indices @p k), created and validity-checked on first use.
+    std::uint32_t latticeNode(std::uint64_t key, const std::vector<std::int64_t> &k)
+    {
+        std::uint32_t id = index.find(key);
+        if (id != kNoNode)
+            return id;
+        for (std::size_t i = 0; i < dims.size(); ++i)
+            setValue(scratch, i, coordinate(i, k[i]));
+        Node n;
+        n.key = key;
+        if (si()->isValid(scratch))
+        {
+            n.state = si()->cloneState(scratch);
+            evaluate(n);
+        }
+        id = addNode(n);
+        index.insert(key, id);
+        return id;
+    }
+
+    std::uint32_t latticeNode(std::uint64_t key)
+    {
+        decode(key, nidx);
+        return latticeNode(key, nidx);
+    }
+
+    // ---- search -------------------------------------------------------------------------------------
+
+    void push(std::uint32_t id)
+    {
+        const Node &n = nodes[id];
+        open.push(n.g + n.h, n.g, id);
+    }
+
+    /// Tries to improve @p to through @p from (and, any-angle, through from's parent).
+    void relax(std::uint32_t from, std::uint32_t to)
+    {
+        const Node &s = nodes[from];
+        const Node &n = nodes[to];
+        if (n.closed || n.state == nullptr)
+            return;
+        double best = s.g + si()->distance(s.state, n.state);
+        std::uint32_t parent = from;
+        bool shortcut = false;
+        if (anyAngle && s.parent != kNoNode)
+        {
+            const Node &p = nodes[s.parent];
+            const double g2 = p.g + si()->distance(p.state, n.state);
+            if (g2 <= best)  // prefer the straighter path on ties (fewer vertices), as Theta* does
+            {
+                best = g2;
+                parent = s.parent;
+                shortcut = true;
+            }
+        }
+        if (best >= n.g)
+            return;
+        // Eager mode: `to` must be reachable from `from` itself before any parent is assigned (lazy Theta*'s
+        // "visible neighbour"), which also guarantees that a failed shortcut can be repaired through `from`.
+        if (!lazy && !si()->checkMotion(s.state, n.state))
+            return;
+        Node &m = nodes[to];
+        m.g = best;
+        m.parent = parent;
+        m.verified = !lazy && !shortcut;
+        push(to);
+    }
+
+    /// Closed predecessors of @p id: the nodes whose expansion may have relaxed it.
+    void closedPredecessors(std::uint32_t id, std::vector<std::uint32_t> &out)
+    {
+        out.clear();
+        const Node &n = nodes[id];
+        if (n.kind == Kind::Goal)
+        {
+            for (const std::uint64_t key : cornersOf[id])
+            {
+                const std::uint32_t c = index.find(key);
+                if (c != kNoNode && nodes[c].closed && nodes[c].state != nullptr)
+                    out.push_back(c);
+            }
+            return;
+        }
+        if (n.kind != Kind::Lattice)
+            return;
+        decode(n.key, idx);
+        for (std::size_t o = 0; o < offsetCount; ++o)
+        {
+            std::uint64_t key = 0;
+            if (!neighbourKey(o, idx, key))
+                continue;
+            const std::uint32_t c = index.find(key);
+            if (c != kNoNode && nodes[c].closed && nodes[c].state != nullptr)
+                out.push_back(c);
+        }
+        if (auto it = startCorners.find(n.key); it != startCorners.end())
+            for (const std::uint32_t sId : it->second)
+                if (nodes[sId].closed)
+                    out.push_back(sId);
+    }
+
+    /// Checks the motion from a node's assumed parent when it is expanded (lazy edges, Theta* shortcuts).
+    /// On failure, re-parents it to its best closed predecessor with a valid motion and re-queues it (its g
+    /// grew, so it must wait its turn), or leaves it unreached. @return true when the node can be expanded now.
+    bool verifyOrRepair(std::uint32_t id)
+    {
+        {
+            const Node &n = nodes[id];
+            if (si()->checkMotion(nodes[n.parent].state, n.state))
+            {
+                nodes[id].verified = true;
+                return true;
+            }
+        }
+        std::vector<std::uint32_t> preds;
+        closedPredecessors(id, preds);
+        std::vector<std::pair<double, std::uint32_t>> candidates;
+        for (const std::uint32_t c : preds)
+            if (c != nodes[id].parent)
+                candidates.emplace_back(nodes[c].g + si()->distance(nodes[c].state, nodes[id].state), c);
+        std::sort(candidates.begin(), candidates.end());
+        Node &n = nodes[id];
+        for (const auto &[g, c] : candidates)
+            if (si()->checkMotion(nodes[c].state, n.state))
+            {
+                n.g = g;
+                n.parent = c;
+                n.verified = true;
+                push(id);
+                return false;
+            }
+        n.g = kInf;
+        n.parent = kNoNode;
+        n.verified = true;
+        return false;
+    }
+
+    bool neighbourKey(std::size_t o, const std::vector<std::int64_t> &k, std::uint64_t &key)
+    {
+        const std::int8_t *off = &offsets[o * dims.size()];
+        for (std::size_t i = 0; i < dims.size(); ++i)
+        {
+            const Dimension &d = dims[i];
+            std::int64_t v = k[i] + off[i];
+            if (d.so2)
+                v = (v + d.count) % d.count;
+            else if (v < 0 || v >= d.count)
+                return false;
+            nidx[i] = v;
+        }
+        key = keyOf(nidx);
+        return true;
+    }
+
+    /// Expands a closed node. @return false when the termination condition fired meanwhile.
+    bool expand(std::uint32_t id, const ob::PlannerTerminationCondition &ptc)
+    {
+        const Kind kind = nodes[id].kind;
+        if (kind == Kind::Start)
+        {
+            const std::vector<std::uint64_t> corners = cornersOf[id];
+            for (const std::uint64_t key : corners)
+                relax(id, latticeNode(key));
+            return true;
+        }
+        if (kind != Kind::Lattice)
+            return true;
+        const std::uint64_t key = nodes[id].key;
+        decode(key, idx);
+        for (std::size_t o = 0; o < offsetCount; ++o)
+        {
+            if ((o & kPtcNeighbourMask) == kPtcNeighbourMask && ptc)
+                return false;
+            std::uint64_t nkey = 0;
+            if (!neighbourKey(o, idx, nkey) || nkey == key)
+                continue;
+            relax(id, latticeNode(nkey, nidx));
+        }
+        if (!goalCorners.empty())
+            if (auto it = goalCorners.find(key); it != goalCorners.end())
+                for (const std::uint32_t gId : it->second)
+                    relax(id, gId);
+        return true;
+    }
+
+    void addPath(std::uint32_t last, bool approximate, double difference)
+    {
+        std::vector<const ob::State *> states;
+        for (std::uint32_t id = last; id != kNoNode; id = nodes[id].parent)
+            states.push_back(nodes[id].state);
+        std::reverse(states.begin(), states.end());
+        auto path = std::make_shared<og::PathGeometric>(si());
+        for (const ob::State *s : states)
+            // A goal state on a lattice node would repeat it: drop zero-length segments.
+            if (path->getStateCount() == 0 || si()->distance(path->getStates().back(), s) > 0.0)
+                path->append(s);
+        planner.pdef_->addSolutionPath(path, approximate, difference, planner.getName());
+    }
+
+    ob::PlannerStatus finish(AStarOutcome o, ob::PlannerStatus::StatusType status)
+    {
+        outcome = o;
+        return {status};
+    }
+
+    ob::PlannerStatus solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        const std::string &name = planner.getName();
+        resetSearch();
+        outcome = AStarOutcome::None;
+        if (!analyseSpace())
+        {
+            OMPL_ERROR("%s: %s", name.c_str(), spaceError.c_str());
+            return finish(AStarOutcome::UnsupportedSpace, ob::PlannerStatus::ABORT);
+        }
+        const AStarSettings &settings = planner.settings_;
+        weight = settings.heuristicWeight;
+        anyAngle = settings.anyAngle;
+        lazy = settings.lazyEdges;
+        goal = planner.pdef_->getGoal().get();
+        goalRegion = goal->hasType(ob::GOAL_REGION) ? dynamic_cast<const ob::GoalRegion *>(goal) : nullptr;
+        if (scratch == nullptr)
+            scratch = si()->allocState();
+        idx.assign(dims.size(), 0);
+        nidx.assign(dims.size(), 0);
+
+        // Starts: the lattice is anchored at the first valid one, the others join it through checked motions.
+        planner.pis_.restart();
+        std::vector<const ob::State *> starts;
+        while (const ob::State *st = planner.pis_.nextStart())
+            starts.push_back(st);
+        if (starts.empty())
+        {
+            OMPL_ERROR("%s: no valid start state within the space bounds", name.c_str());
+            return finish(AStarOutcome::InvalidStart, ob::PlannerStatus::INVALID_START);
+        }
+        if (!anchorLattice(starts.front()))
+        {
+            OMPL_ERROR("%s: %s", name.c_str(), spaceError.c_str());
+            return finish(AStarOutcome::UnsupportedSpace, ob::PlannerStatus::ABORT);
+        }
+        index.reset(keySpace, kDenseKeyLimit);
+
+        // Goal states (when the goal can give them) are joined from the corners of their lattice cells.
+        std::vector<ob::State *> goalStates;
+        bool explicitGoalStates = false;
+        if (const auto *gs = dynamic_cast<const ob::GoalState *>(goal))
+        {
+            explicitGoalStates = true;
+            goalStates.push_back(si()->cloneState(gs->getState()));
+        }
+        else if (const auto *gss = dynamic_cast<const ob::GoalStates *>(goal))
+        {
+            explicitGoalStates = true;
+            for (std::size_t i = 0; i < gss->getStateCount(); ++i)
+                goalStates.push_back(si()->cloneState(gss->getState(static_cast<unsigned>(i))));
+        }
+        else if (goal->hasType(ob::GOAL_SAMPLEABLE_REGION))
+        {
+            const auto *sampleable = static_cast<const ob::GoalSampleableRegion *>(goal);
+            for (unsigned i = 0; i < settings.goalSamples && sampleable->canSample(); ++i)
+            {
+                ob::State *st = si()->allocState();
+                sampleable->sampleGoal(st);
+                goalStates.push_back(st);
+            }
+        }
+        for (ob::State *st : goalStates)
+        {
+            if (!si()->satisfiesBounds(st) || !si()->isValid(st))
+            {
+                si()->freeState(st);
+                continue;
+            }
+            Node n;
+            n.state = st;
+            n.kind = Kind::Goal;
+            n.goal = true;
+            n.goalDistance = 0.0;
+            const std::uint32_t id = addNode(n);
+            cornersOf[id] = cornersOfState(st);
+            for (const std::uint64_t key : cornersOf[id])
+                goalCorners[key].push_back(id);
+        }
+        if (explicitGoalStates && goalCorners.empty())
+        {
+            OMPL_ERROR("%s: every goal state is invalid or out of bounds", name.c_str());
+            return finish(AStarOutcome::InvalidGoal, ob::PlannerStatus::INVALID_GOAL);
+        }
+
+        {
+            idx.assign(dims.size(), 0);
+            for (std::size_t i = 0; i < dims.size(); ++i)
+                idx[i] = dims[i].anchorIndex;
+            const std::uint64_t key = keyOf(idx);
+            Node n;
+            n.key = key;
+            n.state = si()->cloneState(starts.front());  // exactly the start, not a rounded lattice point
+            n.g = 0.0;
+            evaluate(n);
+            const std::uint32_t id = addNode(n);
+            index.insert(key, id);
+            push(id);
+        }
+        for (std::size_t i = 1; i < starts.size(); ++i)
+        {
+            Node n;
+            n.state = si()->cloneState(starts[i]);
+            n.kind = Kind::Start;
+            n.g = 0.0;
+            evaluate(n);
+            const std::uint32_t id = addNode(n);
+            cornersOf[id] = cornersOfState(n.state);
+            for (const std::uint64_t key : cornersOf[id])
+                startCorners[key].push_back(id);
+            push(id);
+        }
+
+        std::uint32_t closest = kNoNode;
+        bool interrupted = false;
+        unsigned iteration = 0;
+        while (!open.empty())
+        {
+            if ((++iteration & kPtcExpansionMask) == 0 && ptc)
+            {
+                interrupted = true;
+                break;
+            }
+            const search::OpenEntry e = open.pop();
+            if (nodes[e.node].closed || e.g != nodes[e.node].g)
+                continue;  // stale entry (lazy deletion)
+            if (!nodes[e.node].verified && !verifyOrRepair(e.node))
+                continue;
+            Node &n = nodes[e.node];
+            n.closed = true;
+            ++expansions;
+            if (n.goal)
+            {
+                solutionNode = e.node;
+                break;
+            }
+            if (closest == kNoNode || n.goalDistance < nodes[closest].goalDistance)
+                closest = e.node;
+            if (!expand(e.node, ptc))
+            {
+                interrupted = true;
+                break;
+            }
+        }
+
+        if (solutionNode != kNoNode)
+        {
+            addPath(solutionNode, false, 0.0);
+            OMPL_INFORM("%s: found a path of cost %.6g (%zu nodes expanded, %zu created)", name.c_str(),
+                        nodes[solutionNode].g, expansions, nodes.size());
+            return finish(AStarOutcome::ExactSolution, ob::PlannerStatus::EXACT_SOLUTION);
+        }
+        const bool approximate = settings.approximateSolutions && closest != kNoNode;
+        if (interrupted)
+        {
+            if (approximate)
+            {
+                addPath(closest, true, nodes[closest].goalDistance);
+                OMPL_INFORM("%s: stopped after %zu expansions; returning the path to the closest node (distance "
+                            "%.6g to the goal)",
+                            name.c_str(), expansions, nodes[closest].goalDistance);
+                return finish(AStarOutcome::ApproximateSolution, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+            }
+            OMPL_INFORM("%s: stopped after %zu expansions without a path", name.c_str(), expansions);
+            return finish(AStarOutcome::Timeout, ob::PlannerStatus::TIMEOUT);
+        }
+        std::ostringstream steps;
+        for (std::size_t i = 0; i < dims.size(); ++i)
+            steps << (i == 0 ? "" : " ") << dims[i].step;
+        if (approximate)
+        {
+            addPath(closest, true, nodes[closest].goalDistance);
+            OMPL_INFORM("%s: no path at this resolution (%s; %zu nodes expanded); returning the path to the closest "
+                        "node (distance %.6g to the goal)",
+                        name.c_str(), steps.str().c_str(), expansions, nodes[closest].goalDistance);
+            return finish(AStarOutcome::ApproximateSolution, ob::PlannerStatus::APPROXIMATE_SOLUTION);
+        }
+        OMPL_WARN("%s: no path at this resolution (%s; the open list emptied after %zu expansions). A finer "
+                  "resolution may find one.",
+                  name.c_str(), steps.str().c_str(), expansions);
+        return finish(AStarOutcome::NoPathAtResolution, ob::PlannerStatus::ABORT);
+    }
+
+    void plannerData(ob::PlannerData &data) const
+    {
+        for (const Node &n : nodes)
+        {
+            if (!n.closed || n.state == nullptr)
+                continue;
+            if (n.parent == kNoNode)
+                data.addStartVertex(ob::PlannerDataVertex(n.state));
+            else
+            {
+                const Node &p = nodes[n.parent];
+                data.addEdge(ob::PlannerDataVertex(p.state), ob::PlannerDataVertex(n.state), ob::PlannerDataEdge(),
+                             ob::Cost(si()->distance(p.state, n.state)));
+            }
+        }
+        if (solutionNode != kNoNode)
+            data.addGoalVertex(ob::PlannerDataVertex(nodes[solutionNode].state));
+    }
+};
+
+AStar::AStar(const ob::SpaceInformationPtr &si) : ob::Planner(si, "AStar"), impl_(std::make_unique<Impl>(*this))
+{
+    specs_.recognizedGoal = ob::GOAL_ANY;
+    specs_.approximateSolutions = true;  // only when approximate_solutions is on
+    specs_.optimizingPaths = false;      // minimises path length on the lattice, not the problem's objective
+    specs_.multithreaded = false;
+    specs_.directed = false;
+    specs_.provingSolutionNonExistence = false;  // "no path at this resolution" is not a proof
+    specs_.canReportIntermediateSolutions = false;
+
+    // Range hints scale with the space so a generic GUI offers sensible steps.
+    double extent = 0.0;
+    try
+    {
+        extent = si->getMaximumExtent();
+    }
+    catch (const ompl::Exception &)
+    {
+    }
+    const double top = std::isfinite(extent) && extent > 0.0 ? extent / 2.0 : 100.0;
+    declareParam<double>("resolution", this, &AStar::setResolution, &AStar::getResolution,
+                         "0.:" + formatDouble(top / 1000.0) + ":" + formatDouble(top));
+    // A free-form list has no numeric range; generic GUIs show `resolution` instead.
+    declareParam<std::string>("resolutions", this, &AStar::setResolutions, &AStar::getResolutions);
+    declareParam<std::string>("neighbors", this, &AStar::setNeighbors, &AStar::getNeighbors, "full,axis");
+    declareParam<double>("heuristic_weight", this, &AStar::setHeuristicWeight, &AStar::getHeuristicWeight,
+                         "0.:0.1:10.");
+    declareParam<bool>("lazy_edges", this, &AStar::setLazyEdges, &AStar::getLazyEdges, "0,1");
+    declareParam<bool>("any_angle", this, &AStar::setAnyAngle, &AStar::getAnyAngle, "0,1");
+    declareParam<bool>("approximate_solutions", this, &AStar::setApproximateSolutions,
+                       &AStar::getApproximateSolutions, "0,1");
+    declareParam<unsigned int>("goal_samples", this, &AStar::setGoalSamples, &AStar::getGoalSamples, "1:1:1000");
+}
+
+AStar::~AStar() = default;
+
+void AStar::setup()
+{
+    ob::Planner::setup();
+    // Report an unusable space or settings now; solve() checks again (settings may change after setup()).
+    std::vector<Impl::Dimension> dims;
+    bool realVectorOnly = false;
+    std::string error;
+    if (!impl_->analyseSpace(dims, realVectorOnly, error))
+        OMPL_ERROR("%s: %s", getName().c_str(), error.c_str());
+}
+
+void AStar::clear()
+{
+    ob::Planner::clear();
+    impl_->release();
+    impl_->outcome = AStarOutcome::None;
+}
+
+ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition &ptc)
+{
+    checkValidity();
+    return impl_->solve(ptc);
+}
+
+void AStar::getPlannerData(ob::PlannerData &data) const
+{
+    ob::Planner::getPlannerData(data);
+    impl_->plannerData(data);
+}
+
+void AStar::setSettings(const AStarSettings &settings)
+{
+    settings_ = settings;
+}
+
+const AStarSettings &AStar::getSettings() const
+{
+    return settings_;
+}
+
+void AStar::setResolution(double resolution)
+{
+    if (!(resolution >= 0.0) || !std::isfinite(resolution))
+    {
+        OMPL_ERROR("%s: resolution must be >= 0 (0 derives it from the space)", getName().c_str());
+        return;
+    }
+    settings_.resolution = resolution;
+}
+
+double AStar::getResolution() const
+{
+    return settings_.resolution;
+}
+
+void AStar::setResolutions(const std::string &resolutions)
+{
+    std::string text = resolutions;
+    std::replace(text.begin(), text.end(), ',', ' ');
+    std::istringstream in(text);
+    std::vector<double> values;
+    std::string token;
+    while (in >> token)
+    {
+        std::size_t used = 0;
+        double v = 0.0;
+        try
+        {
+            v = std::stod(token, &used);
+        }
+        catch (const std::exception &)
+        {
+            used = 0;
+        }
+        if (used != token.size() || !(v > 0.0) || !std::isfinite(v))
+        {
+            OMPL_ERROR("%s: resolutions must be positive numbers separated by spaces, got '%s'", getName().c_str(),
+                       resolutions.c_str());
+            return;
+        }
+        values.push_back(v);
+    }
+    settings_.resolutions = std::move(values);
+}
+
+std::string AStar::getResolutions() const
+{
+    std::ostringstream out;
+    out << std::setprecision(17);
+    for (std::size_t i = 0; i < settings_.resolutions.size(); ++i)
+        out << (i == 0 ? "" : " ") << settings_.resolutions[i];
+    return out.str();
+}
+
+void AStar::setNeighbors(const std::string &neighbors)
+{
+    if (neighbors == "full")
+        settings_.neighbors = AStarNeighbors::Full;
+    else if (neighbors == "axis")
+        settings_.neighbors = AStarNeighbors::Axis;
+    else
+        OMPL_ERROR("%s: neighbors must be 'full' or 'axis', got '%s'", getName().c_str(), neighbors.c_str());
+}
+
+std::string AStar::getNeighbors() const
+{
+    return settings_.neighbors == AStarNeighbors::Full ? "full" : "axis";
+}
+
+void AStar::setHeuristicWeight(double weight)
+{
+    if (!(weight >= 0.0) || !std::isfinite(weight))
+    {
+        OMPL_ERROR("%s: heuristic_weight must be >= 0", getName().c_str());
+        return;
+    }
+    settings_.heuristicWeight = weight;
+}
+
+double AStar::getHeuristicWeight() const
+{
+    return settings_.heuristicWeight;
+}
+
+void AStar::setLazyEdges(bool lazy)
+{
+    settings_.lazyEdges = lazy;
+}
+
+bool AStar::getLazyEdges() const
+{
+    return settings_.lazyEdges;
+}
+
+void AStar::setAnyAngle(bool anyAngle)
+{
+    settings_.anyAngle = anyAngle;
+}
+
+bool AStar::getAnyAngle() const
+{
+    return settings_.anyAngle;
+}
+
+void AStar::setApproximateSolutions(bool approximate)
+{
+    settings_.approximateSolutions = approximate;
+}
+
+bool AStar::getApproximateSolutions() const
+{
+    return settings_.approximateSolutions;
+}
+
+void AStar::setGoalSamples(unsigned int samples)
+{
+    settings_.goalSamples = std::max(1U, samples);
+}
+
+unsigned int AStar::getGoalSamples() const
+{
+    return settings_.goalSamples;
+}
+
+std::vector<double> AStar::getLatticeResolution() const
+{
+    std::vector<Impl::Dimension> dims;
+    bool realVectorOnly = false;
+    std::string error;
+    std::vector<double> steps;
+    if (impl_->analyseSpace(dims, realVectorOnly, error))
+        for (const Impl::Dimension &d : dims)
+            steps.push_back(d.step);
+    return steps;
+}
+
+AStarOutcome AStar::getLastOutcome() const
+{
+    return impl_->outcome;
+}
+
+std::size_t AStar::getExpansionCount() const
+{
+    return impl_->expansions;
+}
+
+}  // namespace pathlab::planners
