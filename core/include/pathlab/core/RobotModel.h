@@ -37,16 +37,24 @@ struct LinkGeometry
     Eigen::Vector4f rgba{0.7f, 0.7f, 0.7f, 1.0f};  ///< visual colour (collision elements keep the default)
 };
 
+/// Acceleration limit assumed when the URDF gives none: this many times the velocity limit, per second
+/// (full speed in 0.5 s). URDF has no acceleration field; see JointInfo::acceleration.
+inline constexpr double kDefaultAccelerationPerVelocity = 2.0;
+
 /// An actuated joint (revolute, continuous or prismatic), in the order the planner's state uses.
 struct JointInfo
 {
     std::string name;
     std::string childLink;
     bool continuous = false;
-    double lower = 0.0;          ///< rad (or m)
-    double upper = 0.0;          ///< rad (or m)
+    double lower = 0.0;          ///< rad (or m); -pi for continuous joints
+    double upper = 0.0;          ///< rad (or m); +pi for continuous joints
     double velocity = 0.0;       ///< rad/s (or m/s), from the URDF `<limit velocity>`
-    double acceleration = 0.0;   ///< rad/s², 0 when the URDF does not say
+    /// rad/s² (or m/s²). URDF has no such field, so PathLab reads the extension attribute
+    /// `pathlab:acceleration` of `<limit>` (`<robot xmlns:pathlab="urn:pathlab:urdf">`; other URDF readers
+    /// ignore it). Without it: kDefaultAccelerationPerVelocity × velocity (0 when the velocity is 0).
+    double acceleration = 0.0;
+    bool accelerationFromUrdf = false;  ///< true when `pathlab:acceleration` was given
 };
 
 /// A link, with the joint that connects it to its parent.
@@ -65,8 +73,9 @@ struct Link
 
 /// A robot loaded from URDF, with forward kinematics over its actuated joints.
 ///
-/// Links are stored parents-first, so one forward pass computes every pose. Thread-safe: all const
-/// methods may be called concurrently.
+/// Links are stored parents-first (depth-first from the root, children in file order), so one forward
+/// pass computes every pose; actuated joints are numbered in the same depth-first order. Thread-safe: all
+/// const methods may be called concurrently. linkPoses(const double *, …) and toolPose() allocate nothing.
 class RobotModel
 {
 public:
@@ -87,6 +96,10 @@ public:
     int toolLink() const { return toolLink_; }
     /// Index of the link called @p name, or -1.
     int linkIndex(const std::string &name) const;
+    /// Index (in joints()) of the actuated joint called @p name, or -1.
+    int jointIndex(const std::string &name) const;
+    /// Link indices from the root to the tool link, both included.
+    const std::vector<int> &toolChain() const { return toolChain_; }
 
     /// Pose of every link in the root frame: @p poses gets links().size() entries. @p q holds dof() values.
     void linkPoses(const double *q, Eigen::Isometry3d *poses) const;
@@ -99,12 +112,42 @@ public:
     bool withinLimits(const double *q, double tolerance = 1e-9) const;
 
 private:
+    /// How a joint moves its child frame, precomputed so forward kinematics does no branching on axis
+    /// vectors: rotations about ±x, ±y, ±z (the usual case) update two columns only.
+    enum class Motion : unsigned char
+    {
+        Fixed,
+        RotX,
+        RotY,
+        RotZ,
+        RotAxis,  ///< rotation about a general axis
+        Translate
+    };
+    /// One step of forward kinematics: apply a fixed transform, then the joint motion.
+    struct FkStep
+    {
+        Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+        Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+        Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+        bool pureTranslation = true;  ///< rotation is the identity
+        Motion motion = Motion::Fixed;
+        double sign = 1.0;            ///< for RotX/Y/Z: +1 or -1 (axis points along -x, -y or -z)
+        int joint = -1;               ///< index into q; -1 when fixed
+        int parent = -1;              ///< linkPoses(): parent link index
+    };
+
+    void buildKinematics();
+    static void applyStep(const FkStep &step, const double *q, Eigen::Matrix3d &rotation,
+                          Eigen::Vector3d &translation);
+
     std::string name_;
     std::filesystem::path urdfPath_;
     std::vector<JointInfo> joints_;
     std::vector<Link> links_;
     std::vector<int> toolChain_;  ///< link indices from the root to the tool link
     int toolLink_ = -1;
+    std::vector<FkStep> linkSteps_;  ///< one per link, parallel to links_
+    std::vector<FkStep> toolSteps_;  ///< tool chain with fixed joints folded into the next step
 };
 
 }  // namespace pathlab::core
