@@ -1,0 +1,722 @@
+#include "pathlab/planners/BezierCurve.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace pathlab::planners {
+
+namespace {
+
+// Degrees up to this evaluate with a stack buffer; the planner never goes near it, user curves may.
+constexpr std::size_t kStackPoints = 64;
+
+// 5-point Gauss–Legendre rule on [-1, 1]: exact for polynomials of degree 9, and |P'| of a low-degree curve is
+// smooth, so a few adaptive halvings reach 1e-12.
+constexpr std::array<double, 5> kGaussNodes = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
+                                               0.9061798459386640};
+constexpr std::array<double, 5> kGaussWeights = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
+                                                 0.2369268850561891, 0.2369268850561891};
+
+double clamp01(double lambda)
+{
+    return std::min(1.0, std::max(0.0, lambda));
+}
+
+// de Casteljau on one coordinate row of a control-point matrix; b must hold cols entries.
+double deCasteljauRow(const Eigen::MatrixXd &points, Eigen::Index row, double lambda, double *b)
+{
+    const Eigen::Index count = points.cols();
+    for (Eigen::Index i = 0; i < count; ++i)
+        b[i] = points(row, i);
+    const double mu = 1.0 - lambda;
+    for (Eigen::Index level = count - 1; level > 0; --level)
+        for (Eigen::Index i = 0; i < level; ++i)
+            b[i] = mu * b[i] + lambda * b[i + 1];
+    return b[0];
+}
+
+void deCasteljau(const Eigen::MatrixXd &points, double lambda, Eigen::Ref<Eigen::VectorXd> out)
+{
+    const auto count = static_cast<std::size_t>(points.cols());
+    if (count <= kStackPoints)
+    {
+        std::array<double, kStackPoints> buffer{};
+        for (Eigen::Index r = 0; r < points.rows(); ++r)
+            out[r] = deCasteljauRow(points, r, lambda, buffer.data());
+    }
+    else
+    {
+        std::vector<double> buffer(count);
+        for (Eigen::Index r = 0; r < points.rows(); ++r)
+            out[r] = deCasteljauRow(points, r, lambda, buffer.data());
+    }
+}
+
+double gaussLegendre(const BezierCurve &hodograph, double a, double b, Eigen::VectorXd &buffer)
+{
+    const double half = 0.5 * (b - a);
+    const double mid = 0.5 * (a + b);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < kGaussNodes.size(); ++k)
+    {
+        hodograph.evaluate(mid + half * kGaussNodes[k], buffer);
+        sum += kGaussWeights[k] * buffer.norm();
+    }
+    return sum * half;
+}
+
+double adaptiveLength(const BezierCurve &hodograph, double a, double b, double whole, double tolerance, int depth,
+                      Eigen::VectorXd &buffer)
+{
+    const double m = 0.5 * (a + b);
+    const double left = gaussLegendre(hodograph, a, m, buffer);
+    const double right = gaussLegendre(hodograph, m, b, buffer);
+    if (depth <= 0 || std::abs(left + right - whole) <= tolerance)
+        return left + right;
+    return adaptiveLength(hodograph, a, m, left, 0.5 * tolerance, depth - 1, buffer) +
+           adaptiveLength(hodograph, m, b, right, 0.5 * tolerance, depth - 1, buffer);
+}
+
+double lengthOf(const BezierCurve &hodograph, double a, double b, Eigen::VectorXd &buffer)
+{
+    if (b <= a)
+        return 0.0;
+    const double whole = gaussLegendre(hodograph, a, b, buffer);
+    return adaptiveLength(hodograph, a, b, whole, 1e-12 * std::max(1.0, whole), 30, buffer);
+}
+
+// λ in [lo, hi] where the arc length from lo equals target, by safeguarded Newton (the length is monotone).
+double invertLength(const BezierCurve &hodograph, double lo, double hi, double target, Eigen::VectorXd &buffer)
+{
+    const double segment = lengthOf(hodograph, lo, hi, buffer);
+    if (segment <= 0.0)
+        return lo;
+    double a = lo;
+    double b = hi;
+    double lambda = lo + (hi - lo) * std::min(1.0, std::max(0.0, target / segment));
+    for (int iteration = 0; iteration < 50; ++iteration)
+    {
+        const double f = lengthOf(hodograph, lo, lambda, buffer) - target;
+        if (std::abs(f) <= 1e-13 * std::max(1.0, segment))
+            break;
+        if (f > 0.0)
+            b = lambda;
+        else
+            a = lambda;
+        hodograph.evaluate(lambda, buffer);
+        const double speed = buffer.norm();
+        double next = speed > 0.0 ? lambda - f / speed : 0.5 * (a + b);
+        if (!(next > a && next < b))
+            next = 0.5 * (a + b);  // Newton left the bracket: bisect instead
+        if (std::abs(next - lambda) <= 1e-16)
+            break;
+        lambda = next;
+    }
+    return lambda;
+}
+
+}  // namespace
+
+double binomial(unsigned int n, unsigned int k)
+{
+    if (k > n)
+        return 0.0;
+    k = std::min(k, n - k);
+    double result = 1.0;
+    // After step j the value is C(n−k+j, j), an integer, so the division is exact.
+    for (unsigned int j = 1; j <= k; ++j)
+        result = result * static_cast<double>(n - k + j) / static_cast<double>(j);
+    return result;
+}
+
+double bernstein(unsigned int i, unsigned int n, double lambda)
+{
+    if (i > n)
+        return 0.0;
+    // std::pow(0.0, 0) is 1, which is the paper's convention 0^0 = 1.
+    return binomial(n, i) * std::pow(lambda, static_cast<double>(i)) *
+           std::pow(1.0 - lambda, static_cast<double>(n - i));
+}
+
+Eigen::VectorXd bernsteinBasis(unsigned int n, double lambda)
+{
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(n + 1);
+    b[0] = 1.0;
+    const double mu = 1.0 - lambda;
+    for (unsigned int k = 1; k <= n; ++k)
+    {
+        for (unsigned int i = k; i > 0; --i)
+            b[i] = mu * b[i] + lambda * b[i - 1];
+        b[0] *= mu;
+    }
+    return b;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// BezierCurve
+
+BezierCurve::BezierCurve(Eigen::MatrixXd controlPoints) : points_(std::move(controlPoints))
+{
+    if (points_.cols() == 0 || points_.rows() == 0)
+        throw std::invalid_argument("BezierCurve: needs at least one control point of dimension >= 1");
+}
+
+BezierCurve::BezierCurve(const std::vector<Eigen::VectorXd> &controlPoints)
+{
+    if (controlPoints.empty() || controlPoints.front().size() == 0)
+        throw std::invalid_argument("BezierCurve: needs at least one control point of dimension >= 1");
+    const Eigen::Index d = controlPoints.front().size();
+    points_.resize(d, static_cast<Eigen::Index>(controlPoints.size()));
+    for (std::size_t i = 0; i < controlPoints.size(); ++i)
+    {
+        if (controlPoints[i].size() != d)
+            throw std::invalid_argument("BezierCurve: control point " + std::to_string(i) + " has dimension " +
+                                        std::to_string(controlPoints[i].size()) + ", expected " +
+                                        std::to_string(d));
+        points_.col(static_cast<Eigen::Index>(i)) = controlPoints[i];
+    }
+}
+
+BezierCurve BezierCurve::line(const Eigen::VectorXd &a, const Eigen::VectorXd &b)
+{
+    Eigen::MatrixXd points(a.size(), 2);
+    points.col(0) = a;
+    points.col(1) = b;
+    return BezierCurve(std::move(points));
+}
+
+void BezierCurve::setControlPoint(std::size_t i, const Eigen::VectorXd &p)
+{
+    if (i >= controlPointCount() || p.size() != points_.rows())
+        throw std::invalid_argument("BezierCurve::setControlPoint: index or dimension out of range");
+    points_.col(static_cast<Eigen::Index>(i)) = p;
+}
+
+std::vector<Eigen::VectorXd> BezierCurve::controlPointList() const
+{
+    std::vector<Eigen::VectorXd> list;
+    list.reserve(controlPointCount());
+    for (Eigen::Index i = 0; i < points_.cols(); ++i)
+        list.emplace_back(points_.col(i));
+    return list;
+}
+
+Eigen::VectorXd BezierCurve::evaluate(double lambda) const
+{
+    Eigen::VectorXd out(points_.rows());
+    evaluate(lambda, out);
+    return out;
+}
+
+void BezierCurve::evaluate(double lambda, Eigen::Ref<Eigen::VectorXd> out) const
+{
+    deCasteljau(points_, lambda, out);
+}
+
+Eigen::VectorXd BezierCurve::evaluateBernstein(double lambda) const
+{
+    const unsigned int n = degree();
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(points_.rows());
+    for (unsigned int i = 0; i <= n; ++i)
+        sum += bernstein(i, n, lambda) * points_.col(i);
+    return sum;
+}
+
+BezierCurve BezierCurve::hodograph(unsigned int order) const
+{
+    const unsigned int n = degree();
+    if (order == 0)
+        return *this;
+    if (order > n)
+        return BezierCurve(Eigen::MatrixXd(Eigen::MatrixXd::Zero(points_.rows(), 1)));
+    Eigen::MatrixXd diff = points_;
+    double factor = 1.0;
+    for (unsigned int k = 0; k < order; ++k)
+    {
+        const Eigen::Index count = diff.cols() - 1;
+        // Δ P_i = P_(i+1) − P_i; each level also brings the factor (n − k) of d/dλ.
+        diff = (diff.rightCols(count) - diff.leftCols(count)).eval();
+        factor *= static_cast<double>(n - k);
+    }
+    return BezierCurve(Eigen::MatrixXd(diff * factor));
+}
+
+Eigen::VectorXd BezierCurve::derivative(double lambda, unsigned int order) const
+{
+    if (order == 0)
+        return evaluate(lambda);
+    return hodograph(order).evaluate(lambda);
+}
+
+std::pair<BezierCurve, BezierCurve> BezierCurve::split(double lambda) const
+{
+    const Eigen::Index count = points_.cols();
+    Eigen::MatrixXd work = points_;
+    Eigen::MatrixXd left(points_.rows(), count);
+    Eigen::MatrixXd right(points_.rows(), count);
+    left.col(0) = work.col(0);
+    right.col(count - 1) = work.col(count - 1);
+    const double mu = 1.0 - lambda;
+    for (Eigen::Index level = 1; level < count; ++level)
+    {
+        for (Eigen::Index i = 0; i < count - level; ++i)
+            work.col(i) = mu * work.col(i) + lambda * work.col(i + 1);
+        // The first and last points of each de Casteljau level are the halves' control points.
+        left.col(level) = work.col(0);
+        right.col(count - 1 - level) = work.col(count - 1 - level);
+    }
+    return {BezierCurve(std::move(left)), BezierCurve(std::move(right))};
+}
+
+BezierCurve BezierCurve::subCurve(double from, double to) const
+{
+    from = clamp01(from);
+    to = clamp01(to);
+    if (to < from)
+        std::swap(from, to);
+    if (to <= 0.0)
+        return BezierCurve(Eigen::MatrixXd(points_.col(0).replicate(1, points_.cols())));
+    BezierCurve head = split(to).first;  // [0, to]
+    if (from <= 0.0)
+        return head;
+    return head.split(from / to).second;  // [from, to]
+}
+
+BezierCurve BezierCurve::elevated(unsigned int times) const
+{
+    Eigen::MatrixXd p = points_;
+    for (unsigned int t = 0; t < times; ++t)
+    {
+        const Eigen::Index n = p.cols() - 1;
+        Eigen::MatrixXd q(p.rows(), n + 2);
+        q.col(0) = p.col(0);
+        q.col(n + 1) = p.col(n);
+        for (Eigen::Index i = 1; i <= n; ++i)
+        {
+            const double a = static_cast<double>(i) / static_cast<double>(n + 1);
+            q.col(i) = a * p.col(i - 1) + (1.0 - a) * p.col(i);
+        }
+        p = std::move(q);
+    }
+    return BezierCurve(std::move(p));
+}
+
+double BezierCurve::controlPolygonLength() const
+{
+    double length = 0.0;
+    for (Eigen::Index i = 1; i < points_.cols(); ++i)
+        length += (points_.col(i) - points_.col(i - 1)).norm();
+    return length;
+}
+
+double BezierCurve::arcLength(double from, double to) const
+{
+    if (degree() == 0)
+        return 0.0;
+    const BezierCurve h = hodograph(1);
+    Eigen::VectorXd buffer(points_.rows());
+    return lengthOf(h, clamp01(from), clamp01(to), buffer);
+}
+
+double BezierCurve::curvature(double lambda) const
+{
+    const Eigen::VectorXd d1 = derivative(lambda, 1);
+    const Eigen::VectorXd d2 = derivative(lambda, 2);
+    const double s2 = d1.squaredNorm();
+    const double cross2 = std::max(0.0, s2 * d2.squaredNorm() - std::pow(d1.dot(d2), 2));
+    if (s2 <= std::numeric_limits<double>::min())
+        return d2.squaredNorm() <= std::numeric_limits<double>::min() ? 0.0
+                                                                       : std::numeric_limits<double>::infinity();
+    return std::sqrt(cross2) / (s2 * std::sqrt(s2));
+}
+
+double BezierCurve::parameterAtArcLength(double s) const
+{
+    if (degree() == 0 || s <= 0.0)
+        return 0.0;
+    const BezierCurve h = hodograph(1);
+    Eigen::VectorXd buffer(points_.rows());
+    const double total = lengthOf(h, 0.0, 1.0, buffer);
+    if (s >= total)
+        return 1.0;
+    return invertLength(h, 0.0, 1.0, s, buffer);
+}
+
+std::vector<double> BezierCurve::uniformParameters(std::size_t count)
+{
+    count = std::max<std::size_t>(count, 2);
+    std::vector<double> parameters(count);
+    for (std::size_t k = 0; k < count; ++k)
+        parameters[k] = static_cast<double>(k) / static_cast<double>(count - 1);
+    parameters.back() = 1.0;
+    return parameters;
+}
+
+std::vector<double> BezierCurve::arcLengthParameters(std::size_t count) const
+{
+    count = std::max<std::size_t>(count, 2);
+    if (degree() == 0)
+        return uniformParameters(count);
+    const BezierCurve h = hodograph(1);
+    Eigen::VectorXd buffer(points_.rows());
+    // A cumulative table over a uniform λ grid brackets each target; Newton then only works on one cell.
+    const std::size_t cells = std::max<std::size_t>(32, 4 * count);
+    std::vector<double> cumulative(cells + 1, 0.0);
+    for (std::size_t i = 0; i < cells; ++i)
+        cumulative[i + 1] = cumulative[i] + lengthOf(h, static_cast<double>(i) / static_cast<double>(cells),
+                                                     static_cast<double>(i + 1) / static_cast<double>(cells),
+                                                     buffer);
+    const double total = cumulative.back();
+    std::vector<double> parameters(count);
+    parameters.front() = 0.0;
+    parameters.back() = 1.0;
+    if (total <= 0.0)
+        return uniformParameters(count);
+    std::size_t cell = 0;
+    for (std::size_t k = 1; k + 1 < count; ++k)
+    {
+        const double target = total * static_cast<double>(k) / static_cast<double>(count - 1);
+        while (cell + 1 < cells && cumulative[cell + 1] < target)
+            ++cell;
+        const double lo = static_cast<double>(cell) / static_cast<double>(cells);
+        const double hi = static_cast<double>(cell + 1) / static_cast<double>(cells);
+        parameters[k] = invertLength(h, lo, hi, target - cumulative[cell], buffer);
+    }
+    return parameters;
+}
+
+std::vector<double> BezierCurve::chordParameters(double maxChord, double from, double to) const
+{
+    from = clamp01(from);
+    to = clamp01(to);
+    std::vector<double> parameters{from};
+    if (to <= from)
+        return parameters;
+    if (degree() == 0 || !(maxChord > 0.0))
+    {
+        parameters.push_back(to);
+        return parameters;
+    }
+    const BezierCurve h = hodograph(1);
+    const Eigen::Index d = points_.rows();
+    Eigen::VectorXd p0(d), pm(d), pn(d), velocity(d);
+    evaluate(from, p0);
+    // A cap on the step keeps the three-point length test meaningful on curves that turn sharply.
+    const double maxStep = (to - from) / std::max(2.0, static_cast<double>(degree()));
+    double lambda = from;
+    double step = maxStep;
+    while (lambda < to)
+    {
+        h.evaluate(lambda, velocity);
+        const double speed = velocity.norm();
+        step = std::min(maxStep, speed > 0.0 ? 0.9 * maxChord / speed : std::max(step, 1e-6));
+        step = std::min(step, to - lambda);
+        double next = lambda + step;
+        for (int attempt = 0; attempt < 60; ++attempt)
+        {
+            next = lambda + step;
+            if (to - next < 1e-12 * (to - from))
+                next = to;
+            evaluate(0.5 * (lambda + next), pm);
+            evaluate(next, pn);
+            const double length = (pm - p0).norm() + (pn - pm).norm();
+            if (length <= maxChord)
+                break;
+            step *= std::max(0.25, 0.9 * maxChord / length);
+        }
+        parameters.push_back(next);
+        p0 = pn;
+        lambda = next;
+    }
+    parameters.back() = to;
+    return parameters;
+}
+
+std::vector<Eigen::VectorXd> BezierCurve::points(const std::vector<double> &parameters) const
+{
+    std::vector<Eigen::VectorXd> result;
+    result.reserve(parameters.size());
+    for (double lambda : parameters)
+        result.push_back(evaluate(lambda));
+    return result;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// PiecewiseBezier
+
+PiecewiseBezier::PiecewiseBezier(std::vector<BezierCurve> segments, std::vector<double> spans)
+  : segments_(std::move(segments))
+{
+    if (segments_.empty())
+        return;
+    if (spans.empty())
+        spans.assign(segments_.size(), 1.0);
+    if (spans.size() != segments_.size())
+        throw std::invalid_argument("PiecewiseBezier: one span per segment required");
+    breaks_.assign(1, 0.0);
+    for (std::size_t i = 0; i < segments_.size(); ++i)
+    {
+        if (!(spans[i] > 0.0))
+            throw std::invalid_argument("PiecewiseBezier: segment spans must be positive");
+        if (segments_[i].empty() || segments_[i].dimension() != segments_.front().dimension())
+            throw std::invalid_argument("PiecewiseBezier: segments must share one dimension");
+        if (i > 0)
+        {
+            const Eigen::VectorXd end = segments_[i - 1].controlPoint(segments_[i - 1].controlPointCount() - 1);
+            const Eigen::VectorXd start = segments_[i].controlPoint(0);
+            if ((end - start).norm() > 1e-9 * (1.0 + end.norm()))
+                throw std::invalid_argument("PiecewiseBezier: segment " + std::to_string(i) +
+                                            " does not start where segment " + std::to_string(i - 1) + " ends");
+        }
+        breaks_.push_back(breaks_.back() + spans[i]);
+    }
+}
+
+PiecewiseBezier PiecewiseBezier::interpolateCubic(const std::vector<Eigen::VectorXd> &waypoints)
+{
+    std::vector<Eigen::VectorXd> w;
+    for (const auto &p : waypoints)
+        if (w.empty() || (p - w.back()).norm() > 0.0)
+            w.push_back(p);
+    if (w.size() < 2)
+        throw std::invalid_argument("PiecewiseBezier::interpolateCubic: needs two distinct waypoints");
+    const std::size_t m = w.size() - 1;  // number of segments
+    const Eigen::Index d = w.front().size();
+    std::vector<double> h(m);
+    for (std::size_t i = 0; i < m; ++i)
+        h[i] = (w[i + 1] - w[i]).norm();
+
+    // Natural spline: second derivatives M_0 = M_m = 0 and, for the interior knots,
+    // h_(i−1) M_(i−1) + 2 (h_(i−1) + h_i) M_i + h_i M_(i+1) = 6 (slope_i − slope_(i−1)); solved by Thomas' algorithm.
+    std::vector<Eigen::VectorXd> M(m + 1, Eigen::VectorXd::Zero(d));
+    if (m >= 2)
+    {
+        const std::size_t unknowns = m - 1;
+        std::vector<double> diag(unknowns), upper(unknowns), lower(unknowns);
+        std::vector<Eigen::VectorXd> rhs(unknowns);
+        for (std::size_t k = 0; k < unknowns; ++k)
+        {
+            const std::size_t i = k + 1;
+            lower[k] = h[i - 1];
+            diag[k] = 2.0 * (h[i - 1] + h[i]);
+            upper[k] = h[i];
+            rhs[k] = 6.0 * ((w[i + 1] - w[i]) / h[i] - (w[i] - w[i - 1]) / h[i - 1]);
+        }
+        for (std::size_t k = 1; k < unknowns; ++k)
+        {
+            const double factor = lower[k] / diag[k - 1];
+            diag[k] -= factor * upper[k - 1];
+            rhs[k] -= factor * rhs[k - 1];
+        }
+        M[unknowns] = rhs[unknowns - 1] / diag[unknowns - 1];
+        for (std::size_t k = unknowns - 1; k-- > 0;)
+            M[k + 1] = (rhs[k] - upper[k] * M[k + 2]) / diag[k];
+    }
+
+    std::vector<BezierCurve> segments;
+    segments.reserve(m);
+    for (std::size_t i = 0; i < m; ++i)
+    {
+        const Eigen::VectorXd slope = (w[i + 1] - w[i]) / h[i];
+        const Eigen::VectorXd startTangent = slope - h[i] * (2.0 * M[i] + M[i + 1]) / 6.0;
+        const Eigen::VectorXd endTangent = slope + h[i] * (M[i] + 2.0 * M[i + 1]) / 6.0;
+        Eigen::MatrixXd cp(d, 4);
+        // Hermite data (end points, end tangents over a span h) → cubic Bézier points.
+        cp.col(0) = w[i];
+        cp.col(1) = w[i] + h[i] * startTangent / 3.0;
+        cp.col(2) = w[i + 1] - h[i] * endTangent / 3.0;
+        cp.col(3) = w[i + 1];
+        segments.emplace_back(std::move(cp));
+    }
+    return PiecewiseBezier(std::move(segments), std::move(h));
+}
+
+std::pair<std::size_t, double> PiecewiseBezier::locate(double u) const
+{
+    if (segments_.empty())
+        return {0, 0.0};
+    if (u <= breaks_.front())
+        return {0, 0.0};
+    if (u >= breaks_.back())
+        return {segments_.size() - 1, 1.0};
+    const auto it = std::upper_bound(breaks_.begin(), breaks_.end(), u);
+    const auto i = static_cast<std::size_t>(std::distance(breaks_.begin(), it) - 1);
+    return {i, (u - breaks_[i]) / (breaks_[i + 1] - breaks_[i])};
+}
+
+Eigen::VectorXd PiecewiseBezier::evaluate(double u) const
+{
+    const auto [i, lambda] = locate(u);
+    return segments_.at(i).evaluate(lambda);
+}
+
+Eigen::VectorXd PiecewiseBezier::derivative(double u, unsigned int order) const
+{
+    const auto [i, lambda] = locate(u);
+    const double span = breaks_[i + 1] - breaks_[i];
+    return segments_.at(i).derivative(lambda, order) / std::pow(span, static_cast<double>(order));
+}
+
+double PiecewiseBezier::curvature(double u) const
+{
+    const auto [i, lambda] = locate(u);
+    return segments_.at(i).curvature(lambda);
+}
+
+double PiecewiseBezier::arcLength() const
+{
+    double length = 0.0;
+    for (const auto &s : segments_)
+        length += s.arcLength();
+    return length;
+}
+
+int PiecewiseBezier::continuityAt(std::size_t join, unsigned int maxOrder, double tolerance) const
+{
+    if (join + 1 >= segments_.size())
+        return -1;
+    const double hl = breaks_[join + 1] - breaks_[join];
+    const double hr = breaks_[join + 2] - breaks_[join + 1];
+    int order = -1;
+    for (unsigned int k = 0; k <= maxOrder; ++k)
+    {
+        const Eigen::VectorXd left = segments_[join].derivative(1.0, k) / std::pow(hl, static_cast<double>(k));
+        const Eigen::VectorXd right = segments_[join + 1].derivative(0.0, k) / std::pow(hr, static_cast<double>(k));
+        const double scale = std::max(1.0, std::max(left.norm(), right.norm()));
+        if ((left - right).norm() > tolerance * scale)
+            break;
+        order = static_cast<int>(k);
+    }
+    return order;
+}
+
+std::vector<Eigen::VectorXd> PiecewiseBezier::controlPointList() const
+{
+    std::vector<Eigen::VectorXd> list;
+    for (const auto &s : segments_)
+        for (std::size_t i = 0; i < s.controlPointCount(); ++i)
+            list.push_back(s.controlPoint(i));
+    return list;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// BSpline
+
+BSpline::BSpline(unsigned int degree, Eigen::MatrixXd controlPoints, std::vector<double> knots)
+  : degree_(degree), points_(std::move(controlPoints)), knots_(std::move(knots))
+{
+    const auto m = static_cast<std::size_t>(points_.cols());
+    if (degree_ == 0 || m < degree_ + 1)
+        throw std::invalid_argument("BSpline: needs degree >= 1 and at least degree+1 control points");
+    if (knots_.size() != m + degree_ + 1)
+        throw std::invalid_argument("BSpline: needs control points + degree + 1 knots");
+    if (!std::is_sorted(knots_.begin(), knots_.end()))
+        throw std::invalid_argument("BSpline: knots must be non-decreasing");
+    for (unsigned int i = 0; i < degree_; ++i)
+        if (knots_[i] != knots_[degree_] || knots_[m + 1 + i] != knots_[m])
+            throw std::invalid_argument("BSpline: only clamped knot vectors (end multiplicity degree+1)");
+    if (!(knots_[m] > knots_[degree_]))
+        throw std::invalid_argument("BSpline: empty parameter range");
+}
+
+BSpline BSpline::clampedUniform(unsigned int degree, Eigen::MatrixXd controlPoints)
+{
+    const auto m = static_cast<std::size_t>(controlPoints.cols());
+    if (degree == 0 || m < degree + 1)
+        throw std::invalid_argument("BSpline::clampedUniform: needs at least degree+1 control points");
+    std::vector<double> knots(m + degree + 1);
+    const double last = static_cast<double>(m - degree);
+    for (std::size_t i = 0; i < knots.size(); ++i)
+    {
+        const double value = static_cast<double>(i) - static_cast<double>(degree);
+        knots[i] = std::min(last, std::max(0.0, value));
+    }
+    return BSpline(degree, std::move(controlPoints), std::move(knots));
+}
+
+Eigen::VectorXd BSpline::evaluate(double u) const
+{
+    const auto m = static_cast<std::size_t>(points_.cols());
+    const std::size_t p = degree_;
+    u = std::min(parameterEnd(), std::max(parameterBegin(), u));
+    // Span k with knots[k] <= u < knots[k+1], restricted to [p, m−1] so u = end uses the last span.
+    std::size_t k = p;
+    while (k + 1 < m && knots_[k + 1] <= u)
+        ++k;
+    std::vector<Eigen::VectorXd> d(p + 1);
+    for (std::size_t j = 0; j <= p; ++j)
+        d[j] = points_.col(static_cast<Eigen::Index>(j + k - p));
+    for (std::size_t r = 1; r <= p; ++r)
+        for (std::size_t j = p; j >= r; --j)
+        {
+            const double denom = knots_[j + 1 + k - r] - knots_[j + k - p];
+            const double alpha = denom > 0.0 ? (u - knots_[j + k - p]) / denom : 0.0;
+            d[j] = (1.0 - alpha) * d[j - 1] + alpha * d[j];
+        }
+    return d[p];
+}
+
+PiecewiseBezier BSpline::toPiecewiseBezier() const
+{
+    const std::size_t p = degree_;
+    std::vector<Eigen::VectorXd> cp;
+    for (Eigen::Index i = 0; i < points_.cols(); ++i)
+        cp.emplace_back(points_.col(i));
+    std::vector<double> t = knots_;
+
+    // Boehm: inserting u into span k replaces P_(k−p+1..k−1) by convex combinations and adds one point.
+    auto insert = [&](double u) {
+        std::size_t k = p;
+        while (k + 1 < cp.size() && t[k + 1] <= u)
+            ++k;
+        std::vector<Eigen::VectorXd> q;
+        q.reserve(cp.size() + 1);
+        for (std::size_t i = 0; i <= k - p; ++i)
+            q.push_back(cp[i]);
+        for (std::size_t i = k - p + 1; i <= k; ++i)
+        {
+            const double a = (u - t[i]) / (t[i + p] - t[i]);
+            q.push_back((1.0 - a) * cp[i - 1] + a * cp[i]);
+        }
+        for (std::size_t i = k; i < cp.size(); ++i)
+            q.push_back(cp[i]);
+        cp = std::move(q);
+        t.insert(t.begin() + static_cast<std::ptrdiff_t>(k + 1), u);
+    };
+
+    const double begin = parameterBegin();
+    const double end = parameterEnd();
+    std::vector<double> interior;
+    for (double u : knots_)
+        if (u > begin && u < end && (interior.empty() || interior.back() != u))
+            interior.push_back(u);
+    for (double u : interior)
+    {
+        const auto multiplicity = static_cast<std::size_t>(std::count(t.begin(), t.end(), u));
+        for (std::size_t r = multiplicity; r < p; ++r)
+            insert(u);
+    }
+
+    // Every interior knot now has multiplicity p: span j's Bézier points are cp[j p … j p + p].
+    std::vector<double> values{begin};
+    values.insert(values.end(), interior.begin(), interior.end());
+    values.push_back(end);
+    std::vector<BezierCurve> segments;
+    std::vector<double> spans;
+    const Eigen::Index d = points_.rows();
+    for (std::size_t j = 0; j + 1 < values.size(); ++j)
+    {
+        Eigen::MatrixXd bp(d, static_cast<Eigen::Index>(p + 1));
+        for (std::size_t i = 0; i <= p; ++i)
+            bp.col(static_cast<Eigen::Index>(i)) = cp[j * p + i];
+        segments.emplace_back(std::move(bp));
+        spans.push_back(values[j + 1] - values[j]);
+    }
+    return PiecewiseBezier(std::move(segments), std::move(spans));
+}
+
+}  // namespace pathlab::planners
