@@ -665,8 +665,6 @@ ObstacleGeometry readGeometry(const Context &ctx, const std::string &kind, const
     w.thickness = readScalarNumber(ctx, map.require("thickness"), Quantity::Length, Sign::Positive);
     if (auto height = map.get("height"))
         w.height = readScalarNumber(ctx, *height, Quantity::Length, Sign::Positive);
-    else if (!ctx.planar())
-        ctx.fail(f, "missing required key 'height' (only walls in planar scenes may omit it)");
     return w;
 }
 
@@ -1344,6 +1342,13 @@ private:
     int column_ = 1;
 };
 
+double roundTo12Digits(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.12g", v);
+    return parseDouble(buf).value_or(v);
+}
+
 Eigen::Isometry3d readMoveItPose(MoveItReader &in, const std::string &field)
 {
     Eigen::Vector3d t;
@@ -1567,8 +1572,10 @@ Scene importMoveItScene(const std::filesystem::path &file)
 
             const Eigen::Isometry3d shapePose = readMoveItPose(in, shapeField + ".pose");
             const Eigen::Isometry3d world = objectPose * shapePose;
-            o.position = world.translation();
-            o.rpy = rotationToRpy(world.linear());
+            // MoveIt writes 6 significant digits; 12 keep everything it wrote and drop the rounding noise of
+            // composing poses (0.05000000000000002 → 0.05), so saved scenes read well.
+            o.position = world.translation().unaryExpr(&roundTo12Digits);
+            o.rpy = rotationToRpy(world.linear()).unaryExpr(&roundTo12Digits);
             std::array<double, 4> rgba{};
             for (std::size_t k = 0; k < 4; ++k)
                 rgba[k] = std::clamp(in.number(shapeField + ".color", "colour r g b a"), 0.0, 1.0);

@@ -120,15 +120,16 @@ struct CylinderShape
 
 /// A straight wall from @ref from to @ref to in the obstacle frame's x-y plane (m).
 ///
-/// The segment thickened by @ref thickness with square caps (it reaches thickness/2 past each end). In a planar
-/// scene (@ref height 0) that is a 2-D rectangle; in 3-D a box standing on the obstacle frame's z = 0 plane,
-/// @ref height tall. See wallBox() in SceneIO.h.
+/// The segment thickened by @ref thickness with square caps (it reaches thickness/2 past each end). With a
+/// @ref height it is a box standing on the obstacle frame's z = 0 plane, that tall. Without one (0, the
+/// planar case) it is the 2-D rectangle, extruded 1 m above and below the plane when checked in 3-D. See
+/// wallBox() in SceneIO.h.
 struct WallShape
 {
     Eigen::Vector2d from = Eigen::Vector2d::Zero();
     Eigen::Vector2d to = Eigen::Vector2d::Zero();
     double thickness = 0.0;
-    double height = 0.0;  ///< 0: planar wall (allowed only in planar scenes)
+    double height = 0.0;  ///< m; 0: a planar wall (no height written)
     bool operator==(const WallShape &) const = default;
 };
 

@@ -88,15 +88,15 @@ Eigen::Isometry3d obstaclePose(const SceneObstacle &obstacle);
 
 /// A wall as a box: its size and its pose in the obstacle frame. The box runs along from → to with square
 /// caps (length |to - from| + thickness: every point within thickness/2 of the segment, measured along and
-/// across it), is `thickness` wide, and stands on z = 0 for `height` (3-D walls). A planar wall (height 0) is
-/// extruded @p planarHeight, centred on z = 0, so a point robot in the plane meets it exactly on the 2-D
-/// rectangle.
+/// across it), is `thickness` wide, and stands on z = 0 for `height`. A planar wall (height 0) is extruded
+/// @p planarHeight, centred on z = 0, so a point robot in the plane meets it exactly on the 2-D rectangle and
+/// an arm meets it as a tall prism.
 struct WallBox
 {
     Eigen::Vector3d size = Eigen::Vector3d::Zero();
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
 };
-WallBox wallBox(const WallShape &wall, double planarHeight = 1.0);
+WallBox wallBox(const WallShape &wall, double planarHeight = 2.0);
 
 /// The scene's obstacles as collision-checker obstacles (walls become boxes via wallBox()), in order.
 std::vector<Obstacle> collisionObstacles(const Scene &scene);
