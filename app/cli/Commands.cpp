@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Error.h"
@@ -121,6 +122,8 @@ int runDemo(const DemoOptions &options)
     std::printf("%-20s %-6s %-6s %-7s %10s %12s %s\n", "scene", "start", "goal", "solved", "time [s]", "length",
                 "note");
     int failures = 0;
+    // OMPL's seed is process-wide and takes effect only before the first sample: set it once, up front.
+    ompl::RNG::setSeed(options.seed);
     for (const std::string &file : options.scenes)
     {
         try
@@ -135,7 +138,6 @@ int runDemo(const DemoOptions &options)
                 core::PlanRequest request;
                 request.planner = options.planner;
                 request.timeLimit = options.time;
-                request.seed = options.seed;
                 core::PlanResult r = core::plan(problem, request);
                 solved = r.solved && r.recheckValid;
                 time = r.planningTime;

@@ -8,6 +8,8 @@ obstacles:
   - {name: obstacle1, box: {size: [40, 40, 40]}, position: [180, 230, 330]}
   - {name: obstacle2, box: {size: [40, 40, 40]}, position: [330, 280, 230]}
   - {name: obstacle3, box: {size: [40, 40, 40]}, position: [330, 330, 430]}
-start: {tool: {position: [180, 80, 130], pitch: -90}}
+# P0 is only 197 mm from the base axis: with the gripper straight down the elbow would need -146 deg
+# (limit -130), so the start gives the position only and the IK picks the pitch nearest -90 deg that fits.
+start: {tool: {position: [180, 80, 130]}}
 goal: {tool: {position: [180, 380, 430], pitch: -90}}
 bezier: {control_points: [[180, 80, 130], [180, 230, 330], [330, 280, 230], [330, 330, 430], [180, 380, 430]]}

@@ -1,0 +1,379 @@
+#include "pathlab/core/Problem.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "pathlab/core/Error.h"
+#include "pathlab/core/Kinematics.h"
+#include "pathlab/core/SceneIO.h"
+#include "pathlab/core/ToolKinematics5250.h"
+
+namespace pathlab::core {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+double angleOut(const Scene &scene, double radians)
+{
+    return scene.units.angle == AngleUnit::Degree ? radians * 180.0 / M_PI : radians;
+}
+
+std::string angleUnit(const Scene &scene)
+{
+    return scene.units.angle == AngleUnit::Degree ? "deg" : "rad";
+}
+
+std::string number(double x)
+{
+    std::ostringstream out;
+    out.precision(6);
+    out << x;
+    return out.str();
+}
+
+// Identity kinematics: a point robot's state is its tool point.
+class PointToolKinematics : public planners::ToolKinematics
+{
+public:
+    explicit PointToolKinematics(unsigned int dimension) : dimension_(dimension) {}
+    unsigned int workspaceDimension() const override { return dimension_; }
+    Eigen::Vector3d forward(const ob::State *state) const override
+    {
+        const double *v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+        return {v[0], v[1], dimension_ == 3 ? v[2] : 0.0};
+    }
+    bool inverse(const Eigen::Vector3d &point, const ob::State *, ob::State *result) const override
+    {
+        double *v = result->as<ob::RealVectorStateSpace::StateType>()->values;
+        for (unsigned int i = 0; i < dimension_; ++i)
+            v[i] = point[i];
+        return true;
+    }
+
+private:
+    unsigned int dimension_;
+};
+
+// Tool-point kinematics of a URDF arm that is not 5250-shaped: damped least squares from the seed.
+class NumericalToolKinematics : public planners::ToolKinematics
+{
+public:
+    explicit NumericalToolKinematics(std::shared_ptr<const RobotModel> robot) : ik_(robot), robot_(std::move(robot)) {}
+    unsigned int workspaceDimension() const override { return 3; }
+    Eigen::Vector3d forward(const ob::State *state) const override
+    {
+        return robot_->toolPose(state->as<ob::RealVectorStateSpace::StateType>()->values).translation();
+    }
+    bool inverse(const Eigen::Vector3d &point, const ob::State *seed, ob::State *result) const override
+    {
+        const std::size_t n = robot_->dof();
+        Eigen::VectorXd start = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+        if (seed)
+            start = Eigen::Map<const Eigen::VectorXd>(seed->as<ob::RealVectorStateSpace::StateType>()->values,
+                                                      static_cast<Eigen::Index>(n));
+        NumericalIkResult r = ik_.solvePosition(point, start);
+        if (!r.converged)
+            return false;
+        double *out = result->as<ob::RealVectorStateSpace::StateType>()->values;
+        for (std::size_t i = 0; i < n; ++i)
+            out[i] = r.q[static_cast<Eigen::Index>(i)];
+        return true;
+    }
+
+private:
+    NumericalIk ik_;
+    std::shared_ptr<const RobotModel> robot_;
+};
+
+bool is5250Shaped(const RobotModel &robot)
+{
+    try
+    {
+        LabVolt5250Kinematics kinematics(robot);
+        return true;
+    }
+    catch (const Error &)
+    {
+        return false;
+    }
+}
+
+planners::ToolKinematicsPtr makeToolKinematics(const std::shared_ptr<const RobotModel> &robot)
+{
+    if (is5250Shaped(*robot))
+        return std::make_shared<LabVolt5250ToolKinematics>(robot);
+    return std::make_shared<NumericalToolKinematics>(robot);
+}
+
+// Every configuration reaching a tool target, best first; empty with the reason in *why when none.
+std::vector<std::vector<double>> toolTargetConfigurations(const std::shared_ptr<const RobotModel> &robot,
+                                                          const ToolTarget &target, std::string *why)
+{
+    std::vector<std::vector<double>> out;
+    if (!is5250Shaped(*robot))
+    {
+        // Other arms: position only, by damped least squares from the zero pose.
+        if (target.pitch || target.roll)
+        {
+            *why = "tool pitch and roll targets need the closed-form kinematics of a 5250-shaped arm; robot '" +
+                   robot->name() + "' is not one (give the position only, or joints)";
+            return out;
+        }
+        NumericalIk ik(robot);
+        NumericalIkResult r = ik.solvePosition(target.position, Eigen::VectorXd::Zero(robot->dof()));
+        if (!r.converged)
+            *why = "out of reach: numerical IK stopped " + number(r.positionError * 1000.0) + " mm from the target";
+        else
+            out.emplace_back(r.q.data(), r.q.data() + r.q.size());
+        return out;
+    }
+    LabVolt5250Kinematics kinematics(*robot);
+    LabVolt5250Kinematics::Result result;
+    if (target.pitch)
+    {
+        LabVolt5250Kinematics::Target t;
+        t.position = target.position;
+        t.pitch = *target.pitch;
+        t.roll = target.roll.value_or(0.0);
+        result = kinematics.solve(t);
+    }
+    else
+    {
+        LabVolt5250Kinematics::PositionOptions options;
+        options.roll = target.roll.value_or(0.0);
+        result = kinematics.solvePosition(target.position, options);
+    }
+    if (!result.ok())
+    {
+        *why = std::string(ikFailureName(result.failure)) + ": " + result.message;
+        return out;
+    }
+    for (const auto &solution : result)
+    {
+        std::vector<double> q(robot->dof(), 0.0);
+        kinematics.toModel(solution.q, q.data());
+        out.push_back(std::move(q));
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string pointRobotUrdf(int dimension, const Eigen::Vector3d &min, const Eigen::Vector3d &max, double radius)
+{
+    // A true point is a sphere too small to matter at any scene scale (FCL needs a positive radius).
+    const double r = radius > 0.0 ? radius : 1e-9;
+    const char *axes[3] = {"1 0 0", "0 1 0", "0 0 1"};
+    const char *names[3] = {"x", "y", "z"};
+    std::ostringstream urdf;
+    urdf.precision(17);
+    urdf << "<?xml version=\"1.0\"?>\n<robot name=\"point" << dimension << "d\">\n  <link name=\"world\"/>\n";
+    std::string parent = "world";
+    for (int i = 0; i < dimension; ++i)
+    {
+        std::string child = i + 1 == dimension ? "point" : std::string("slide_") + names[i];
+        urdf << "  <link name=\"" << child << "\">";
+        if (i + 1 == dimension)
+            urdf << "\n    <collision><geometry><sphere radius=\"" << r << "\"/></geometry></collision>\n"
+                 << "    <visual><geometry><sphere radius=\"" << r << "\"/></geometry></visual>\n  ";
+        urdf << "</link>\n";
+        urdf << "  <joint name=\"" << names[i] << "\" type=\"prismatic\">\n"
+             << "    <parent link=\"" << parent << "\"/><child link=\"" << child << "\"/>\n"
+             << "    <axis xyz=\"" << axes[i] << "\"/>\n"
+             << "    <limit lower=\"" << min[i] << "\" upper=\"" << max[i] << "\" velocity=\"1\" effort=\"1\"/>\n"
+             << "  </joint>\n";
+        parent = child;
+    }
+    urdf << "</robot>\n";
+    return urdf.str();
+}
+
+PlanningProblem PlanningProblem::load(const std::filesystem::path &sceneFile)
+{
+    return fromScene(loadScene(sceneFile));
+}
+
+PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
+{
+    PlanningProblem p;
+    auto scene = std::make_shared<Scene>(sceneIn);
+    p.scene_ = scene;
+
+    // Robot.
+    if (const PointRobot *point = scene->pointRobot())
+    {
+        if (!scene->bounds)
+            throw Error(sceneLocation(*scene, scene->robot.mark, "bounds", "a point robot needs bounds"));
+        p.pointRobot_ = true;
+        p.workspaceDimension_ = static_cast<unsigned int>(point->dimension);
+        p.robot_ = std::make_shared<RobotModel>(RobotModel::loadUrdfString(
+            pointRobotUrdf(point->dimension, scene->bounds->min, scene->bounds->max, point->radius), "point",
+            scene->sourceName + " (point robot)"));
+        p.toolKinematics_ = std::make_shared<PointToolKinematics>(p.workspaceDimension_);
+    }
+    else
+    {
+        const UrdfRobot &urdf = *scene->urdfRobot();
+        try
+        {
+            p.robot_ = std::make_shared<RobotModel>(RobotModel::loadUrdfFile(urdf.urdfPath, urdf.toolLink));
+        }
+        catch (const Error &e)
+        {
+            throw Error(sceneLocation(*scene, scene->robot.mark, "robot.urdf", e.what()));
+        }
+        p.toolKinematics_ = makeToolKinematics(p.robot_);
+    }
+
+    // Collision.
+    CollisionSettings collisionSettings;
+    collisionSettings.padding = scene->planning.padding.value_or(0.0);
+    // A point robot has one link: nothing to check against itself.
+    collisionSettings.selfCollision = !p.pointRobot_;
+    p.collision_ = std::make_shared<CollisionChecker>(p.robot_, collisionObstacles(*scene), collisionSettings);
+
+    // OMPL space and validity.
+    auto space = makeJointStateSpace(*p.robot_);
+    p.si_ = std::make_shared<ob::SpaceInformation>(space);
+    p.validity_ = std::make_shared<FclStateValidityChecker>(p.si_, p.collision_);
+    p.si_->setStateValidityChecker(p.validity_);
+    if (scene->planning.motionResolution)
+        p.motionFraction_ = *scene->planning.motionResolution;
+    else if (p.pointRobot_)
+        p.motionFraction_ = kDefaultPointMotionFraction;
+    else
+        p.motionFraction_ = kDefaultArmMotionStep / space->getMaximumExtent();
+    p.si_->setStateValidityCheckingResolution(p.motionFraction_);
+    p.si_->setup();
+
+    // Endpoints.
+    auto resolve = [&](const std::optional<SceneTarget> &target, const char *field, std::vector<double> &q,
+                       EndpointStatus &status) {
+        if (!target)
+            throw Error(sceneLocation(*scene, {}, field, "missing: the scene needs a " + std::string(field)));
+        const auto &joints = p.robot_->joints();
+        std::vector<std::vector<double>> candidates;
+        if (const auto *jt = std::get_if<JointTarget>(&target->value))
+        {
+            if (p.pointRobot_)
+                throw Error(sceneLocation(*scene, target->mark, field,
+                                          "a point robot's " + std::string(field) + " is a position, not joints"));
+            if (jt->joints.size() != joints.size())
+                throw Error(sceneLocation(*scene, target->mark, std::string(field) + ".joints",
+                                          "expected " + std::to_string(joints.size()) + " joint values for robot '" +
+                                              p.robot_->name() + "', got " + std::to_string(jt->joints.size())));
+            for (std::size_t i = 0; i < joints.size(); ++i)
+            {
+                const JointInfo &j = joints[i];
+                const double v = jt->joints[i];
+                if (!j.continuous && (v < j.lower - 1e-9 || v > j.upper + 1e-9))
+                    throw Error(sceneLocation(
+                        *scene, target->mark, std::string(field) + ".joints[" + std::to_string(i) + "]",
+                        number(angleOut(*scene, v)) + " " + angleUnit(*scene) + " is outside joint '" + j.name +
+                            "' limits [" + number(angleOut(*scene, j.lower)) + ", " +
+                            number(angleOut(*scene, j.upper)) + "] " + angleUnit(*scene)));
+            }
+            candidates.push_back(jt->joints);
+        }
+        else if (const auto *pt = std::get_if<PointTarget>(&target->value))
+        {
+            if (!p.pointRobot_)
+                throw Error(sceneLocation(*scene, target->mark, field,
+                                          "an arm's " + std::string(field) + " needs joints or a tool target"));
+            std::vector<double> v(joints.size());
+            for (std::size_t i = 0; i < joints.size(); ++i)
+            {
+                v[i] = pt->position[static_cast<int>(i)];
+                if (v[i] < joints[i].lower - 1e-12 || v[i] > joints[i].upper + 1e-12)
+                    throw Error(sceneLocation(*scene, target->mark, std::string(field) + ".position",
+                                              "outside the scene bounds"));
+            }
+            candidates.push_back(v);
+        }
+        else
+        {
+            const auto &tt = std::get<ToolTarget>(target->value);
+            if (p.pointRobot_)
+                throw Error(sceneLocation(*scene, target->mark, field,
+                                          "a point robot's " + std::string(field) + " is a position"));
+            std::string why;
+            candidates = toolTargetConfigurations(p.robot_, tt, &why);
+            if (candidates.empty())
+                throw Error(sceneLocation(*scene, target->mark, std::string(field) + ".tool", why));
+        }
+        // The first collision-free candidate wins; if all collide, report the first.
+        for (const auto &c : candidates)
+        {
+            CollisionReport report = p.collision_->check(c.data(), CollisionQuery{true, true});
+            if (!report.collision)
+            {
+                q = c;
+                status = {true, {}, {}};
+                return;
+            }
+            if (q.empty())
+            {
+                q = c;
+                status.valid = false;
+                status.collision = report;
+                status.message = sceneLocation(*scene, target->mark, field, "in collision: " + report.describe());
+            }
+        }
+        if (candidates.size() > 1)
+            status.message += " (all " + std::to_string(candidates.size()) + " inverse-kinematics branches collide)";
+    };
+    resolve(scene->start, "start", p.start_, p.startStatus_);
+    resolve(scene->goal, "goal", p.goal_, p.goalStatus_);
+    return p;
+}
+
+og::SimpleSetupPtr PlanningProblem::makeSetup() const
+{
+    auto setup = std::make_shared<og::SimpleSetup>(si_);
+    ob::ScopedState<> start(si_->getStateSpace()), goal(si_->getStateSpace());
+    for (std::size_t i = 0; i < start_.size(); ++i)
+    {
+        start[i] = start_[i];
+        goal[i] = goal_[i];
+    }
+    setup->setStartAndGoalStates(start, goal);
+    return setup;
+}
+
+Eigen::Vector3d PlanningProblem::toolPoint(const double *q) const
+{
+    return robot_->toolPose(q).translation();
+}
+
+double PlanningProblem::motionStep() const
+{
+    return motionFraction_ * si_->getStateSpace()->getMaximumExtent();
+}
+
+std::string PlanningProblem::lengthUnitName() const
+{
+    switch (scene_->units.length)
+    {
+        case LengthUnit::Millimetre: return "mm";
+        case LengthUnit::Centimetre: return "cm";
+        case LengthUnit::Metre: break;
+    }
+    return "m";
+}
+
+double PlanningProblem::toSceneLength(double metres) const
+{
+    switch (scene_->units.length)
+    {
+        case LengthUnit::Millimetre: return metres * 1000.0;
+        case LengthUnit::Centimetre: return metres * 100.0;
+        case LengthUnit::Metre: break;
+    }
+    return metres;
+}
+
+}  // namespace pathlab::core
