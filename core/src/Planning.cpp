@@ -32,7 +32,16 @@ void applyPlannerParams(ob::Planner &planner, const std::vector<std::pair<std::s
             throw Error("planner '" + planner.getName() + "' has no parameter '" + name + "' (it has: " +
                         (names.empty() ? std::string("none") : known.str()) + ")");
         }
-        if (!set.setParam(name, value))
+        bool accepted = false;
+        try
+        {
+            accepted = set.setParam(name, value);
+        }
+        catch (const std::exception &)
+        {
+            accepted = false;  // OMPL's lexical casts throw on text that is not a number
+        }
+        if (!accepted)
             throw Error("planner '" + planner.getName() + "': parameter '" + name + "' rejected value '" + value +
                         "' (range " + set[name].getRangeSuggestion() + ")");
     }

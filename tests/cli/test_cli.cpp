@@ -19,15 +19,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run
+struct CliRun
 {
     int code = -1;
     std::string output;  // stdout and stderr together
 };
 
-Run pathlab(const std::string &args)
+CliRun pathlab(const std::string &args)
 {
-    Run run;
+    CliRun run;
     std::string command = std::string(PATHLAB_CLI) + " " + args + " 2>&1";
     FILE *pipe = popen(command.c_str(), "r");
     if (!pipe)
@@ -93,7 +93,7 @@ TEST_F(CliTest, CheckAcceptsEveryPaperScene)
     for (const char *name : {"bezier_case1", "bezier_case2", "bezier_case3", "astar_case1", "astar_case2",
                              "astar_case3", "astar_case1_arm", "astar_case2_arm", "astar_case3_arm"})
     {
-        Run run = pathlab("check " + paperScene(name));
+        CliRun run = pathlab("check " + paperScene(name));
         EXPECT_EQ(run.code, 0) << name << "\n" << run.output;
         EXPECT_NE(run.output.find("usable"), std::string::npos) << run.output;
         EXPECT_EQ(run.output.find("INVALID"), std::string::npos) << run.output;
@@ -103,7 +103,7 @@ TEST_F(CliTest, CheckAcceptsEveryPaperScene)
 TEST_F(CliTest, PlanWritesJsonWithToolPathInMillimetres)
 {
     std::string out = (dir_ / "result.json").string();
-    Run run = pathlab("plan " + paperScene("bezier_case1") + " --planner RRTConnect --time 5 --seed 1 --out " + out);
+    CliRun run = pathlab("plan " + paperScene("bezier_case1") + " --planner RRTConnect --time 5 --seed 1 --out " + out);
     ASSERT_EQ(run.code, 0) << run.output;
     std::ifstream in(out);
     std::stringstream text;
@@ -131,7 +131,7 @@ TEST_F(CliTest, PlanWritesJsonWithToolPathInMillimetres)
 TEST_F(CliTest, PlanPointRobotReportsSceneUnits)
 {
     std::string out = (dir_ / "point.json").string();
-    Run run = pathlab("plan " + paperScene("astar_case1") + " --planner RRTConnect --time 2 --seed 3 --out " + out);
+    CliRun run = pathlab("plan " + paperScene("astar_case1") + " --planner RRTConnect --time 2 --seed 3 --out " + out);
     ASSERT_EQ(run.code, 0) << run.output;
     std::ifstream in(out);
     std::stringstream text;
@@ -145,7 +145,7 @@ TEST_F(CliTest, PlanPointRobotReportsSceneUnits)
 
 TEST_F(CliTest, DemoPrintsATableAndSucceeds)
 {
-    Run run = pathlab("demo " + paperScene("bezier_case1") + " " + paperScene("astar_case2") + " --time 2");
+    CliRun run = pathlab("demo " + paperScene("bezier_case1") + " " + paperScene("astar_case2") + " --time 2");
     EXPECT_EQ(run.code, 0) << run.output;
     EXPECT_NE(run.output.find("bezier_case1"), std::string::npos);
     EXPECT_NE(run.output.find("astar_case2"), std::string::npos);
@@ -154,7 +154,7 @@ TEST_F(CliTest, DemoPrintsATableAndSucceeds)
 
 TEST_F(CliTest, PlannersListsOmplAndPathLabPlanners)
 {
-    Run run = pathlab("planners");
+    CliRun run = pathlab("planners");
     EXPECT_EQ(run.code, 0) << run.output;
     for (const char *name : {"RRTConnect  [ompl]", "RRTstar", "PRMstar", "BITstar", "KPIECE1", "FMT"})
         EXPECT_NE(run.output.find(name), std::string::npos) << name;
@@ -165,7 +165,7 @@ TEST_F(CliTest, PlannersListsOmplAndPathLabPlanners)
 
 TEST_F(CliTest, MissingSceneFile)
 {
-    Run run = pathlab("check " + (dir_ / "nope.yaml").string());
+    CliRun run = pathlab("check " + (dir_ / "nope.yaml").string());
     EXPECT_EQ(run.code, 3);
     EXPECT_NE(run.output.find("nope.yaml"), std::string::npos) << run.output;
 }
@@ -173,14 +173,14 @@ TEST_F(CliTest, MissingSceneFile)
 TEST_F(CliTest, InvalidYamlNamesLine)
 {
     std::string file = write("broken.yaml", "name: x\nrobot: {point: 2\nbounds: [\n");
-    Run run = pathlab("check " + file);
+    CliRun run = pathlab("check " + file);
     EXPECT_EQ(run.code, 3);
     EXPECT_NE(run.output.find("broken.yaml:"), std::string::npos) << run.output;
 }
 
 TEST_F(CliTest, UnknownPlannerListsKnownOnes)
 {
-    Run run = pathlab("plan " + paperScene("astar_case1") + " --planner RRTConect");
+    CliRun run = pathlab("plan " + paperScene("astar_case1") + " --planner RRTConect");
     EXPECT_EQ(run.code, 3);
     EXPECT_NE(run.output.find("unknown planner 'RRTConect'"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("RRTConnect"), std::string::npos) << run.output;
@@ -188,7 +188,7 @@ TEST_F(CliTest, UnknownPlannerListsKnownOnes)
 
 TEST_F(CliTest, UnknownPlannerParameter)
 {
-    Run run = pathlab("plan " + paperScene("astar_case1") + " --planner RRTConnect --param RRTConnect.rnage=0.1");
+    CliRun run = pathlab("plan " + paperScene("astar_case1") + " --planner RRTConnect --param RRTConnect.rnage=0.1");
     EXPECT_EQ(run.code, 3);
     EXPECT_NE(run.output.find("has no parameter 'rnage'"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("range"), std::string::npos) << run.output;
@@ -196,14 +196,14 @@ TEST_F(CliTest, UnknownPlannerParameter)
 
 TEST_F(CliTest, BadParameterValue)
 {
-    Run run = pathlab("plan " + paperScene("astar_case1") + " --planner RRTConnect --param range=banana");
+    CliRun run = pathlab("plan " + paperScene("astar_case1") + " --planner RRTConnect --param range=banana");
     EXPECT_EQ(run.code, 3);
     EXPECT_NE(run.output.find("'range'"), std::string::npos) << run.output;
 }
 
 TEST_F(CliTest, NegativeTimeIsAUsageError)
 {
-    Run run = pathlab("plan " + paperScene("astar_case1") + " --time -1");
+    CliRun run = pathlab("plan " + paperScene("astar_case1") + " --time -1");
     EXPECT_EQ(run.code, 2) << run.output;
 }
 
@@ -213,12 +213,12 @@ TEST_F(CliTest, StartInCollisionNamesLinkAndObstacle)
     std::string file = armScene("hit", "{tool: {position: [300, 0, 150], pitch: -90}}",
                                 "{tool: {position: [300, 200, 150], pitch: -90}}",
                                 "obstacles:\n  - {name: crate, box: {size: [60, 60, 60]}, position: [300, 0, 150]}\n");
-    Run check = pathlab("check " + file);
+    CliRun check = pathlab("check " + file);
     EXPECT_EQ(check.code, 1) << check.output;
     EXPECT_NE(check.output.find("hit.yaml:"), std::string::npos) << check.output;
     EXPECT_NE(check.output.find("obstacle 'crate'"), std::string::npos) << check.output;
     EXPECT_NE(check.output.find("start"), std::string::npos) << check.output;
-    Run plan = pathlab("plan " + file);
+    CliRun plan = pathlab("plan " + file);
     EXPECT_NE(plan.code, 0);
     EXPECT_NE(plan.output.find("crate"), std::string::npos) << plan.output;
 }
@@ -226,7 +226,7 @@ TEST_F(CliTest, StartInCollisionNamesLinkAndObstacle)
 TEST_F(CliTest, JointsOutsideLimitsNameTheJoint)
 {
     std::string file = armScene("limits", "{joints: [0, 45, -30, 0, 0]}", "{joints: [0, 45, -30, 0, 400]}");
-    Run run = pathlab("check " + file);
+    CliRun run = pathlab("check " + file);
     EXPECT_EQ(run.code, 3);
     EXPECT_NE(run.output.find("limits.yaml:"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("goal.joints[4]"), std::string::npos) << run.output;
@@ -236,7 +236,7 @@ TEST_F(CliTest, JointsOutsideLimitsNameTheJoint)
 TEST_F(CliTest, WrongJointCount)
 {
     std::string file = armScene("count", "{joints: [0, 45, -30]}", "{joints: [0, 45, -30, 0, 0]}");
-    Run run = pathlab("check " + file);
+    CliRun run = pathlab("check " + file);
     EXPECT_EQ(run.code, 3);
     EXPECT_NE(run.output.find("expected 5 joint values"), std::string::npos) << run.output;
 }
@@ -245,7 +245,7 @@ TEST_F(CliTest, UnreachableToolTargetSaysWhy)
 {
     // 2 m away: the 5250 reaches 0.76 m.
     std::string file = armScene("far", "{tool: {position: [2000, 0, 300], pitch: 0}}", "{joints: [0, 45, -30, 0, 0]}");
-    Run run = pathlab("check " + file);
+    CliRun run = pathlab("check " + file);
     EXPECT_EQ(run.code, 3);
     EXPECT_NE(run.output.find("far.yaml:"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("start.tool"), std::string::npos) << run.output;
@@ -257,7 +257,7 @@ TEST_F(CliTest, UrdfWithoutToolLink)
     std::string file = write("tool.yaml", "name: tool\nrobot: {urdf: " + kUrdf +
                                               ", tool_link: flange}\nstart: {joints: [0,0,0,0,0]}\n"
                                               "goal: {joints: [0,0,0,0,0]}\n");
-    Run run = pathlab("check " + file);
+    CliRun run = pathlab("check " + file);
     EXPECT_EQ(run.code, 3);
     EXPECT_NE(run.output.find("'flange'"), std::string::npos) << run.output;
 }
@@ -266,7 +266,7 @@ TEST_F(CliTest, MalformedUrdf)
 {
     std::string urdf = write("bad.urdf", "<robot name='x'><link name='a'></robot");
     std::string file = armScene("badurdf", "{joints: [0,0,0,0,0]}", "{joints: [0,0,0,0,0]}", "obstacles: []\n", urdf);
-    Run run = pathlab("check " + file);
+    CliRun run = pathlab("check " + file);
     EXPECT_EQ(run.code, 3);
     EXPECT_NE(run.output.find("bad.urdf"), std::string::npos) << run.output;
     // One line, no console_bridge noise.

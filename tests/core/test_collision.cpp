@@ -78,10 +78,10 @@ TEST(Collision, PaddingShrinksClearanceByThePadding)
     CollisionChecker checker(stickArm(), {ball({1.0, 1.0, 0.2}, 0.1)}, settings);
     const double q[3] = {0, 0, 0};
     EXPECT_NEAR(checker.clearance(q), 0.775, 1e-6);
-    // A ball 0.05 from the bare link touches the padded one.
-    CollisionChecker near(stickArm(), {ball({1.0, 0.175 + 0.1 - 0.01, 0.2}, 0.1)}, settings);
+    // A ball 0.05 m from the bare link (surface y = 0.075 vs 0.025) overlaps the padded one (0.125).
+    CollisionChecker near(stickArm(), {ball({1.0, 0.175, 0.2}, 0.1)}, settings);
     EXPECT_TRUE(near.inCollision(q));
-    CollisionChecker bare(stickArm(), {ball({1.0, 0.175 + 0.1 - 0.01, 0.2}, 0.1)});
+    CollisionChecker bare(stickArm(), {ball({1.0, 0.175, 0.2}, 0.1)});
     EXPECT_FALSE(bare.inCollision(q));
 }
 
@@ -105,13 +105,13 @@ TEST(Collision, BoxAndCylinderObstacles)
     box.name = "crate";
     box.shape.type = ShapeType::Box;
     box.shape.size = {0.2, 0.2, 0.2};
-    box.pose.translation() = {0.75, 0.5, 0.2};  // 0.4 from the link's far side (0.5 - 0.1 - 0.025 = 0.375)
+    box.pose.translation() = Eigen::Vector3d(0.75, 0.5, 0.2);  // 0.4 from the link's far side (0.5 - 0.1 - 0.025 = 0.375)
     Obstacle post;
     post.name = "post";
     post.shape.type = ShapeType::Cylinder;
     post.shape.radius = 0.05;
     post.shape.length = 1.0;
-    post.pose.translation() = {0.25, -0.5, 0.5};  // vertical; 0.5 - 0.05 - 0.025 = 0.425 from link1
+    post.pose.translation() = Eigen::Vector3d(0.25, -0.5, 0.5);  // vertical; 0.5 - 0.05 - 0.025 = 0.425 from link1
     CollisionChecker checker(stickArm(), {box, post});
     const double q[3] = {0, 0, 0};
     const DistanceReport d = checker.distance(q);
