@@ -1,0 +1,198 @@
+// Scene -> OMPL problem: endpoints, bounds, resolution, validity and a planned path re-checked independently.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "pathlab/core/Error.h"
+#include "pathlab/core/Planning.h"
+#include "pathlab/core/Problem.h"
+#include "pathlab/core/SceneIO.h"
+
+using namespace pathlab::core;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path paper(const std::string &name)
+{
+    return fs::path(PATHLAB_SOURCE_DIR) / "scenes/paper" / (name + ".yaml");
+}
+
+std::vector<fs::path> paperScenes()
+{
+    std::vector<fs::path> out;
+    for (const auto &entry : fs::directory_iterator(fs::path(PATHLAB_SOURCE_DIR) / "scenes/paper"))
+        if (entry.path().extension() == ".yaml")
+            out.push_back(entry.path());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace
+
+TEST(Problem, EveryPaperSceneHasValidStartAndGoal)
+{
+    const auto scenes = paperScenes();
+    ASSERT_EQ(scenes.size(), 9u) << "bezier_case1..3, astar_case1..3 and their _arm variants";
+    for (const auto &file : scenes)
+    {
+        PlanningProblem p = PlanningProblem::load(file);
+        EXPECT_TRUE(p.startStatus().valid) << file << ": " << p.startStatus().message;
+        EXPECT_TRUE(p.goalStatus().valid) << file << ": " << p.goalStatus().message;
+        // Independently of the problem's own checks: the endpoints satisfy bounds and the FCL checker.
+        EXPECT_FALSE(p.collision().inCollision(p.start().data())) << file;
+        EXPECT_FALSE(p.collision().inCollision(p.goal().data())) << file;
+        EXPECT_TRUE(p.robot().withinLimits(p.start().data())) << file;
+        EXPECT_TRUE(p.robot().withinLimits(p.goal().data())) << file;
+    }
+}
+
+TEST(Problem, ToolTargetsResolveToTheScenePoints)
+{
+    // bezier_case1: start P0 = (262.5, 80, 130) mm and goal P3 = (362.5, 280, 280) mm, gripper down.
+    PlanningProblem p = PlanningProblem::load(paper("bezier_case1"));
+    const Eigen::Vector3d start = p.toolPoint(p.start().data());
+    const Eigen::Vector3d goal = p.toolPoint(p.goal().data());
+    EXPECT_NEAR((start - Eigen::Vector3d(0.2625, 0.080, 0.130)).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((goal - Eigen::Vector3d(0.3625, 0.280, 0.280)).norm(), 0.0, 1e-9);
+    // Gripper pointing down: the tool axis (tcp x axis) is -z.
+    const Eigen::Vector3d axis = p.robot().toolPose(p.start().data()).rotation().col(0);
+    EXPECT_NEAR(axis.z(), -1.0, 1e-9);
+}
+
+TEST(Problem, PointRobotSpaceIsTheSceneBounds)
+{
+    PlanningProblem p = PlanningProblem::load(paper("astar_case1"));
+    EXPECT_TRUE(p.pointRobot());
+    EXPECT_EQ(p.workspaceDimension(), 2u);
+    auto space = p.spaceInformation()->getStateSpace()->as<ompl::base::RealVectorStateSpace>();
+    ASSERT_EQ(space->getDimension(), 2u);
+    // Scene in cm: bounds [0, 100] cm = [0, 1] m.
+    EXPECT_DOUBLE_EQ(space->getBounds().low[0], 0.0);
+    EXPECT_DOUBLE_EQ(space->getBounds().high[1], 1.0);
+    EXPECT_DOUBLE_EQ(p.start()[0], 0.0);
+    EXPECT_DOUBLE_EQ(p.goal()[0], 0.70);
+    EXPECT_DOUBLE_EQ(p.goal()[1], 0.60);
+    // Wall (20,40)-(40,20), 2 units thick: its midpoint (30,30) is blocked, (10,10) is free.
+    const double wall[2] = {0.30, 0.30}, free[2] = {0.10, 0.10};
+    EXPECT_TRUE(p.collision().inCollision(wall));
+    EXPECT_FALSE(p.collision().inCollision(free));
+    // Clearance at (10,10) to the nearest wall: the segment from (20,40) to (40,20) is the line x + y = 60,
+    // at distance |10 + 10 - 60| / sqrt(2) = 28.28 from (10,10); less half the thickness: 27.28 cm.
+    EXPECT_NEAR(p.collision().clearance(free), 0.2728427, 2e-4);
+}
+
+TEST(Problem, JointStateSpaceUsesUrdfLimits)
+{
+    PlanningProblem p = PlanningProblem::load(paper("bezier_case1"));
+    auto space = p.spaceInformation()->getStateSpace()->as<ompl::base::RealVectorStateSpace>();
+    ASSERT_EQ(space->getDimension(), p.robot().dof());
+    for (unsigned int i = 0; i < space->getDimension(); ++i)
+    {
+        EXPECT_DOUBLE_EQ(space->getBounds().low[i], p.robot().joints()[i].lower);
+        EXPECT_DOUBLE_EQ(space->getBounds().high[i], p.robot().joints()[i].upper);
+        EXPECT_EQ(space->getDimensionName(i), p.robot().joints()[i].name);
+    }
+    // Default resolution: 0.005 rad between checks.
+    EXPECT_NEAR(p.motionStep(), kDefaultArmMotionStep, 1e-12);
+    EXPECT_NEAR(p.spaceInformation()->getStateValidityCheckingResolution(), p.motionFraction(), 1e-15);
+}
+
+TEST(Problem, SceneMotionResolutionIsUsed)
+{
+    Scene scene = loadScene(paper("bezier_case1"));
+    scene.planning.motionResolution = 0.01;
+    PlanningProblem p = PlanningProblem::fromScene(scene);
+    EXPECT_DOUBLE_EQ(p.motionFraction(), 0.01);
+    EXPECT_DOUBLE_EQ(p.spaceInformation()->getStateValidityCheckingResolution(), 0.01);
+}
+
+TEST(Problem, ValidityCheckerImplementsClearance)
+{
+    PlanningProblem p = PlanningProblem::load(paper("bezier_case1"));
+    ompl::base::ScopedState<> s(p.spaceInformation());
+    for (std::size_t i = 0; i < p.start().size(); ++i)
+        s[i] = p.start()[i];
+    const double c = p.validityChecker()->clearance(s.get());
+    EXPECT_GT(c, 0.0);
+    EXPECT_DOUBLE_EQ(c, p.collision().clearance(p.start().data()));
+    EXPECT_EQ(p.validityChecker()->getSpecs().clearanceComputationType,
+              ompl::base::StateValidityCheckerSpecs::EXACT);
+}
+
+TEST(Problem, PlannedPathsPassOmplAndIndependentChecks)
+{
+    ompl::RNG::setSeed(5);
+    for (const char *name : {"bezier_case1", "bezier_case2", "bezier_case3", "astar_case1", "astar_case2_arm"})
+    {
+        PlanningProblem p = PlanningProblem::load(paper(name));
+        PlanRequest request;
+        request.timeLimit = 5.0;
+        request.simplify = true;
+        PlanResult r = plan(p, request);
+        ASSERT_TRUE(r.solved) << name << ": " << r.status;
+        EXPECT_TRUE(r.recheckValid) << name << ": " << r.recheckMessage;
+        EXPECT_GT(r.collisionChecks, 0u);
+        // Rebuild the path and let OMPL check it too.
+        ompl::geometric::PathGeometric path(p.spaceInformation());
+        for (const auto &q : r.jointPath)
+        {
+            ompl::base::ScopedState<> s(p.spaceInformation());
+            for (std::size_t i = 0; i < q.size(); ++i)
+                s[i] = q[i];
+            path.append(s.get());
+        }
+        EXPECT_TRUE(path.check()) << name;
+        EXPECT_NEAR(path.length(), r.length, 1e-9);
+        // Ends are the problem's endpoints.
+        for (std::size_t i = 0; i < p.start().size(); ++i)
+        {
+            EXPECT_NEAR(r.jointPath.front()[i], p.start()[i], 1e-12);
+            EXPECT_NEAR(r.jointPath.back()[i], p.goal()[i], 1e-12);
+        }
+        // Tool path length is at least the straight-line distance between the tool end points.
+        EXPECT_GE(r.toolPathLength + 1e-12, (r.toolPath.front() - r.toolPath.back()).norm());
+    }
+}
+
+TEST(Problem, RecheckFindsACollidingSegment)
+{
+    // A straight joint-space line from start to goal of bezier_case1, without the scene's obstacles: free;
+    // with a ball placed on the tool point halfway along: the re-check names the ball.
+    Scene scene = loadScene(paper("bezier_case1"));
+    scene.obstacles.clear();
+    PlanningProblem free = PlanningProblem::fromScene(scene);
+    std::vector<double> mid(free.start().size());
+    for (std::size_t i = 0; i < mid.size(); ++i)
+        mid[i] = 0.5 * (free.start()[i] + free.goal()[i]);
+    const Eigen::Vector3d tool = free.toolPoint(mid.data());
+    SceneObstacle block;
+    block.name = "in_the_way";
+    block.geometry = SphereShape{0.02};
+    block.position = tool;
+    scene.obstacles.push_back(block);
+    PlanningProblem blocked = PlanningProblem::fromScene(scene);
+    const std::string why = recheckPath(blocked, {blocked.start(), blocked.goal()});
+    EXPECT_NE(why.find("in_the_way"), std::string::npos) << why;
+    EXPECT_EQ(recheckPath(free, {free.start(), free.goal()}), "");
+}
+
+TEST(Problem, MissingGoalIsAnError)
+{
+    Scene scene = loadScene(paper("astar_case1"));
+    scene.goal.reset();
+    try
+    {
+        PlanningProblem::fromScene(scene);
+        FAIL() << "expected an error";
+    }
+    catch (const Error &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("goal"), std::string::npos) << e.what();
+    }
+}
