@@ -36,6 +36,15 @@ constexpr double kTwoPi = 2.0 * M_PI;
 // anchor up to rounding (e.g. a bound 100 with step 1) is treated as exactly on the lattice.
 constexpr double kIndexSlack = 1e-9;
 
+// Path tightening: at most this many sweeps over the path, this many bisection steps per vertex (2^-20 of the
+// distance to the chord), and stop when no vertex moved more than kTightenStop.
+constexpr unsigned kTightenRounds = 32;
+constexpr unsigned kTightenBisections = 20;
+constexpr double kTightenStop = 1e-6;
+
+// Relative slack under which an any-angle shortcut counts as no longer than the lattice edge it replaces.
+constexpr double kTieTolerance = 1e-12;
+
 // Key spaces up to this size use a dense key -> id array (4 MB); larger ones a hash map.
 constexpr std::uint64_t kDenseKeyLimit = std::uint64_t{1} << 20;
 
@@ -566,15 +575,29 @@ struct AStar::Impl
                 double t = std::fmod(v - d.anchor, kTwoPi);
                 if (t < 0.0)
                     t += kTwoPi;
-                const auto k0 = static_cast<std::int64_t>(std::floor(t / d.step)) % d.count;
-                choices[i] = {k0, (k0 + 1) % d.count};
+                t /= d.step;
+                const double r = std::round(t);
+                if (std::abs(t - r) <= kIndexSlack)
+                    choices[i] = {static_cast<std::int64_t>(r) % d.count};
+                else
+                {
+                    const auto k0 = static_cast<std::int64_t>(std::floor(t)) % d.count;
+                    choices[i] = {k0, (k0 + 1) % d.count};
+                }
             }
             else
             {
                 const double t = (v - d.anchor) / d.step + static_cast<double>(d.anchorIndex);
-                const auto k0 = static_cast<std::int64_t>(std::floor(t));
-                for (const std::int64_t k : {k0, k0 + 1})
-                    choices[i].push_back(std::clamp<std::int64_t>(k, 0, d.count - 1));
+                const double r = std::round(t);
+                if (std::abs(t - r) <= kIndexSlack)
+                    // On a lattice plane: only that plane, or an "axis" lattice would gain diagonal joins.
+                    choices[i].push_back(std::clamp<std::int64_t>(static_cast<std::int64_t>(r), 0, d.count - 1));
+                else
+                {
+                    const auto k0 = static_cast<std::int64_t>(std::floor(t));
+                    for (const std::int64_t k : {k0, k0 + 1})
+                        choices[i].push_back(std::clamp<std::int64_t>(k, 0, d.count - 1));
+                }
             }
             std::sort(choices[i].begin(), choices[i].end());
             choices[i].erase(std::unique(choices[i].begin(), choices[i].end()), choices[i].end());
@@ -685,7 +708,9 @@ struct AStar::Impl
         {
             const Node &p = nodes[s.parent];
             const double g2 = p.g + si()->distance(p.state, n.state);
-            if (g2 <= best)  // prefer the straighter path on ties (fewer vertices), as Theta* does
+            // Prefer the straighter path on ties, as Theta* does; collinear nodes tie only up to rounding, so
+            // allow a few ulps or the path keeps needless vertices along straight lines.
+            if (g2 <= best * (1.0 + kTieTolerance))
             {
                 best = g2;
                 parent = s.parent;
@@ -822,17 +847,89 @@ struct AStar::Impl
         return true;
     }
 
-    void addPath(std::uint32_t last, bool approximate, double difference)
+    /// Any-angle post-pass. Lattice paths can only bend at lattice nodes, and a node on an obstacle's corner is
+    /// itself in collision, so Theta* bends up to a step away from the corners it wraps around (case 2 of the
+    /// paper: 1.7% too long at step 1). Each interior vertex slides toward the point of its neighbours' chord
+    /// as far as the two checked motions allow (bisection), which pulls the bends onto the corners; vertices
+    /// whose neighbours see each other are dropped. Length never increases, and every segment stays checked.
+    void tighten(std::vector<ob::State *> &states, const ob::PlannerTerminationCondition &ptc) const
     {
-        std::vector<const ob::State *> states;
+        ob::State *target = si()->allocState();
+        ob::State *probe = si()->allocState();
+        for (unsigned round = 0; round < kTightenRounds && states.size() > 2 && !ptc; ++round)
+        {
+            double moved = 0.0;
+            for (std::size_t i = 1; i + 1 < states.size(); ++i)
+            {
+                const ob::State *a = states[i - 1];
+                ob::State *b = states[i];
+                const ob::State *c = states[i + 1];
+                if (si()->checkMotion(a, c))
+                {
+                    si()->freeState(b);
+                    states.erase(states.begin() + static_cast<std::ptrdiff_t>(i));
+                    --i;
+                    moved = kInf;
+                    continue;
+                }
+                const double ab = si()->distance(a, b);
+                const double bc = si()->distance(b, c);
+                if (ab + bc <= 0.0)
+                    continue;
+                // Three directions, each shortening a–b–c: toward the chord a–c (the main pull), and along
+                // either leg (which slides the vertex along an obstacle edge once the chord pull is blocked).
+                for (int direction = 0; direction < 3; ++direction)
+                {
+                    if (direction == 0)
+                        si()->getStateSpace()->interpolate(a, c, ab / (ab + bc), target);
+                    else
+                        si()->copyState(target, direction == 1 ? a : c);
+                    double lo = 0.0;
+                    double hi = direction == 0 ? 1.0 : 0.5;  // stay off the neighbours themselves
+                    for (unsigned k = 0; k < kTightenBisections; ++k)
+                    {
+                        const double mid = 0.5 * (lo + hi);
+                        si()->getStateSpace()->interpolate(b, target, mid, probe);
+                        // Both legs are checked even when sliding along one: a sub-segment of a valid motion need
+                        // not pass a discrete validator, whose samples fall elsewhere on it.
+                        const bool valid =
+                            si()->isValid(probe) && si()->checkMotion(a, probe) && si()->checkMotion(probe, c);
+                        if (valid)
+                            lo = mid;
+                        else
+                            hi = mid;
+                    }
+                    if (lo > 0.0)
+                    {
+                        si()->getStateSpace()->interpolate(b, target, lo, probe);
+                        moved = std::max(moved, si()->distance(b, probe));
+                        si()->copyState(b, probe);
+                    }
+                }
+            }
+            if (moved < kTightenStop)
+                break;
+        }
+        si()->freeState(probe);
+        si()->freeState(target);
+    }
+
+    void addPath(std::uint32_t last, bool approximate, double difference, const ob::PlannerTerminationCondition &ptc)
+    {
+        std::vector<ob::State *> states;
         for (std::uint32_t id = last; id != kNoNode; id = nodes[id].parent)
-            states.push_back(nodes[id].state);
-        std::reverse(states.begin(), states.end());
-        auto path = std::make_shared<og::PathGeometric>(si());
-        for (const ob::State *s : states)
             // A goal state on a lattice node would repeat it: drop zero-length segments.
-            if (path->getStateCount() == 0 || si()->distance(path->getStates().back(), s) > 0.0)
-                path->append(s);
+            if (states.empty() || si()->distance(states.back(), nodes[id].state) > 0.0)
+                states.push_back(si()->cloneState(nodes[id].state));
+        std::reverse(states.begin(), states.end());
+        if (anyAngle && planner.settings_.tightenPath)
+            tighten(states, ptc);
+        auto path = std::make_shared<og::PathGeometric>(si());
+        for (ob::State *s : states)
+        {
+            path->append(s);
+            si()->freeState(s);
+        }
         planner.pdef_->addSolutionPath(path, approximate, difference, planner.getName());
     }
 
@@ -989,7 +1086,7 @@ struct AStar::Impl
 
         if (solutionNode != kNoNode)
         {
-            addPath(solutionNode, false, 0.0);
+            addPath(solutionNode, false, 0.0, ptc);
             OMPL_INFORM("%s: found a path of cost %.6g (%zu nodes expanded, %zu created)", name.c_str(),
                         nodes[solutionNode].g, expansions, nodes.size());
             return finish(AStarOutcome::ExactSolution, ob::PlannerStatus::EXACT_SOLUTION);
@@ -999,7 +1096,7 @@ struct AStar::Impl
         {
             if (approximate)
             {
-                addPath(closest, true, nodes[closest].goalDistance);
+                addPath(closest, true, nodes[closest].goalDistance, ptc);
                 OMPL_INFORM("%s: stopped after %zu expansions; returning the path to the closest node (distance "
                             "%.6g to the goal)",
                             name.c_str(), expansions, nodes[closest].goalDistance);
@@ -1013,7 +1110,7 @@ struct AStar::Impl
             steps << (i == 0 ? "" : " ") << dims[i].step;
         if (approximate)
         {
-            addPath(closest, true, nodes[closest].goalDistance);
+            addPath(closest, true, nodes[closest].goalDistance, ptc);
             OMPL_INFORM("%s: no path at this resolution (%s; %zu nodes expanded); returning the path to the closest "
                         "node (distance %.6g to the goal)",
                         name.c_str(), steps.str().c_str(), expansions, nodes[closest].goalDistance);
@@ -1074,6 +1171,7 @@ AStar::AStar(const ob::SpaceInformationPtr &si) : ob::Planner(si, "AStar"), impl
                          "0.:0.1:10.");
     declareParam<bool>("lazy_edges", this, &AStar::setLazyEdges, &AStar::getLazyEdges, "0,1");
     declareParam<bool>("any_angle", this, &AStar::setAnyAngle, &AStar::getAnyAngle, "0,1");
+    declareParam<bool>("tighten_path", this, &AStar::setTightenPath, &AStar::getTightenPath, "0,1");
     declareParam<bool>("approximate_solutions", this, &AStar::setApproximateSolutions,
                        &AStar::getApproximateSolutions, "0,1");
     declareParam<unsigned int>("goal_samples", this, &AStar::setGoalSamples, &AStar::getGoalSamples, "1:1:1000");
@@ -1223,6 +1321,16 @@ void AStar::setAnyAngle(bool anyAngle)
 bool AStar::getAnyAngle() const
 {
     return settings_.anyAngle;
+}
+
+void AStar::setTightenPath(bool tighten)
+{
+    settings_.tightenPath = tighten;
+}
+
+bool AStar::getTightenPath() const
+{
+    return settings_.tightenPath;
 }
 
 void AStar::setApproximateSolutions(bool approximate)

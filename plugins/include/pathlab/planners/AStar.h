@@ -138,6 +138,10 @@ struct AStarSettings
     /// [any_angle] Theta*-style parent shortcuts through checked motions (lazy Theta*), so paths are not bound
     /// to lattice directions. Off gives the lattice-optimal path.
     bool anyAngle{true};
+    /// [tighten_path] With any_angle: after the search, slide each path vertex toward the straight line between
+    /// its neighbours as far as checked motions allow. Lattice paths bend only at lattice nodes, which sit up to
+    /// a step away from the obstacle corners the true shortest path wraps; this pulls the bends onto them.
+    bool tightenPath{true};
     /// [approximate_solutions] When no exact path is found (time out, or lattice exhausted), return the path to
     /// the expanded node closest to the goal as an approximate solution.
     bool approximateSolutions{false};
@@ -171,7 +175,8 @@ enum class AStarOutcome
    distance (GoalRegion::distanceGoal minus the threshold) times a weight. With any_angle on (the default) it
    runs lazy Theta*: a node's parent may be its predecessor's parent when the straight motion between them is
    valid, checked when the node is expanded, so paths follow any direction; with any_angle off it returns the
-   lattice-optimal path (for heuristic_weight 1).
+   lattice-optimal path (for heuristic_weight 1). With tighten_path (default) the any-angle path's bends are then
+   slid onto the obstacle corners they wrap, which lattice nodes cannot sit on.
 
    Goals may be a state (GoalState), several states (GoalStates), a sampleable region, or any region (lattice
    nodes are tested with isSatisfied).
@@ -223,6 +228,8 @@ public:
     bool getLazyEdges() const;
     void setAnyAngle(bool anyAngle);
     bool getAnyAngle() const;
+    void setTightenPath(bool tighten);
+    bool getTightenPath() const;
     void setApproximateSolutions(bool approximate);
     bool getApproximateSolutions() const;
     void setGoalSamples(unsigned int samples);
