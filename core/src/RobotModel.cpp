@@ -324,6 +324,7 @@ RobotModel RobotModel::loadUrdfString(const std::string &xml, const std::string 
 
     RobotModel model;
     model.name_ = urdfModel->getName();
+    model.sourceName_ = source;
 
     // 4. Depth-first from the root, parents first; children in file order so joint numbering follows the
     //    file even for trees (urdfdom keeps them sorted by name).

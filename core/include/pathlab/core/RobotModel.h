@@ -90,6 +90,8 @@ public:
 
     const std::string &name() const { return name_; }
     const std::filesystem::path &urdfPath() const { return urdfPath_; }
+    /// The file path, or loadUrdfString()'s sourceName: what error messages about this model cite.
+    const std::string &sourceName() const { return sourceName_; }
     std::size_t dof() const { return joints_.size(); }
     const std::vector<JointInfo> &joints() const { return joints_; }
     const std::vector<Link> &links() const { return links_; }
@@ -142,6 +144,7 @@ private:
 
     std::string name_;
     std::filesystem::path urdfPath_;
+    std::string sourceName_;
     std::vector<JointInfo> joints_;
     std::vector<Link> links_;
     std::vector<int> toolChain_;  ///< link indices from the root to the tool link
