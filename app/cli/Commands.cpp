@@ -96,11 +96,14 @@ int runCheck(const CheckOptions &options)
 
 int runPlan(const PlanOptions &options)
 {
+    // OMPL's seed is process-wide and only takes effect before the first sample, which loading a problem
+    // already draws (OMPL's state-space sanity checks): set it first.
+    if (options.seed)
+        ompl::RNG::setSeed(*options.seed);
     core::PlanningProblem problem = core::PlanningProblem::load(options.scene);
     core::PlanRequest request;
     request.planner = options.planner;
     request.timeLimit = options.time;
-    request.seed = options.seed;
     request.simplify = options.simplify;
     request.params = parseParams(options.params);
     core::PlanResult result = core::plan(problem, request);

@@ -44,3 +44,17 @@ double FclStateValidityChecker::clearance(const ompl::base::State *state) const
 }
 
 }  // namespace pathlab::core
+
+namespace pathlab::core {
+
+std::string FclStateValidityChecker::describeCollision(const ompl::base::State *state) const
+{
+    const double *q = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    const auto &joints = checker_->robot().joints();
+    for (std::size_t i = 0; i < joints.size(); ++i)
+        if (!joints[i].continuous && (q[i] < joints[i].lower || q[i] > joints[i].upper))
+            return "joint '" + joints[i].name + "' outside its limits";
+    return checker_->check(q).describe();
+}
+
+}  // namespace pathlab::core

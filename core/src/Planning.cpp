@@ -10,7 +10,10 @@
 
 #include "pathlab/core/Error.h"
 #include "pathlab/core/JsonWriter.h"
+#include "pathlab/core/SceneIO.h"
 #include "pathlab/core/PlannerRegistry.h"
+#include "pathlab/planners/Bezier.h"
+#include "pathlab/planners/WorkspaceAStar.h"
 
 namespace pathlab::core {
 
@@ -44,6 +47,34 @@ void applyPlannerParams(ob::Planner &planner, const std::vector<std::pair<std::s
         if (!accepted)
             throw Error("planner '" + planner.getName() + "': parameter '" + name + "' rejected value '" + value +
                         "' (range " + set[name].getRangeSuggestion() + ")");
+    }
+}
+
+void configurePlanner(const PlanningProblem &problem, ob::Planner &planner)
+{
+    const Scene &scene = problem.scene();
+    if (auto *workspace = dynamic_cast<planners::WorkspaceAStar *>(&planner))
+    {
+        workspace->setToolKinematics(problem.toolKinematics());
+        if (scene.bounds && !problem.pointRobot())
+            workspace->setWorkspaceBounds(scene.bounds->min, scene.bounds->max);
+    }
+    if (auto *bezier = dynamic_cast<planners::Bezier *>(&planner))
+    {
+        bezier->setToolKinematics(problem.toolKinematics());
+        if (planner.getName() == kBezierPaperName)
+        {
+            if (!scene.bezier || scene.bezier->controlPoints.size() < 2)
+                throw Error(sceneLocation(scene, {}, "bezier.control_points",
+                                          "planner '" + std::string(kBezierPaperName) +
+                                              "' needs the scene's Bezier control points"));
+            std::vector<Eigen::VectorXd> points;
+            for (const Eigen::Vector3d &p : scene.bezier->controlPoints)
+                points.emplace_back(problem.workspaceDimension() == 2 ? Eigen::VectorXd(p.head<2>())
+                                                                      : Eigen::VectorXd(p));
+            bezier->setControlPoints(std::move(points));
+            planner.params().setParam("use_workspace", "1");
+        }
     }
 }
 
@@ -97,6 +128,7 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
 
     og::SimpleSetupPtr setup = problem.makeSetup();
     ob::PlannerPtr planner = PlannerRegistry::global().allocate(request.planner, problem.spaceInformation());
+    configurePlanner(problem, *planner);
     applyPlannerParams(*planner, request.params);
     setup->setPlanner(planner);
     setup->setup();

@@ -10,6 +10,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "pathlab/core/CollisionChecker.h"
+#include "pathlab/planners/Bezier.h"
 
 namespace pathlab::core {
 
@@ -19,7 +20,8 @@ std::shared_ptr<ompl::base::RealVectorStateSpace> makeJointStateSpace(const Robo
 
 /// State validity through CollisionChecker: a state is valid when it is within bounds and collision-free.
 /// clearance() is FCL's distance to the nearest obstacle. Counts the checks it performs (for metrics).
-class FclStateValidityChecker : public ompl::base::StateValidityChecker
+/// As a planners::CollisionDescriber it names what an invalid state hits, so planners can report it.
+class FclStateValidityChecker : public ompl::base::StateValidityChecker, public planners::CollisionDescriber
 {
 public:
     FclStateValidityChecker(const ompl::base::SpaceInformationPtr &si,
@@ -27,6 +29,8 @@ public:
 
     bool isValid(const ompl::base::State *state) const override;
     double clearance(const ompl::base::State *state) const override;
+    /// "link 'forearm' hits obstacle 'box1'", "joint 'elbow' outside its limits", or empty when valid.
+    std::string describeCollision(const ompl::base::State *state) const override;
 
     const CollisionChecker &checker() const { return *checker_; }
     std::uint64_t checkCount() const { return checks_.load(std::memory_order_relaxed); }

@@ -13,6 +13,10 @@
 
 namespace pathlab::core {
 
+/// The paper's Bézier method on a scene's own control points: PathLab's Bezier planner under this name
+/// gets the scene's `bezier.control_points` (configurePlanner() in Planning.h).
+inline constexpr const char *kBezierPaperName = "BezierPaper";
+
 /// Where a planner comes from.
 enum class PlannerOrigin
 {

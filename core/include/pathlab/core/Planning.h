@@ -20,7 +20,9 @@ struct PlanRequest
 {
     std::string planner = "RRTConnect";
     double timeLimit = 1.0;                 ///< s
-    std::optional<unsigned int> seed;       ///< OMPL's process-wide seed (set before the first sample)
+    /// OMPL's process-wide seed. It only takes effect before the first random sample in the process (loading
+    /// a problem already draws some), so programs set it at start-up; plan() sets it when given.
+    std::optional<unsigned int> seed;
     bool simplify = false;                  ///< OMPL PathSimplifier after solving
     /// Planner parameters by name, as OMPL's ParamSet takes them ("range" = "0.5").
     std::vector<std::pair<std::string, std::string>> params;
@@ -52,6 +54,12 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request);
 /// Sets @p params on @p planner. @throws Error naming an unknown parameter or a rejected value (and the
 /// parameters the planner has).
 void applyPlannerParams(ompl::base::Planner &planner, const std::vector<std::pair<std::string, std::string>> &params);
+
+/// Hands a PathLab planner what the scene knows beyond OMPL: the tool kinematics for workspace planners
+/// (WorkspaceAStar, Bezier), the scene's workspace bounds, and for "BezierPaper" the scene's
+/// `bezier.control_points`. Other planners are left as they are.
+/// @throws Error when "BezierPaper" runs on a scene without control points.
+void configurePlanner(const PlanningProblem &problem, ompl::base::Planner &planner);
 
 /// Re-checks a joint path at @p subdivisions times the problem's motion resolution, with the collision
 /// checker directly (not OMPL's motion validator). Returns an empty string when valid, else what failed where.
