@@ -1,9 +1,11 @@
 #include "pathlab/core/PlannerRegistry.h"
 
 #include <dlfcn.h>
+#include <link.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <sstream>
 
@@ -113,6 +115,17 @@ std::string libraryOf(const void *symbol)
     return {};
 }
 
+// True when @p symbol lies in the object @p handle was opened for (not in one of its dependencies).
+bool definedIn(void *handle, const void *symbol)
+{
+    link_map *map = nullptr;
+    Dl_info info{};
+    if (dlinfo(handle, RTLD_DI_LINKMAP, &map) != 0 || !map || dladdr(symbol, &info) == 0 || !info.dli_fname)
+        return false;
+    // Both names come from the loader's own record of the object, so equal objects have equal names.
+    return map->l_name && std::strcmp(map->l_name, info.dli_fname) == 0;
+}
+
 std::vector<PlannerFactory> factoriesFrom(const PathlabPlannerPlugin &plugin, PlannerOrigin origin,
                                           const std::string &library)
 {
@@ -216,8 +229,11 @@ bool PlannerRegistry::loadPlugin(const std::filesystem::path &library)
     std::filesystem::path canonical = std::filesystem::weakly_canonical(library, ec);
     if (std::find(loaded_.begin(), loaded_.end(), canonical) != loaded_.end())
         return true;
+    // dlopen() treats a name without a slash as a library to search for (LD_LIBRARY_PATH, rpath, system
+    // folders), not as a file; an absolute path makes it load exactly the file named.
+    std::filesystem::path file = library.is_absolute() ? library : std::filesystem::absolute(library, ec);
     // RTLD_LOCAL keeps a plugin's symbols to itself; RTLD_NOW reports missing symbols here, not mid-plan.
-    void *handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
+    void *handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle)
     {
         const char *message = dlerror();
@@ -225,6 +241,10 @@ bool PlannerRegistry::loadPlugin(const std::filesystem::path &library)
         return false;
     }
     auto entry = reinterpret_cast<PathlabPlannerPluginFunction>(dlsym(handle, PATHLAB_PLUGIN_ENTRY_POINT));
+    // dlsym() on a handle also searches the library's dependencies: a library that merely links
+    // pathlab_planners would hand back pathlab_planners' own entry point. Only the library's own counts.
+    if (entry && !definedIn(handle, reinterpret_cast<const void *>(entry)))
+        entry = nullptr;
     if (!entry)
     {
         errors_.push_back({library, std::string("not a PathLab plugin: no ") + PATHLAB_PLUGIN_ENTRY_POINT +

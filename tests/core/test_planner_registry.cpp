@@ -1,0 +1,388 @@
+// PlannerRegistry (issue 3, run-time loading): OMPL's planners under their OMPL names, PathLab's own
+// through the library's entry point, third-party plugins loaded from a file or discovered through
+// PATHLAB_PLUGIN_PATH, broken plugins reported with the loader's message and skipped, and no plugin ever
+// taken from the current directory.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include "pathlab/core/Error.h"
+#include "pathlab/core/PlannerRegistry.h"
+#include "pathlab/planners/Plugin.h"
+
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace fs = std::filesystem;
+using pathlab::core::PlannerOrigin;
+using pathlab::core::PlannerRegistry;
+using pathlab::core::PluginLoadError;
+
+const fs::path kThirdParty = PATHLAB_TEST_THIRDPARTY_PLUGIN;
+const fs::path kThirdPartyDir = PATHLAB_TEST_THIRDPARTY_PLUGIN_DIR;
+const fs::path kNotAPlugin = PATHLAB_TEST_NOT_A_PLUGIN;
+const fs::path kNotAPluginDir = PATHLAB_TEST_NOT_A_PLUGIN_DIR;
+const fs::path kWrongAbi = PATHLAB_TEST_WRONG_ABI_PLUGIN;
+const fs::path kWrongAbiDir = PATHLAB_TEST_WRONG_ABI_PLUGIN_DIR;
+
+ob::SpaceInformationPtr unitSquare()
+{
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 1.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    si->setup();
+    return si;
+}
+
+/// Errors recorded for @p library (same file, however the path was spelt).
+std::vector<PluginLoadError> errorsFor(const PlannerRegistry &registry, const fs::path &library)
+{
+    std::vector<PluginLoadError> out;
+    for (const auto &e : registry.loadErrors())
+    {
+        std::error_code ec;
+        if (e.library == library || fs::equivalent(e.library, library, ec))
+            out.push_back(e);
+    }
+    return out;
+}
+
+std::string describeErrors(const PlannerRegistry &registry)
+{
+    std::string out;
+    for (const auto &e : registry.loadErrors())
+        out += "  " + e.library.string() + ": " + e.message + "\n";
+    return out.empty() ? "  (none)\n" : out;
+}
+
+/// Restores PATHLAB_PLUGIN_PATH and the working directory after each test, so tests that change them stay
+/// independent when the whole program runs in one process.
+class PlannerRegistryTest : public ::testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        if (const char *env = std::getenv("PATHLAB_PLUGIN_PATH"))
+            savedPath_ = env;
+        savedCwd_ = fs::current_path();
+        unsetenv("PATHLAB_PLUGIN_PATH");
+    }
+    void TearDown() override
+    {
+        fs::current_path(savedCwd_);
+        if (savedPath_)
+            setenv("PATHLAB_PLUGIN_PATH", savedPath_->c_str(), 1);
+        else
+            unsetenv("PATHLAB_PLUGIN_PATH");
+        std::error_code ec;
+        if (!tempDir_.empty())
+            fs::remove_all(tempDir_, ec);
+    }
+    /// A fresh empty folder, removed after the test.
+    fs::path makeTempDir()
+    {
+        std::string pattern = (fs::temp_directory_path() / "pathlab-registry-XXXXXX").string();
+        EXPECT_NE(mkdtemp(pattern.data()), nullptr);
+        tempDir_ = pattern;
+        return tempDir_;
+    }
+
+private:
+    std::optional<std::string> savedPath_;
+    fs::path savedCwd_;
+    fs::path tempDir_;
+};
+
+TEST_F(PlannerRegistryTest, OmplGeometricPlannersUnderTheirOmplNames)
+{
+    PlannerRegistry registry;
+    ob::SpaceInformationPtr si = unitSquare();
+    for (const char *name : {"RRT", "RRTConnect", "RRTstar", "InformedRRTstar", "PRM", "PRMstar", "LazyPRM",
+                             "LazyPRMstar", "KPIECE1", "BKPIECE1", "LBKPIECE1", "EST", "BiEST", "SBL", "STRIDE",
+                             "FMT", "BFMT", "BITstar", "ABITstar", "AITstar", "TRRT", "LBTRRT", "SPARS", "SPARStwo"})
+    {
+        SCOPED_TRACE(name);
+        const auto *factory = registry.find(name);
+        ASSERT_NE(factory, nullptr);
+        EXPECT_EQ(factory->origin, PlannerOrigin::Ompl);
+        EXPECT_FALSE(factory->description.empty());
+        ob::PlannerPtr planner = registry.allocate(name, si);
+        ASSERT_NE(planner, nullptr);
+        // The registry name is the planner's own name, so results and logs agree with OMPL's tools.
+        EXPECT_EQ(planner->getName(), name);
+    }
+}
+
+TEST_F(PlannerRegistryTest, PathLabPlannersComeFromTheLibraryEntryPoint)
+{
+    const PathlabPlannerPlugin *own = pathlab_planner_plugin();
+    ASSERT_NE(own, nullptr);
+    EXPECT_EQ(own->abiVersion, PATHLAB_PLUGIN_ABI_VERSION);
+    ASSERT_EQ(own->plannerCount, 3);
+    std::vector<std::string> table;
+    for (int i = 0; i < own->plannerCount; ++i)
+    {
+        ASSERT_NE(own->planners[i].name, nullptr);
+        ASSERT_NE(own->planners[i].description, nullptr);
+        EXPECT_GT(std::string(own->planners[i].description).size(), 10u);
+        table.emplace_back(own->planners[i].name);
+    }
+    EXPECT_EQ(table, (std::vector<std::string>{"AStar", "WorkspaceAStar", "Bezier"}));
+
+    PlannerRegistry registry;
+    ob::SpaceInformationPtr si = unitSquare();
+    for (const std::string &name : table)
+    {
+        SCOPED_TRACE(name);
+        const auto *factory = registry.find(name);
+        ASSERT_NE(factory, nullptr);
+        EXPECT_EQ(factory->origin, PlannerOrigin::PathLab);
+        EXPECT_NE(factory->library.find("libpathlab_planners.so"), std::string::npos) << factory->library;
+        ob::PlannerPtr planner = registry.allocate(name, si);
+        ASSERT_NE(planner, nullptr);
+        EXPECT_EQ(planner->getName(), name);
+    }
+    EXPECT_TRUE(registry.loadErrors().empty()) << describeErrors(registry);
+}
+
+TEST_F(PlannerRegistryTest, AllocatorsReturnNullInsteadOfThrowing)
+{
+    // A null SpaceInformation makes OMPL's Planner constructor throw; the C boundary must not see that.
+    const PathlabPlannerPlugin *own = pathlab_planner_plugin();
+    for (int i = 0; i < own->plannerCount; ++i)
+    {
+        SCOPED_TRACE(own->planners[i].name);
+        ob::PlannerPtr planner;
+        EXPECT_NO_THROW(planner = own->planners[i].allocate(nullptr));
+        EXPECT_EQ(planner, nullptr);
+    }
+    // The registry turns that nullptr into its one error type, naming the planner.
+    PlannerRegistry registry;
+    try
+    {
+        registry.allocate("AStar", nullptr);
+        ADD_FAILURE() << "allocating with a null SpaceInformation should fail";
+    }
+    catch (const pathlab::core::Error &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("'AStar'"), std::string::npos) << e.what();
+    }
+}
+
+TEST_F(PlannerRegistryTest, UnknownPlannerNamesTheKnownOnes)
+{
+    PlannerRegistry registry;
+    try
+    {
+        registry.allocate("NoSuchPlanner", unitSquare());
+        ADD_FAILURE() << "expected an error";
+    }
+    catch (const pathlab::core::Error &e)
+    {
+        std::string message = e.what();
+        EXPECT_NE(message.find("unknown planner 'NoSuchPlanner'"), std::string::npos) << message;
+        EXPECT_NE(message.find("AStar"), std::string::npos) << message;
+        EXPECT_NE(message.find("RRTConnect"), std::string::npos) << message;
+    }
+}
+
+TEST_F(PlannerRegistryTest, LoadedThirdPartyPluginAddsItsPlannerAndSolves)
+{
+    PlannerRegistry registry;
+    ASSERT_EQ(registry.find("StraightLine"), nullptr) << "the fixture must not be found without being asked for";
+    ASSERT_TRUE(registry.loadPlugin(kThirdParty)) << describeErrors(registry);
+    EXPECT_TRUE(registry.loadErrors().empty()) << describeErrors(registry);
+    const auto *factory = registry.find("StraightLine");
+    ASSERT_NE(factory, nullptr);
+    EXPECT_EQ(factory->origin, PlannerOrigin::Plugin);
+    EXPECT_EQ(factory->library, kThirdParty.string());
+    EXPECT_FALSE(factory->description.empty());
+
+    // Loading it again is a no-op, not a second copy of every planner.
+    std::size_t count = registry.planners().size();
+    EXPECT_TRUE(registry.loadPlugin(kThirdParty));
+    EXPECT_EQ(registry.planners().size(), count);
+    EXPECT_TRUE(registry.loadErrors().empty()) << describeErrors(registry);
+
+    og::SimpleSetup ss(unitSquare());
+    ob::ScopedState<> start(ss.getStateSpace()), goal(ss.getStateSpace());
+    start[0] = 0.1;
+    start[1] = 0.2;
+    goal[0] = 0.8;
+    goal[1] = 0.9;
+    ss.setStartAndGoalStates(start, goal);
+    ob::PlannerPtr planner = registry.allocate("StraightLine", ss.getSpaceInformation());
+    EXPECT_EQ(planner->getName(), "StraightLine");
+    ss.setPlanner(planner);
+    ASSERT_EQ(ss.solve(ob::timedPlannerTerminationCondition(1.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    const og::PathGeometric &path = ss.getSolutionPath();
+    ASSERT_EQ(path.getStateCount(), 2u);
+    EXPECT_NEAR(path.length(), std::hypot(0.7, 0.7), 1e-12);
+    EXPECT_TRUE(path.check());
+}
+
+TEST_F(PlannerRegistryTest, LibraryWithoutEntryPointIsReportedAndSkipped)
+{
+    PlannerRegistry registry;
+    std::size_t count = registry.planners().size();
+    EXPECT_FALSE(registry.loadPlugin(kNotAPlugin));
+    auto errors = errorsFor(registry, kNotAPlugin);
+    ASSERT_EQ(errors.size(), 1u) << describeErrors(registry);
+    EXPECT_NE(errors[0].message.find("no pathlab_planner_plugin entry point"), std::string::npos)
+        << errors[0].message;
+    // The fixture links pathlab_planners: its entry point, reachable through the fixture's dependencies,
+    // must not be mistaken for the fixture's own (that would re-add AStar & co. as "duplicates").
+    EXPECT_EQ(registry.loadErrors().size(), 1u) << describeErrors(registry);
+    EXPECT_EQ(registry.planners().size(), count);
+}
+
+TEST_F(PlannerRegistryTest, WrongAbiVersionIsReportedAndSkipped)
+{
+    PlannerRegistry registry;
+    std::size_t count = registry.planners().size();
+    EXPECT_FALSE(registry.loadPlugin(kWrongAbi));
+    auto errors = errorsFor(registry, kWrongAbi);
+    ASSERT_EQ(errors.size(), 1u) << describeErrors(registry);
+    EXPECT_NE(errors[0].message.find("ABI version"), std::string::npos) << errors[0].message;
+    EXPECT_NE(errors[0].message.find(std::to_string(PATHLAB_PLUGIN_ABI_VERSION + 1)), std::string::npos)
+        << errors[0].message;
+    EXPECT_EQ(registry.find("WrongAbiPlanner"), nullptr);
+    EXPECT_EQ(registry.planners().size(), count);
+}
+
+TEST_F(PlannerRegistryTest, MissingFileReportsTheLoadersMessage)
+{
+    PlannerRegistry registry;
+    fs::path missing = kThirdPartyDir / "libdoes_not_exist.so";
+    EXPECT_FALSE(registry.loadPlugin(missing));
+    ASSERT_EQ(registry.loadErrors().size(), 1u) << describeErrors(registry);
+    const std::string &message = registry.loadErrors()[0].message;
+    // dlerror()'s own words, naming the file: what a user needs to fix a typo in a path.
+    EXPECT_NE(message.find("No such file or directory"), std::string::npos) << message;
+    EXPECT_NE(message.find("libdoes_not_exist.so"), std::string::npos) << message;
+}
+
+TEST_F(PlannerRegistryTest, ExplicitRelativePathIsAFileNotALibrarySearch)
+{
+    // loadPlugin("libthirdparty_planner.so") names a file relative to the working directory. dlopen()
+    // would search LD_LIBRARY_PATH and the system folders for a name without a slash instead.
+    fs::path dir = makeTempDir();
+    fs::copy_file(kThirdParty, dir / "libthirdparty_copy.so");
+    fs::current_path(dir);
+    PlannerRegistry registry;
+    EXPECT_TRUE(registry.loadPlugin("libthirdparty_copy.so")) << describeErrors(registry);
+    EXPECT_NE(registry.find("StraightLine"), nullptr);
+}
+
+TEST_F(PlannerRegistryTest, DiscoveryFollowsPathlabPluginPath)
+{
+    setenv("PATHLAB_PLUGIN_PATH", (kNotAPluginDir.string() + ":" + kThirdPartyDir.string() + ":" +
+                                   kWrongAbiDir.string() + ":/nonexistent/pathlab-plugins")
+                                      .c_str(),
+           1);
+    auto searched = PlannerRegistry::pluginSearchPath();
+    ASSERT_EQ(searched.size(), 5u);  // own folder first, then the four entries in order
+    EXPECT_EQ(searched[2], kThirdPartyDir);
+
+    PlannerRegistry registry;
+    registry.discoverPlugins();
+    const auto *factory = registry.find("StraightLine");
+    ASSERT_NE(factory, nullptr) << describeErrors(registry);
+    EXPECT_EQ(factory->origin, PlannerOrigin::Plugin);
+    EXPECT_TRUE(fs::equivalent(factory->library, kThirdParty));
+
+    // The broken ones are reported with the loader's reason and skipped; the rest still loads.
+    auto notPlugin = errorsFor(registry, kNotAPlugin);
+    ASSERT_EQ(notPlugin.size(), 1u) << describeErrors(registry);
+    EXPECT_NE(notPlugin[0].message.find("no pathlab_planner_plugin entry point"), std::string::npos);
+    auto wrongAbi = errorsFor(registry, kWrongAbi);
+    ASSERT_EQ(wrongAbi.size(), 1u) << describeErrors(registry);
+    EXPECT_NE(wrongAbi[0].message.find("ABI version"), std::string::npos);
+    auto missing = errorsFor(registry, "/nonexistent/pathlab-plugins");
+    EXPECT_EQ(missing.size(), 1u) << describeErrors(registry);
+    EXPECT_EQ(registry.loadErrors().size(), 3u) << describeErrors(registry);
+    EXPECT_EQ(registry.find("WrongAbiPlanner"), nullptr);
+}
+
+TEST_F(PlannerRegistryTest, OwnLibraryFolderIsSearchedFirstAndOnlyForPathLabLibraries)
+{
+    auto searched = PlannerRegistry::pluginSearchPath();
+    ASSERT_EQ(searched.size(), 1u);
+    PlannerRegistry registry;
+    const auto *astar = registry.find("AStar");
+    ASSERT_NE(astar, nullptr);
+    EXPECT_TRUE(fs::equivalent(searched[0], fs::path(astar->library).parent_path()))
+        << searched[0] << " vs " << astar->library;
+
+    // Discovering there finds libpathlab_planners.so itself, which is already registered: no duplicates.
+    std::size_t count = registry.planners().size();
+    registry.discoverPlugins();
+    EXPECT_EQ(registry.planners().size(), count);
+    EXPECT_TRUE(registry.loadErrors().empty()) << describeErrors(registry);
+}
+
+TEST_F(PlannerRegistryTest, PluginInTheWorkingDirectoryIsNotLoaded)
+{
+    fs::path dir = makeTempDir();
+    // Named as PathLab's own libraries are, so only the folder decides.
+    fs::copy_file(kThirdParty, dir / "libpathlab_planted.so");
+    fs::copy_file(kThirdParty, dir / "libthirdparty_planner.so");
+    fs::current_path(dir);
+
+    PlannerRegistry registry;
+    registry.discoverPlugins();
+    EXPECT_EQ(registry.find("StraightLine"), nullptr) << "a plugin was loaded from the working directory";
+    for (const fs::path &folder : PlannerRegistry::pluginSearchPath())
+    {
+        std::error_code ec;
+        EXPECT_FALSE(fs::equivalent(folder, dir, ec)) << folder;
+    }
+}
+
+TEST_F(PlannerRegistryTest, EmptyPluginPathEntryIsNotTheWorkingDirectory)
+{
+    fs::path dir = makeTempDir();
+    fs::copy_file(kThirdParty, dir / "libthirdparty_planner.so");
+    fs::current_path(dir);
+    // In PATH-like variables an empty entry traditionally means "."; here it must mean nothing.
+    const std::vector<std::string> values = {":", "", "::", ":" + kNotAPluginDir.string() + ":"};
+    for (const std::string &value : values)
+    {
+        SCOPED_TRACE("PATHLAB_PLUGIN_PATH='" + value + "'");
+        setenv("PATHLAB_PLUGIN_PATH", value.c_str(), 1);
+        PlannerRegistry registry;
+        registry.discoverPlugins();
+        EXPECT_EQ(registry.find("StraightLine"), nullptr) << "an empty entry loaded the working directory";
+        for (const auto &e : registry.loadErrors())
+            EXPECT_TRUE(fs::equivalent(e.library, kNotAPlugin)) << e.library << ": " << e.message;
+    }
+}
+
+TEST_F(PlannerRegistryTest, GlobalRegistryHasOmplAndPathLabPlanners)
+{
+    const PlannerRegistry &global = PlannerRegistry::global();
+    EXPECT_EQ(&global, &PlannerRegistry::global());
+    ASSERT_NE(global.find("RRTConnect"), nullptr);
+    ASSERT_NE(global.find("AStar"), nullptr);
+    EXPECT_EQ(global.find("AStar")->origin, PlannerOrigin::PathLab);
+    EXPECT_EQ(global.find("RRTConnect")->origin, PlannerOrigin::Ompl);
+    // Names are unique: the table is a map in all but type.
+    auto names = global.names();
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(std::adjacent_find(names.begin(), names.end()), names.end());
+}
+
+}  // namespace
