@@ -121,8 +121,12 @@ private:
                     fail(element, describe(element, context, a->NameTStr()),
                          "'" + token + "' is not a finite number");
             }
-            if (count == 0)
-                fail(element, describe(element, context, a->NameTStr()), "empty value, expected a number");
+            const std::string &name = a->NameTStr();
+            const int expected = name == "xyz" || name == "rpy" || name == "size" ? 3 : name == "rgba" ? 4 : 1;
+            if (count != expected)
+                fail(element, describe(element, context, name),
+                     "expected " + std::to_string(expected) + (expected == 1 ? " number" : " numbers") + ", got " +
+                         std::to_string(count));
         }
     }
 
@@ -137,8 +141,10 @@ private:
                  jointType + " joint has no <limit> (lower, upper, velocity and effort are required)");
         if (limit)
         {
-            if ((jointType == "revolute" || jointType == "prismatic") && !limit->Attribute("velocity"))
-                fail(limit, context + " <limit>", "missing attribute 'velocity'");
+            // urdfdom requires both on every <limit>; saying so here gives the line and the joint.
+            for (const char *required : {"velocity", "effort"})
+                if (!limit->Attribute(required))
+                    fail(limit, context + " <limit>", std::string("missing attribute '") + required + "'");
             if (const char *acc = limit->Attribute(kAccelerationAttribute))
             {
                 double value = 0.0;
@@ -201,9 +207,14 @@ urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string &xml, const std
         log(LogLevel::Warning, source + ": urdfdom: " + w);
     if (!model)
     {
-        std::string why = !capture.errors.empty() ? capture.errors.front()
-                          : !exceptionText.empty() ? exceptionText
-                                                   : "urdfdom rejected the model";
+        // urdfdom reports from the innermost parser outwards ("joint limit: no effort", then which joint):
+        // keep them all, in order, on one line.
+        std::string why;
+        for (const auto &e : capture.errors)
+            if (why.find(e) == std::string::npos)
+                why += (why.empty() ? "" : "; ") + e;
+        if (why.empty())
+            why = !exceptionText.empty() ? exceptionText : "urdfdom rejected the model";
         throw Error(formatLocation(source, 0, 0, "", "invalid URDF: " + why));
     }
     return model;

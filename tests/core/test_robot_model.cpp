@@ -607,6 +607,25 @@ TEST(RobotModelErrors, NanAndInfiniteValues)
     EXPECT_NE(msg.find("link 'base' <box size>"), std::string::npos) << msg;
 }
 
+TEST(RobotModelErrors, WrongNumberCountAndMissingLimitAttributes)
+{
+    std::string xml = minimalUrdf(kTwoLinks);
+    xml.replace(xml.find("0 0 0.1"), 7, "0 0.1");
+    std::string msg = errorOf([&] { RobotModel::loadUrdfString(xml, "arm", "count.urdf"); });
+    EXPECT_EQ(msg.rfind("count.urdf:8:", 0), 0u) << msg;
+    EXPECT_NE(msg.find("joint 'j1' <origin xyz>: expected 3 numbers, got 2"), std::string::npos) << msg;
+
+    xml = minimalUrdf(kTwoLinks);
+    xml.replace(xml.find(" effort=\"1\""), 11, "");
+    msg = errorOf([&] { RobotModel::loadUrdfString(xml, "arm", "effort.urdf"); });
+    EXPECT_NE(msg.find("joint 'j1' <limit>: missing attribute 'effort'"), std::string::npos) << msg;
+
+    xml = minimalUrdf(kTwoLinks);
+    xml.replace(xml.find("velocity=\"2\""), 12, "velocity=\"fast\"");
+    msg = errorOf([&] { RobotModel::loadUrdfString(xml, "arm", "word.urdf"); });
+    EXPECT_NE(msg.find("joint 'j1' <limit velocity>: 'fast' is not a finite number"), std::string::npos) << msg;
+}
+
 TEST(RobotModelErrors, UrdfdomRejectionIsOneQuietLine)
 {
     // Well-formed XML that urdfdom rejects: the joint's child link does not exist.
