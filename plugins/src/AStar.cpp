@@ -1,6 +1,7 @@
 #include "pathlab/planners/AStar.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -81,12 +82,12 @@ std::string formatDouble(double v)
 
 struct GridAStar::Impl
 {
+    // g as move counts (exact octile arithmetic, see search()).
     struct Record
     {
-        double g;
-        std::uint32_t parent;
-        std::uint32_t cell;  // padded cell index
-        bool closed;
+        std::uint32_t straight;
+        std::uint32_t diagonal;
+        std::uint32_t parent;  // padded cell index
     };
 
     int width{0};
@@ -97,8 +98,14 @@ struct GridAStar::Impl
     GridAStarSettings settings;
 
     search::OpenList open;
-    search::NodeIndex index;
-    std::vector<Record> records;
+    search::StampedTable<Record> nodes;  // indexed by padded cell: open/closed set and records in one
+    std::vector<std::uint32_t> sameF;    // successors with the current f, expanded before the heap's best
+
+    // Per padded cell, bit k set when move k is allowed from it (target free, and for diagonals without corner
+    // cutting both side cells free). Built lazily for the connectivity rule in use: the search then loops over
+    // set bits instead of testing obstacles with unpredictable branches.
+    std::vector<std::uint8_t> moveMasks;
+    int maskRule{-1};
 
     std::uint32_t cellOf(int x, int y) const
     {
@@ -128,6 +135,7 @@ void GridAStar::setGrid(int width, int height, std::vector<std::uint8_t> blocked
     m.height = height;
     m.paddedWidth = width + 2;
     m.blocked.assign(static_cast<std::size_t>(width + 2) * static_cast<std::size_t>(height + 2), 1);
+    m.maskRule = -1;
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
             m.blocked[m.cellOf(x, y)] = blocked[static_cast<std::size_t>(y) * width + x] != 0 ? 1 : 0;
@@ -170,105 +178,137 @@ GridSearchResult GridAStar::search(GridCell start, GridCell goal)
     const GridAStarSettings &s = m.settings;
     const bool eight = s.connectivity == GridConnectivity::Eight;
     const int pw = m.paddedWidth;
-    const double straight = s.cellSize;
-    const double diagonal = s.cellSize * std::sqrt(2.0);
-    const double w = s.heuristicWeight * s.cellSize;
-    const double octileExtra = std::sqrt(2.0) - 2.0;  // octile = dx + dy + (√2 − 2)·min(dx, dy)
+    const double w = s.heuristicWeight;
+    constexpr double kSqrt2 = 1.41421356237309504880;
 
-    // Neighbour table: padded-index delta, the two side cells a diagonal passes between, cost, dx, dy.
+    // Move table (bit k of a move mask is moves[k]): padded-index delta, whether diagonal, dx, dy.
     struct Move
     {
         int delta;
-        int sideA;
-        int sideB;
-        double cost;
+        std::uint32_t diagonal;
         int dx;
         int dy;
-        bool diagonal;
     };
-    std::vector<Move> moves;
-    const int dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
-    for (int k = 0; k < (eight ? 8 : 4); ++k)
+    static constexpr int kDirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
+    Move moves[8];
+    for (int k = 0; k < 8; ++k)
     {
-        const int dx = dirs[k][0];
-        const int dy = dirs[k][1];
-        const bool diag = dx != 0 && dy != 0;
-        moves.push_back({dy * pw + dx, dx, dy * pw, diag ? diagonal : straight, dx, dy, diag});
+        const int dx = kDirs[k][0];
+        const int dy = kDirs[k][1];
+        moves[k] = {dy * pw + dx, (dx != 0 && dy != 0) ? 1U : 0U, dx, dy};
     }
-    const bool checkCorners = eight && !s.cornerCutting;
-    const std::uint8_t *blocked = m.blocked.data();
+    const int rule = eight ? (s.cornerCutting ? 2 : 1) : 0;
+    if (m.maskRule != rule)
+    {
+        m.moveMasks.assign(m.blocked.size(), 0);
+        const int ph = static_cast<int>(m.blocked.size()) / pw;
+        for (int y = 1; y + 1 < ph; ++y)
+            for (int x = 1; x + 1 < pw; ++x)
+            {
+                const int cell = y * pw + x;
+                unsigned mask = 0;
+                for (int k = 0; k < (eight ? 8 : 4); ++k)
+                {
+                    const int dx = kDirs[k][0];
+                    const int dy = kDirs[k][1];
+                    unsigned ok = m.blocked[cell + moves[k].delta] == 0 ? 1U : 0U;
+                    if (dx != 0 && dy != 0 && !s.cornerCutting)
+                        ok &= (m.blocked[cell + dx] | m.blocked[cell + dy * pw]) == 0 ? 1U : 0U;
+                    mask |= ok << k;
+                }
+                m.moveMasks[cell] = static_cast<std::uint8_t>(mask);
+            }
+        m.maskRule = rule;
+    }
+    const std::uint8_t *masks = m.moveMasks.data();
 
+    // Exact octile arithmetic: g is a count of straight and diagonal moves, the heuristic likewise (octile:
+    // |dx − dy| straight + min(dx, dy) diagonal; Manhattan: dx + dy straight), and f = a + b·√2 is computed
+    // from the integer totals a, b. Equal f values are then bit-identical doubles (√2 is irrational, so equal
+    // values mean equal totals), and distinct ones are at least ~1e-4 apart at these sizes, so rounding can
+    // never reorder them. Costs are scaled by cellSize only in the result.
     const int gx = goal.x + 1;
     const int gy = goal.y + 1;
-    auto heuristic = [&](int x, int y) {
-        const double dx = std::abs(x - gx);
-        const double dy = std::abs(y - gy);
-        return eight ? w * (dx + dy + octileExtra * std::min(dx, dy)) : w * (dx + dy);
+    auto fOf = [&](std::uint32_t gs, std::uint32_t gd, int x, int y) {
+        const int dx = std::abs(x - gx);
+        const int dy = std::abs(y - gy);
+        const double hs = eight ? std::abs(dx - dy) : dx + dy;
+        const double hd = eight ? std::min(dx, dy) : 0;
+        return (static_cast<double>(gs) + w * hs) + (static_cast<double>(gd) + w * hd) * kSqrt2;
     };
+    auto gOf = [&](const Impl::Record &r) { return static_cast<double>(r.straight) + static_cast<double>(r.diagonal) * kSqrt2; };
 
-    m.index.reset(m.blocked.size(), std::numeric_limits<std::uint64_t>::max());
-    m.records.clear();
+    m.nodes.reset(m.blocked.size());
     m.open.clear();
+    m.sameF.clear();
 
     const std::uint32_t startCell = m.cellOf(start.x, start.y);
     const std::uint32_t goalCell = m.cellOf(goal.x, goal.y);
-    m.records.push_back({0.0, kNoNode, startCell, false});
-    m.index.insert(startCell, 0);
-    m.open.push(heuristic(start.x + 1, start.y + 1), 0.0, 0);
+    m.nodes.insert(startCell) = {0, 0, kNoNode};
+    m.open.push(fOf(0, 0, start.x + 1, start.y + 1), 0.0, startCell);
 
     std::size_t expansions = 0;
-    while (!m.open.empty())
+    std::size_t generated = 1;
+    for (;;)
     {
-        const search::OpenEntry e = m.open.pop();
-        Impl::Record &r = m.records[e.node];
-        if (r.closed || e.g != r.g)
-            continue;  // stale entry (lazy deletion)
-        r.closed = true;
+        // Successors whose f equals the node being expanded wait on a stack, not in the heap: they are as good
+        // as the heap's best (f only grows along a search with a consistent heuristic), so expanding them
+        // first is still A*, the most recent first (deepest, like the heap's tie-break). Most successors in
+        // open areas qualify, and they skip the heap entirely.
+        std::uint32_t cell = 0;
+        if (!m.sameF.empty())
+        {
+            cell = m.sameF.back();
+            m.sameF.pop_back();
+        }
+        else if (!m.open.empty())
+            cell = m.open.pop().node();
+        else
+            break;
+        if (m.nodes.isClosed(cell))
+            continue;  // stale entry (lazy deletion): g only decreases, so the node's best entry came first
+        m.nodes.close(cell);
         ++expansions;
-        const std::uint32_t cell = r.cell;
-        const double g = r.g;
+        const Impl::Record r = m.nodes[cell];
         if (cell == goalCell)
         {
             result.found = true;
-            result.cost = g;
-            for (std::uint32_t id = e.node; id != kNoNode; id = m.records[id].parent)
-            {
-                const std::uint32_t c = m.records[id].cell;
+            result.cost = s.cellSize * gOf(r);
+            for (std::uint32_t c = cell; c != kNoNode; c = m.nodes[c].parent)
                 result.path.push_back({static_cast<int>(c % pw) - 1, static_cast<int>(c / pw) - 1});
-            }
             std::reverse(result.path.begin(), result.path.end());
             break;
         }
         const int x = static_cast<int>(cell % pw);
         const int y = static_cast<int>(cell / pw);
-        for (const Move &mv : moves)
+        const double f = fOf(r.straight, r.diagonal, x, y);
+        for (unsigned mask = masks[cell]; mask != 0; mask &= mask - 1)
         {
+            const Move &mv = moves[std::countr_zero(mask)];
             const std::uint32_t next = cell + mv.delta;
-            if (blocked[next] != 0)
-                continue;
-            if (mv.diagonal && checkCorners && (blocked[cell + mv.sideA] != 0 || blocked[cell + mv.sideB] != 0))
-                continue;
-            const double ng = g + mv.cost;
-            std::uint32_t id = m.index.find(next);
-            if (id == kNoNode)
+            const Impl::Record candidate{r.straight + 1 - mv.diagonal, r.diagonal + mv.diagonal, cell};
+            const double ng = gOf(candidate);
+            if (!m.nodes.contains(next))
             {
-                id = static_cast<std::uint32_t>(m.records.size());
-                m.records.push_back({ng, e.node, next, false});
-                m.index.insert(next, id);
+                m.nodes.insert(next) = candidate;
+                ++generated;
             }
             else
             {
-                Impl::Record &n = m.records[id];
-                if (n.closed || ng >= n.g)
+                Impl::Record &n = m.nodes[next];
+                if (m.nodes.isClosed(next) || ng >= gOf(n))
                     continue;
-                n.g = ng;
-                n.parent = e.node;
+                n = candidate;
             }
-            m.open.push(ng + heuristic(x + mv.dx, y + mv.dy), ng, id);
+            const double nf = fOf(candidate.straight, candidate.diagonal, x + mv.dx, y + mv.dy);
+            if (nf == f)
+                m.sameF.push_back(next);
+            else
+                m.open.push(nf, ng, next);
         }
     }
     result.expansions = expansions;
-    result.generated = m.records.size();
+    result.generated = generated;
     return result;
 }
 
@@ -1063,21 +1103,23 @@ struct AStar::Impl
                 break;
             }
             const search::OpenEntry e = open.pop();
-            if (nodes[e.node].closed || e.g != nodes[e.node].g)
-                continue;  // stale entry (lazy deletion)
-            if (!nodes[e.node].verified && !verifyOrRepair(e.node))
+            // Stale entry (lazy deletion): its node is closed, or its g changed since (f is recomputed exactly as
+            // it was pushed, so equality is exact). A repaired node's g can grow, hence no "closed only" test.
+            if (nodes[e.node()].closed || e.f() != nodes[e.node()].g + nodes[e.node()].h)
                 continue;
-            Node &n = nodes[e.node];
+            if (!nodes[e.node()].verified && !verifyOrRepair(e.node()))
+                continue;
+            Node &n = nodes[e.node()];
             n.closed = true;
             ++expansions;
             if (n.goal)
             {
-                solutionNode = e.node;
+                solutionNode = e.node();
                 break;
             }
             if (closest == kNoNode || n.goalDistance < nodes[closest].goalDistance)
-                closest = e.node;
-            if (!expand(e.node, ptc))
+                closest = e.node();
+            if (!expand(e.node(), ptc))
             {
                 interrupted = true;
                 break;

@@ -3,15 +3,18 @@
 /// The open-list / closed-set machinery shared by GridAStar, AStar and WorkspaceAStar (private header).
 ///
 /// All three searches are best-first searches over nodes identified by a 64-bit lattice key. They share:
-/// - OpenList: a binary min-heap of (f, g, node) with lazy deletion. Decrease-key is replaced by pushing a new
-///   entry; an entry is stale when its node is closed or its g no longer matches the node's g. This is faster
+/// - OpenList: a 4-ary min-heap of (f, node) with lazy deletion. Decrease-key is replaced by pushing a new
+///   entry; the search skips an entry whose node is closed or whose f is no longer the node's. This is faster
 ///   than an indexed heap for grid searches (no position bookkeeping) and keeps the heap a plain vector.
-/// - NodeIndex: lattice key -> node id. A dense array when the key space is small enough (one load per lookup),
-///   an open-addressing hash map (linear probing, power-of-two capacity) otherwise. Node records themselves live
-///   in a std::vector owned by each search, in creation order, so ids are stable and iteration (planner data,
-///   reset) is cheap.
+/// - StampedTable: key-indexed records with O(1) reset (generation stamps) and the closed flag in the stamp:
+///   the closed set of a dense search. GridAStar keeps its nodes in one, indexed by cell, so a node's
+///   neighbours' records are a few cache lines apart.
+/// - NodeIndex: lattice key -> node id. A StampedTable when the key space is small enough (one load per lookup),
+///   an open-addressing hash map (linear probing, power-of-two capacity) otherwise. AStar's node records (with
+///   OMPL states) live in a std::vector in creation order, so ids are stable and iteration is cheap.
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -21,16 +24,35 @@ namespace pathlab::planners::search {
 /// Id of "no node" (no parent, key not present).
 inline constexpr std::uint32_t kNoNode = std::numeric_limits<std::uint32_t>::max();
 
-/// One entry of the open list.
+/// One entry of the open list: 16 bytes, so a 4-ary heap's children share one cache line, and ordered by two
+/// unsigned integers so comparisons compile to flag arithmetic and conditional moves, not branches (which child
+/// of a heap node is smallest is unpredictable; mispredictions were most of a grid search's time).
+///
+/// - `fKey`: the bits of f. For the non-negative doubles a search produces, their order as integers is the
+///   numeric order, and equal f gives equal keys.
+/// - `rest`: the complemented bits of g as a float (larger g first: deeper nodes break f ties, which saves
+///   expansions on grids) above the node id (then smaller id first: deterministic order).
+///
+/// An entry holds no exact g: a search detects a stale entry from its node record (GridAStar: the node is
+/// closed, since g only decreases and the better entry pops first; AStar: the node's f changed).
 struct OpenEntry
 {
-    double f;
-    double g;
-    std::uint32_t node;
+    std::uint64_t fKey;
+    std::uint64_t rest;
+
+    double f() const
+    {
+        return std::bit_cast<double>(fKey);
+    }
+
+    std::uint32_t node() const
+    {
+        return static_cast<std::uint32_t>(rest);
+    }
 };
 
-/// Binary min-heap on f; ties go to the larger g (deeper node: fewer expansions on grids, where many nodes
-/// share an f value) and then to the smaller node id, so the expansion order is fully deterministic.
+/// 4-ary min-heap on f; ties go to the larger g (deeper node: fewer expansions on grids, where many nodes share
+/// an f value) and then to the smaller node id, so the expansion order is fully deterministic.
 class OpenList
 {
 public:
@@ -54,15 +76,16 @@ public:
         return heap_.size();
     }
 
+    /// @p f and @p g must be >= 0 (as in any search with non-negative costs and heuristic).
     void push(double f, double g, std::uint32_t node)
     {
-        // Hand-written sift-up: about 30% faster than std::push_heap with a three-key comparator here.
+        const std::uint32_t tie = ~std::bit_cast<std::uint32_t>(static_cast<float>(g));
+        const OpenEntry e{std::bit_cast<std::uint64_t>(f + 0.0), (static_cast<std::uint64_t>(tie) << 32) | node};
         std::size_t i = heap_.size();
-        heap_.push_back({f, g, node});
-        const OpenEntry e = heap_[i];
+        heap_.push_back(e);
         while (i > 0)
         {
-            const std::size_t parent = (i - 1) / 2;
+            const std::size_t parent = (i - 1) / kArity;
             if (!before(e, heap_[parent]))
                 break;
             heap_[i] = heap_[parent];
@@ -83,15 +106,28 @@ public:
             std::size_t i = 0;
             for (;;)
             {
-                std::size_t child = 2 * i + 1;
-                if (child >= n)
+                const std::size_t first = kArity * i + 1;
+                if (first >= n)
                     break;
-                if (child + 1 < n && before(heap_[child + 1], heap_[child]))
-                    ++child;
-                if (!before(heap_[child], last))
+                std::size_t best = first;
+                if (first + kArity <= n)
+                {
+                    // Full set of children: a branch-free tournament (conditional moves). Which child is smallest
+                    // is data-dependent and unpredictable; branches here cost more than the comparisons.
+                    // Index arithmetic on the comparison results: GCC turns `?:` on them into branches.
+                    const std::size_t a = first + static_cast<std::size_t>(before(heap_[first + 1], heap_[first]));
+                    const std::size_t b =
+                        first + 2 + static_cast<std::size_t>(before(heap_[first + 3], heap_[first + 2]));
+                    const std::size_t takeB = 0 - static_cast<std::size_t>(before(heap_[b], heap_[a]));
+                    best = a ^ ((a ^ b) & takeB);
+                }
+                else
+                    for (std::size_t c = first + 1; c < n; ++c)
+                        best = before(heap_[c], heap_[best]) ? c : best;
+                if (!before(heap_[best], last))
                     break;
-                heap_[i] = heap_[child];
-                i = child;
+                heap_[i] = heap_[best];
+                i = best;
             }
             heap_[i] = last;
         }
@@ -99,16 +135,99 @@ public:
     }
 
 private:
+    static constexpr std::size_t kArity = 4;
+
+    // One 128-bit unsigned comparison (cmp + sbb on x86-64), no branches.
+    __extension__ using Key = unsigned __int128;
+
     static bool before(const OpenEntry &a, const OpenEntry &b)
     {
-        if (a.f != b.f)
-            return a.f < b.f;
-        if (a.g != b.g)
-            return a.g > b.g;
-        return a.node < b.node;
+        return ((static_cast<Key>(a.fKey) << 64) | a.rest) < ((static_cast<Key>(b.fKey) << 64) | b.rest);
     }
 
     std::vector<OpenEntry> heap_;
+};
+
+/// Key-indexed records for a dense key space, with O(1) reset: a slot is live only while its stamp belongs to
+/// the current generation, so a new search never clears the array. The stamp also carries the closed flag
+/// (generation: open, generation + 1: closed), keeping a node's record, membership and closed state in one
+/// cache line. This is the closed set of GridAStar and the dense mode of NodeIndex.
+template <class T>
+class StampedTable
+{
+public:
+    /// Forgets every record and prepares for keys in [0, size).
+    void reset(std::size_t size)
+    {
+        if (slots_.size() != size)
+        {
+            slots_.assign(size, Slot{});
+            generation_ = kFirstGeneration;
+            return;
+        }
+        generation_ += 2;
+        if (generation_ < kFirstGeneration)  // wrapped after 2^31 searches: really clear once
+        {
+            std::fill(slots_.begin(), slots_.end(), Slot{});
+            generation_ = kFirstGeneration;
+        }
+    }
+
+    void release()
+    {
+        slots_ = {};
+        generation_ = kFirstGeneration;
+    }
+
+    std::size_t capacity() const
+    {
+        return slots_.size();
+    }
+
+    bool contains(std::size_t key) const
+    {
+        return (slots_[key].stamp | 1U) == (generation_ | 1U);
+    }
+
+    bool isClosed(std::size_t key) const
+    {
+        return slots_[key].stamp == generation_ + 1;
+    }
+
+    /// Marks @p key live (open) and returns its record, left as it was: the caller initialises it.
+    T &insert(std::size_t key)
+    {
+        slots_[key].stamp = generation_;
+        return slots_[key].value;
+    }
+
+    void close(std::size_t key)
+    {
+        slots_[key].stamp = generation_ + 1;
+    }
+
+    /// Record of a live key.
+    T &operator[](std::size_t key)
+    {
+        return slots_[key].value;
+    }
+
+    const T &operator[](std::size_t key) const
+    {
+        return slots_[key].value;
+    }
+
+private:
+    static constexpr std::uint32_t kFirstGeneration = 2;
+
+    struct Slot
+    {
+        T value{};
+        std::uint32_t stamp{0};
+    };
+
+    std::vector<Slot> slots_;
+    std::uint32_t generation_{kFirstGeneration};
 };
 
 /// Maps lattice keys in [0, keySpace) to node ids.
@@ -120,35 +239,23 @@ public:
     /// proportional to the keys used (not to the key space), so small searches on big lattices stay cheap.
     void reset(std::uint64_t keySpace, std::uint64_t denseLimit)
     {
-        const bool dense = keySpace <= denseLimit;
-        if (dense)
+        dense_ = keySpace <= denseLimit;
+        count_ = 0;
+        if (dense_)
         {
-            if (dense_ && slots_.size() == keySpace)
-            {
-                if (used_.size() * 8 < slots_.size())
-                    for (const std::uint64_t key : used_)
-                        slots_[key] = kNoNode;
-                else
-                    std::fill(slots_.begin(), slots_.end(), kNoNode);
-            }
-            else
-                slots_.assign(keySpace, kNoNode);
+            slots_.reset(static_cast<std::size_t>(keySpace));
             table_.clear();
             table_.shrink_to_fit();
         }
         else
         {
-            slots_.clear();
-            slots_.shrink_to_fit();
+            slots_.release();
             if (table_.empty())
                 table_.assign(kInitialCapacity, Entry{});
             else
                 std::fill(table_.begin(), table_.end(), Entry{});
             mask_ = table_.size() - 1;
         }
-        dense_ = dense;
-        used_.clear();
-        count_ = 0;
     }
 
     bool isDense() const
@@ -158,14 +265,14 @@ public:
 
     std::size_t size() const
     {
-        return dense_ ? used_.size() : count_;
+        return count_;
     }
 
     /// Id stored for @p key, or kNoNode.
     std::uint32_t find(std::uint64_t key) const
     {
         if (dense_)
-            return slots_[key];
+            return slots_.contains(key) ? slots_[key] : kNoNode;
         for (std::size_t i = hash(key) & mask_;; i = (i + 1) & mask_)
         {
             const Entry &e = table_[i];
@@ -179,24 +286,22 @@ public:
     /// Stores @p id for @p key, which must not be present yet.
     void insert(std::uint64_t key, std::uint32_t id)
     {
+        ++count_;
         if (dense_)
         {
-            slots_[key] = id;
-            used_.push_back(key);
+            slots_.insert(key) = id;
             return;
         }
-        if (2 * (count_ + 1) > table_.size())
+        if (2 * count_ > table_.size())
             grow();
         place(key, id);
-        ++count_;
     }
 
     /// Releases all memory.
     void release()
     {
-        slots_ = {};
+        slots_.release();
         table_ = {};
-        used_ = {};
         count_ = 0;
         dense_ = false;
         mask_ = 0;
@@ -243,9 +348,8 @@ private:
     }
 
     bool dense_{false};
-    std::vector<std::uint32_t> slots_;  // dense: key -> id
-    std::vector<std::uint64_t> used_;   // dense: keys set since reset()
-    std::vector<Entry> table_;          // hashed
+    StampedTable<std::uint32_t> slots_;  // dense: key -> id
+    std::vector<Entry> table_;           // hashed
     std::size_t mask_{0};
     std::size_t count_{0};
 };

@@ -422,19 +422,19 @@ struct WorkspaceAStar::Impl
                 break;
             }
             const search::OpenEntry e = open.pop();
-            Node &n = nodes[e.node];
-            if (n.closed || e.g != n.g)
-                continue;
+            Node &n = nodes[e.node()];
+            if (n.closed || e.f() != n.g + n.h)
+                continue;  // stale entry (lazy deletion)
             n.closed = true;
             ++expansions;
             if (n.isGoalState || n.satisfiesGoal)
             {
-                solutionNode = e.node;
+                solutionNode = e.node();
                 break;
             }
             if (closest == kNoNode || n.goalDistance < nodes[closest].goalDistance)
-                closest = e.node;
-            expand(e.node);
+                closest = e.node();
+            expand(e.node());
         }
 
         if (solutionNode != kNoNode)
