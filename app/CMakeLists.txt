@@ -1,3 +1,5 @@
+add_subdirectory(render)
+add_subdirectory(offscreen)
 add_subdirectory(cli)
 if(PATHLAB_BUILD_GUI)
   add_subdirectory(gui)
