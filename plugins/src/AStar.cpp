@@ -43,6 +43,10 @@ constexpr unsigned kTightenRounds = 32;
 constexpr unsigned kTightenBisections = 20;
 constexpr double kTightenStop = 1e-6;
 
+// clear() keeps the node buffers of searches up to this size, and this many spare states, for the next solve.
+constexpr std::size_t kKeptNodes = std::size_t{1} << 16;
+constexpr std::size_t kSpareStates = std::size_t{1} << 14;
+
 // Relative slack under which an any-angle shortcut counts as no longer than the lattice edge it replaces.
 constexpr double kTieTolerance = 1e-12;
 
@@ -373,6 +377,7 @@ struct AStar::Impl
     std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> startCorners;  // corner key -> start nodes
     std::unordered_map<std::uint32_t, std::vector<std::uint64_t>> cornersOf;     // start/goal node -> keys
     ob::State *scratch{nullptr};
+    std::vector<ob::State *> spareStates;  // allocated by the space, reused by later searches
     std::vector<std::int64_t> idx;
     std::vector<std::int64_t> nidx;
 
@@ -389,7 +394,7 @@ struct AStar::Impl
 
     ~Impl()
     {
-        release();
+        release(false);
     }
 
     const ob::SpaceInformationPtr &si() const
@@ -656,13 +661,25 @@ struct AStar::Impl
 
     // ---- nodes --------------------------------------------------------------------------------------
 
-    void release()
+    /// Frees the search. @p keepSmall keeps buffers and up to kSpareStates states for the next solve (clear()
+    /// between queries is the common pattern, and re-allocating costs a quarter of a small solve); the
+    /// destructor passes false.
+    void release(bool keepSmall)
     {
         resetSearch();
-        nodes = {};
-        index.release();
-        open = {};
-        if (scratch != nullptr)
+        const bool keep = keepSmall && nodes.capacity() <= kKeptNodes;
+        if (!keep)
+        {
+            nodes = {};
+            open = {};
+            index.release();
+        }
+        while (spareStates.size() > (keep ? kSpareStates : 0))
+        {
+            si()->freeState(spareStates.back());
+            spareStates.pop_back();
+        }
+        if (!keep && scratch != nullptr)
         {
             si()->freeState(scratch);
             scratch = nullptr;
@@ -673,7 +690,7 @@ struct AStar::Impl
     {
         for (Node &n : nodes)
             if (n.state != nullptr)
-                si()->freeState(n.state);
+                spareStates.push_back(n.state);
         nodes.clear();
         open.clear();
         goalCorners.clear();
@@ -681,6 +698,21 @@ struct AStar::Impl
         cornersOf.clear();
         solutionNode = kNoNode;
         expansions = 0;
+    }
+
+    /// A state for a node: recycled from earlier searches when possible.
+    ob::State *copyOf(const ob::State *source)
+    {
+        ob::State *s = nullptr;
+        if (spareStates.empty())
+            s = si()->allocState();
+        else
+        {
+            s = spareStates.back();
+            spareStates.pop_back();
+        }
+        si()->copyState(s, source);
+        return s;
     }
 
     /// Goal test and heuristic for a new valid node.
@@ -712,7 +744,7 @@ struct AStar::Impl
         n.key = key;
         if (si()->isValid(scratch))
         {
-            n.state = si()->cloneState(scratch);
+            n.state = copyOf(scratch);
             evaluate(n);
         }
         id = addNode(n);
@@ -1071,7 +1103,7 @@ struct AStar::Impl
             const std::uint64_t key = keyOf(idx);
             Node n;
             n.key = key;
-            n.state = si()->cloneState(starts.front());  // exactly the start, not a rounded lattice point
+            n.state = copyOf(starts.front());  // exactly the start, not a rounded lattice point
             n.g = 0.0;
             evaluate(n);
             const std::uint32_t id = addNode(n);
@@ -1081,7 +1113,7 @@ struct AStar::Impl
         for (std::size_t i = 1; i < starts.size(); ++i)
         {
             Node n;
-            n.state = si()->cloneState(starts[i]);
+            n.state = copyOf(starts[i]);
             n.kind = Kind::Start;
             n.g = 0.0;
             evaluate(n);
@@ -1235,7 +1267,7 @@ void AStar::setup()
 void AStar::clear()
 {
     ob::Planner::clear();
-    impl_->release();
+    impl_->release(true);
     impl_->outcome = AStarOutcome::None;
 }
 
