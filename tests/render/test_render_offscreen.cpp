@@ -189,6 +189,27 @@ TEST(Render, HonoursTheFramebufferId)
     EXPECT_EQ(rig.renderer.readPixels(0, kWidth, kHeight), a);
 }
 
+TEST(Render, PixelRatioScalesLineWidths)
+{
+    OffscreenRig rig;
+    Scene scene = emptyScene();
+    Polyline line;
+    line.points = {Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(1, 0, 0)};
+    line.color = rgb(0xff0000);
+    line.widthPx = 3.0F;
+    scene.polylines.push_back(line);
+    const auto redInColumn = [&](float ratio) {
+        rig.renderer.setPixelRatio(ratio);
+        const Image image = rig.draw(scene, frontOrtho());
+        return countIf(image, kWidth / 2, 0, kWidth / 2 + 1, kHeight, isRed);
+    };
+    EXPECT_EQ(rig.renderer.pixelRatio(), 0.0F);  // automatic by default: 1 at 240 px
+    const int automatic = redInColumn(0.0F);
+    EXPECT_EQ(redInColumn(1.0F), automatic);
+    EXPECT_NEAR(automatic, 3, 1);
+    EXPECT_NEAR(redInColumn(2.0F), 6, 1);
+}
+
 TEST(Render, ReinitialiseReleaseAndErrors)
 {
     OffscreenRig rig;

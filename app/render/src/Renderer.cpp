@@ -116,6 +116,8 @@ struct Renderer::Impl
     Scene scene;
     Camera camera;
     bool sceneDirty = true;
+    float requestedPixelRatio = 0.0F;
+    float ratio = 1.0F;  // the pixel ratio of the frame being drawn
 
     GLuint meshProgram = 0;
     GLuint lineProgram = 0;
@@ -505,8 +507,8 @@ struct Renderer::Impl
         for (const LineBatch &b : batches)
         {
             setColor(lineProgram, "uColor", b.color);
-            gl.Uniform1f(uniform(lineProgram, "uWidth"), b.widthPx);
-            gl.Uniform1f(uniform(lineProgram, "uDash"), b.dashPx);
+            gl.Uniform1f(uniform(lineProgram, "uWidth"), b.widthPx * ratio);
+            gl.Uniform1f(uniform(lineProgram, "uDash"), b.dashPx * ratio);
             gl.Uniform1i(fringe, 0);
             gl.DepthMask(writeDepth ? GL_TRUE : GL_FALSE);
             gl.DrawArrays(b.mode, b.first, b.count);
@@ -527,21 +529,23 @@ struct Renderer::Impl
         for (const PointBatch &b : pointBatches)
         {
             setColor(pointProgram, "uColor", b.color);
-            gl.Uniform1f(uniform(pointProgram, "uSize"), b.sizePx);
-            gl.Uniform1f(uniform(pointProgram, "uRing"), b.ringPx);
+            gl.Uniform1f(uniform(pointProgram, "uSize"), b.sizePx * ratio);
+            gl.Uniform1f(uniform(pointProgram, "uRing"), b.ringPx * ratio);
             gl.DrawArrays(GL_POINTS, b.first, b.count);
         }
     }
 
-    int overlayScale(int height) const
+    static float automaticPixelRatio(int height) { return static_cast<float>(std::max(1, (height + 399) / 400)); }
+
+    int overlayScale() const
     {
-        return scene.legend.scale > 0 ? scene.legend.scale : std::max(1, (height + 399) / 400);
+        return scene.legend.scale > 0 ? scene.legend.scale : std::max(1, static_cast<int>(std::lround(ratio)));
     }
 
     // Axis letters at the tips' depth: depth-tested, so a letter hides where its axis tip is hidden.
     void buildAxisLabels(OverlayBuilder &out, int width, int height)
     {
-        const int scale = overlayScale(height);
+        const int scale = overlayScale();
         const auto s = static_cast<float>(scale);
         if (scene.axes.visible && scene.axes.labels)
         {
@@ -565,7 +569,7 @@ struct Renderer::Impl
     // Legend and caption: always on top.
     void buildPanels(OverlayBuilder &out, int width, int height)
     {
-        const int scale = overlayScale(height);
+        const int scale = overlayScale();
         const auto s = static_cast<float>(scale);
         const float margin = 8.0F * s;
 
@@ -661,6 +665,7 @@ struct Renderer::Impl
         }
         if (sceneDirty)
             uploadScene();
+        ratio = requestedPixelRatio > 0.0F ? requestedPixelRatio : automaticPixelRatio(height);
 
         gl.BindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(framebufferId));
         gl.Viewport(0, 0, width, height);
@@ -859,6 +864,16 @@ void Renderer::setCamera(const Camera &camera)
 const Camera &Renderer::camera() const
 {
     return impl_->camera;
+}
+
+void Renderer::setPixelRatio(float ratio)
+{
+    impl_->requestedPixelRatio = std::max(ratio, 0.0F);
+}
+
+float Renderer::pixelRatio() const
+{
+    return impl_->requestedPixelRatio;
 }
 
 void Renderer::render(int framebufferId, int width, int height)

@@ -104,6 +104,13 @@ public:
     void setCamera(const Camera &camera);
     const Camera &camera() const;
 
+    /// Multiplies every size given in pixels (line widths, point and marker sizes, the font magnification
+    /// when Legend::scale is 0). 0, the default, picks it from the image height like the legend does
+    /// (1 up to 400 px, 2 up to 800, ...), so a 1280x720 export looks like a 640x360 one, only sharper.
+    /// A GUI sets devicePixelRatio() instead, so sizes do not jump when the window is resized.
+    void setPixelRatio(float ratio);
+    float pixelRatio() const;
+
     /// Draws into framebuffer @p framebufferId (0 for the default one; Qt: defaultFramebufferObject())
     /// over the viewport (0, 0, width, height). Leaves that framebuffer bound and the program/VAO unbound.
     /// Throws RenderError if not initialised.

@@ -175,7 +175,7 @@ struct Legend
     bool automatic = true;
     std::vector<LegendEntry> entries;
     Corner corner = Corner::TopRight;
-    int scale = 0;  ///< integer font magnification; 0: from the image height (1 up to 400 px, 2 up to 800, ...)
+    int scale = 0;  ///< integer font magnification; 0: the renderer's pixel ratio, rounded (at least 1)
 };
 
 /// A vertical gradient behind everything (equal colours: a flat background).
