@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include "pathlab/core/AtomicFile.h"
@@ -889,6 +890,50 @@ void checkNesting(const std::string &text, const std::string &source)
     }
 }
 
+/// Counts documents without building nodes (and marks where each starts).
+class DocumentCounter : public YAML::EventHandler
+{
+public:
+    std::vector<YAML::Mark> starts;
+    void OnDocumentStart(const YAML::Mark &mark) override { starts.push_back(mark); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark &, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark &, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark &, const std::string &, YAML::anchor_t, const std::string &) override {}
+    void OnSequenceStart(const YAML::Mark &, const std::string &, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark &, const std::string &, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+};
+
+/// The one YAML document of a scene file. Not YAML::LoadAll: in yaml-cpp 0.7 a stray token such as a
+/// top-level ',' makes every further document call "succeed" without consuming input, so LoadAll loops
+/// until memory runs out (jbeder/yaml-cpp#1040, fixed upstream after 0.8 by #1319). Here at most three
+/// documents are looked at, and a document that starts where the previous one did is that bug's signature.
+YAML::Node loadSingleDocument(const std::string &text, const std::string &source)
+{
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    for (int i = 0; i < 3 && parser.HandleNextDocument(counter); ++i)
+    {
+    }
+    const std::vector<YAML::Mark> &starts = counter.starts;
+    for (std::size_t i = 1; i < starts.size(); ++i)
+        if (starts[i].pos == starts[i - 1].pos)
+        {
+            const auto pos = static_cast<std::size_t>(std::max(0, starts[i].pos));
+            const std::string what = pos < text.size() ? " " + quote(std::string_view(text).substr(pos, 1)) : std::string();
+            throw Error(formatLocation(source, lineOf(starts[i]), columnOf(starts[i]), "",
+                                       "invalid YAML: unexpected" + what));
+        }
+    if (starts.size() > 1)
+        throw Error(formatLocation(source, lineOf(starts[1]), columnOf(starts[1]), "",
+                                   "expected one YAML document, found " +
+                                       std::string(starts.size() > 2 ? "more" : "2")));
+    return YAML::Load(text);
+}
+
 std::string stemOf(const std::string &sourceName)
 {
     const std::string stem = std::filesystem::path(sourceName).stem().string();
@@ -1383,10 +1428,10 @@ Scene parseScene(const std::string &yamlText, const std::string &sourceName, con
                                        " MiB); refused"));
     checkNesting(yamlText, sourceName);
 
-    std::vector<YAML::Node> documents;
+    YAML::Node root;
     try
     {
-        documents = YAML::LoadAll(yamlText);
+        root = loadSingleDocument(yamlText, sourceName);
     }
     catch (const YAML::DeepRecursion &e)
     {
@@ -1401,15 +1446,11 @@ Scene parseScene(const std::string &yamlText, const std::string &sourceName, con
     {
         throw Error(formatLocation(sourceName, lineOf(e.mark), columnOf(e.mark), "", "invalid YAML: " + e.msg));
     }
-    if (documents.empty() || documents[0].IsNull())
+    if (root.IsNull())
         throw Error(formatLocation(sourceName, 0, 0, "", "empty scene file"));
-    if (documents.size() > 1)
-        throw Error(formatLocation(sourceName, lineOf(documents[1].Mark()), columnOf(documents[1].Mark()), "",
-                                   "expected one YAML document, found " + std::to_string(documents.size())));
 
     Context ctx;
     ctx.source = sourceName;
-    const YAML::Node root = documents[0];
     const Field rootField{root, root.Mark(), ""};
     if (!root.IsMap())
         ctx.fail(rootField, "a scene file is a mapping (name:, robot:, obstacles: ...), got " + describe(root));

@@ -324,9 +324,10 @@ TEST(SceneIO, RoundTripsEverySceneFile)
         SCOPED_TRACE(f.string());
         const Scene s = loadScene(f);
         expectRoundTrip(s);
-        // Numbers written in the file's units come back with the digits the author typed.
-        EXPECT_EQ(emitScene(s).find("99999999"), std::string::npos) << emitScene(s);
-        EXPECT_EQ(emitScene(s).find("00000000"), std::string::npos) << emitScene(s);
+        // Numbers written in the file's units come back with the digits the author typed, not with the
+        // noise of a unit conversion (302.49999999999994, 0.30000000000000004).
+        const std::string text = emitScene(s);
+        EXPECT_FALSE(std::regex_search(text, std::regex("[0-9]\\.[0-9]*(0{6,}[1-9]|9{6,}[0-9])"))) << text;
     }
 }
 
@@ -557,7 +558,7 @@ TEST(SceneIO, MoveItErrorsNameTheLine)
     // Truncated: the file stops in the middle of the second object's pose.
     const fs::path truncated = write("truncated.scene", good.substr(0, good.find("0.4 0.1 0.45") + 8));
     std::string m = importError(truncated);
-    EXPECT_ERROR(m, truncated.string() + ":13:");
+    EXPECT_ERROR(m, truncated.string() + ":13:9: ball.shapes[0].pose: expected position z, got end of file");
     EXPECT_CONTAINS(m, "ball.shapes[0].pose");
     EXPECT_CONTAINS(m, "end of file");
 
@@ -671,11 +672,26 @@ TEST(SceneBadInput, InvalidYaml)
     EXPECT_ERROR(parseError("robot: *nowhere\n"), "bad.yaml:1:8: invalid YAML: the referenced anchor is not defined");
 }
 
+TEST(SceneBadInput, InputsThatHangYamlCppLoadAll)
+{
+    // yaml-cpp 0.7's LoadAll loops, allocating without end, on a stray top-level ',' (jbeder/yaml-cpp#1040).
+    EXPECT_ERROR(parseError(","), "bad.yaml:1:1: invalid YAML: unexpected ','");
+    EXPECT_ERROR(parseError(", A comment that lost its '#'\nname: x\n"), "bad.yaml:1:1: invalid YAML: unexpected ','");
+    EXPECT_ERROR(parseError("- a\n, b\n"), "bad.yaml:2:1: invalid YAML: unexpected ','");
+    // The input of falcosecurity/falco#3281, which hit the same loop.
+    EXPECT_ERROR(parseError("- macro: exclude_commands\n  condition:\n    (user.uid = 1001 and proc.args in (\n"
+                            "\"/usr/local/bin/script_metrics.sh\",\n    \"-c rsync\"\n    )  )\n    )"),
+                 "bad.yaml:");
+    // Scanner loops of older yaml-cpp versions (jbeder/yaml-cpp#499, #793) fail cleanly too.
+    for (const std::string text : {"[:", "{:", "[[:", "{# ke\ny{:"})
+        EXPECT_ERROR(parseError(text), "bad.yaml:");
+}
+
 TEST(SceneBadInput, EmptyFileMultipleDocumentsAndNonMapping)
 {
     EXPECT_ERROR(parseError(""), "bad.yaml: empty scene file");
     EXPECT_ERROR(parseError("# only a comment\n"), "bad.yaml: empty scene file");
-    EXPECT_ERROR(parseError(kArmHead + "---\n" + kArmHead), "bad.yaml:5:1: expected one YAML document, found 2");
+    EXPECT_ERROR(parseError(kArmHead + "---\n" + kArmHead), "bad.yaml:4:1: expected one YAML document, found 2");
     EXPECT_ERROR(parseError("- 1\n- 2\n"), "bad.yaml:1:1: a scene file is a mapping");
 }
 
