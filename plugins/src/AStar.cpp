@@ -37,11 +37,12 @@ constexpr double kTwoPi = 2.0 * M_PI;
 // anchor up to rounding (e.g. a bound 100 with step 1) is treated as exactly on the lattice.
 constexpr double kIndexSlack = 1e-9;
 
-// Path tightening: at most this many sweeps over the path, this many bisection steps per vertex (2^-20 of the
-// distance to the chord), and stop when no vertex moved more than kTightenStop.
+// Path tightening: at most this many sweeps over the path, this many bisection steps per vertex move (2^-14 of
+// the move), and stop when a sweep shortens the path by less than kTightenStop of its length (1e-5: 0.001 on
+// the paper's 100-unit cases; with a discrete validator later sweeps gain ~1e-6 each, at 700 checks apiece).
 constexpr unsigned kTightenRounds = 32;
-constexpr unsigned kTightenBisections = 20;
-constexpr double kTightenStop = 1e-6;
+constexpr unsigned kTightenBisections = 14;
+constexpr double kTightenStop = 1e-5;
 
 // clear() keeps the node buffers of searches up to this size, and this many spare states, for the next solve.
 constexpr std::size_t kKeptNodes = std::size_t{1} << 16;
@@ -928,9 +929,15 @@ struct AStar::Impl
     {
         ob::State *target = si()->allocState();
         ob::State *probe = si()->allocState();
+        auto length = [&] {
+            double l = 0.0;
+            for (std::size_t i = 0; i + 1 < states.size(); ++i)
+                l += si()->distance(states[i], states[i + 1]);
+            return l;
+        };
+        double before = length();
         for (unsigned round = 0; round < kTightenRounds && states.size() > 2 && !ptc; ++round)
         {
-            double moved = 0.0;
             for (std::size_t i = 1; i + 1 < states.size(); ++i)
             {
                 const ob::State *a = states[i - 1];
@@ -941,7 +948,6 @@ struct AStar::Impl
                     si()->freeState(b);
                     states.erase(states.begin() + static_cast<std::ptrdiff_t>(i));
                     --i;
-                    moved = kInf;
                     continue;
                 }
                 const double ab = si()->distance(a, b);
@@ -974,13 +980,14 @@ struct AStar::Impl
                     if (lo > 0.0)
                     {
                         si()->getStateSpace()->interpolate(b, target, lo, probe);
-                        moved = std::max(moved, si()->distance(b, probe));
                         si()->copyState(b, probe);
                     }
                 }
             }
-            if (moved < kTightenStop)
+            const double after = length();
+            if (before - after < kTightenStop * after)
                 break;
+            before = after;
         }
         si()->freeState(probe);
         si()->freeState(target);
