@@ -3,8 +3,11 @@
 // ToolKinematics adapter.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <new>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -23,6 +26,30 @@
 namespace fs = std::filesystem;
 using namespace pathlab::core;
 using K = LabVolt5250Kinematics;
+
+// Counts every ordinary heap allocation of this program, so a test can check that forward kinematics and the
+// closed-form IK's success path allocate nothing. Not under AddressSanitizer, which owns operator new.
+namespace {
+std::atomic<long> gAllocations{0};
+}
+#if defined(__SANITIZE_ADDRESS__)
+#define PATHLAB_COUNT_ALLOCATIONS 0
+#else
+#define PATHLAB_COUNT_ALLOCATIONS 1
+void *operator new(std::size_t size)
+{
+    gAllocations.fetch_add(1, std::memory_order_relaxed);
+    if (void *p = std::malloc(size ? size : 1))
+        return p;
+    throw std::bad_alloc();
+}
+// GCC 12 mistakes the replaced pair for a mismatch once it inlines allocators (malloc'd here, freed here).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void operator delete(void *p) noexcept { std::free(p); }
+void operator delete(void *p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
+#endif
 
 namespace {
 
@@ -270,6 +297,43 @@ TEST(LabVolt5250Kinematics, RoundTrip100k)
     EXPECT_LE(worstPosition, 1e-6);
     EXPECT_GT(countHistogram[4], 0) << "some targets should have all four branches";
     EXPECT_GT(solutions, static_cast<std::size_t>(n));
+}
+
+TEST(LabVolt5250Kinematics, NoHeapAllocationOnTheHotPaths)
+{
+    if (!PATHLAB_COUNT_ALLOCATIONS)
+        GTEST_SKIP() << "allocation counting is off under AddressSanitizer";
+    const RobotModel &m = *robot();
+    const K &k = kinematics();
+    std::mt19937 rng(41);
+    std::vector<K::Joints> qs(256);
+    std::vector<K::Target> targets;
+    std::vector<Eigen::Isometry3d> poses;
+    for (auto &q : qs)
+    {
+        q = randomJoints(rng);
+        targets.push_back(k.target(q));
+        poses.push_back(m.toolPose(q.data()));
+    }
+    std::vector<Eigen::Isometry3d> links(m.links().size());
+    std::size_t solved = 0;
+    const long before = gAllocations.load();
+    for (std::size_t i = 0; i < qs.size(); ++i)
+    {
+        m.linkPoses(qs[i].data(), links.data());
+        const Eigen::Isometry3d tool = m.toolPose(qs[i].data());
+        const K::Result a = k.solve(targets[i]);
+        const K::Result b = k.solve(poses[i]);
+        solved += a.count + b.count + (tool.translation().z() > -10 ? 0 : 1);
+    }
+    const long after = gAllocations.load();
+    EXPECT_EQ(after - before, 0) << "heap allocations in FK / closed-form IK";
+    EXPECT_GT(solved, qs.size());
+    // The counter works: a failure message is allowed to allocate.
+    const long beforeFailure = gAllocations.load();
+    const K::Result far = k.solve(K::Target{Eigen::Vector3d(3, 0, 0), 0, 0});
+    EXPECT_FALSE(far.ok());
+    EXPECT_GT(gAllocations.load(), beforeFailure);
 }
 
 TEST(LabVolt5250Kinematics, BranchesAreDistinctAndLabelled)
