@@ -245,11 +245,11 @@ TEST(BoxPlotChart, OneBoxSetPerSeriesWithTheStatistics)
     EXPECT_DOUBLE_EQ(a->at(QBoxSet::Median), 4.5);
     EXPECT_DOUBLE_EQ(a->at(QBoxSet::UpperQuartile), 6.25);
     EXPECT_DOUBLE_EQ(a->at(QBoxSet::UpperExtreme), 8.0);
-    EXPECT_TRUE(a->label().startsWith(QStringLiteral("AStar")));
+    EXPECT_TRUE(a->label().contains(QStringLiteral("AStar")));
     EXPECT_TRUE(a->label().contains(QStringLiteral("n = 8")));
 
     QBoxSet *empty = boxes->boxSets().at(1);
-    EXPECT_TRUE(empty->label().startsWith(QStringLiteral("PRMstar")));
+    EXPECT_TRUE(empty->label().contains(QStringLiteral("PRMstar")));
     EXPECT_TRUE(empty->label().contains(QStringLiteral("no data")));
     EXPECT_EQ(empty->pen().color().alpha(), 0);
     EXPECT_EQ(empty->brush().style(), Qt::NoBrush);

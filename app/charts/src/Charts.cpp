@@ -14,6 +14,7 @@
 #include <QtCharts/QScatterSeries>
 #include <QtCharts/QStackedBarSeries>
 #include <QtCharts/QValueAxis>
+#include <QtCore/QRegularExpression>
 #include <QtGui/QFontMetricsF>
 #include <QtGui/QPen>
 
@@ -56,18 +57,42 @@ std::vector<QColor> resolveColors(const std::vector<Item> &items)
 }
 
 /// QBarCategoryAxis silently drops repeated categories, which would shift every later box one slot left.
-QStringList uniqueCategories(const QStringList &labels)
+template <typename Item>
+QStringList uniqueNames(const std::vector<Item> &items)
 {
     QStringList out;
     std::set<QString> seen;
-    for (const QString &label : labels) {
-        QString l = label;
+    for (const auto &item : items) {
+        const QString name = qs(item.label);
+        QString l = name;
         for (int k = 2; seen.count(l) != 0; ++k)
-            l = QStringLiteral("%1 (%2)").arg(label).arg(k);
+            l = QStringLiteral("%1 (%2)").arg(name).arg(k);
         seen.insert(l);
         out.push_back(l);
     }
     return out;
+}
+
+/// A category label: the name, and below it a detail line, centred. Qt Charts lays axis labels out as rich
+/// text, where "\n" would be a space.
+QString categoryLabel(const QString &name, const QString &detail)
+{
+    if (detail.isEmpty())
+        return name.toHtmlEscaped();
+    return QStringLiteral("<center>%1<br>%2</center>").arg(name.toHtmlEscaped(), detail.toHtmlEscaped());
+}
+
+/// The lines of a categoryLabel() as plain text, for measuring.
+QStringList plainLines(const QString &label)
+{
+    QString text = label;
+    text.replace(QStringLiteral("<br>"), QStringLiteral("\n"));
+    text.remove(QRegularExpression(QStringLiteral("<[^>]*>")));
+    text.replace(QStringLiteral("&lt;"), QStringLiteral("<"))
+        .replace(QStringLiteral("&gt;"), QStringLiteral(">"))
+        .replace(QStringLiteral("&quot;"), QStringLiteral("\""))
+        .replace(QStringLiteral("&amp;"), QStringLiteral("&"));
+    return text.split(QLatin1Char('\n'));
 }
 
 void styleChart(QChart *chart, const std::string &title)
@@ -202,11 +227,11 @@ void fitCategoryLabels(QChart *chart, int widthPx)
         const QFontMetricsF fm(axis->labelsFont());
         double widest = 0.0;
         for (const QString &c : axis->categories())
-            for (const QString &line : c.split(QStringLiteral("<br>")))
+            for (const QString &line : plainLines(c))
                 widest = std::max(widest, fm.horizontalAdvance(line));
         // The plot area is most of the chart; the y axis and margins take the rest.
         const double slot = (static_cast<double>(widthPx) - 120.0) / static_cast<double>(axis->count());
-        const int lines = static_cast<int>(axis->categories().front().count(QStringLiteral("<br>"))) + 1;
+        const auto lines = static_cast<double>(plainLines(axis->categories().front()).size());
         if (widest + 12.0 <= slot)
             axis->setLabelsAngle(0);
         else if (fm.height() * lines * 1.6 <= slot)
@@ -241,6 +266,7 @@ QChart *makeBoxPlotChart(const BoxPlotSpec &spec)
     stats.reserve(spec.series.size());
     double lo = std::numeric_limits<double>::infinity();
     double hi = -std::numeric_limits<double>::infinity();
+    const QStringList names = uniqueNames(spec.series);
     QStringList labels;
     for (const auto &s : spec.series) {
         stats.push_back(boxStatsFor(spec, s));
@@ -249,13 +275,11 @@ QChart *makeBoxPlotChart(const BoxPlotSpec &spec)
             lo = std::min(lo, b.min);
             hi = std::max(hi, b.max);
         }
-        QString label = qs(s.label);
-        // Rich text: Qt Charts lays axis labels out as HTML, where "\n" would be a space.
+        QString detail;
         if (spec.showCounts)
-            label += b.empty() ? QStringLiteral("<br>no data") : QStringLiteral("<br>n = %1").arg(b.count);
-        labels.push_back(label);
+            detail = b.empty() ? QStringLiteral("no data") : QStringLiteral("n = %1").arg(b.count);
+        labels.push_back(categoryLabel(names[labels.size()], detail));
     }
-    labels = uniqueCategories(labels);
 
     auto *chart = new QChart;
     styleChart(chart, spec.title);
@@ -334,23 +358,23 @@ QChart *makeBarChart(const BarChartSpec &spec)
     const std::vector<QColor> colors = resolveColors(spec.bars);
     const auto n = static_cast<qsizetype>(spec.bars.size());
 
+    const QStringList names = uniqueNames(spec.bars);
     QStringList labels;
     double hi = 0.0;
     double lo = 0.0;
     for (const auto &bar : spec.bars) {
-        QString label = qs(bar.label);
+        QString detail;
         if (!std::isfinite(bar.value)) {
-            label += QStringLiteral("<br>no data");
+            detail = QStringLiteral("no data");
         } else {
             hi = std::max(hi, bar.value);
             lo = std::min(lo, bar.value);
             if (!spec.valueFormat.empty())
-                label += QStringLiteral("<br>") + QString::asprintf(spec.valueFormat.c_str(), bar.value) +
+                detail = QString::asprintf(spec.valueFormat.c_str(), bar.value) +
                          (spec.unit.empty() ? QString() : QStringLiteral(" ") + qs(spec.unit));
         }
-        labels.push_back(label);
+        labels.push_back(categoryLabel(names[labels.size()], detail));
     }
-    labels = uniqueCategories(labels);
 
     auto *chart = new QChart;
     styleChart(chart, spec.title);

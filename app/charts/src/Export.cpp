@@ -22,6 +22,18 @@ int gArgc = 1;
 char gArgv0[] = "pathlab";
 char *gArgv[] = {gArgv0, nullptr};
 
+QtMessageHandler gPreviousHandler = nullptr;
+
+// Drops the one warning every headless start prints (no XDG_RUNTIME_DIR on servers and in CI), which would
+// otherwise land in the CLI's plain-text or JSON-lines output; everything else goes on unchanged.
+void quietStartupHandler(QtMsgType type, const QMessageLogContext &context, const QString &message)
+{
+    if (type == QtWarningMsg && message.startsWith(QLatin1String("QStandardPaths: XDG_RUNTIME_DIR not set")))
+        return;
+    if (gPreviousHandler != nullptr)
+        gPreviousHandler(type, context, message);
+}
+
 void requireAppThread(const QCoreApplication &app)
 {
     if (QThread::currentThread() != app.thread())
@@ -47,7 +59,9 @@ QApplication &ensureApplication()
     // Never deleted: it must outlive every chart, and destroying Qt's application from a static destructor
     // (after Qt's own globals may be gone) is unsafe. Still reachable, so leak checkers stay quiet.
     static QApplication *app = nullptr;
+    gPreviousHandler = qInstallMessageHandler(quietStartupHandler);
     app = new QApplication(gArgc, gArgv);
+    qInstallMessageHandler(gPreviousHandler);
     return *app;
 }
 
