@@ -1,6 +1,7 @@
 #include "pathlab/planners/Bezier.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <deque>
 #include <exception>
@@ -13,6 +14,7 @@
 #include <sstream>
 #include <utility>
 
+#include <Eigen/Cholesky>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -60,6 +62,25 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using Vec = Eigen::VectorXd;
 
+/// Adds the lifetime of the scope to a stats counter (seconds).
+class ScopedTimer
+{
+public:
+    explicit ScopedTimer(double &total) : total_(total), start_(std::chrono::steady_clock::now())
+    {
+    }
+    ScopedTimer(const ScopedTimer &) = delete;
+    ScopedTimer &operator=(const ScopedTimer &) = delete;
+    ~ScopedTimer()
+    {
+        total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+
+private:
+    double &total_;
+    std::chrono::steady_clock::time_point start_;
+};
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// States allocated from one SpaceInformation and freed with the list (allocState/freeState, no new/delete).
@@ -93,7 +114,8 @@ public:
 
     ob::State *push()
     {
-        states_.reserve(states_.size() + 1);  // so push_back below cannot throw and leak the state
+        if (states_.size() == states_.capacity())  // grow first, so push_back cannot throw and leak the state
+            states_.reserve(std::max<std::size_t>(16, 2 * states_.capacity()));
         states_.push_back(si_->allocState());
         return states_.back();
     }
@@ -108,6 +130,20 @@ public:
         for (ob::State *s : states_)
             si_->freeState(s);
         states_.clear();
+    }
+    /// Moves all of @p other's states to the end of this list (no copies).
+    void splice(StateList &other)
+    {
+        states_.reserve(states_.size() + other.states_.size());
+        states_.insert(states_.end(), other.states_.begin(), other.states_.end());
+        other.states_.clear();
+    }
+    /// Hands the states over to the caller (e.g. a PathGeometric, which frees its states).
+    std::vector<ob::State *> release()
+    {
+        std::vector<ob::State *> out;
+        out.swap(states_);
+        return out;
     }
     std::size_t size() const
     {
@@ -248,6 +284,9 @@ struct Motion
     ob::State *state = nullptr;
     Motion *parent = nullptr;
     const ob::State *root = nullptr;
+    std::vector<Motion *> children;
+    bool checked = false;  // the motion from the parent has been checked (lazy search)
+    bool alive = true;
 };
 
 /// The control polygon of a waypoint sequence for a clamped B-spline of degree p, built so that the spline
@@ -376,13 +415,6 @@ public:
         return checkStep(a, b, true) == Step::Ok;
     }
 
-    /// Node parameters of a curve in the planner's modes: joint curves by chord (one checkMotion() step),
-    /// workspace curves by chord in the workspace, refined later while mapping.
-    std::vector<double> nodesOf(const BezierCurve &curve) const
-    {
-        return curve.chordParameters(space_.workspace() ? workspaceStep_ : jointStep_);
-    }
-
     /// The paper's partition: `nodes` parameters uniform in λ (or arc length); joint curves are densified
     /// between them so that each straight step is one checkMotion() step.
     std::vector<double> paperNodes(const BezierCurve &curve) const
@@ -401,14 +433,104 @@ public:
         return nodes;
     }
 
-    /// Maps @p curve through @p base (base.front() is the parameter of @p start) and checks the nodes.
-    void trace(const BezierCurve &curve, const std::vector<double> &base, const ob::State *start, TraceMode mode,
+    /// Maps @p curve to states node by node and checks each as it comes, so early-stopping modes pay only
+    /// for the nodes they look at. Nodes: @p base when given (its front is the parameter of @p start), else
+    /// chord steps (joint curves: one checkMotion() step; workspace curves: `nodes` steps over the problem's
+    /// length, refined while mapping). Joint nodes are the curve's points themselves; workspace nodes come from
+    /// inverse kinematics seeded with the previous node (branch continuity), with the step halved while
+    /// consecutive configurations are more than one joint step apart (a step still long at 1e-9 in λ is a
+    /// branch jump).
+    void trace(const BezierCurve &curve, const std::vector<double> *base, const ob::State *start, TraceMode mode,
                bool fine, Trace &out) const
     {
         out.reset();
-        if (!mapCurve(curve, base, start, out))
+        NodeChecker checker(*this, start, mode, fine, out);
+        Vec p(curve.dimension());
+        std::optional<BezierChordStepper> stepper;
+        if (!base)
+            stepper.emplace(curve, space_.workspace() ? workspaceStep_ : jointStep_);
+        std::size_t k = 1;
+        auto nextBase = [&](double &lambda) {
+            if (stepper)
+                return stepper->next(lambda, p);
+            if (k >= base->size())
+                return false;
+            lambda = (*base)[k++];
+            return true;
+        };
+        std::size_t counter = 0;
+        auto timedOut = [&] {
+            if ((++counter & 31) != 0 || !ptc_)
+                return false;
+            out.timedOut = true;
+            checker.finish(false);
+            return true;
+        };
+
+        if (!space_.workspace())
+        {
+            double lambda = 0.0;
+            while (nextBase(lambda))
+            {
+                if (timedOut())
+                    return;
+                if (!stepper)
+                    curve.evaluate(lambda, p);
+                space_.stateOf(p, nullptr, out.states.push());
+                if (!checker.add(lambda, NodeMap::Ok))
+                    return;
+            }
+            checker.finish(true);
             return;
-        checkTrace(start, mode, fine, out);
+        }
+
+        const ob::State *seed = start;
+        bool continuous = true;
+        double lambda = base ? base->front() : 0.0;
+        double hint = kInf;
+        double target = 0.0;
+        while (nextBase(target))
+        {
+            while (lambda < target)
+            {
+                if (timedOut())
+                    return;
+                double next = std::min(target, lambda + hint);
+                ob::State *state = out.states.push();
+                bool reached = false;
+                bool jump = false;
+                for (;;)
+                {
+                    curve.evaluate(next, p);
+                    reached = space_.stateOf(p, seed, state);
+                    if (!reached || !continuous || si_->distance(seed, state) <= jointStep_)
+                        break;
+                    if (next - lambda <= 1e-9)
+                    {
+                        jump = true;
+                        break;
+                    }
+                    next = lambda + 0.5 * (next - lambda);
+                }
+                if (!reached)
+                {
+                    si_->copyState(state, seed);  // placeholder; an unreachable node never enters a path
+                    lambda = target;
+                    continuous = false;
+                    hint = kInf;
+                    if (!checker.add(target, NodeMap::Unreachable))
+                        return;
+                    continue;
+                }
+                hint = continuous ? 2.0 * (next - lambda) : kInf;
+                seed = state;
+                continuous = true;
+                lambda = next;
+                if (!checker.add(next, jump ? NodeMap::Jump : NodeMap::Ok))
+                    return;
+            }
+        }
+        checker.finish(true);
     }
 
     /// Bisects the ends of every issue of a full trace to ~1e-6 of the node spacing and names what the
@@ -481,10 +603,13 @@ public:
 
     // ---- Stage 1: one curve, shaped ----------------------------------------------------------------------
 
-    /// Shapes one Bézier curve from the straight start–goal curve: each iteration takes the first colliding
-    /// λ interval, finds a nearby free state by sampling, and moves the interior control points (least-norm
-    /// change, weighted by their Bernstein values at the interval's middle) so the curve passes through it.
-    /// A move that does not push the first failure later is undone and the degree is raised instead.
+    /// Shapes one Bézier curve from the straight start–goal curve. Each iteration takes the first failing
+    /// λ interval of the best curve so far and proposes pushes: free states sampled around the failure in
+    /// rings of doubling radius, each moving the interior control points (least-norm change weighted by their
+    /// Bernstein values at the interval's middle) so the curve passes through it. Candidates are scored by
+    /// how late and how short their first failure is; the best one replaces the curve if it is better,
+    /// otherwise the degree goes up. The whole stage traces at most a few times the straight curve's nodes,
+    /// so when one curve cannot do it the planner moves on to piecewise curves quickly.
     bool shape(const ob::State *start, const ob::State *goal, BezierCurve &curveOut, Trace &traceOut)
     {
         const Vec s = space_.pointOf(start);
@@ -492,11 +617,16 @@ public:
         BezierCurve best = BezierCurve::line(s, g);
         if (space_.workspace())
             setWorkspaceScale((g - s).norm());
+        std::size_t traced = 0;
         // Iterations trace at the space's resolution; a curve that passes is then traced finely.
         auto traceShaped = [&](const BezierCurve &curve, Trace &t) {
-            trace(curve, nodesOf(curve), start, TraceMode::FirstRun, false, t);
+            trace(curve, nullptr, start, TraceMode::FirstRun, false, t);
+            traced += t.states.size();
             if (t.ok() && settings_.checkSubsteps > 1)
-                trace(curve, nodesOf(curve), start, TraceMode::FirstRun, true, t);
+            {
+                trace(curve, nullptr, start, TraceMode::FirstRun, true, t);
+                traced += t.states.size();
+            }
         };
         traceShaped(best, traceOut);
         if (traceOut.ok())
@@ -504,56 +634,83 @@ public:
             curveOut = best;
             return true;
         }
-        if (traceOut.timedOut || traceOut.issues.empty())
+        if (traceOut.timedOut || traceOut.issues.empty() || settings_.maxIterations == 0)
             return false;
+        // Budget: a few straight curves' worth of nodes (checks), so failing here stays cheap.
+        const double lineNodes = (g - s).norm() / (space_.workspace() ? workspaceStep_ : jointStep_);
+        const auto budget = static_cast<std::size_t>(2.0 * std::max(32.0, lineNodes));
+        traced = 0;
         double bestScore = score(traceOut);
         Trace candidateTrace(si_);
+        Trace chosenTrace(si_);
         unsigned int stalls = 0;
         StateList scratch(si_);
         ob::State *sample = scratch.push();
-        for (unsigned int iteration = 0; iteration < settings_.maxIterations && !ptc_; ++iteration)
+        const double limit = 2.0 * si_->getMaximumExtent();
+        for (unsigned int iteration = 0; iteration < settings_.maxIterations && traced < budget && !ptc_;
+             ++iteration)
         {
             ++stats_.shapingIterations;
-            if (best.degree() < 2 || (stalls > 0 && best.degree() < std::max(2u, settings_.maxDegree)))
-                best = best.elevated();  // same curve, one more control point to bend with
+            // Cubic at least (two interior points to bend with); one degree more after each failed round.
+            if (best.degree() < 3)
+                best = best.elevated(std::min(3u, std::max(settings_.maxDegree, 2u)) - best.degree());
+            else if (stalls > 0 && best.degree() < settings_.maxDegree)
+                best = best.elevated();
+            if (best.degree() < 2)
+                return false;
             const BezierCurveIssue &issue = traceOut.issues.front();
             const auto [first, last] = traceOut.issueNodes.front();
             const double lambda = 0.5 * (issue.lambdaBegin + issue.lambdaEnd);
             const Vec p = best.evaluate(lambda);
-            Vec tangent = best.derivative(lambda, 1);
-            if (tangent.norm() > 0.0)
-                tangent.normalize();
-            // The state to search around: the run's middle node, or the last reachable one before it.
-            std::size_t mid = (first + last) / 2;
+            // The state to sample around: the run's middle node, or the last mapped one before it.
+            const std::size_t mid = (first + last) / 2;
             const ob::State *around = traceOut.states[mid];
             if (traceOut.mapping[mid] != NodeMap::Ok)
                 around = first == 0 ? start : traceOut.states[first - 1];
             const double runLength = (best.evaluate(issue.lambdaEnd) - best.evaluate(issue.lambdaBegin)).norm();
-            const std::optional<Vec> displacement =
-                freeDisplacement(around, p, tangent,
-                                 std::max(2.0 * jointStep_, space_.workspace() ? 0.0 : 0.25 * runLength), sample);
-            if (!displacement)
+            double radius = std::max(2.0 * jointStep_, space_.workspace() ? 0.0 : 0.5 * runLength);
+
+            std::optional<BezierCurve> chosen;
+            double chosenScore = -kInf;
+            int candidates = 0;
+            for (int ring = 0; ring < 10 && candidates < 6 && radius <= limit && !ptc_; ++ring, radius *= 2.0)
+                for (int k = 0; k < 8 && candidates < 6 && !ptc_; ++k)
+                {
+                    sampler_.sampleUniformNear(sample, around, radius);
+                    if (!si_->satisfiesBounds(sample) || !si_->isValid(sample))
+                        continue;
+                    ++candidates;
+                    BezierCurve candidate = best;
+                    push(candidate, {issue.lambdaBegin, lambda, issue.lambdaEnd},
+                         (space_.pointOf(sample) - p) * (1.25 + 0.25 * stalls));
+                    traceShaped(candidate, candidateTrace);
+                    if (candidateTrace.timedOut)
+                        return false;
+                    if (candidateTrace.ok())
+                    {
+                        curveOut = candidate;
+                        std::swap(traceOut, candidateTrace);
+                        return true;
+                    }
+                    const double candidateScore = score(candidateTrace);
+                    if (candidateScore > chosenScore)
+                    {
+                        chosenScore = candidateScore;
+                        chosen = std::move(candidate);
+                        std::swap(chosenTrace, candidateTrace);
+                    }
+                    break;  // one candidate per ring: spread the proposals over the scales
+                }
+            if (!chosen)
                 return false;
-            BezierCurve candidate = best;
-            push(candidate, lambda, *displacement * (1.2 + 0.4 * stalls));
-            traceShaped(candidate, candidateTrace);
-            if (candidateTrace.timedOut)
-                return false;
-            if (candidateTrace.ok())
+            if (chosenScore > bestScore + 1e-9)
             {
-                curveOut = candidate;
-                std::swap(traceOut, candidateTrace);
-                return true;
-            }
-            const double candidateScore = score(candidateTrace);
-            if (candidateScore > bestScore + 1e-9)
-            {
-                best = candidate;
-                bestScore = candidateScore;
-                std::swap(traceOut, candidateTrace);
+                best = std::move(*chosen);
+                bestScore = chosenScore;
+                std::swap(traceOut, chosenTrace);
                 stalls = 0;
             }
-            else if (++stalls > 4 && best.degree() >= settings_.maxDegree)
+            else if (++stalls > 2 && best.degree() >= settings_.maxDegree)
                 break;
         }
         return false;
@@ -561,7 +718,11 @@ public:
 
     // ---- Stage 2: waypoints, then a C2 piecewise curve ---------------------------------------------------
 
-    /// Bidirectional search (RRT-Connect's grow and connect) for a collision-free waypoint sequence.
+    /// Lazy bidirectional search for a collision-free waypoint sequence: RRT-Connect's grow and connect,
+    /// but growing checks only each new state; the motions of a connected start–goal chain are checked
+    /// afterwards, and a failing motion cuts its subtree off (Lazy RRT, Bohlin and Kavraki's lazy checking).
+    /// Most motions of a tree are never on a candidate chain, so this costs far fewer checks than checking
+    /// every extension.
     bool search(const std::vector<const ob::State *> &starts, std::vector<const ob::State *> &goalStates,
                 const std::function<const ob::State *()> &nextGoal, const ob::GoalSampleableRegion *goal,
                 StateList &store, std::vector<const ob::State *> &waypoints)
@@ -584,6 +745,9 @@ public:
             m->state = store.push(state);
             m->parent = parent;
             m->root = parent ? parent->root : m->state;
+            m->checked = parent == nullptr;
+            if (parent)
+                parent->children.push_back(m);
             return m;
         };
         for (const ob::State *s : starts)
@@ -603,8 +767,6 @@ public:
             Advanced,
             Reached
         };
-        // Extends `tree` towards target.state by at most range_; motions are checked in path direction
-        // (start tree: parent → new, goal tree: new → parent) so directed motion validators work.
         auto grow = [&](Tree &tree, bool fromStart, Motion *&added) {
             Motion *nearest = tree->nearest(&target);
             const ob::State *destination = target.state;
@@ -616,13 +778,78 @@ public:
                 destination = step;
                 reach = false;
             }
-            const bool valid = fromStart ? si_->checkMotion(nearest->state, destination)
-                                         : si_->isValid(destination) && si_->checkMotion(destination, nearest->state);
+            const bool valid = !settings_.lazySearch
+                                   ? (fromStart ? si_->checkMotion(nearest->state, destination)
+                                                : si_->isValid(destination) &&
+                                                      si_->checkMotion(destination, nearest->state))
+                                   : si_->isValid(destination);
             if (!valid)
                 return Grow::Trapped;
             added = newMotion(destination, nearest);
+            added->checked = !settings_.lazySearch;
             tree->add(added);
             return reach ? Grow::Reached : Grow::Advanced;
+        };
+        // Cuts `m` and everything grown from it off its tree.
+        auto cut = [&](Tree &tree, Motion *m) {
+            if (m->parent)
+            {
+                auto &siblings = m->parent->children;
+                siblings.erase(std::remove(siblings.begin(), siblings.end(), m), siblings.end());
+            }
+            std::vector<Motion *> stack{m};
+            while (!stack.empty())
+            {
+                Motion *x = stack.back();
+                stack.pop_back();
+                tree->remove(x);
+                x->alive = false;
+                stack.insert(stack.end(), x->children.begin(), x->children.end());
+            }
+        };
+        // Checks the unchecked motions of a start–goal chain in path direction (start tree: parent → child,
+        // goal tree: child → parent), alternating from both ends; cuts the first failing one.
+        auto validate = [&](Motion *startSide, Motion *goalSide) {
+            std::vector<Motion *> a;  // start side, from the connection towards the start root
+            for (Motion *m = startSide; m && m->parent; m = m->parent)
+                a.push_back(m);
+            std::vector<Motion *> b;  // goal side
+            for (Motion *m = goalSide; m && m->parent; m = m->parent)
+                b.push_back(m);
+            std::size_t ia = a.size();
+            std::size_t ib = b.size();
+            bool fromA = true;
+            while ((ia > 0 || ib > 0) && !ptc_)
+            {
+                if ((fromA && ia > 0) || ib == 0)
+                {
+                    Motion *m = a[--ia];
+                    if (!m->checked)
+                    {
+                        if (!si_->checkMotion(m->parent->state, m->state))
+                        {
+                            cut(startTree, m);
+                            return false;
+                        }
+                        m->checked = true;
+                    }
+                }
+                else
+                {
+                    Motion *m = b[--ib];
+                    if (!m->checked)
+                    {
+                        if (!si_->checkMotion(m->state, m->parent->state))
+                        {
+                            cut(goalTree, m);
+                            return false;
+                        }
+                        m->checked = true;
+                    }
+                }
+                fromA = !fromA;
+            }
+            return !ptc_;
         };
 
         bool fromStart = true;
@@ -657,7 +884,7 @@ public:
                 {
                     Motion *startSide = fromStart ? added : connected;
                     Motion *goalSide = fromStart ? connected : added;
-                    if (goal->isStartGoalPairValid(startSide->root, goalSide->root))
+                    if (goal->isStartGoalPairValid(startSide->root, goalSide->root) && validate(startSide, goalSide))
                     {
                         // Both ends hold the connection state: keep it once.
                         std::vector<const ob::State *> head;
@@ -681,7 +908,7 @@ public:
     {
         for (std::size_t i = 0; i + 2 < w.size() && !ptc_;)
         {
-            if (fineMotion(w[i], w[i + 2]))
+            if (si_->checkMotion(w[i], w[i + 2]))
                 w.erase(w.begin() + static_cast<std::ptrdiff_t>(i + 1));
             else
                 ++i;
@@ -694,7 +921,7 @@ public:
         {
             std::size_t next = i + 1;
             for (std::size_t j = w.size() - 1; j > i + 2 && budget > 0; --j, --budget)
-                if (fineMotion(w[i], w[j]))
+                if (si_->checkMotion(w[i], w[j]))
                 {
                     next = j;
                     break;
@@ -773,7 +1000,7 @@ public:
                 if (!c.trace)
                 {
                     c.trace = std::make_unique<Trace>(si_);
-                    trace(segment, nodesOf(segment), segmentStart, TraceMode::FirstFailure, true, *c.trace);
+                    trace(segment, nullptr, segmentStart, TraceMode::FirstFailure, true, *c.trace);
                     if (c.trace->timedOut)
                         return false;
                 }
@@ -794,9 +1021,8 @@ public:
             if (failing.empty())
             {
                 pathOut.push(start);
-                for (const Cached &c : cache)
-                    for (std::size_t i = 0; i < c.trace->states.size(); ++i)
-                        pathOut.push(c.trace->states[i]);
+                for (Cached &c : cache)
+                    pathOut.splice(c.trace->states);
                 curveOut = pw;
                 return true;
             }
@@ -931,162 +1157,108 @@ private:
         return false;
     }
 
-    /// Maps nodes to states. Joint curves: one state per parameter. Workspace curves: inverse kinematics
-    /// seeded with the previous node (branch continuity), halving the step while consecutive configurations
-    /// are more than one joint step apart; a step that stays long down to 1e-9 in λ is a branch jump.
-    bool mapCurve(const BezierCurve &curve, const std::vector<double> &base, const ob::State *start, Trace &out) const
+    /// The checking half of trace(): bounds, then checkStep() from the previous node when that one was
+    /// valid, else plain validity. Consecutive failing nodes of one kind form one issue.
+    class NodeChecker
     {
-        Vec p(curve.dimension());
-        if (!space_.workspace())
+    public:
+        NodeChecker(const Engine &engine, const ob::State *start, TraceMode mode, bool fine, Trace &out)
+          : engine_(engine), prev_(start), mode_(mode), fine_(fine), out_(out)
         {
-            for (std::size_t k = 1; k < base.size(); ++k)
-            {
-                curve.evaluate(base[k], p);
-                space_.stateOf(p, nullptr, out.states.push());
-                out.lambdas.push_back(base[k]);
-                out.mapping.push_back(NodeMap::Ok);
-            }
-            return true;
         }
-        const ob::State *seed = start;
-        bool continuous = true;
-        double lambda = base.front();
-        double hint = kInf;
-        std::size_t counter = 0;
-        for (std::size_t k = 1; k < base.size(); ++k)
-        {
-            const double target = base[k];
-            while (lambda < target)
-            {
-                if ((++counter & 63) == 0 && ptc_)
-                {
-                    out.timedOut = true;
-                    return false;
-                }
-                double next = std::min(target, lambda + hint);
-                ob::State *state = out.states.push();
-                bool reached = false;
-                bool jump = false;
-                for (;;)
-                {
-                    curve.evaluate(next, p);
-                    reached = space_.stateOf(p, seed, state);
-                    if (!reached || !continuous || si_->distance(seed, state) <= jointStep_)
-                        break;
-                    if (next - lambda <= 1e-9)
-                    {
-                        jump = true;
-                        break;
-                    }
-                    next = lambda + 0.5 * (next - lambda);
-                }
-                if (!reached)
-                {
-                    si_->copyState(state, seed);  // placeholder; an unreachable node never enters a path
-                    out.lambdas.push_back(target);
-                    out.mapping.push_back(NodeMap::Unreachable);
-                    lambda = target;
-                    continuous = false;
-                    hint = kInf;
-                    continue;
-                }
-                out.lambdas.push_back(next);
-                out.mapping.push_back(jump ? NodeMap::Jump : NodeMap::Ok);
-                hint = continuous ? 2.0 * (next - lambda) : kInf;
-                seed = state;
-                continuous = true;
-                lambda = next;
-            }
-        }
-        return true;
-    }
 
-    /// Checks mapped nodes: bounds, then checkMotion() from the previous node when that one was valid, else
-    /// plain validity. Consecutive failing nodes of one kind form one issue.
-    void checkTrace(const ob::State *start, TraceMode mode, bool fine, Trace &out) const
-    {
-        const std::size_t n = out.states.size();
-        out.valid.assign(n, 0);
-        const ob::State *prev = start;
-        bool prevValid = true;
-        bool open = false;
-        BezierCurveIssue run;
-        std::size_t runFirst = 0;
-        std::size_t runLast = 0;
-        auto close = [&] {
-            out.issues.push_back(run);
-            out.issueNodes.emplace_back(runFirst, runLast);
-            open = false;
-        };
-        for (std::size_t i = 0; i < n; ++i)
+        /// Checks the state just pushed onto the trace; false when the mode has seen what it needs.
+        bool add(double lambda, NodeMap mapping)
         {
-            if ((i & 31) == 31 && ptc_)
-            {
-                out.timedOut = true;
-                if (open)
-                    close();
-                return;
-            }
-            const ob::State *s = out.states[i];
+            const ob::SpaceInformation *si = engine_.si_;
+            const std::size_t i = out_.states.size() - 1;
+            const ob::State *s = out_.states[i];
+            out_.lambdas.push_back(lambda);
+            out_.mapping.push_back(mapping);
+            out_.valid.push_back(0);
             BezierFailureKind kind = BezierFailureKind::None;
-            if (out.mapping[i] == NodeMap::Unreachable)
+            if (mapping == NodeMap::Unreachable)
                 kind = BezierFailureKind::Unreachable;
-            else if (!si_->satisfiesBounds(s))
+            else if (!si->satisfiesBounds(s))
                 kind = BezierFailureKind::OutOfBounds;
-            else if (prevValid)
+            else if (prevValid_)
             {
-                const Step step = checkStep(prev, s, fine);
+                const Step step = engine_.checkStep(prev_, s, fine_);
                 if (step == Step::Rejected)
                     kind = BezierFailureKind::InvalidMotion;
                 else if (step == Step::Invalid)
                     kind = BezierFailureKind::Collision;
-                else if (out.mapping[i] == NodeMap::Jump)
+                else if (mapping == NodeMap::Jump)
                     kind = BezierFailureKind::BranchJump;
             }
-            else if (!si_->isValid(s))
+            else if (!si->isValid(s))
                 kind = BezierFailureKind::Collision;
 
             if (kind == BezierFailureKind::None)
             {
-                out.valid[i] = 1;
-                prev = s;
-                prevValid = true;
-                if (open)
+                out_.valid[i] = 1;
+                prev_ = s;
+                prevValid_ = true;
+                if (open_)
                 {
                     close();
-                    if (mode == TraceMode::FirstRun)
-                        return;
+                    if (mode_ == TraceMode::FirstRun)
+                        return false;
                 }
-                continue;
+                return true;
             }
-            if (open && run.kind != kind)
+            if (open_ && run_.kind != kind)
             {
                 close();
-                if (mode == TraceMode::FirstRun)
-                    return;
+                if (mode_ == TraceMode::FirstRun)
+                    return false;
             }
-            if (!open)
+            if (!open_)
             {
-                run = BezierCurveIssue{kind, out.lambdas[i], out.lambdas[i], 0, {}};
-                runFirst = i;
-                open = true;
+                run_ = BezierCurveIssue{kind, lambda, lambda, 0, {}};
+                runFirst_ = i;
+                open_ = true;
             }
-            run.lambdaEnd = out.lambdas[i];
-            runLast = i;
-            if (mode == TraceMode::FirstFailure)
+            run_.lambdaEnd = lambda;
+            runLast_ = i;
+            if (mode_ == TraceMode::FirstFailure)
             {
                 close();
-                return;
+                return false;
             }
             // A valid node reached by an invalid motion (or by a jump) can start the next motion check.
-            prevValid = kind == BezierFailureKind::InvalidMotion || kind == BezierFailureKind::BranchJump;
-            if (prevValid)
-                prev = s;
+            prevValid_ = kind == BezierFailureKind::InvalidMotion || kind == BezierFailureKind::BranchJump;
+            if (prevValid_)
+                prev_ = s;
+            return true;
         }
-        if (open)
-            close();
-        out.complete = true;
-    }
+
+        void finish(bool complete)
+        {
+            if (open_)
+                close();
+            out_.complete = complete;
+        }
+
+    private:
+        void close()
+        {
+            out_.issues.push_back(run_);
+            out_.issueNodes.emplace_back(runFirst_, runLast_);
+            open_ = false;
+        }
+
+        const Engine &engine_;
+        const ob::State *prev_;
+        bool prevValid_ = true;
+        TraceMode mode_;
+        bool fine_;
+        Trace &out_;
+        bool open_ = false;
+        BezierCurveIssue run_;
+        std::size_t runFirst_ = 0;
+        std::size_t runLast_ = 0;
+    };
 
     /// Shaping progress: the later the first failure starts and the shorter it is, the better.
     static double score(const Trace &t)
@@ -1097,52 +1269,33 @@ private:
         return issue.lambdaBegin - 0.5 * (issue.lambdaEnd - issue.lambdaBegin);
     }
 
-    /// Displacement from curve point @p p to a free state sampled around @p around, in rings of doubling
-    /// radius; within the first ring that has free samples, the one most perpendicular to the curve wins
-    /// (moving along the curve would not move it off the obstacle).
-    std::optional<Vec> freeDisplacement(const ob::State *around, const Vec &p, const Vec &tangent, double radius,
-                                        ob::State *sample) const
-    {
-        const double limit = 2.0 * si_->getMaximumExtent();
-        for (; radius <= limit && !ptc_; radius *= 2.0)
-        {
-            std::optional<Vec> best;
-            double bestPerp = -1.0;
-            for (int k = 0; k < 12; ++k)
-            {
-                sampler_.sampleUniformNear(sample, around, radius);
-                if (!si_->satisfiesBounds(sample) || !si_->isValid(sample))
-                    continue;
-                const Vec d = space_.pointOf(sample) - p;
-                const double perp = (d - d.dot(tangent) * tangent).norm();
-                if (perp > bestPerp)
-                {
-                    bestPerp = perp;
-                    best = d;
-                }
-            }
-            if (best)
-                return best;
-        }
-        return std::nullopt;
-    }
-
-    /// Moves the interior control points so P(λ) moves by exactly @p d with the least total change:
-    /// δ_i = B_i(λ) d / Σ_j B_j(λ)², over i = 1 … n−1.
-    void push(BezierCurve &curve, double lambda, const Vec &d) const
+    /// Moves the interior control points so the curve moves by exactly @p d at each of @p lambdas (the
+    /// failing run's ends and middle: the whole run shifts, not just one point), with the least total change:
+    /// δ_i = w_i d, w = Bᵀ (B Bᵀ)⁻¹ 1 with B_ji = B_i(λ_j) over the interior control points i = 1 … n−1.
+    /// With fewer interior points than parameters only the middle one is matched.
+    void push(BezierCurve &curve, std::vector<double> lambdas, const Vec &d) const
     {
         const unsigned int n = curve.degree();
-        const Vec basis = bernsteinBasis(n, lambda);
-        double norm2 = 0.0;
-        for (unsigned int i = 1; i < n; ++i)
-            norm2 += basis[i] * basis[i];
-        if (norm2 <= 0.0)
+        if (n < 2)
             return;
-        for (unsigned int i = 1; i < n; ++i)
+        const auto interior = static_cast<Eigen::Index>(n - 1);
+        std::sort(lambdas.begin(), lambdas.end());
+        lambdas.erase(std::unique(lambdas.begin(), lambdas.end(),
+                                  [](double a, double b) { return std::abs(a - b) < 1e-6; }),
+                      lambdas.end());
+        if (static_cast<Eigen::Index>(lambdas.size()) > interior)
+            lambdas = {lambdas[lambdas.size() / 2]};
+        const auto m = static_cast<Eigen::Index>(lambdas.size());
+        Eigen::MatrixXd B(m, interior);
+        for (Eigen::Index j = 0; j < m; ++j)
+            B.row(j) = bernsteinBasis(n, lambdas[static_cast<std::size_t>(j)]).segment(1, interior).transpose();
+        const Eigen::MatrixXd gram = B * B.transpose() + 1e-12 * Eigen::MatrixXd::Identity(m, m);
+        const Eigen::VectorXd w = B.transpose() * gram.ldlt().solve(Eigen::VectorXd::Ones(m));
+        for (Eigen::Index i = 0; i < interior; ++i)
         {
-            Vec q = curve.controlPoint(i) + basis[i] / norm2 * d;
+            Vec q = curve.controlPoint(static_cast<std::size_t>(i + 1)) + w[i] * d;
             space_.clamp(q);
-            curve.setControlPoint(i, q);
+            curve.setControlPoint(static_cast<std::size_t>(i + 1), q);
         }
     }
 
@@ -1207,6 +1360,7 @@ Bezier::Bezier(const ob::SpaceInformationPtr &si) : ob::Planner(si, "Bezier"), d
     declareParam<bool>("shortcut", this, &Bezier::setShortcut, &Bezier::getShortcut, "0,1");
     declareParam<unsigned int>("check_substeps", this, &Bezier::setCheckSubsteps, &Bezier::getCheckSubsteps,
                                "1:1:32");
+    declareParam<bool>("lazy_search", this, &Bezier::setLazySearch, &Bezier::getLazySearch, "0,1");
     declareParam<double>("endpoint_tolerance", this, &Bezier::setEndpointTolerance, &Bezier::getEndpointTolerance,
                          "0.:0.000001:1.");
 }
@@ -1236,6 +1390,7 @@ void Bezier::setSettings(const BezierSettings &settings)
     setShortcut(settings.shortcut);
     setEndpointTolerance(settings.endpointTolerance);
     setCheckSubsteps(settings.checkSubsteps);
+    setLazySearch(settings.lazySearch);
 }
 
 void Bezier::setNodes(unsigned int nodes)
@@ -1351,11 +1506,11 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
         const ob::State *start = starts.front();
 
         auto finish = [&](StateList &states, PiecewiseBezier curve, BezierMethod method) {
+            const std::size_t count = states.size();
             auto path = std::make_shared<og::PathGeometric>(si_);
-            for (std::size_t i = 0; i < states.size(); ++i)
-                path->append(states[i]);
+            path->getStates() = states.release();  // the path owns and frees them
             dataNodes_ = *path;
-            dataNodeValid_.assign(states.size(), 1);
+            dataNodeValid_.assign(count, 1);
             if (!useWorkspace())
                 for (const Eigen::VectorXd &q : curve.controlPointList())
                 {
@@ -1365,7 +1520,7 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
                     dataPolygon_.append(s);
                 }
             stats_.method = method;
-            stats_.states = states.size();
+            stats_.states = count;
             stats_.segments = curve.segmentCount();
             stats_.degree = curve.empty() ? 0 : curve.segment(0).degree();
             lastCurve_ = std::move(curve);
@@ -1414,32 +1569,36 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             }
             const std::vector<double> base = engine.paperNodes(curve);
             Trace t(si_.get());
-            engine.trace(curve, base, start, TraceMode::Full, true, t);
-            // Keep the nodes, failing ones included, so a GUI can show where the paper's curve fails.
-            dataNodes_.append(start);
-            dataNodeValid_.push_back(1);
-            for (std::size_t i = 0; i < t.states.size(); ++i)
-                if (t.mapping[i] != NodeMap::Unreachable)
-                {
-                    dataNodes_.append(t.states[i]);
-                    dataNodeValid_.push_back(t.valid[i]);
-                }
-            if (!useWorkspace())
-                for (const auto &q : points)
-                {
-                    StateList one(si_.get());
-                    ob::State *s = one.push();
-                    engine.space().stateOf(q, nullptr, s);
-                    dataPolygon_.append(s);
-                }
+            engine.trace(curve, &base, start, TraceMode::Full, true, t);
+            // A failing curve stays in the planner data, failing nodes tagged, so a GUI can show where it fails.
+            auto keepFailingCurve = [&] {
+                dataNodes_.append(start);
+                dataNodeValid_.push_back(1);
+                for (std::size_t i = 0; i < t.states.size(); ++i)
+                    if (t.mapping[i] != NodeMap::Unreachable)
+                    {
+                        dataNodes_.append(t.states[i]);
+                        dataNodeValid_.push_back(t.valid[i]);
+                    }
+                if (!useWorkspace())
+                    for (const auto &q : points)
+                    {
+                        StateList one(si_.get());
+                        ob::State *s = one.push();
+                        engine.space().stateOf(q, nullptr, s);
+                        dataPolygon_.append(s);
+                    }
+            };
             if (t.timedOut)
             {
+                keepFailingCurve();
                 fail({BezierFailureKind::Timeout, "stopped by the termination condition while checking the curve",
                       {}});
                 return ob::PlannerStatus::TIMEOUT;
             }
             if (!t.issues.empty())
             {
+                keepFailingCurve();
                 engine.refineIssues(curve, start, base.front(), t);
                 BezierFailure failure{t.issues.front().kind, {}, t.issues};
                 failure.message = describeIssues("the paper's curve is not a valid path", failure.issues);
@@ -1448,8 +1607,7 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             }
             StateList states(si_.get());
             states.push(start);
-            for (std::size_t i = 0; i < t.states.size(); ++i)
-                states.push(t.states[i]);
+            states.splice(t.states);
             if (!goal->isSatisfied(states.back()))
             {
                 // Same tool point as a goal configuration, other inverse-kinematics branch: join them.
@@ -1491,12 +1649,16 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
         {
             BezierCurve curve;
             Trace t(si_.get());
-            if (engine.shape(start, goals.front(), curve, t))
+            bool shaped = false;
+            {
+                ScopedTimer timer(stats_.shapingSeconds);
+                shaped = engine.shape(start, goals.front(), curve, t);
+            }
+            if (shaped)
             {
                 StateList states(si_.get());
                 states.push(start);
-                for (std::size_t i = 0; i < t.states.size(); ++i)
-                    states.push(t.states[i]);
+                states.splice(t.states);
                 if (engine.closeToGoal(states, goals.front(), goal))
                     return finish(states, PiecewiseBezier({curve}), BezierMethod::SingleCurve);
             }
@@ -1511,14 +1673,27 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
         {
             StateList searchStore(si_.get());
             std::vector<const ob::State *> waypoints;
-            if (!engine.search(starts, goals, nextGoal, sampleable, searchStore, waypoints))
+            bool found = false;
+            {
+                ScopedTimer timer(stats_.searchSeconds);
+                found = engine.search(starts, goals, nextGoal, sampleable, searchStore, waypoints);
+            }
+            if (!found)
                 break;
             if (settings_.shortcut)
+            {
+                ScopedTimer timer(stats_.shortcutSeconds);
                 engine.shortcut(waypoints);
+            }
             PiecewiseBezier curve;
             StateList states(si_.get());
-            if (engine.fit(waypoints, searchStore, curve, states) &&
-                engine.closeToGoal(states, waypoints.back(), goal))
+            bool fitted = false;
+            {
+                ScopedTimer timer(stats_.fitSeconds);
+                fitted = engine.fit(waypoints, searchStore, curve, states) &&
+                         engine.closeToGoal(states, waypoints.back(), goal);
+            }
+            if (fitted)
             {
                 if (useWorkspace())
                     for (const ob::State *s : waypoints)

@@ -11,9 +11,6 @@ namespace pathlab::planners {
 
 namespace {
 
-// Degrees up to this evaluate with a stack buffer; the planner never goes near it, user curves may.
-constexpr std::size_t kStackPoints = 64;
-
 // 5-point Gauss–Legendre rule on [-1, 1]: exact for polynomials of degree 9, and |P'| of a low-degree curve is
 // smooth, so a few adaptive halvings reach 1e-12.
 constexpr std::array<double, 5> kGaussNodes = {0.0, -0.5384693101056831, 0.5384693101056831, -0.9061798459386640,
@@ -27,33 +24,38 @@ double clamp01(double lambda)
 }
 
 // de Casteljau on one coordinate row of a control-point matrix; b must hold cols entries.
-double deCasteljauRow(const Eigen::MatrixXd &points, Eigen::Index row, double lambda, double *b)
+// de Casteljau on a contiguous copy of the d × (n+1) control points: every level is a column-wise convex
+// combination, which the compiler vectorises over the d coordinates.
+void deCasteljauInPlace(double *b, Eigen::Index d, Eigen::Index count, double lambda)
 {
-    const Eigen::Index count = points.cols();
-    for (Eigen::Index i = 0; i < count; ++i)
-        b[i] = points(row, i);
     const double mu = 1.0 - lambda;
     for (Eigen::Index level = count - 1; level > 0; --level)
         for (Eigen::Index i = 0; i < level; ++i)
-            b[i] = mu * b[i] + lambda * b[i + 1];
-    return b[0];
+        {
+            double *x = b + i * d;
+            const double *y = x + d;
+            for (Eigen::Index r = 0; r < d; ++r)
+                x[r] = mu * x[r] + lambda * y[r];
+        }
 }
 
 void deCasteljau(const Eigen::MatrixXd &points, double lambda, Eigen::Ref<Eigen::VectorXd> out)
 {
-    const auto count = static_cast<std::size_t>(points.cols());
-    if (count <= kStackPoints)
+    const Eigen::Index d = points.rows();
+    const Eigen::Index count = points.cols();
+    const auto size = static_cast<std::size_t>(d * count);
+    std::array<double, 256> stack;  // written before read; no zeroing in the hot loop
+    std::vector<double> heap;
+    double *b = stack.data();
+    if (size > stack.size())
     {
-        std::array<double, kStackPoints> buffer{};
-        for (Eigen::Index r = 0; r < points.rows(); ++r)
-            out[r] = deCasteljauRow(points, r, lambda, buffer.data());
+        heap.resize(size);
+        b = heap.data();
     }
-    else
-    {
-        std::vector<double> buffer(count);
-        for (Eigen::Index r = 0; r < points.rows(); ++r)
-            out[r] = deCasteljauRow(points, r, lambda, buffer.data());
-    }
+    std::copy(points.data(), points.data() + size, b);  // column-major: points contiguous
+    deCasteljauInPlace(b, d, count, lambda);
+    for (Eigen::Index r = 0; r < d; ++r)
+        out[r] = b[r];
 }
 
 double gaussLegendre(const BezierCurve &hodograph, double a, double b, Eigen::VectorXd &buffer)
@@ -391,49 +393,73 @@ std::vector<double> BezierCurve::arcLengthParameters(std::size_t count) const
 
 std::vector<double> BezierCurve::chordParameters(double maxChord, double from, double to) const
 {
-    from = clamp01(from);
-    to = clamp01(to);
-    std::vector<double> parameters{from};
-    if (to <= from)
-        return parameters;
-    if (degree() == 0 || !(maxChord > 0.0))
-    {
-        parameters.push_back(to);
-        return parameters;
-    }
-    const BezierCurve h = hodograph(1);
-    const Eigen::Index d = points_.rows();
-    Eigen::VectorXd p0(d), pm(d), pn(d), velocity(d);
-    evaluate(from, p0);
-    // A cap on the step keeps the three-point length test meaningful on curves that turn sharply.
-    const double maxStep = (to - from) / std::max(2.0, static_cast<double>(degree()));
-    double lambda = from;
-    double step = maxStep;
-    while (lambda < to)
-    {
-        h.evaluate(lambda, velocity);
-        const double speed = velocity.norm();
-        step = std::min(maxStep, speed > 0.0 ? 0.9 * maxChord / speed : std::max(step, 1e-6));
-        step = std::min(step, to - lambda);
-        double next = lambda + step;
-        for (int attempt = 0; attempt < 60; ++attempt)
-        {
-            next = lambda + step;
-            if (to - next < 1e-12 * (to - from))
-                next = to;
-            evaluate(0.5 * (lambda + next), pm);
-            evaluate(next, pn);
-            const double length = (pm - p0).norm() + (pn - pm).norm();
-            if (length <= maxChord)
-                break;
-            step *= std::max(0.25, 0.9 * maxChord / length);
-        }
-        parameters.push_back(next);
-        p0 = pn;
-        lambda = next;
-    }
-    parameters.back() = to;
+    BezierChordStepper stepper(*this, maxChord, from, to);
+    std::vector<double> parameters{stepper.lambda()};
+    Eigen::VectorXd p(points_.rows());
+    double lambda = 0.0;
+    while (stepper.next(lambda, p))
+        parameters.push_back(lambda);
     return parameters;
+}
+
+BezierChordStepper::BezierChordStepper(const BezierCurve &curve, double maxChord, double from, double to)
+  : curve_(curve)
+  , hodograph_(curve.hodograph(1))
+  , maxChord_(maxChord)
+  , from_(clamp01(from))
+  , to_(clamp01(to))
+  , lambda_(from_)
+  , p0_(curve.dimension())
+  , pm_(curve.dimension())
+  , pn_(curve.dimension())
+  , velocity_(curve.dimension())
+{
+    // A cap on the step keeps the three-point length test meaningful on curves that turn sharply.
+    maxStep_ = (to_ - from_) / std::max(2.0, static_cast<double>(curve.degree()));
+    step_ = maxStep_;
+    curve_.evaluate(from_, p0_);
+    done_ = !(to_ > from_);
+}
+
+bool BezierChordStepper::next(double &lambda, Eigen::Ref<Eigen::VectorXd> point)
+{
+    if (done_)
+        return false;
+    if (curve_.degree() == 0 || !(maxChord_ > 0.0))
+    {
+        lambda_ = to_;
+        curve_.evaluate(to_, point);
+        lambda = to_;
+        done_ = true;
+        return true;
+    }
+    hodograph_.evaluate(lambda_, velocity_);
+    const double speed = velocity_.norm();
+    step_ = std::min(maxStep_, speed > 0.0 ? 0.9 * maxChord_ / speed : std::max(step_, 1e-6));
+    step_ = std::min(step_, to_ - lambda_);
+    double next = lambda_ + step_;
+    for (int attempt = 0; attempt < 60; ++attempt)
+    {
+        next = lambda_ + step_;
+        if (to_ - next < 1e-12 * (to_ - from_))
+            next = to_;
+        curve_.evaluate(0.5 * (lambda_ + next), pm_);
+        curve_.evaluate(next, pn_);
+        const double length = (pm_ - p0_).norm() + (pn_ - pm_).norm();
+        if (length <= maxChord_)
+            break;
+        step_ *= std::max(0.25, 0.9 * maxChord_ / length);
+    }
+    p0_ = pn_;
+    lambda_ = next;
+    if (lambda_ >= to_)
+    {
+        lambda_ = to_;
+        done_ = true;
+    }
+    lambda = lambda_;
+    point = pn_;
+    return true;
 }
 
 std::vector<Eigen::VectorXd> BezierCurve::points(const std::vector<double> &parameters) const

@@ -352,6 +352,7 @@ TEST(BezierPlanner, RandomClutteredScenesGiveValidPaths)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     int single = 0;
     int piecewise = 0;
+    int coarseGrazing = 0;
     for (unsigned int seed = 0; seed < 100; ++seed)
     {
         const Problem p = randomScene(seed);
@@ -373,8 +374,20 @@ TEST(BezierPlanner, RandomClutteredScenesGiveValidPaths)
         for (std::size_t j = 0; j + 1 < curve.segmentCount(); ++j)
             ASSERT_GE(curve.continuityAt(j, 2, 1e-7), 2) << "scene " << seed << " join " << j;
         (planner.lastStats().method == BezierMethod::SingleCurve ? single : piecewise)++;
+
+        // With check_substeps = 1 the planner relies on checkMotion() alone: its paths are valid at the space's
+        // resolution (PathGeometric::check()), but may graze obstacles between those samples.
+        p.pdef->clearSolutionPaths();
+        Bezier coarse(p.si);
+        coarse.setProblemDefinition(p.pdef);
+        coarse.setCheckSubsteps(1);
+        ASSERT_EQ(solveFor(coarse, 2.0), ob::PlannerStatus::EXACT_SOLUTION) << "scene " << seed;
+        og::PathGeometric coarsePath = solutionOf(p);
+        EXPECT_TRUE(coarsePath.check()) << "scene " << seed;
+        coarseGrazing += recheck(p, coarsePath) ? 0 : 1;
     }
-    std::cout << "single curve: " << single << ", piecewise: " << piecewise << "\n";
+    std::cout << "single curve: " << single << ", piecewise: " << piecewise
+              << "; with check_substeps = 1, paths failing the 10x re-check: " << coarseGrazing << "/100\n";
 }
 
 TEST(BezierPlanner, FreeSpaceIsTheStraightCurve)
@@ -729,7 +742,8 @@ TEST(BezierPlanner, DeterministicForASeed)
 {
     // Scenes that need the waypoint search (the random part) in 2D and 3D; same seed, same path.
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // re-seeding after start is deliberate here
-    for (unsigned int scene : {2u, 7u, 10u})
+    int searched = 0;
+    for (unsigned int scene : {2u, 7u, 10u, 13u})
     {
         std::vector<std::vector<double>> runs[2];
         BezierMethod method = BezierMethod::None;
@@ -750,7 +764,8 @@ TEST(BezierPlanner, DeterministicForASeed)
             }
         }
         EXPECT_EQ(runs[0], runs[1]) << "scene " << scene;
-        EXPECT_NE(method, BezierMethod::None);
+        searched += method == BezierMethod::PiecewiseCurve ? 1 : 0;
     }
+    EXPECT_GT(searched, 0) << "no scene exercised the random waypoint search";
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 }

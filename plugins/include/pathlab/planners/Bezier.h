@@ -102,6 +102,10 @@ struct BezierSettings
     /// they just clear obstacles, where sampling at the space's resolution alone misses shallow cuts; 1
     /// relies on checkMotion() only (fastest).
     unsigned int checkSubsteps = 10;
+    /// [lazy_search] The waypoint search checks only new states while growing its trees and checks the
+    /// motions of a start–goal chain once the trees connect (off: every extension is checked, as RRT-Connect;
+    /// measured faster on cluttered arm-like scenes, where lazy chains are often cut).
+    bool lazySearch = false;
 };
 
 /// How the last path was produced.
@@ -124,6 +128,10 @@ struct BezierStats
     std::size_t segments = 0;            ///< Bézier pieces of the returned curve.
     unsigned int degree = 0;             ///< Degree of the returned curve's pieces.
     std::size_t states = 0;              ///< States in the returned path.
+    double shapingSeconds = 0.0;         ///< Time in single-curve shaping (including the straight curve).
+    double searchSeconds = 0.0;          ///< Time in the waypoint search.
+    double shortcutSeconds = 0.0;        ///< Time shortcutting waypoints.
+    double fitSeconds = 0.0;             ///< Time fitting and repairing piecewise curves.
 };
 
 /**
@@ -290,6 +298,14 @@ public:
     unsigned int getCheckSubsteps() const
     {
         return settings_.checkSubsteps;
+    }
+    void setLazySearch(bool lazy)
+    {
+        settings_.lazySearch = lazy;
+    }
+    bool getLazySearch() const
+    {
+        return settings_.lazySearch;
     }
     void setEndpointTolerance(double tolerance);
     double getEndpointTolerance() const

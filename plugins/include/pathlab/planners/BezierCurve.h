@@ -133,6 +133,31 @@ private:
     Eigen::MatrixXd points_;  // d × (n+1)
 };
 
+/// Walks a curve from λ = from to λ = to in steps whose two-leg polyline P(a) → P((a+b)/2) → P(b) is at most
+/// maxChord long (see BezierCurve::chordParameters()), one step at a time, so a caller that stops early pays
+/// only for the steps it took. Keeps a reference to the curve.
+class PATHLAB_PLANNERS_EXPORT BezierChordStepper
+{
+public:
+    BezierChordStepper(const BezierCurve &curve, double maxChord, double from = 0.0, double to = 1.0);
+
+    /// Advances; false once λ = to was returned. @p lambda and @p point receive the new node.
+    bool next(double &lambda, Eigen::Ref<Eigen::VectorXd> point);
+
+    double lambda() const
+    {
+        return lambda_;
+    }
+
+private:
+    const BezierCurve &curve_;
+    BezierCurve hodograph_;
+    double maxChord_;
+    double from_, to_, lambda_, maxStep_, step_;
+    Eigen::VectorXd p0_, pm_, pn_, velocity_;
+    bool done_ = false;
+};
+
 /// Curves joined end to end, segment i spanning the global parameter interval [breaks[i], breaks[i+1]].
 ///
 /// Derivatives are taken with respect to the global parameter u, so C^k continuity at a join means
