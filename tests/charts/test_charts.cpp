@@ -17,6 +17,7 @@
 #include <QtCharts/QBoxPlotSeries>
 #include <QtCharts/QBoxSet>
 #include <QtCharts/QChart>
+#include <QtCharts/QChartView>
 #include <QtCharts/QCategoryAxis>
 #include <QtCharts/QScatterSeries>
 #include <QtCharts/QStackedBarSeries>
@@ -426,6 +427,23 @@ TEST(BoxPlotPng, EmptySpecStillRenders)
     const fs::path png = outputDir() / "clearance_empty.png";
     writeBoxPlotPng(spec, png);
     EXPECT_EQ(QImage(QString::fromStdString(png.string())).size(), QSize(900, 540));
+}
+
+TEST(RenderChart, FreeChartStaysWithCallerAndViewedChartRenders)
+{
+    std::unique_ptr<QChart> chart(makeBoxPlotChart(planningTimeSpec()));
+    const QImage free = renderChart(chart.get(), QSize(500, 300));
+    EXPECT_EQ(free.size(), QSize(500, 300));
+    EXPECT_EQ(chart->scene(), nullptr) << "the temporary scene must hand the chart back";
+
+    // The GUI's way: a QChartView owns the chart; rendering it for export must not disturb the view.
+    auto *view = new QChartView(chart.release());
+    view->resize(700, 420);
+    const QImage viewed = renderChart(view->chart(), QSize(700, 420));
+    EXPECT_EQ(viewed.size(), QSize(700, 420));
+    EXPECT_GT(distinctColors(viewed), 50);
+    EXPECT_NE(view->chart()->scene(), nullptr);
+    delete view;
 }
 
 TEST(BoxPlotPng, UnwritablePathThrows)
