@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <exception>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -17,7 +18,6 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/util/Exception.h>
 
 #include "LatticeSearch.h"
 
@@ -131,10 +131,10 @@ GridAStar::~GridAStar() = default;
 GridAStar::GridAStar(GridAStar &&) noexcept = default;
 GridAStar &GridAStar::operator=(GridAStar &&) noexcept = default;
 
-void GridAStar::setGrid(int width, int height, std::vector<std::uint8_t> blocked)
+bool GridAStar::setGrid(int width, int height, std::vector<std::uint8_t> blocked)
 {
     if (width < 0 || height < 0 || blocked.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height))
-        throw ompl::Exception("GridAStar::setGrid: the grid must have width * height cells");
+        return false;
     Impl &m = *impl_;
     m.width = width;
     m.height = height;
@@ -144,6 +144,7 @@ void GridAStar::setGrid(int width, int height, std::vector<std::uint8_t> blocked
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
             m.blocked[m.cellOf(x, y)] = blocked[static_cast<std::size_t>(y) * width + x] != 0 ? 1 : 0;
+    return true;
 }
 
 void GridAStar::setSettings(const GridAStarSettings &settings)
@@ -1239,8 +1240,9 @@ AStar::AStar(const ob::SpaceInformationPtr &si) : ob::Planner(si, "AStar"), impl
     {
         extent = si->getMaximumExtent();
     }
-    catch (const ompl::Exception &)
+    catch (const std::exception &)
     {
+        // Not every space can say before setup(); the hint then falls back to 0..100.
     }
     const double top = std::isfinite(extent) && extent > 0.0 ? extent / 2.0 : 100.0;
     declareParam<double>("resolution", this, &AStar::setResolution, &AStar::getResolution,
@@ -1280,8 +1282,27 @@ void AStar::clear()
 
 ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    checkValidity();
-    return impl_->solve(ptc);
+    // Planners report through PlannerStatus: nothing is thrown out of a plugin's planner.
+    try
+    {
+        checkValidity();
+    }
+    catch (const std::exception &e)
+    {
+        OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+        return ob::PlannerStatus::ABORT;
+    }
+    try
+    {
+        return impl_->solve(ptc);
+    }
+    catch (const std::exception &e)
+    {
+        // E.g. out of memory on a huge lattice, or an exception from a validity checker.
+        OMPL_ERROR("%s: planning failed: %s", getName().c_str(), e.what());
+        impl_->resetSearch();
+        return ob::PlannerStatus::CRASH;
+    }
 }
 
 void AStar::getPlannerData(ob::PlannerData &data) const

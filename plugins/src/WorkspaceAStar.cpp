@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <string>
 #include <unordered_map>
@@ -536,8 +537,27 @@ void WorkspaceAStar::clear()
 
 ob::PlannerStatus WorkspaceAStar::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    checkValidity();
-    return impl_->solve(ptc);
+    // Planners report through PlannerStatus: nothing is thrown out of a plugin's planner.
+    try
+    {
+        checkValidity();
+    }
+    catch (const std::exception &e)
+    {
+        OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+        return ob::PlannerStatus::ABORT;
+    }
+    try
+    {
+        return impl_->solve(ptc);
+    }
+    catch (const std::exception &e)
+    {
+        // E.g. out of memory, or an exception from the host's kinematics or validity checker.
+        OMPL_ERROR("%s: planning failed: %s", getName().c_str(), e.what());
+        impl_->resetSearch();
+        return ob::PlannerStatus::CRASH;
+    }
 }
 
 void WorkspaceAStar::getPlannerData(ob::PlannerData &data) const

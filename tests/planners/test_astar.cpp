@@ -14,6 +14,7 @@
 #include <queue>
 #include <random>
 #include <regex>
+#include <stdexcept>
 #include <string>
 #include <typeinfo>
 #include <vector>
@@ -729,6 +730,38 @@ TEST(AStar, InvalidStartAndUnsupportedSpace)
     rotations->setup();
     EXPECT_EQ(rotations->solve(seconds(1.0)), ob::PlannerStatus::ABORT);
     EXPECT_EQ(rotations->getLastOutcome(), AStarOutcome::UnsupportedSpace);
+}
+
+TEST(AStar, NeverThrowsOutOfSolve)
+{
+    PlanarProblem p = makePlanarProblem(paperCases()[0]);
+    auto si = std::make_shared<ob::SpaceInformation>(p.si->getStateSpace());
+    int calls = 0;
+    si->setStateValidityChecker([&calls](const ob::State *) -> bool {
+        if (++calls > 100)
+            throw std::runtime_error("checker failure");
+        return true;
+    });
+    si->setup();
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(point(si->getStateSpace(), {0.0, 0.0}), point(si->getStateSpace(), {70.0, 60.0}));
+    AStar planner(si);
+    planner.setAnyAngle(false);
+    planner.setProblemDefinition(pdef);
+    planner.setup();
+    ob::PlannerStatus status;
+    EXPECT_NO_THROW(status = planner.solve(seconds(1.0)));
+    EXPECT_EQ(status, ob::PlannerStatus::CRASH);
+
+    AStar unset(si);  // no problem definition: checkValidity() would throw
+    EXPECT_NO_THROW(status = unset.solve(seconds(1.0)));
+    EXPECT_EQ(status, ob::PlannerStatus::ABORT);
+
+    GridAStar grid;
+    EXPECT_FALSE(grid.setGrid(3, 3, std::vector<std::uint8_t>(8, 0)));
+    EXPECT_FALSE(grid.search({0, 0}, {1, 1}).found);
+    EXPECT_TRUE(grid.setGrid(3, 3, std::vector<std::uint8_t>(9, 0)));
+    EXPECT_NEAR(grid.search({0, 0}, {2, 2}).cost, 2.0 * std::sqrt(2.0), 1e-12);
 }
 
 TEST(AStar, So2WrapsAroundPi)

@@ -78,7 +78,8 @@ class PATHLAB_PLANNERS_EXPORT GridAStar
 {
 public:
     GridAStar();
-    /// @p blocked is row-major (index y * width + x); non-zero means blocked.
+    /// @p blocked is row-major (index y * width + x); non-zero means blocked. A size other than width * height
+    /// leaves the grid empty (every search fails).
     GridAStar(int width, int height, std::vector<std::uint8_t> blocked);
     ~GridAStar();
     GridAStar(GridAStar &&) noexcept;
@@ -86,8 +87,9 @@ public:
     GridAStar(const GridAStar &) = delete;
     GridAStar &operator=(const GridAStar &) = delete;
 
-    /// Replaces the grid. @p blocked is row-major, non-zero means blocked; its size must be width * height.
-    void setGrid(int width, int height, std::vector<std::uint8_t> blocked);
+    /// Replaces the grid. @p blocked is row-major, non-zero means blocked. @return false (grid unchanged) unless
+    /// its size is width * height.
+    bool setGrid(int width, int height, std::vector<std::uint8_t> blocked);
 
     void setSettings(const GridAStarSettings &settings);
     const GridAStarSettings &getSettings() const;
@@ -191,7 +193,8 @@ enum class AStarOutcome
    expansions and every 64 neighbours, so solve() returns within about a millisecond of it.
 
    Every segment of the returned path has passed SpaceInformation::checkMotion(); no extra densification is
-   needed for PathGeometric::check(), which interpolates the same way.
+   needed for PathGeometric::check(), which interpolates the same way. solve() never throws: errors come back as
+   ABORT (bad set-up) or CRASH (an exception during the search, e.g. from a validity checker), with a message.
    @par External documentation
    P. E. Hart, N. J. Nilsson and B. Raphael, A Formal Basis for the Heuristic Determination of Minimum Cost
    Paths, <em>IEEE Trans. Systems Science and Cybernetics</em> 4(2):100–107, 1968.
