@@ -30,7 +30,33 @@ struct DemoOptions
     unsigned int seed = 1;
 };
 
+struct CompareOptions
+{
+    std::vector<std::string> scenes;
+    std::string config;
+    std::string planners;
+    std::optional<unsigned int> runs;
+    std::optional<double> time;
+    std::optional<unsigned int> seed;
+    unsigned int jobs = 1;
+    std::string shard;
+    bool simplify = false;
+    bool resume = false;
+    bool pictures = true;
+    std::vector<std::string> params;
+    std::string out;
+};
+
+struct MergeOptions
+{
+    std::vector<std::string> inputs;
+    std::string out;
+    bool pictures = true;
+};
+
 int runCheck(const CheckOptions &options);
+int runCompare(const CompareOptions &options);
+int runMerge(const MergeOptions &options);
 int runPlan(const PlanOptions &options);
 int runDemo(const DemoOptions &options);
 int runPlanners(bool namesOnly);

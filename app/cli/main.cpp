@@ -48,6 +48,30 @@ int main(int argc, char **argv)
     demoCmd->add_option("--time", demo.time, "Time limit per scene in seconds")->capture_default_str();
     demoCmd->add_option("--seed", demo.seed, "OMPL random seed")->capture_default_str();
 
+    cli::CompareOptions compare;
+    auto *compareCmd = app.add_subcommand("compare", "Compare planners on scenes through OMPL's Benchmark");
+    compareCmd->add_option("scenes", compare.scenes, "Scene files");
+    compareCmd->add_option("--config", compare.config, "Comparison file (.cfg: [benchmark] and [planner] sections)");
+    compareCmd->add_option("--planners", compare.planners,
+                           "Comma-separated planners (LABEL=PLANNER allowed); default: PathLab's and a stock set");
+    compareCmd->add_option("--runs", compare.runs, "Runs per planner and scene (default 20)");
+    compareCmd->add_option("--time", compare.time, "Time limit per run in seconds (default 1)")
+        ->check(CLI::PositiveNumber);
+    compareCmd->add_option("--seed", compare.seed, "Base seed (default 1)");
+    compareCmd->add_option("--jobs", compare.jobs, "Worker processes")->check(CLI::Range(1u, 256u))->capture_default_str();
+    compareCmd->add_option("--shard", compare.shard, "Run only part K of N of the run matrix (K/N)");
+    compareCmd->add_flag("--simplify", compare.simplify, "Let OMPL's Benchmark simplify each solution");
+    compareCmd->add_flag("--resume", compare.resume, "Continue the comparison in --out, skipping finished runs");
+    compareCmd->add_flag("!--no-pictures", compare.pictures, "Do not render pictures of the best paths");
+    compareCmd->add_option("--param", compare.params, "Planner parameter PLANNER.NAME=VALUE (repeatable)");
+    compareCmd->add_option("--out", compare.out, "Output folder")->required();
+
+    cli::MergeOptions merge;
+    auto *mergeCmd = app.add_subcommand("merge", "Join the outputs of comparison shards into one report");
+    mergeCmd->add_option("inputs", merge.inputs, "Shard output folders")->required();
+    mergeCmd->add_option("--out", merge.out, "Output folder")->required();
+    mergeCmd->add_flag("!--no-pictures", merge.pictures, "Do not render pictures of the best paths");
+
     auto *plannersCmd = app.add_subcommand("planners", "List every planner with its parameters");
     bool plannersNamesOnly = false;
     plannersCmd->add_flag("--names", plannersNamesOnly, "Names only, one per line");
@@ -72,6 +96,10 @@ int main(int argc, char **argv)
             return cli::runPlan(planOpts);
         if (*demoCmd)
             return cli::runDemo(demo);
+        if (*compareCmd)
+            return cli::runCompare(compare);
+        if (*mergeCmd)
+            return cli::runMerge(merge);
         if (*plannersCmd)
             return cli::runPlanners(plannersNamesOnly);
     }
