@@ -62,7 +62,7 @@ struct BarChartSpec
     std::string unit;        ///< y axis unit, e.g. "%"
     std::vector<BarValue> bars;
     std::optional<double> maxValue;  ///< fixed top of the y axis (e.g. 100 for a percentage); else from data
-    std::string valueFormat = "%.3g";  ///< printf format of the value printed above each bar; empty: none
+    std::string valueFormat = "%.3g";  ///< printf format of the value shown under each label; empty: none
 };
 
 /// Converts to QColor.
