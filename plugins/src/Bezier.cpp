@@ -622,11 +622,9 @@ public:
         auto traceShaped = [&](const BezierCurve &curve, Trace &t) {
             trace(curve, nullptr, start, TraceMode::FirstRun, false, t);
             traced += t.states.size();
+            // The budget counts coarse nodes only: fine verification runs for promising curves alone.
             if (t.ok() && settings_.checkSubsteps > 1)
-            {
                 trace(curve, nullptr, start, TraceMode::FirstRun, true, t);
-                traced += t.states.size();
-            }
         };
         traceShaped(best, traceOut);
         if (traceOut.ok())
@@ -638,7 +636,7 @@ public:
             return false;
         // Budget: a few straight curves' worth of nodes (checks), so failing here stays cheap.
         const double lineNodes = (g - s).norm() / (space_.workspace() ? workspaceStep_ : jointStep_);
-        const auto budget = static_cast<std::size_t>(2.0 * std::max(32.0, lineNodes));
+        const auto budget = static_cast<std::size_t>(4.0 * std::max(32.0, lineNodes));
         traced = 0;
         double bestScore = score(traceOut);
         Trace candidateTrace(si_);

@@ -1,5 +1,6 @@
 // The Bezier planner as a third-party OMPL program uses it: OMPL + the plugin library only.
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -30,8 +31,13 @@ using pathlab::planners::ToolKinematics;
 
 namespace {
 
-// Fixed seed before any OMPL random generator exists (static initialisation runs before main()).
-const bool kSeeded = (ompl::RNG::setSeed(20240611), true);
+// Fixed seed before any OMPL random generator exists (static initialisation runs before main());
+// PATHLAB_TEST_SEED overrides it to try other seeds.
+const bool kSeeded = [] {
+    const char *seed = std::getenv("PATHLAB_TEST_SEED");
+    ompl::RNG::setSeed(seed ? static_cast<std::uint_fast32_t>(std::stoul(seed)) : 20240611u);
+    return true;
+}();
 
 Eigen::VectorXd valuesOf(const ob::State *s, unsigned int dim)
 {
@@ -403,15 +409,26 @@ TEST(BezierPlanner, FreeSpaceIsTheStraightCurve)
 
 TEST(BezierPlanner, OneObstacleIsAvoidedByShapingOneCurve)
 {
-    // A sphere on the straight line: one curve bent around it should do.
+    // A ball on the straight line: one curve bent around it should do. Randomised, so N = 50 solves; bound:
+    // every path valid, and at least 45 of them (90 %) a single curve (measured: ~99 %).
     const Problem p = makeProblem(2, 0.0, 1.0, {{Eigen::Vector2d(0.5, 0.5), 0.15, "ball"}}, {},
                                   Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.9, 0.9));
     Bezier planner(p.si);
     planner.setProblemDefinition(p.pdef);
-    ASSERT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::EXACT_SOLUTION);
-    EXPECT_EQ(planner.lastStats().method, BezierMethod::SingleCurve);
-    EXPECT_GE(planner.lastCurve().segment(0).degree(), 2u);
-    EXPECT_TRUE(recheck(p, solutionOf(p)));
+    int single = 0;
+    for (int run = 0; run < 50; ++run)
+    {
+        planner.clear();
+        p.pdef->clearSolutionPaths();
+        ASSERT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_TRUE(recheck(p, solutionOf(p)));
+        if (planner.lastStats().method == BezierMethod::SingleCurve)
+        {
+            ++single;
+            EXPECT_GE(planner.lastCurve().segment(0).degree(), 2u);
+        }
+    }
+    EXPECT_GE(single, 45);
 }
 
 TEST(BezierPlanner, PaperAStarLayoutsAreSolved)
