@@ -51,7 +51,7 @@ constexpr std::size_t kSpareStates = std::size_t{1} << 14;
 // Relative slack under which an any-angle shortcut counts as no longer than the lattice edge it replaces.
 constexpr double kTieTolerance = 1e-12;
 
-// Key spaces up to this size use a dense key -> id array (4 MB); larger ones a hash map.
+// Key spaces up to this size use a dense key -> id table (8 MB: id and stamp per key); larger ones a hash map.
 constexpr std::uint64_t kDenseKeyLimit = std::uint64_t{1} << 20;
 
 // Keys must fit 63 bits; beyond that the lattice is too fine for this planner.
