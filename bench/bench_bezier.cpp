@@ -25,6 +25,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -305,7 +306,8 @@ void run(benchmark::State &state, const Scene *scene, const std::string &planner
          bool lazy = true)
 {
     ob::PlannerPtr planner;
-    if (plannerName == "RRTConnect")
+    const bool smooth = plannerName == "RRTConnect+smooth";
+    if (plannerName == "RRTConnect" || smooth)
         planner = std::make_shared<og::RRTConnect>(scene->si);
     else
     {
@@ -330,7 +332,17 @@ void run(benchmark::State &state, const Scene *scene, const std::string &planner
         const std::uint64_t before = scene->checker->count();
         const auto t0 = std::chrono::steady_clock::now();
         const double c0 = threadCpuSeconds();
-        const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(2.0));
+        ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(2.0));
+        if (smooth && status == ob::PlannerStatus::EXACT_SOLUTION)
+        {
+            // What an OMPL user does for a smooth executable path: OMPL's simplifier (shortcuts, B-spline
+            // smoothing), densify to the validity resolution, check.
+            auto path = std::static_pointer_cast<og::PathGeometric>(scene->pdef->getSolutionPath());
+            og::PathSimplifier(scene->si).simplify(*path, ob::timedPlannerTerminationCondition(1.0));
+            path->interpolate();
+            if (!path->check())
+                status = ob::PlannerStatus::ABORT;
+        }
         const double cpu = threadCpuSeconds() - c0;
         const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         state.SetIterationTime(dt);
@@ -379,8 +391,8 @@ void run(benchmark::State &state, const Scene *scene, const std::string &planner
     std::string key = plannerName;
     if (plannerName == "Bezier" && substeps != 10)
         key += "(substeps=" + std::to_string(substeps) + ")";
-    if (!lazy)
-        key += "(eager)";
+    if (lazy)
+        key += "(lazy)";
     gResults[scene->name][key] = r;
 }
 
@@ -406,23 +418,29 @@ int main(int argc, char **argv)
         const bool paper = !scene.controlPoints.empty();
         const bool slow = scene.name.find("_5us") != std::string::npos;
         const int iterations = slow ? 40 : 300;
-        benchmark::RegisterBenchmark((scene.name + "/Bezier").c_str(), run, &scene, std::string("Bezier"), 10u, true)
+        benchmark::RegisterBenchmark((scene.name + "/Bezier").c_str(), run, &scene, std::string("Bezier"), 10u, false)
             ->UseManualTime()
             ->Iterations(iterations)
             ->Unit(benchmark::kMicrosecond);
         if (paper)
             continue;
         benchmark::RegisterBenchmark((scene.name + "/Bezier_substeps1").c_str(), run, &scene, std::string("Bezier"),
-                                     1u, true)
+                                     1u, false)
             ->UseManualTime()
             ->Iterations(iterations)
             ->Unit(benchmark::kMicrosecond);
-        benchmark::RegisterBenchmark((scene.name + "/Bezier_eager").c_str(), run, &scene, std::string("Bezier"), 10u,
+        benchmark::RegisterBenchmark((scene.name + "/Bezier_lazy").c_str(), run, &scene, std::string("Bezier"), 10u,
+                                     true)
+            ->UseManualTime()
+            ->Iterations(iterations)
+            ->Unit(benchmark::kMicrosecond);
+        benchmark::RegisterBenchmark((scene.name + "/RRTConnect").c_str(), run, &scene, std::string("RRTConnect"), 0u,
                                      false)
             ->UseManualTime()
             ->Iterations(iterations)
             ->Unit(benchmark::kMicrosecond);
-        benchmark::RegisterBenchmark((scene.name + "/RRTConnect").c_str(), run, &scene, std::string("RRTConnect"), 0u, true)
+        benchmark::RegisterBenchmark((scene.name + "/RRTConnect_smooth").c_str(), run, &scene,
+                                     std::string("RRTConnect+smooth"), 0u, false)
             ->UseManualTime()
             ->Iterations(iterations)
             ->Unit(benchmark::kMicrosecond);
@@ -432,24 +450,26 @@ int main(int argc, char **argv)
     benchmark::Shutdown();
 
     std::printf("\nMedian thread-CPU time per solve (us); wall-clock medians in brackets.\n");
-    std::printf("%-14s %22s %22s %22s %22s %8s %7s %7s\n", "problem", "Bezier", "Bezier substeps=1",
-                "Bezier eager", "RRTConnect", "Bez/RRTC", "Bez ok", "RRTC ok");
+    std::printf("%-14s %22s %22s %22s %22s %22s %8s %7s %7s\n", "problem", "Bezier", "Bezier substeps=1",
+                "Bezier lazy_search", "RRTConnect", "RRTConnect+smooth", "Bez/RRTC", "Bez ok", "RRTC ok");
     for (const auto &[problem, planners] : gResults)
     {
         auto get = [&](const char *k) {
             const auto it = planners.find(k);
             return it == planners.end() ? Result{} : it->second;
         };
-        const Result b = get("Bezier"), b1 = get("Bezier(substeps=1)"), be = get("Bezier(eager)"), r = get("RRTConnect");
+        const Result b = get("Bezier"), b1 = get("Bezier(substeps=1)"), bl = get("Bezier(lazy)"),
+                     r = get("RRTConnect"), rs = get("RRTConnect+smooth");
         auto cell = [](const Result &x) {
-            static char buffer[4][64];
+            static char buffer[5][64];
             static int i = 0;
-            i = (i + 1) % 4;
+            i = (i + 1) % 5;
             std::snprintf(buffer[i], sizeof buffer[i], "%9.1f [%9.1f]", x.medianUs, x.wallMedianUs);
             return buffer[i];
         };
-        std::printf("%-14s %22s %22s %22s %22s %8.2f %7.2f %7.2f\n", problem.c_str(), cell(b), cell(b1), cell(be),
-                    cell(r), r.medianUs > 0 ? b.medianUs / r.medianUs : 0.0, b.success, r.success);
+        std::printf("%-14s %22s %22s %22s %22s %22s %8.2f %7.2f %7.2f\n", problem.c_str(), cell(b), cell(b1),
+                    cell(bl), cell(r), cell(rs), r.medianUs > 0 ? b.medianUs / r.medianUs : 0.0, b.success,
+                    r.success);
     }
     return 0;
 }
