@@ -295,15 +295,21 @@ PathMetrics computeMetrics(const PlanningProblem &problem, const std::vector<std
     }
 
     const JointLimits limits = jointLimits(problem.robot());
-    const Trajectory trajectory = timeParameterize(jointPath, limits, settings.timing);
-    m.traversalTime = trajectory.duration;
-    m.stops = trajectory.stops;
-    m.integratedSquaredJerk = integratedSquaredJerk(trajectory);
-    TimingSettings other = settings.timing;
-    other.mode = settings.timing.mode == TimingMode::Trapezoidal ? TimingMode::Smooth : TimingMode::Trapezoidal;
-    const double otherDuration = timeParameterize(jointPath, limits, other).duration;
-    m.traversalTimeTrapezoidal = settings.timing.mode == TimingMode::Trapezoidal ? trajectory.duration : otherDuration;
-    m.traversalTimeSmooth = settings.timing.mode == TimingMode::Smooth ? trajectory.duration : otherDuration;
+    for (TimingMode mode : {TimingMode::Trapezoidal, TimingMode::Smooth})
+    {
+        TimingSettings timing = settings.timing;
+        timing.mode = mode;
+        const Trajectory trajectory = timeParameterize(jointPath, limits, timing);
+        const double jerk = integratedSquaredJerk(trajectory);
+        (mode == TimingMode::Trapezoidal ? m.traversalTimeTrapezoidal : m.traversalTimeSmooth) = trajectory.duration;
+        (mode == TimingMode::Trapezoidal ? m.integratedSquaredJerkTrapezoidal : m.integratedSquaredJerkSmooth) = jerk;
+        if (mode == settings.timing.mode)
+        {
+            m.traversalTime = trajectory.duration;
+            m.integratedSquaredJerk = jerk;
+            m.stops = trajectory.stops;
+        }
+    }
 
     if (settings.recheck)
     {

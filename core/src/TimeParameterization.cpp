@@ -28,6 +28,7 @@ struct Polyline
     Vec s;                   ///< arc length at each point
     std::vector<Vec> dir;    ///< one unit vector per segment
     std::vector<Vec> curve;  ///< per point; empty in Trapezoidal mode
+    Vec x;                   ///< Smooth: ṡ² the profile chose at each point
 };
 
 /// A stretch of constant path acceleration: s(τ) = s0 + v0 τ + a τ²/2 for τ in [0, duration].
@@ -264,6 +265,30 @@ struct AccelConstraints
         return {lo, hi};
     }
 
+    /// Largest x at this point such that the step arriving here, u = r·(x − xPrev) with r = 1/(2Δs), keeps to
+    /// this point's acceleration-side bounds u ≤ w + βx (linear in x). Without it an interval would be checked at
+    /// its start only, and arriving at a turn while still accelerating would overshoot the limit there. (The
+    /// deceleration side is the backward pass's business.)
+    double arrivingLimit(double xPrev, double r) const
+    {
+        double x = std::numeric_limits<double>::infinity();
+        for (std::size_t p = 0; p < w.size(); ++p)
+            if (const double k = r - beta[p]; k > 0.0)
+                x = std::min(x, (w[p] + r * xPrev) / k);
+        return x;
+    }
+
+    /// Largest x at this point such that the step leaving it, u = r·(xNext − x), keeps to this point's
+    /// deceleration-side bounds u ≥ −w + βx.
+    double leavingLimit(double xNext, double r) const
+    {
+        double x = std::numeric_limits<double>::infinity();
+        for (std::size_t p = 0; p < w.size(); ++p)
+            if (const double k = r + beta[p]; k > 0.0)
+                x = std::min(x, (r * xNext + w[p]) / k);
+        return x;
+    }
+
     /// Largest x with a feasible u: lower_p(x) ≤ upper_q(x) for all p, q (a 2-variable LP, solved exactly).
     double xMax() const
     {
@@ -277,7 +302,7 @@ struct AccelConstraints
 };
 
 /// Smooth mode: TOPP-style passes in x = ṡ² over the resampled path.
-std::size_t smoothPieces(const Polyline &line, const JointLimits &limits, std::vector<Piece> &pieces)
+std::size_t smoothPieces(Polyline &line, const JointLimits &limits, std::vector<Piece> &pieces)
 {
     const std::size_t n = line.points.size() - 1;  // intervals
     const std::size_t dof = limits.velocity.size();
@@ -295,40 +320,52 @@ std::size_t smoothPieces(const Polyline &line, const JointLimits &limits, std::v
             {
                 const double dj = std::abs(d[j]);
                 if (dj <= kMinComponent)
+                {
+                    // Still on this side, joint j takes the whole turn term: |c_j| x ≤ a_j whatever u is.
+                    if (std::abs(line.curve[i][j]) > 0.0)
+                        c.xCap = std::min(c.xCap, limits.acceleration[j] / std::abs(line.curve[i][j]));
                     continue;
+                }
                 const double vx = limits.velocity[j] / dj;
                 mvc[i] = std::min(mvc[i], vx * vx);
                 c.w.push_back(limits.acceleration[j] / dj);
                 c.beta.push_back(-line.curve[i][j] / d[j]);
             }
         }
-        for (std::size_t j = 0; j < dof; ++j)
-        {
-            const bool moving = (i > 0 && std::abs(line.dir[i - 1][j]) > kMinComponent) ||
-                                (i < n && std::abs(line.dir[i][j]) > kMinComponent);
-            if (!moving && std::abs(line.curve[i][j]) > 0.0)
-                c.xCap = std::min(c.xCap, limits.acceleration[j] / std::abs(line.curve[i][j]));
-        }
         mvc[i] = std::min(mvc[i], c.xMax());
     }
 
-    Vec x(n + 1, 0.0);
-    // Forward: accelerate as hard as allowed, never above the maximum velocity curve.
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const double ds = line.s[i + 1] - line.s[i];
-        const double hi = constraints[i].bounds(x[i]).second;
-        x[i + 1] = std::max(0.0, std::min(mvc[i + 1], x[i] + 2.0 * ds * hi));
-    }
-    x[n] = 0.0;
-    // Backward: decelerate as hard as allowed into every later point.
-    for (std::size_t i = n; i-- > 0;)
-    {
-        const double ds = line.s[i + 1] - line.s[i];
-        const double lo = constraints[i + 1].bounds(x[i + 1]).first;
-        x[i] = std::min(x[i], std::max(0.0, x[i + 1] - 2.0 * ds * lo));
-    }
+    Vec x = mvc;
     x[0] = 0.0;
+    x[n] = 0.0;
+    // Forward passes accelerate as hard as allowed, backward passes decelerate as hard as allowed; each step's
+    // u is checked against the constraints at both of its ends. Each pass only lowers x, but lowering a point
+    // changes the u of its other step, so the pair repeats until nothing moves (two or three rounds in practice).
+    for (int round = 0; round < 50; ++round)
+    {
+        double change = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const double ds = line.s[i + 1] - line.s[i];
+            const double hi = constraints[i].bounds(x[i]).second;
+            const double arriving = constraints[i + 1].arrivingLimit(x[i], 1.0 / (2.0 * ds));
+            const double next = std::max(0.0, std::min({x[i + 1], x[i] + 2.0 * ds * hi, arriving}));
+            change = std::max(change, x[i + 1] - next);
+            x[i + 1] = next;
+        }
+        for (std::size_t i = n; i-- > 0;)
+        {
+            const double ds = line.s[i + 1] - line.s[i];
+            const double lo = constraints[i + 1].bounds(x[i + 1]).first;
+            const double leaving = constraints[i].leavingLimit(x[i + 1], 1.0 / (2.0 * ds));
+            const double prev = std::max(0.0, std::min({x[i], x[i + 1] - 2.0 * ds * lo, leaving}));
+            change = std::max(change, x[i] - prev);
+            x[i] = prev;
+        }
+        if (change <= 1e-12 * (1.0 + *std::max_element(x.begin(), x.end())))
+            break;
+    }
+    line.x = x;
 
     double t = 0.0;
     std::size_t stops = 0;
@@ -442,10 +479,11 @@ Trajectory timeParameterize(const std::vector<std::vector<double>> &path, const 
         }
         if (!line.curve.empty())
         {
-            // The curvature the profile assumed at the nearer grid point (each spans the half-steps beside it).
-            const Vec &c = along < 0.5 * (line.s[seg + 1] - line.s[seg]) ? line.curve[seg] : line.curve[seg + 1];
+            // The turn at the nearer grid point, c_k·ṡ_k², spread over the half-steps beside it: the term the
+            // profile's constraints were written for (with ṡ_k, not the speed here).
+            const std::size_t near = along < 0.5 * (line.s[seg + 1] - line.s[seg]) ? seg : seg + 1;
             for (std::size_t j = 0; j < dof; ++j)
-                qdd[j] += c[j] * sd * sd;
+                qdd[j] += line.curve[near][j] * line.x[near];
         }
         if (k == periods)
             q = line.points.back();  // exactly the goal, not the goal up to rounding

@@ -289,6 +289,11 @@ TEST(Metrics, TraversalTimeAndJerkUnderThePointRobotLimits)
     // dt = 1.669024 / ceil(166.9) = 1.669024 / 167 s.
     const double dt = expected / 167.0;
     EXPECT_NEAR(m.integratedSquaredJerk, 48.0 / dt, 1e-6);
+    EXPECT_DOUBLE_EQ(m.integratedSquaredJerkTrapezoidal, m.integratedSquaredJerk);
+    TimingSettings smoothTiming;
+    smoothTiming.mode = TimingMode::Smooth;
+    EXPECT_DOUBLE_EQ(m.integratedSquaredJerkSmooth,
+                     integratedSquaredJerk(timeParameterize(path, jointLimits(p.robot()), smoothTiming)));
 
     // A diagonal moves both axes at once, each at its own limit: along the path v = √2 m/s, a = 2√2 m/s²
     // (per-axis limits, not a speed limit). Length 0.4·√2 = 0.566 m < v²/a = 0.707 m: a triangle,
@@ -301,7 +306,9 @@ TEST(Metrics, TraversalTimeAndJerkUnderThePointRobotLimits)
     smooth.timing.mode = TimingMode::Smooth;
     const PathMetrics ms = computeMetrics(p, path, smooth);
     EXPECT_DOUBLE_EQ(ms.traversalTime, m.traversalTimeSmooth);
+    EXPECT_DOUBLE_EQ(ms.integratedSquaredJerk, m.integratedSquaredJerkSmooth);
     EXPECT_DOUBLE_EQ(ms.traversalTimeTrapezoidal, m.traversalTimeTrapezoidal);
+    EXPECT_EQ(ms.stops, 0u);
 }
 
 TEST(Metrics, PassThroughAndUnsolvedRuns)

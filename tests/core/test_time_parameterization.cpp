@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 
 #include <Eigen/Core>
 
@@ -206,8 +207,7 @@ TEST(TimeParameterization, SmoothDoesNotStopOnAGentleCurve)
         for (std::size_t j = 0; j < 2; ++j)
         {
             EXPECT_LE(std::abs(tr.qd[k][j]), 1.0 + 1e-9);
-            // Discretized passes: the limit holds at grid points; between them within a few percent.
-            EXPECT_LE(std::abs(tr.qdd[k][j]), 2.0 * 1.05);
+            EXPECT_LE(std::abs(tr.qdd[k][j]), 2.0 + 1e-9);
         }
     }
     EXPECT_DOUBLE_EQ(tr.q.back()[0], arc.back()[0]);
@@ -228,14 +228,61 @@ TEST(TimeParameterization, GeometricPathIsUnchanged)
             EXPECT_LT(distanceToPolyline(tr.q[k], path), 1e-12);
             for (std::size_t j = 0; j < 3; ++j)
                 EXPECT_LE(std::abs(tr.qd[k][j]), limits.velocity[j] * (1 + 1e-9));
-            if (mode == TimingMode::Trapezoidal)
-            {
-                for (std::size_t j = 0; j < 3; ++j)
-                    EXPECT_LE(std::abs(tr.qdd[k][j]), limits.acceleration[j] * (1 + 1e-9));
-            }
+            for (std::size_t j = 0; j < 3; ++j)
+                EXPECT_LE(std::abs(tr.qdd[k][j]), limits.acceleration[j] * (1 + 1e-9));
         }
         EXPECT_EQ(tr.q.front(), path.front());
         EXPECT_EQ(tr.q.back(), path.back());
+    }
+}
+
+TEST(TimeParameterization, LimitsHoldOnRandomPaths)
+{
+    // N = 300 random paths (fixed seed): 1-6 joints, 2-16 waypoints in [-1, 1], limits in [0.2, 3], with
+    // reversals, repeated waypoints and single-axis moves mixed in. Bound: every sample within 1e-4 of
+    // every limit (measured worst: 1.1e-5, from the smooth passes' discretization), ends exactly at the goal.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> coord(-1.0, 1.0), limit(0.2, 3.0);
+    for (int trial = 0; trial < 300; ++trial)
+    {
+        const std::size_t dof = 1 + trial % 6;
+        const int waypoints = 2 + (trial / 6) % 15;
+        Path path;
+        for (int i = 0; i < waypoints; ++i)
+        {
+            std::vector<double> q(dof);
+            for (double &x : q)
+                x = coord(rng);
+            if (i > 1 && trial % 7 == 0)
+                q = path[i - 2];  // straight back
+            if (i > 0 && trial % 11 == 0)
+                q = path[i - 1];  // repeated
+            if (i > 0 && trial % 5 == 0)
+                for (std::size_t j = 1; j < dof; ++j)
+                    q[j] = path[i - 1][j];  // only joint 0 moves
+            path.push_back(q);
+        }
+        JointLimits limits;
+        for (std::size_t j = 0; j < dof; ++j)
+        {
+            limits.velocity.push_back(limit(rng));
+            limits.acceleration.push_back(limit(rng));
+        }
+        for (TimingMode mode : {TimingMode::Trapezoidal, TimingMode::Smooth})
+        {
+            TimingSettings settings;
+            settings.mode = mode;
+            settings.pathStep = trial % 3 == 0 ? 0.05 : 0.005;
+            const Trajectory tr = timeParameterize(path, limits, settings);
+            ASSERT_TRUE(std::isfinite(tr.duration)) << "trial " << trial;
+            EXPECT_EQ(tr.q.back(), path.back()) << "trial " << trial;
+            for (std::size_t k = 0; k < tr.t.size(); ++k)
+                for (std::size_t j = 0; j < dof; ++j)
+                {
+                    ASSERT_LE(std::abs(tr.qd[k][j]), limits.velocity[j] * (1 + 1e-4)) << "trial " << trial;
+                    ASSERT_LE(std::abs(tr.qdd[k][j]), limits.acceleration[j] * (1 + 1e-4)) << "trial " << trial;
+                }
+        }
     }
 }
 

@@ -35,8 +35,8 @@ struct MetricsSettings
     int recheckSubdivisions = 10;
     bool recheck = true;    ///< run the independent re-check
     bool clearance = true;  ///< FCL distance at every densified state (the costliest metric)
-    /// Profile for traversalTime and the jerk; traversalTimeTrapezoidal and traversalTimeSmooth use the same
-    /// settings with their own mode.
+    /// Profile for traversalTime and integratedSquaredJerk; the per-mode fields (…Trapezoidal, …Smooth) use the
+    /// same settings with their own mode.
     TimingSettings timing;
 };
 
@@ -69,6 +69,8 @@ struct PathMetrics
     /// rad²/s⁵ (point robots m²/s⁵): Σ_joints ∫ jerk² dt of the trajectory timed with MetricsSettings::timing,
     /// sampled at its dt (integratedSquaredJerk()).
     double integratedSquaredJerk = kUnmeasured;
+    double integratedSquaredJerkTrapezoidal = kUnmeasured;  ///< rad²/s⁵, TimingMode::Trapezoidal
+    double integratedSquaredJerkSmooth = kUnmeasured;       ///< rad²/s⁵, TimingMode::Smooth
     /// mm: least FCL distance robot–obstacles over the densified states; 0 when a state collides, +inf
     /// without obstacles.
     double minClearanceMm = kUnmeasured;
