@@ -2,6 +2,13 @@
 /// @file
 /// Run-time plugin interface: a shared library that exports `pathlab_planner_plugin()` adds planners to
 /// PathLab (or any OMPL program) without rebuilding it.
+///
+/// Rules for a plugin (plugins/README.md shows a complete one):
+/// - the table and its strings have static storage: hosts keep pointers into them while the library is
+///   loaded (PathLab never unloads a plugin);
+/// - hosts read `abiVersion` first and nothing else when it differs from theirs, so later versions may
+///   change every other field;
+/// - allocators never throw: a C function pointer is no place for an exception to unwind through.
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
