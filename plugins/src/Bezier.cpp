@@ -286,7 +286,6 @@ struct Motion
     const ob::State *root = nullptr;
     std::vector<Motion *> children;
     bool checked = false;  // the motion from the parent has been checked (lazy search)
-    bool alive = true;
 };
 
 /// The control polygon of a waypoint sequence for a clamped B-spline of degree p, built so that the spline
@@ -801,7 +800,6 @@ public:
                 Motion *x = stack.back();
                 stack.pop_back();
                 tree->remove(x);
-                x->alive = false;
                 stack.insert(stack.end(), x->children.begin(), x->children.end());
             }
         };

@@ -84,7 +84,9 @@ struct BezierSettings
     double resolution = 1.0;
     /// [max_degree] Highest degree the single curve may be elevated to while it is shaped around obstacles.
     unsigned int maxDegree = 8;
-    /// [max_iterations] Shaping iterations on the single curve before switching to piecewise curves.
+    /// [max_iterations] Shaping rounds on the single curve (each tries up to 6 pushes) before switching to
+    /// piecewise curves; 0 goes straight to them after the straight curve. A budget of four straight curves'
+    /// worth of checks also ends shaping.
     unsigned int maxIterations = 12;
     /// [segment_degree] Degree of the pieces of a piecewise curve: 3 (C2) to 5 (C4).
     unsigned int segmentDegree = 3;
@@ -139,18 +141,23 @@ struct BezierStats
    @par Short description
    Bézier-curve path planning as in the paper, plus a planner that makes Bézier curves collision-free.
    With control points (setControlPoints()) it runs the paper's method: the degree-n curve of Eq. 2–4
-   through P0…Pn, evaluated with de Casteljau's algorithm, partitioned into nodes, mapped to joints through
-   the tool kinematics when the points are tool points (each node's inverse kinematics seeded with the
-   previous node's configuration, so the arm stays on one branch), and validated; if the curve collides or
-   leaves the reachable workspace the planner returns no path and reports the failing λ intervals
-   (lastFailure()). Without control points it plans: it starts from the straight start–goal curve and
-   moves control points away from the obstacles (towards nearby free states found by sampling, distributing
-   the displacement over the control points by their Bernstein weights, raising the degree when a move does
-   not help); when one curve cannot do it, it finds a collision-free waypoint sequence with a bidirectional
-   search, shortcuts it, and fits a clamped cubic B-spline (C2, converted to cubic Bézier pieces) whose
-   control polygon hugs the waypoints, pulling corners tighter wherever a piece collides. smoothPath() does
-   the same for a path from another planner. Every returned path is densified so each straight segment
-   between consecutive states is one checkMotion() (the check of the path itself).
+   through P0…Pn, evaluated with de Casteljau's algorithm, partitioned into `nodes` nodes (uniform in λ or in
+   arc length), mapped to joints through the tool kinematics when the points are tool points (each node's
+   inverse kinematics seeded with the previous node's configuration, so the arm stays on one branch), and
+   validated. If the curve collides, leaves the bounds or the reachable workspace, the planner returns no
+   path and reports every failing λ interval, its ends bisected, with what it hits when the validity
+   checker is a CollisionDescriber (lastFailure(), OMPL's log, planner data with the failing nodes tagged).
+   Without control points it plans. Stage 1 starts from the straight start–goal curve and, while part of
+   it fails, moves its interior control points towards nearby free states found by sampling (least-norm
+   change that shifts the whole failing run), keeping the best of a few candidates per round and raising
+   the degree when no candidate helps, within a budget of a few straight curves' worth of checks. Stage 2,
+   when one curve cannot do it: a bidirectional search (RRT-Connect's grow and connect, optionally with lazy
+   motion checks) finds collision-free waypoints, which are shortcut and wrapped in a clamped B-spline of
+   degree segment_degree (C2 for cubics, converted to Bézier pieces) whose control polygon hugs the
+   waypoint polyline; a piece that collides tightens its corner, or gets a new free waypoint when it lies on
+   a waypoint edge. smoothPath() applies stage 2's fit to another planner's path. Every returned path is
+   densified so each straight segment between consecutive states is exactly one checkMotion() step, and
+   every segment is checked (also at check_substeps interior points) before the path is returned.
    @par External documentation
    Obstacle Avoidance Techniques for Robot Path Planning (Bézier curve and A-star algorithm for the Lab-Volt
    5250 manipulator), sections 2.1, 5 and 6.<br>
@@ -158,7 +165,9 @@ struct BezierStats
    knot insertion).<br>
    J. Kuffner and S.M. LaValle, RRT-connect: An efficient approach to single-query path planning, in
    <em>Proc. 2000 IEEE Intl. Conf. on Robotics and Automation</em>, pp. 995–1001, Apr. 2000.
-   DOI: [10.1109/ROBOT.2000.844730](http://dx.doi.org/10.1109/ROBOT.2000.844730)
+   DOI: [10.1109/ROBOT.2000.844730](http://dx.doi.org/10.1109/ROBOT.2000.844730)<br>
+   R. Bohlin and L.E. Kavraki, Path planning using lazy PRM, in <em>Proc. 2000 IEEE Intl. Conf. on Robotics
+   and Automation</em>, pp. 521–528, 2000 (lazy motion checks).
 */
 class PATHLAB_PLANNERS_EXPORT Bezier : public ompl::base::Planner
 {
