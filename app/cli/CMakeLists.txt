@@ -1,6 +1,18 @@
-# `pathlab`: the headless command line (check, plan, ...).
-file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# `pathlab`: the headless command line (check, plan, render, compare, merge, planners).
+# It links OSMesa (through pathlab::offscreen) and so must not link Qt, whose GUI module pulls in libOpenGL:
+# plots are drawn by the separate `pathlab-plot` program (below), which `pathlab compare` runs.
+set(CLI_SOURCES main.cpp Commands.cpp Compare.cpp Reports.cpp ReportPlots.cpp ReportPictures.cpp Pictures.cpp
+    RenderCommand.cpp)
 add_executable(pathlab ${CLI_SOURCES})
-target_link_libraries(pathlab PRIVATE pathlab::core CLI11::CLI11)
+target_link_libraries(pathlab PRIVATE pathlab::core pathlab::view pathlab::offscreen CLI11::CLI11)
 pathlab_set_warnings(pathlab)
 install(TARGETS pathlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(TARGET pathlab::charts)
+  # Box plots of a comparison from its results.csv, with Qt Charts on the offscreen platform.
+  add_executable(pathlab-plot PlotMain.cpp)
+  target_link_libraries(pathlab-plot PRIVATE pathlab::charts)
+  pathlab_set_warnings(pathlab-plot)
+  add_dependencies(pathlab pathlab-plot)
+  install(TARGETS pathlab-plot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -115,6 +115,8 @@ int runPlan(const PlanOptions &options)
                 result.jointPath.empty() ? "n/a" : (result.recheckValid ? "valid" : result.recheckMessage.c_str()));
     if (!options.out.empty())
         core::writeFileAtomically(options.out, core::planResultJson(problem, result));
+    if (!options.render.empty())
+        renderPlan(problem, result, options.render);
     if (!result.solved)
         return 1;
     return result.recheckValid ? 0 : 1;

@@ -1,6 +1,11 @@
 #pragma once
 // The CLI's commands: each reads its options, calls core, prints, and returns the exit code.
 #include <optional>
+
+namespace pathlab::core {
+class PlanningProblem;
+struct PlanResult;
+}
 #include <string>
 #include <vector>
 
@@ -20,6 +25,16 @@ struct PlanOptions
     bool simplify = false;
     std::vector<std::string> params;
     std::string out;
+    std::string render;
+};
+
+struct RenderOptions
+{
+    std::string scene;
+    std::vector<std::string> results;
+    std::string out;
+    std::string size = "1280x720";
+    std::string view;
 };
 
 struct DemoOptions
@@ -55,10 +70,13 @@ struct MergeOptions
 };
 
 int runCheck(const CheckOptions &options);
+int runRender(const RenderOptions &options);
 int runCompare(const CompareOptions &options);
 int runMerge(const MergeOptions &options);
 int runPlan(const PlanOptions &options);
 int runDemo(const DemoOptions &options);
 int runPlanners(bool namesOnly);
+/// Renders a plan's result to a PNG (pathlab plan --render).
+void renderPlan(const core::PlanningProblem &problem, const core::PlanResult &result, const std::string &file);
 
 }  // namespace pathlab::cli

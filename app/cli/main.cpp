@@ -40,6 +40,15 @@ int main(int argc, char **argv)
     planCmd->add_flag("--simplify", planOpts.simplify, "Simplify the path with OMPL's PathSimplifier");
     planCmd->add_option("--param", planOpts.params, "Planner parameter NAME=VALUE (repeatable)");
     planCmd->add_option("--out", planOpts.out, "Write the result as JSON to this file");
+    planCmd->add_option("--render", planOpts.render, "Render the scene and the path to this PNG");
+
+    cli::RenderOptions renderOpts;
+    auto *renderCmd = app.add_subcommand("render", "Render a scene (and plan results) to a PNG through OSMesa");
+    renderCmd->add_option("scene", renderOpts.scene, "Scene file (YAML)")->required();
+    renderCmd->add_option("--result", renderOpts.results, "A `pathlab plan --out` result to draw (repeatable)");
+    renderCmd->add_option("--out", renderOpts.out, "PNG file to write")->required();
+    renderCmd->add_option("--size", renderOpts.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    renderCmd->add_option("--view", renderOpts.view, "Camera: iso, top, front or side (default iso; planar: top)");
 
     cli::DemoOptions demo;
     auto *demoCmd = app.add_subcommand("demo", "Check and plan every scene with RRTConnect; print a table");
@@ -96,6 +105,8 @@ int main(int argc, char **argv)
             return cli::runPlan(planOpts);
         if (*demoCmd)
             return cli::runDemo(demo);
+        if (*renderCmd)
+            return cli::runRender(renderOpts);
         if (*compareCmd)
             return cli::runCompare(compare);
         if (*mergeCmd)

@@ -83,7 +83,11 @@ const std::vector<MetricColumn> &metricColumns()
         {"peak curvature", "REAL", "1/m", "largest curvature of the tool path"},
         {"squared jerk", "REAL", "rad^2/s^5", "integrated squared jerk of the timed trajectory"},
         {"min clearance", "REAL", "mm", "smallest FCL distance to an obstacle along the path"},
-        {"traversal time", "REAL", "s", "duration under the robot's joint velocity and acceleration limits"},
+        {"traversal time", "REAL", "s",
+         "duration under the joint velocity and acceleration limits, following the path without stopping at "
+         "small turns (TimingMode::Smooth)"},
+        {"traversal time ptp", "REAL", "s",
+         "duration as point-to-point moves that stop wherever the path turns (TimingMode::Trapezoidal)"},
         {"recheck valid", "BOOLEAN", "", "independent collision re-check at 10x the planning resolution"},
         {"collision checks", "INTEGER", "", "state validity checks during solve()"},
         {"waypoints", "INTEGER", "", "states in the returned path"},
@@ -340,7 +344,10 @@ RunRecord runCell(const PlanningProblem &problem, const ComparisonSpec &spec, co
         properties["peak curvature REAL"] = formatNumber(m.peakCurvature);
         properties["squared jerk REAL"] = formatNumber(m.integratedSquaredJerk);
         properties["min clearance REAL"] = formatNumber(m.minClearanceMm);
-        properties["traversal time REAL"] = formatNumber(m.traversalTime);
+        // The comparison's traversal time follows the path as a trajectory controller would; stopping at every
+        // waypoint (point-to-point moves) would penalise finely sampled curves for their sampling.
+        properties["traversal time REAL"] = formatNumber(m.traversalTimeSmooth);
+        properties["traversal time ptp REAL"] = formatNumber(m.traversalTimeTrapezoidal);
         properties["recheck valid BOOLEAN"] = m.recheckValid ? "1" : "0";
         properties["waypoints INTEGER"] = std::to_string(m.waypoints);
     });
@@ -793,7 +800,13 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
                 continue;
             ++cases;
             smoother += b.median < a.median ? 1 : 0;
-            detail << scene << ": Bezier " << formatNumber(b.median) << " vs A* " << formatNumber(a.median) << "; ";
+            Quartiles ca = median(scene, astar, "peak curvature");
+            Quartiles cb = median(scene, bezier, "peak curvature");
+            detail << scene << ": Bezier " << formatNumber(b.median) << " vs A* " << formatNumber(a.median);
+            if (ca.count && cb.count)
+                detail << ", peak tool-path curvature " << formatNumber(cb.median) << " vs " << formatNumber(ca.median)
+                       << " 1/m";
+            detail << "; ";
         }
         if (cases == 0)
             md << "Not measured (no scene where both solved).\n";

@@ -7,6 +7,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
+#include <yaml-cpp/yaml.h>
 
 #include "pathlab/core/Error.h"
 #include "pathlab/core/JsonWriter.h"
@@ -215,6 +216,51 @@ std::string planResultJson(const PlanningProblem &problem, const PlanResult &res
         json.key("recheck_message").value(result.recheckMessage);
     json.endObject();
     return json.str() + "\n";
+}
+
+PlanResult readPlanResultJson(const std::filesystem::path &file)
+{
+    PlanResult result;
+    YAML::Node n;
+    try
+    {
+        n = YAML::LoadFile(file.string());  // JSON is YAML; yaml-cpp is already a dependency
+    }
+    catch (const YAML::BadFile &)
+    {
+        throw Error(file.string() + ": cannot read result file");
+    }
+    catch (const YAML::Exception &e)
+    {
+        throw Error(formatLocation(file.string(), e.mark.line + 1, e.mark.column + 1, "", "invalid JSON: " + e.msg));
+    }
+    try
+    {
+        if (!n.IsMap() || !n["joint_path"] || !n["planner"])
+            throw Error("not a pathlab plan result (no planner or joint_path)");
+        result.planner = n["planner"].as<std::string>();
+        result.status = n["status"] ? n["status"].as<std::string>() : "";
+        result.solved = n["solved"] && n["solved"].as<bool>();
+        result.planningTime = n["planning_time_s"] ? n["planning_time_s"].as<double>() : 0.0;
+        const std::string units = n["joint_path_units"] ? n["joint_path_units"].as<std::string>() : "rad";
+        const double scale = units == "mm" ? 0.001 : units == "cm" ? 0.01 : 1.0;
+        for (const auto &q : n["joint_path"])
+        {
+            std::vector<double> row = q.as<std::vector<double>>();
+            for (double &x : row)
+                x *= scale;
+            result.jointPath.push_back(std::move(row));
+        }
+    }
+    catch (const Error &e)
+    {
+        throw Error(file.string() + ": " + e.what());
+    }
+    catch (const YAML::Exception &e)
+    {
+        throw Error(formatLocation(file.string(), e.mark.line + 1, e.mark.column + 1, "", e.msg));
+    }
+    return result;
 }
 
 }  // namespace pathlab::core

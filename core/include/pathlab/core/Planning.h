@@ -3,6 +3,7 @@
 /// Running one planner on a PlanningProblem and describing the result.
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
@@ -69,5 +70,9 @@ std::string recheckPath(const PlanningProblem &problem, const std::vector<std::v
 /// Result as JSON: status, planning time, joint path (rad, or point coordinates in scene units), tool path in
 /// millimetres, lengths.
 std::string planResultJson(const PlanningProblem &problem, const PlanResult &result);
+
+/// Reads a result written by planResultJson() (planner, status, joint path back in SI units).
+/// @throws Error naming the file when it is missing or malformed.
+PlanResult readPlanResultJson(const std::filesystem::path &file);
 
 }  // namespace pathlab::core
