@@ -24,12 +24,19 @@ constexpr double kReachSlack = 1e-12;
 /// Position-only IK, nearest-only mode: a local answer farther than this from the seed (rad, joint-space
 /// distance over joints 1-4) triggers the full search. Path steps move the joints far less.
 constexpr double kLocalSearchRadius = 0.3;
+/// First pitch step (rad) of that local search's pattern-search phase, and the longest Newton step.
+constexpr double kLocalPitchStep = 0.01;
+constexpr double kNewtonPitchStep = 0.25;
 /// Below this distance from the base axis the azimuth of a point is undefined (m).
 constexpr double kOnAxis = 1e-12;
 
 double deg(double rad) { return rad * 180.0 / M_PI; }
 
-double wrapPi(double a) { return std::remainder(a, kTwoPi); }
+/// To [-pi, pi]; the test first because IK angles are nearly always in range already.
+double wrapPi(double a) { return (a >= -M_PI && a <= M_PI) ? a : std::remainder(a, kTwoPi); }
+
+/// Bit of a branch in solveArm()'s mask: front/back reach, elbow up/down.
+constexpr unsigned branchBit(bool back, bool elbowUp) { return 1u << ((back ? 2u : 0u) + (elbowUp ? 0u : 1u)); }
 
 std::string fmt(const char *format, double a, double b = 0.0, double c = 0.0, double d = 0.0)
 {
@@ -187,14 +194,16 @@ bool LabVolt5250Kinematics::fitLimits(std::size_t joint, double &value) const
 }
 
 std::size_t LabVolt5250Kinematics::solveArm(double azimuth, double radius, double z, double pitch, Solution *out,
-                                            Diagnosis &diagnosis, int onlyBack) const
+                                            Diagnosis &diagnosis, unsigned branches) const
 {
     const Parameters &p = p_;
     const double cosPitch = std::cos(pitch);
     const double sinPitch = std::sin(pitch);
     std::size_t count = 0;
-    for (int back = onlyBack < 0 ? 0 : onlyBack; back < (onlyBack < 0 ? 2 : onlyBack + 1); ++back)
+    for (int back = 0; back < 2; ++back)
     {
+        if (!(branches & (branchBit(back, true) | branchBit(back, false))))
+            continue;
         // The back branch sees the target at -radius in its own plane, and the same world tool direction
         // as the elevation pi - pitch.
         const double theta = back ? azimuth + M_PI : azimuth;
@@ -219,13 +228,19 @@ std::size_t LabVolt5250Kinematics::solveArm(double azimuth, double radius, doubl
         const double s3 = std::sqrt(std::max(0.0, 1.0 - c3 * c3));
         const double toWrist = std::atan2(zw, rw);
         const double q1 = p.sign[0] * (theta - p.baseZero);
+        // Both bends share |elbow| = acos(c3) and the shoulder correction; only their signs differ.
+        const double elbowAbs = std::atan2(s3, c3);
+        const double shoulderAbs = std::atan2(p.a3 * s3, p.a2 + p.a3 * c3);
         for (int bend = 0; bend < 2; ++bend)
         {
             if (bend == 1 && s3 < 1e-12)
                 break;  // straight or fully folded elbow: both bends are the same configuration
-            const double sinElbow = bend == 0 ? -s3 : s3;  // relative forearm angle: -acos first
-            const double elbowRel = std::atan2(sinElbow, c3);
-            const double upper = toWrist - std::atan2(p.a3 * sinElbow, p.a2 + p.a3 * c3);
+            // Relative forearm angle -acos first; elbow up = elbow above the shoulder-wrist line.
+            const double elbowRel = bend == 0 ? -elbowAbs : elbowAbs;
+            const bool elbowUp = (bend == 0) == (rw >= 0);
+            if (!(branches & branchBit(back, elbowUp)))
+                continue;
+            const double upper = bend == 0 ? toWrist + shoulderAbs : toWrist - shoulderAbs;
             const double fore = upper + elbowRel;
             Solution s;
             s.q[0] = q1;
@@ -248,7 +263,7 @@ std::size_t LabVolt5250Kinematics::solveArm(double azimuth, double radius, doubl
                 continue;
             s.pitch = pitch;
             s.backReach = back != 0;
-            s.elbowUp = (elbowRel < 0) == (rw >= 0);
+            s.elbowUp = elbowUp;
             out[count++] = s;
         }
     }
@@ -421,8 +436,8 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
     // Solves at one pitch and keeps, per branch, the cheapest solution; onlyBranch restricts both the
     // solve (to its base branch) and the bookkeeping, for the refinement.
     auto evaluate = [&](double pitch, int onlyBranch) {
-        const int back = onlyBranch < 0 ? -1 : onlyBranch / 2;
-        const std::size_t n = solveArm(azimuth, radius, x.z(), pitch, arm.data(), diagnosis, back);
+        const unsigned mask = onlyBranch < 0 ? 0xFu : 1u << onlyBranch;
+        const std::size_t n = solveArm(azimuth, radius, x.z(), pitch, arm.data(), diagnosis, mask);
         bool improved = false;
         for (std::size_t i = 0; i < n; ++i)
         {
@@ -438,18 +453,55 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
         }
         return improved;
     };
+    // Cost of branch b at one pitch (infinite when infeasible), keeping the branch's best.
+    auto costAt = [&](double pitch, std::size_t b) {
+        const std::size_t n = solveArm(azimuth, radius, x.z(), pitch, arm.data(), diagnosis, 1u << b);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (branchOf(arm[i]) != b)
+                continue;
+            const double c = cost(arm[i]);
+            if (c < best[b].cost)
+                best[b] = {true, c, arm[i]};
+            return c;
+        }
+        return std::numeric_limits<double>::infinity();
+    };
     const int samples = std::max(options.samples, 8);
-    // A pattern search on the pitch from the branch's best so far: the cost is smooth within a branch and
-    // infeasible pitches simply do not improve, so it also walks up to the edge of a feasible range.
-    auto refine = [&](std::size_t b) {
+    // Per branch, from its best pitch so far: first Newton steps on a parabola through three samples (the
+    // cost is smooth within a branch, so a few solves reach the minimum), then a pattern search, which also
+    // walks up to the edge of a feasible pitch range when the minimum lies beyond it.
+    auto refine = [&](std::size_t b, double step) {
         if (!best[b].found || best[b].cost == 0.0)
             return;
-        double step = kTwoPi / samples;
+        double h = std::min(step, 1e-3);
+        for (int k = 0; k < 6; ++k)
+        {
+            const double p0 = best[b].solution.pitch;
+            const double c0 = best[b].cost;
+            const double cp = costAt(p0 + h, b);
+            const double cm = costAt(p0 - h, b);
+            const double curvature = cp - 2.0 * c0 + cm;
+            if (!std::isfinite(curvature) || curvature <= 0.0)
+                break;
+            const double delta = std::clamp(0.5 * h * (cm - cp) / curvature, -kNewtonPitchStep, kNewtonPitchStep);
+            if (!std::isfinite(costAt(p0 + delta, b)))
+                break;
+            if (std::abs(delta) < options.pitchTolerance)
+                return;
+            h = std::clamp(0.1 * std::abs(delta), options.pitchTolerance, 1e-3);
+        }
         for (int iteration = 0; iteration < 200 && step > options.pitchTolerance; ++iteration)
         {
             const double from = best[b].solution.pitch;
-            if (!evaluate(from + step, static_cast<int>(b)) && !evaluate(from - step, static_cast<int>(b)))
-                step *= 0.5;
+            const double before = best[b].cost;
+            costAt(from + step, b);
+            if (best[b].cost < before)
+                continue;
+            costAt(from - step, b);
+            if (best[b].cost < before)
+                continue;
+            step *= 0.5;
         }
     };
     auto cheapest = [&]() {
@@ -462,12 +514,24 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
 
     evaluate(reference, -1);
     std::size_t first = cheapest();
+    if (!options.allBranches && seed && first == kMaxSolutions)
+    {
+        // The seed's pitch just misses (a limit or the reach edge moved with the target): probe nearby
+        // pitches before the full sweep.
+        for (double offset : {0.02, -0.02, 0.05, -0.05, 0.1, -0.1, 0.2, -0.2})
+        {
+            evaluate(reference + offset, -1);
+            if ((first = cheapest()) != kMaxSolutions)
+                break;
+        }
+    }
     bool local = !options.allBranches && first != kMaxSolutions;
     if (local && seed)
     {
         // Keep the local answer only when it stays close to the seed; otherwise the seed's own branch is
-        // closed at this pitch (a limit) and another pitch may still reach it: search everything.
-        refine(first);
+        // closed at this pitch (a limit) and another pitch may still reach it: search everything. Along a
+        // path the optimum is near the seed's pitch, so the search starts with small steps.
+        refine(first, kLocalPitchStep);
         local = best[first].cost <= kLocalSearchRadius * kLocalSearchRadius;
     }
     if (!local)
@@ -477,9 +541,9 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
             evaluate(-M_PI + kTwoPi * k / samples, -1);
         if (options.allBranches)
             for (std::size_t b = 0; b < kMaxSolutions; ++b)
-                refine(b);
+                refine(b, kTwoPi / samples);
         else if ((first = cheapest()) != kMaxSolutions)
-            refine(first);
+            refine(first, kTwoPi / samples);
     }
 
     std::array<std::size_t, kMaxSolutions> order{0, 1, 2, 3};

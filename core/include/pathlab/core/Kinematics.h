@@ -103,9 +103,11 @@ public:
         int samples = 120;        ///< coarse pitch sweep over [−π, π): 3° steps
         double pitchTolerance = 1e-6;  ///< rad, end of the per-branch refinement
         /// true: the best solution of every branch (coarse sweep, then each branch refined).
-        /// false: only the best one, searched locally from the seed's pitch (or the preferred pitch) when
-        /// that pitch has a solution, and by the full search otherwise. The planners' fast path: along a
-        /// path it costs one closed-form solve plus a short refinement, and it keeps the seed's branch.
+        /// false: only the best one. Without a seed: the preferred pitch when it has a solution. With a
+        /// seed: Newton steps on the pitch from the seed's own pitch (probing up to ±0.2 rad when that
+        /// pitch just misses), kept when the answer is within 0.3 rad of the seed; otherwise, and when
+        /// nothing is found, the full search. The planners' fast path: along a path it costs about a dozen
+        /// closed-form solves and keeps the seed's branch.
         bool allBranches = true;
     };
 
@@ -180,9 +182,9 @@ private:
     /// Joints 1–4 for every branch at one pitch; roll left to the caller. @p azimuth is the direction of
     /// the target seen from the base axis.
     Result solveAt(double azimuth, const Target &target) const;
-    /// @p onlyBack: -1 both base branches, 0 front only, 1 back only.
+    /// @p branches: bit (back ? 2 : 0) + (elbowUp ? 0 : 1) set for each branch wanted.
     std::size_t solveArm(double azimuth, double radius, double z, double pitch, Solution *out,
-                         Diagnosis &diagnosis, int onlyBack = -1) const;
+                         Diagnosis &diagnosis, unsigned branches = 0xFu) const;
     /// Wraps a value into the joint's limits when a 2π shift does it; false when nothing does.
     bool fitLimits(std::size_t joint, double &value) const;
     void fail(Result &result, const Diagnosis &diagnosis, const Eigen::Vector3d &position) const;
