@@ -433,25 +433,16 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
     std::array<Best, kMaxSolutions> best;
     Diagnosis diagnosis;
     std::array<Solution, kMaxSolutions> arm;
-    // Solves at one pitch and keeps, per branch, the cheapest solution; onlyBranch restricts both the
-    // solve (to its base branch) and the bookkeeping, for the refinement.
-    auto evaluate = [&](double pitch, int onlyBranch) {
-        const unsigned mask = onlyBranch < 0 ? 0xFu : 1u << onlyBranch;
-        const std::size_t n = solveArm(azimuth, radius, x.z(), pitch, arm.data(), diagnosis, mask);
-        bool improved = false;
+    // Solves every branch at one pitch and keeps, per branch, the cheapest solution.
+    auto evaluate = [&](double pitch) {
+        const std::size_t n = solveArm(azimuth, radius, x.z(), pitch, arm.data(), diagnosis);
         for (std::size_t i = 0; i < n; ++i)
         {
             const std::size_t b = branchOf(arm[i]);
-            if (onlyBranch >= 0 && b != static_cast<std::size_t>(onlyBranch))
-                continue;
             const double c = cost(arm[i]);
             if (c < best[b].cost)
-            {
                 best[b] = {true, c, arm[i]};
-                improved = true;
-            }
         }
-        return improved;
     };
     // Cost of branch b at one pitch (infinite when infeasible), keeping the branch's best.
     auto costAt = [&](double pitch, std::size_t b) {
@@ -512,7 +503,7 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
         return pick;
     };
 
-    evaluate(reference, -1);
+    evaluate(reference);
     std::size_t first = cheapest();
     if (!options.allBranches && seed && first == kMaxSolutions)
     {
@@ -520,7 +511,7 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
         // pitches before the full sweep.
         for (double offset : {0.02, -0.02, 0.05, -0.05, 0.1, -0.1, 0.2, -0.2})
         {
-            evaluate(reference + offset, -1);
+            evaluate(reference + offset);
             if ((first = cheapest()) != kMaxSolutions)
                 break;
         }
@@ -538,7 +529,7 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
     {
         // Coarse sweep over every pitch, then each branch refined.
         for (int k = 0; k < samples; ++k)
-            evaluate(-M_PI + kTwoPi * k / samples, -1);
+            evaluate(-M_PI + kTwoPi * k / samples);
         if (options.allBranches)
             for (std::size_t b = 0; b < kMaxSolutions; ++b)
                 refine(b, kTwoPi / samples);
