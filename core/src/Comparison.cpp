@@ -48,6 +48,16 @@ std::string formatNumber(double x)
     return out.str();
 }
 
+// Four significant digits, for prose.
+std::string shortNumber(double x)
+{
+    if (!std::isfinite(x))
+        return "n/a";
+    std::ostringstream out;
+    out << std::setprecision(4) << x;
+    return out.str();
+}
+
 // OMPL 1.5.2's RNG::setSeed() logs an error once any RNG exists, but still reseeds the seed generator, so
 // every RNG created afterwards (the fresh planner's and its samplers') is deterministic. That is exactly
 // what a run needs; the message would only mislead, so it is silenced for this call.
@@ -291,12 +301,16 @@ double RunRecord::number(const std::string &name) const
     return std::nan("");
 }
 
-bool RunRecord::solved() const
+bool RunRecord::exact() const
 {
     auto it = properties.find("status ENUM");
-    const bool exact = it != properties.end() &&
-                       it->second == std::to_string(static_cast<int>(ob::PlannerStatus::EXACT_SOLUTION));
-    return exact && number("recheck valid") == 1.0;
+    return it != properties.end() &&
+           it->second == std::to_string(static_cast<int>(ob::PlannerStatus::EXACT_SOLUTION));
+}
+
+bool RunRecord::solved() const
+{
+    return exact() && number("recheck valid") == 1.0;
 }
 
 RunRecord runCell(const PlanningProblem &problem, const ComparisonSpec &spec, const RunCell &cell)
@@ -645,10 +659,16 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
             if (it == byCell.end())
                 continue;
             const auto &runs = it->second;
-            std::size_t solved = 0;
+            std::size_t solved = 0, exact = 0;
             for (const RunRecord *r : runs)
+            {
                 solved += r->solved() ? 1 : 0;
-            md << "| " << p.label << " | " << solved << "/" << runs.size() << " | "
+                exact += r->exact() ? 1 : 0;
+            }
+            md << "| " << p.label << " | " << solved << "/" << runs.size();
+            if (exact != solved)
+                md << " (" << exact - solved << " more failed the re-check)";
+            md << " | "
                << cell(quartiles(column(runs, "time", false)), 4) << " | "
                << cell(quartiles(column(runs, "joint path length", true)), 3) << " | "
                << cell(quartiles(column(runs, "tool path length", true)), 1) << " | "
@@ -751,98 +771,108 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
                 return p.label;
         return {};
     };
-    const std::string astar = labelOf("AStar"), bezier = labelOf("Bezier"), paper = labelOf("Bezier");
+    const std::string bezier = labelOf("Bezier");
+    // The paper's A* is the workspace formulation; the joint-space lattice A* is judged too when it ran.
+    std::vector<std::string> astars;
+    for (const char *name : {"WorkspaceAStar", "AStar"})
+        if (!labelOf(name).empty())
+            astars.push_back(labelOf(name));
+    if (astars.empty())
+        astars.push_back({});
     std::string paperLabel;
     for (const PlannerConfig &p : spec.planners)
         if (p.planner == kBezierPaperName || p.label == kBezierPaperName)
             paperLabel = p.label;
-    // 1. A* near-shortest.
-    md << "1. **A* gives near-shortest paths.** ";
+    for (const std::string &astar : astars)
     {
-        std::ostringstream detail;
-        int near = 0, cases = 0;
-        for (const PaperCase &c : kTable4)
+        // 1. A* near-shortest.
+        md << "- **A* gives near-shortest paths** (A* = " << (astar.empty() ? std::string("none") : astar) << "). ";
         {
-            const std::string scene = "astar_case" + std::to_string(c.number);
-            if (!has(scene) || astar.empty())
-                continue;
-            Quartiles a = median(scene, astar, "joint path length");
-            std::string who;
-            double other = bestOther(scene, "joint path length", astar, &who);
-            if (!a.count)
-                continue;
-            ++cases;
-            const bool isNear = a.median <= 1.01 * other || !std::isfinite(other);
-            near += isNear ? 1 : 0;
-            detail << "case " << c.number << ": A* " << std::fixed << std::setprecision(4) << a.median
-                   << " m, shortest other " << (std::isfinite(other) ? formatNumber(other) + " m (" + who + ")" : "none")
-                   << "; ";
+            std::ostringstream detail;
+            int near = 0, cases = 0;
+            for (const PaperCase &c : kTable4)
+            {
+                const std::string scene = "astar_case" + std::to_string(c.number);
+                if (!has(scene) || astar.empty())
+                    continue;
+                Quartiles a = median(scene, astar, "joint path length");
+                std::string who;
+                double other = bestOther(scene, "joint path length", astar, &who);
+                if (!a.count)
+                    continue;
+                ++cases;
+                const bool isNear = a.median <= 1.01 * other || !std::isfinite(other);
+                near += isNear ? 1 : 0;
+                detail << "case " << c.number << ": A* " << std::fixed << std::setprecision(4) << a.median
+                       << " m, shortest other " << (std::isfinite(other) ? shortNumber(other) + " m (" + who + ")" : "none")
+                       << "; ";
+            }
+            if (cases == 0)
+                md << "Not measured (AStar or the planar A* scenes were not run).\n";
+            else
+                md << (near == cases ? "Holds" : "Does not hold everywhere") << ": in " << near << " of " << cases
+                   << " planar cases A*'s median path is within 1% of the shortest median of all planners ("
+                   << detail.str() << ").\n";
         }
-        if (cases == 0)
-            md << "Not measured (AStar or the planar A* scenes were not run).\n";
-        else
-            md << (near == cases ? "Holds" : "Does not hold everywhere") << ": in " << near << " of " << cases
-               << " planar cases A*'s median path is within 1% of the shortest median of all planners ("
-               << detail.str() << ").\n";
-    }
-    // 2. Bezier smoother than A*.
-    md << "2. **Bezier paths are smoother than A*'s.** ";
-    {
-        std::ostringstream detail;
-        int smoother = 0, cases = 0;
-        for (const std::string &scene : sceneNames)
+        // 2. Bezier smoother than A*.
+        md << "- **Bezier paths are smoother than A*'s** (A* = " << (astar.empty() ? std::string("none") : astar) << "). ";
         {
-            if (astar.empty() || bezier.empty())
-                break;
-            Quartiles a = median(scene, astar, "resampled smoothness");
-            Quartiles b = median(scene, bezier, "resampled smoothness");
-            if (!a.count || !b.count)
-                continue;
-            ++cases;
-            smoother += b.median < a.median ? 1 : 0;
-            Quartiles ca = median(scene, astar, "peak curvature");
-            Quartiles cb = median(scene, bezier, "peak curvature");
-            detail << scene << ": Bezier " << formatNumber(b.median) << " vs A* " << formatNumber(a.median);
-            if (ca.count && cb.count)
-                detail << ", peak tool-path curvature " << formatNumber(cb.median) << " vs " << formatNumber(ca.median)
-                       << " 1/m";
-            detail << "; ";
+            std::ostringstream detail;
+            int smoother = 0, cases = 0;
+            for (const std::string &scene : sceneNames)
+            {
+                if (astar.empty() || bezier.empty())
+                    break;
+                Quartiles a = median(scene, astar, "resampled smoothness");
+                Quartiles b = median(scene, bezier, "resampled smoothness");
+                if (!a.count || !b.count)
+                    continue;
+                ++cases;
+                smoother += b.median < a.median ? 1 : 0;
+                Quartiles ca = median(scene, astar, "peak curvature");
+                Quartiles cb = median(scene, bezier, "peak curvature");
+                detail << scene << ": Bezier " << shortNumber(b.median) << " vs A* " << shortNumber(a.median);
+                if (ca.count && cb.count)
+                    detail << ", peak tool-path curvature " << shortNumber(cb.median) << " vs " << shortNumber(ca.median)
+                           << " 1/m";
+                detail << "; ";
+            }
+            if (cases == 0)
+                md << "Not measured (no scene where both solved).\n";
+            else
+                md << (smoother == cases ? "Holds" : (smoother == 0 ? "Does not hold" : "Holds only partly")) << ": Bezier's "
+                   << "median OMPL smoothness (lower is smoother) is lower in " << smoother << " of " << cases
+                   << " scenes where both solved (" << detail.str() << ").\n";
         }
-        if (cases == 0)
-            md << "Not measured (no scene where both solved).\n";
-        else
-            md << (smoother == cases ? "Holds" : (smoother == 0 ? "Does not hold" : "Holds only partly")) << ": Bezier's "
-               << "median OMPL smoothness (lower is smoother) is lower in " << smoother << " of " << cases
-               << " scenes where both solved (" << detail.str() << ").\n";
-    }
-    // 3. Traversal time.
-    md << "3. **A* paths are faster to traverse than Bezier paths** (the paper's Table 4). ";
-    {
-        std::ostringstream detail;
-        int faster = 0, cases = 0;
-        for (const std::string &scene : sceneNames)
+        // 3. Traversal time.
+        md << "- **A* paths are faster to traverse than Bezier paths** (the paper's Table 4; A* = " << (astar.empty() ? std::string("none") : astar) << "). ";
         {
-            if (astar.empty() || bezier.empty())
-                break;
-            Quartiles a = median(scene, astar, "traversal time");
-            Quartiles b = median(scene, bezier, "traversal time");
-            if (!a.count || !b.count)
-                continue;
-            ++cases;
-            faster += a.median < b.median ? 1 : 0;
-            detail << scene << ": A* " << formatNumber(a.median) << " s vs Bezier " << formatNumber(b.median)
-                   << " s; ";
+            std::ostringstream detail;
+            int faster = 0, cases = 0;
+            for (const std::string &scene : sceneNames)
+            {
+                if (astar.empty() || bezier.empty())
+                    break;
+                Quartiles a = median(scene, astar, "traversal time");
+                Quartiles b = median(scene, bezier, "traversal time");
+                if (!a.count || !b.count)
+                    continue;
+                ++cases;
+                faster += a.median < b.median ? 1 : 0;
+                detail << scene << ": A* " << shortNumber(a.median) << " s vs Bezier " << shortNumber(b.median)
+                       << " s; ";
+            }
+            if (cases == 0)
+                md << "Not measured.\n";
+            else
+                md << "A* is faster in " << faster << " of " << cases << " scenes where both solved (" << detail.str()
+                   << "). The paper's gap (A* 0.5-1.7 s against Bezier 73-158 s of elapsed time) is far larger than "
+                      "anything a path's geometry explains under the same joint limits: it reflects the paper's "
+                      "implementation (its Bezier method moved the arm through 100s of IK points), not the methods.\n";
         }
-        if (cases == 0)
-            md << "Not measured.\n";
-        else
-            md << "A* is faster in " << faster << " of " << cases << " scenes where both solved (" << detail.str()
-               << "). The paper's gap (A* 0.5-1.7 s against Bezier 73-158 s of elapsed time) is far larger than "
-                  "anything a path's geometry explains under the same joint limits: it reflects the paper's "
-                  "implementation (its Bezier method moved the arm through 100s of IK points), not the methods.\n";
     }
     // 4. The paper's own curves.
-    md << "4. **Are the paper's own Bezier curves collision-free for the arm?** ";
+    md << "- **Are the paper's own Bezier curves collision-free for the arm?** ";
     if (paperLabel.empty())
         md << "Not measured (" << kBezierPaperName << " was not run).\n";
     else
@@ -864,7 +894,6 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
            << "). The curve is deterministic, so one run decides; where it fails, the planner's log names the "
               "curve-parameter interval and the colliding link and obstacle.\n";
     }
-    (void)paper;
     md << "\n";
     return md.str();
 }

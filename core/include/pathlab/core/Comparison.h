@@ -93,6 +93,7 @@ struct RunRecord
 
     /// Value of a REAL/INTEGER/BOOLEAN property (by its name without the type), NaN when missing.
     double number(const std::string &name) const;
+    bool exact() const;   ///< the planner reported an exact solution
     bool solved() const;  ///< exact solution and the independent re-check passed
 };
 
