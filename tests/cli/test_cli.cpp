@@ -272,3 +272,70 @@ TEST_F(CliTest, MalformedUrdf)
     // One line, no console_bridge noise.
     EXPECT_EQ(std::count(run.output.begin(), run.output.end(), '\n'), 1) << run.output;
 }
+
+// ---- pictures through OSMesa ----
+
+namespace {
+
+// Width and height from a PNG's IHDR chunk (pixels are checked by the render tests).
+bool pngSize(const std::string &file, int &width, int &height)
+{
+    std::ifstream in(file, std::ios::binary);
+    unsigned char header[24];
+    if (!in.read(reinterpret_cast<char *>(header), sizeof header))
+        return false;
+    const unsigned char magic[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (!std::equal(magic, magic + 8, header))
+        return false;
+    width = (header[16] << 24) | (header[17] << 16) | (header[18] << 8) | header[19];
+    height = (header[20] << 24) | (header[21] << 16) | (header[22] << 8) | header[23];
+    return true;
+}
+
+}  // namespace
+
+TEST_F(CliTest, RenderWritesAPngOfTheRequestedSize)
+{
+    const std::string result = (dir_ / "r.json").string(), png = (dir_ / "scene.png").string();
+    ASSERT_EQ(pathlab("plan " + paperScene("bezier_case1") + " --planner RRTConnect --seed 2 --out " + result).code, 0);
+    CliRun run = pathlab("render " + paperScene("bezier_case1") + " --result " + result + " --out " + png +
+                         " --size 320x240 --view top");
+    ASSERT_EQ(run.code, 0) << run.output;
+    EXPECT_NE(run.output.find("llvmpipe"), std::string::npos) << run.output;  // OSMesa, no display
+    int w = 0, h = 0;
+    ASSERT_TRUE(pngSize(png, w, h));
+    EXPECT_EQ(w, 320);
+    EXPECT_EQ(h, 240);
+}
+
+TEST_F(CliTest, PlanRenderWritesAPicture)
+{
+    const std::string png = (dir_ / "plan.png").string();
+    CliRun run = pathlab("plan " + paperScene("astar_case3") + " --planner RRTConnect --seed 2 --render " + png);
+    ASSERT_EQ(run.code, 0) << run.output;
+    int w = 0, h = 0;
+    ASSERT_TRUE(pngSize(png, w, h));
+    EXPECT_EQ(w, 1280);
+    EXPECT_EQ(h, 720);
+}
+
+TEST_F(CliTest, RenderRejectsBadSizeViewAndResult)
+{
+    const std::string png = (dir_ / "x.png").string();
+    CliRun size = pathlab("render " + paperScene("astar_case1") + " --out " + png + " --size 10x10");
+    EXPECT_EQ(size.code, 3);
+    EXPECT_NE(size.output.find("--size '10x10'"), std::string::npos) << size.output;
+    CliRun view = pathlab("render " + paperScene("astar_case1") + " --out " + png + " --view diagonal");
+    EXPECT_EQ(view.code, 3);
+    EXPECT_NE(view.output.find("unknown view 'diagonal'"), std::string::npos) << view.output;
+    const std::string bad = write("bad.json", "{\"planner\": \"X\"}");
+    CliRun result = pathlab("render " + paperScene("astar_case1") + " --out " + png + " --result " + bad);
+    EXPECT_EQ(result.code, 3);
+    EXPECT_NE(result.output.find("bad.json"), std::string::npos) << result.output;
+    // An arm's result on a point-robot scene: the joint count does not fit.
+    const std::string arm = (dir_ / "arm.json").string();
+    ASSERT_EQ(pathlab("plan " + paperScene("bezier_case1") + " --seed 2 --out " + arm).code, 0);
+    CliRun mismatch = pathlab("render " + paperScene("astar_case1") + " --out " + png + " --result " + arm);
+    EXPECT_EQ(mismatch.code, 3);
+    EXPECT_NE(mismatch.output.find("joints"), std::string::npos) << mismatch.output;
+}
