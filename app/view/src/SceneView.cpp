@@ -193,7 +193,7 @@ render::Scene makeRenderScene(const core::PlanningProblem &problem, const std::v
     if (!bounds.isEmpty())
     {
         const Eigen::Vector3d extent = bounds.max - bounds.min;
-        const double size = std::max(extent.x(), extent.y()) * 1.3;
+        const double size = std::max(extent.x(), extent.y()) * (planar ? 1.1 : 1.3);
         // A grid step of 1, 2 or 5 times a power of ten, about 20 cells across.
         const double raw = size / 20.0;
         const double decade = std::pow(10.0, std::floor(std::log10(raw)));
@@ -217,7 +217,9 @@ render::Camera cameraFor(const core::PlanningProblem &problem, const render::Sce
     const auto preset = render::cameraPresetFromString(name);
     if (!preset)
         throw core::Error("unknown view '" + view + "' (known: iso, top, front, side)");
-    return render::Camera::preset(*preset, render::sceneBounds(scene), aspect, 1.12);
+    // Planar scenes frame their whole declared area (the grid covers it), arms what is drawn.
+    const bool planar = problem.pointRobot() && problem.workspaceDimension() == 2;
+    return render::Camera::preset(*preset, render::sceneBounds(scene, planar), aspect, planar ? 0.95 : 1.12);
 }
 
 }  // namespace pathlab::view
