@@ -8,11 +8,6 @@ target_link_libraries(pathlab PRIVATE pathlab::core pathlab::view pathlab::offsc
 pathlab_set_warnings(pathlab)
 install(TARGETS pathlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-if(TARGET pathlab::charts)
-  # Box plots of a comparison from its results.csv, with Qt Charts on the offscreen platform.
-  add_executable(pathlab-plot PlotMain.cpp)
-  target_link_libraries(pathlab-plot PRIVATE pathlab::charts)
-  pathlab_set_warnings(pathlab-plot)
-  add_dependencies(pathlab pathlab-plot)
-  install(TARGETS pathlab-plot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET pathlab-plot)
+  add_dependencies(pathlab pathlab-plot)  # `pathlab compare` runs it to draw the plots
 endif()

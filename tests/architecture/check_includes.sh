@@ -8,7 +8,10 @@ status=0
 rules=(
   "core@#include *[<\"](Q[A-Za-z]*|QtCore|QtGui|QtWidgets|GL/|glad/|pathlab/render|pathlab/gui)@core knows no Qt and no GL"
   "plugins@#include *[<\"](pathlab/core|fcl/|urdf|yaml-cpp|Q[A-Za-z]*|GL/|glad/)@planners know only OMPL and Eigen"
-  "render@#include *[<\"](Q[A-Za-z]*|ompl/|fcl/|urdf|pathlab/core|GL/osmesa)@the renderer knows GL only"
+  "app/render@#include *[<\"](Q[A-Za-z]*|ompl/|fcl/|urdf|pathlab/core|GL/osmesa)@the renderer knows GL only"
+  "app/offscreen@#include *[<\"](Q[A-Za-z]*|pathlab/core|pathlab/render|glad/)@the offscreen context knows OSMesa only"
+  "app/cli@#include *[<\"](Q[A-Za-z]*|pathlab/charts/Charts|pathlab/charts/Export)@pathlab must not link Qt (libOpenGL beside OSMesa); plots live in pathlab-plot"
+  "examples@#include *[<\"](pathlab/core)@the examples use only the planners, as any OMPL program would"
   "app@#include *[<\"](fcl/|urdf_parser)@the app is thin: it goes through core"
 )
 for rule in "${rules[@]}"; do
