@@ -106,6 +106,7 @@ int runPlan(const PlanOptions &options)
     request.timeLimit = options.time;
     request.simplify = options.simplify;
     request.params = parseParams(options.params);
+    request.keepPlannerData = options.showGraph;
     core::PlanResult result = core::plan(problem, request);
     std::printf("%s on %s: %s in %.4f s, %zu waypoints, length %.4f %s, tool path %.1f mm, re-check %s\n",
                 result.planner.c_str(), problem.scene().name.c_str(), result.status.c_str(), result.planningTime,

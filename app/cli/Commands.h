@@ -26,6 +26,7 @@ struct PlanOptions
     std::vector<std::string> params;
     std::string out;
     std::string render;
+    bool showGraph = false;
 };
 
 struct RenderOptions

@@ -46,7 +46,11 @@ void renderPlan(const core::PlanningProblem &problem, const core::PlanResult &re
     std::vector<view::PathView> paths;
     if (!result.jointPath.empty())
         paths.push_back({result.planner, result.jointPath, std::nullopt});
-    render::Scene scene = view::makeRenderScene(problem, paths);
+    view::ViewOptions options;
+    options.graphVertices = result.graphVertices;
+    options.graphEdges = result.graphEdges;
+    options.graphLabel = result.planner + " graph (" + std::to_string(result.graphVertices.size()) + " states)";
+    render::Scene scene = view::makeRenderScene(problem, paths, options);
     PictureWriter writer(1280, 720);
     writer.write(scene, view::cameraFor(problem, scene, "", writer.aspect()), file);
 }

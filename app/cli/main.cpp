@@ -41,6 +41,8 @@ int main(int argc, char **argv)
     planCmd->add_option("--param", planOpts.params, "Planner parameter NAME=VALUE (repeatable)");
     planCmd->add_option("--out", planOpts.out, "Write the result as JSON to this file");
     planCmd->add_option("--render", planOpts.render, "Render the scene and the path to this PNG");
+    planCmd->add_flag("--show-graph", planOpts.showGraph,
+                      "With --render: draw the planner's tree, roadmap or expanded nodes too");
 
     cli::RenderOptions renderOpts;
     auto *renderCmd = app.add_subcommand("render", "Render a scene (and plan results) to a PNG through OSMesa");

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -140,6 +141,21 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
     // A timed condition, not solve(double): the latter adds a watcher thread that misstates fast planners.
     ob::PlannerStatus status = setup->solve(ob::timedPlannerTerminationCondition(request.timeLimit));
     result.collisionChecks = problem.validityChecker()->checkCount();
+    if (request.keepPlannerData)
+    {
+        ob::PlannerData data(problem.spaceInformation());
+        planner->getPlannerData(data);
+        const unsigned int dof = problem.spaceInformation()->getStateDimension();
+        for (unsigned int v = 0; v < data.numVertices(); ++v)
+        {
+            const double *q = data.getVertex(v).getState()->as<ob::RealVectorStateSpace::StateType>()->values;
+            result.graphVertices.emplace_back(q, q + dof);
+            std::vector<unsigned int> out;
+            data.getEdges(v, out);
+            for (unsigned int w : out)
+                result.graphEdges.emplace_back(v, w);
+        }
+    }
     result.planningTime = setup->getLastPlanComputationTime();
     result.status = status.asString();
     result.solved = status == ob::PlannerStatus::EXACT_SOLUTION;

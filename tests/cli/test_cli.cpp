@@ -339,3 +339,17 @@ TEST_F(CliTest, RenderRejectsBadSizeViewAndResult)
     EXPECT_EQ(mismatch.code, 3);
     EXPECT_NE(mismatch.output.find("joints"), std::string::npos) << mismatch.output;
 }
+
+TEST_F(CliTest, PlanRenderCanShowThePlannersGraph)
+{
+    const std::string plain = (dir_ / "plain.png").string(), graph = (dir_ / "graph.png").string();
+    ASSERT_EQ(pathlab("plan " + paperScene("astar_case3") + " --planner RRTConnect --seed 4 --render " + plain).code, 0);
+    CliRun run = pathlab("plan " + paperScene("astar_case3") + " --planner RRTConnect --seed 4 --render " + graph +
+                         " --show-graph");
+    ASSERT_EQ(run.code, 0) << run.output;
+    // Same plan and camera; the graph adds lines, so the pictures differ.
+    std::ifstream a(plain, std::ios::binary), b(graph, std::ios::binary);
+    std::string pa((std::istreambuf_iterator<char>(a)), {}), pb((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_FALSE(pa.empty());
+    EXPECT_NE(pa, pb);
+}

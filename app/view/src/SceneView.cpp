@@ -182,6 +182,31 @@ render::Scene makeRenderScene(const core::PlanningProblem &problem, const std::v
         scene.pointSets.push_back(nodes);
     }
 
+    if (!options.graphVertices.empty())
+    {
+        // Edges are drawn as straight lines between the vertices' tool points: enough to see where a
+        // planner searched, though a joint-space edge's true tool trace is curved.
+        render::LineSet graph;
+        for (const auto &q : options.graphVertices)
+            graph.vertices.push_back(problem.toolPoint(q.data()));
+        for (const auto &[a, b] : options.graphEdges)
+            graph.edges.push_back({a, b});
+        graph.color = render::rgb(0x78909c, 0.55F);
+        graph.widthPx = 1.0F;
+        graph.label = options.graphLabel;
+        if (graph.edges.empty())
+        {
+            render::PointSet nodes;
+            nodes.points = graph.vertices;
+            nodes.color = render::rgb(0x78909c);
+            nodes.sizePx = 3.0F;
+            nodes.label = options.graphLabel;
+            scene.pointSets.push_back(nodes);
+        }
+        else
+            scene.lineSets.push_back(graph);
+    }
+
     // Floor grid under the workspace.
     render::Bounds bounds = render::sceneBounds(scene);
     if (coreScene.bounds)

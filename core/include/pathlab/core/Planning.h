@@ -27,6 +27,7 @@ struct PlanRequest
     bool simplify = false;                  ///< OMPL PathSimplifier after solving
     /// Planner parameters by name, as OMPL's ParamSet takes them ("range" = "0.5").
     std::vector<std::pair<std::string, std::string>> params;
+    bool keepPlannerData = false;           ///< copy the planner's graph into PlanResult
 };
 
 /// The outcome of one plan.
@@ -45,6 +46,10 @@ struct PlanResult
     bool recheckValid = false;             ///< independent re-check at 10x the planning resolution
     std::string recheckMessage;            ///< the first invalid point when the re-check fails
     std::uint64_t collisionChecks = 0;     ///< state validity checks during solve()
+    /// The planner's graph (OMPL PlannerData) when PlanRequest::keepPlannerData: a sampling planner's tree
+    /// or roadmap, A*'s expanded lattice. Vertices are configurations; edges index them.
+    std::vector<std::vector<double>> graphVertices;
+    std::vector<std::pair<unsigned int, unsigned int>> graphEdges;
 };
 
 /// Allocates the planner through the registry, applies the parameters, solves with a timed termination

@@ -33,6 +33,10 @@ struct ViewOptions
     std::vector<std::string> highlightObstacles;  ///< drawn highlighted (e.g. colliding)
     std::vector<std::string> highlightLinks;      ///< robot links drawn highlighted at the shown pose
     std::vector<Eigen::Vector3d> nodes;           ///< e.g. A*'s expanded nodes (tool points, m)
+    /// A planner's graph drawn through the tool points of its vertices (a tree, a roadmap, a lattice).
+    std::vector<std::vector<double>> graphVertices;
+    std::vector<std::pair<unsigned int, unsigned int>> graphEdges;
+    std::string graphLabel = "planner graph";
     std::string caption;              ///< default: the scene name
 };
 
