@@ -1,0 +1,226 @@
+// AStar and WorkspaceAStar on PathLab's paper scenes (planar point robot and the 5-DOF Lab-Volt 5250), beside
+// OMPL's RRTConnect, through the same set-up as `pathlab plan` (PlanningProblem, configurePlanner, FCL
+// validity, DiscreteMotionValidator at PathLab's motion resolution) and the same independent re-check at 10x
+// that resolution (recheckPath).
+//
+//   bench_astar_arm [--runs N] [--time S] [--planners AStar,WorkspaceAStar,RRTConnect]
+//                   [--param PLANNER.NAME=VALUE]... [--verbose] [scene.yaml ...]
+//
+// Without scenes it runs scenes/paper/*.yaml. Per scene and planner it prints the median thread CPU time and
+// wall time of solve() (over all runs; a run that times out counts with its full time), the share of runs that
+// solved exactly, the share of solved runs whose path passed the re-check, and the median joint path length
+// (rad; point robots: scene units) and validity checks. The machine is shared, so CPU time is the figure to
+// compare; wall time is printed beside it. Not a Google Benchmark program: each run is one plan from scratch
+// (new planner), as `pathlab compare` does it; OMPL is seeded once at start-up.
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <time.h>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "pathlab/core/Planning.h"
+#include "pathlab/core/PlannerRegistry.h"
+#include "pathlab/core/Problem.h"
+#include "pathlab/planners/AStar.h"
+#include "pathlab/planners/WorkspaceAStar.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace core = pathlab::core;
+
+namespace {
+
+double threadCpuSeconds()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double median(std::vector<double> v)
+{
+    if (v.empty())
+        return 0.0;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Run
+{
+    bool solved{false};
+    bool recheck{false};
+    double cpu{0.0};
+    double wall{0.0};
+    double length{0.0};
+    double checks{0.0};
+    double expansions{0.0};
+    std::string message;
+};
+
+Run runOnce(const core::PlanningProblem &problem, const std::string &plannerName,
+            const std::vector<std::pair<std::string, std::string>> &params, double timeLimit)
+{
+    og::SimpleSetupPtr setup = problem.makeSetup();
+    ob::PlannerPtr planner = core::PlannerRegistry::global().allocate(plannerName, problem.spaceInformation());
+    core::configurePlanner(problem, *planner);
+    core::applyPlannerParams(*planner, params);
+    setup->setPlanner(planner);
+    setup->setup();
+    problem.validityChecker()->resetCheckCount();
+    Run r;
+    const double cpu0 = threadCpuSeconds();
+    const auto wall0 = std::chrono::steady_clock::now();
+    const ob::PlannerStatus status = setup->solve(ob::timedPlannerTerminationCondition(timeLimit));
+    r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    r.cpu = threadCpuSeconds() - cpu0;
+    r.checks = static_cast<double>(problem.validityChecker()->checkCount());
+    if (const auto *a = dynamic_cast<const pathlab::planners::AStar *>(planner.get()))
+        r.expansions = static_cast<double>(a->getExpansionCount());
+    if (const auto *w = dynamic_cast<const pathlab::planners::WorkspaceAStar *>(planner.get()))
+        r.expansions = static_cast<double>(w->getExpansionCount());
+    r.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
+    if (!r.solved)
+    {
+        r.message = status.asString();
+        return r;
+    }
+    og::PathGeometric &path = setup->getSolutionPath();
+    r.length = problem.pointRobot() ? problem.toSceneLength(path.length()) : path.length();
+    const unsigned int dof = problem.spaceInformation()->getStateDimension();
+    std::vector<std::vector<double>> joints;
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    {
+        const double *v = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
+        joints.emplace_back(v, v + dof);
+    }
+    r.message = core::recheckPath(problem, joints, 10);
+    r.recheck = r.message.empty();
+    return r;
+}
+
+std::vector<std::string> split(const std::string &text, char sep)
+{
+    std::vector<std::string> out;
+    std::size_t begin = 0;
+    for (;;)
+    {
+        const std::size_t end = text.find(sep, begin);
+        out.push_back(text.substr(begin, end - begin));
+        if (end == std::string::npos)
+            return out;
+        begin = end + 1;
+    }
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    int runs = 5;
+    double timeLimit = 5.0;
+    bool verbose = false;
+    std::vector<std::string> planners{"AStar", "WorkspaceAStar", "RRTConnect"};
+    std::map<std::string, std::vector<std::pair<std::string, std::string>>> params;
+    std::vector<std::filesystem::path> scenes;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string a = argv[i];
+        auto next = [&]() -> std::string {
+            if (i + 1 >= argc)
+            {
+                std::fprintf(stderr, "%s needs a value\n", a.c_str());
+                std::exit(2);
+            }
+            return argv[++i];
+        };
+        if (a == "--runs")
+            runs = std::max(1, std::atoi(next().c_str()));
+        else if (a == "--time")
+            timeLimit = std::atof(next().c_str());
+        else if (a == "--planners")
+            planners = split(next(), ',');
+        else if (a == "--param")
+        {
+            const std::string p = next();
+            const std::size_t dot = p.find('.');
+            const std::size_t eq = p.find('=');
+            if (dot == std::string::npos || eq == std::string::npos || eq < dot)
+            {
+                std::fprintf(stderr, "--param wants PLANNER.NAME=VALUE, got '%s'\n", p.c_str());
+                return 2;
+            }
+            params[p.substr(0, dot)].emplace_back(p.substr(dot + 1, eq - dot - 1), p.substr(eq + 1));
+        }
+        else if (a == "--verbose")
+            verbose = true;
+        else
+            scenes.emplace_back(a);
+    }
+    if (scenes.empty())
+    {
+        for (const auto &e : std::filesystem::directory_iterator(std::filesystem::path(PATHLAB_SOURCE_DIR) /
+                                                                 "scenes" / "paper"))
+            if (e.path().extension() == ".yaml")
+                scenes.push_back(e.path());
+        std::sort(scenes.begin(), scenes.end());
+    }
+    ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_ERROR);
+    // OMPL's seed takes effect only before the first random number: once, here. Runs differ (RRTConnect), and
+    // the sequence is the same from one invocation of this program to the next.
+    ompl::RNG::setSeed(1);
+
+    std::printf("%-18s %-15s %6s %7s %10s %10s %10s %9s %10s\n", "scene", "planner", "solved", "recheck",
+                "cpu_med_s", "wall_med_s", "length_med", "checks", "expansions");
+    for (const auto &file : scenes)
+    {
+        const core::PlanningProblem problem = core::PlanningProblem::load(file);
+        for (const std::string &planner : planners)
+        {
+            std::vector<double> cpu, wall, length, checks, expansions;
+            int solved = 0;
+            int valid = 0;
+            std::string firstFailure;
+            for (int r = 0; r < runs; ++r)
+            {
+                const Run run = runOnce(problem, planner, params[planner], timeLimit);
+                cpu.push_back(run.cpu);
+                wall.push_back(run.wall);
+                checks.push_back(run.checks);
+                expansions.push_back(run.expansions);
+                if (run.solved)
+                {
+                    ++solved;
+                    length.push_back(run.length);
+                    if (run.recheck)
+                        ++valid;
+                }
+                if ((!run.solved || !run.recheck) && firstFailure.empty())
+                    firstFailure = run.message;
+                if (verbose)
+                    std::printf("  run %d: %s cpu %.4f wall %.4f length %.4f %s\n", r, run.solved ? "solved" : "failed",
+                                run.cpu, run.wall, run.length, run.message.c_str());
+            }
+            std::printf("%-18s %-15s %3d/%-2d %3d/%-3d %10.4f %10.4f %10.4f %9.0f %10.0f%s%s\n",
+                        file.stem().string().c_str(), planner.c_str(), solved, runs, valid, solved, median(cpu),
+                        median(wall), median(length), median(checks), median(expansions),
+                        firstFailure.empty() ? "" : "  first failure: ", firstFailure.c_str());
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}
