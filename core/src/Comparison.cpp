@@ -77,11 +77,6 @@ public:
     CompleteExperiment &experiment() { return exp_; }
 };
 
-std::string propertyKey(const MetricColumn &c)
-{
-    return c.name + " " + c.type;
-}
-
 }  // namespace
 
 const std::vector<MetricColumn> &metricColumns()
