@@ -163,7 +163,9 @@ class BaselineWorkflow : public ::testing::Test
 protected:
     void SetUp() override
     {
-        dir_ = scratch("baseline_workflow");
+        // One folder per test: CTest runs the tests of this program in parallel processes.
+        dir_ = scratch(std::string("baseline_workflow_") +
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(dir_);
         fs::create_directories(dir_);
         const char *update = std::getenv("PATHLAB_UPDATE_BASELINES");
