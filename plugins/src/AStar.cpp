@@ -6,6 +6,7 @@
 #include <exception>
 #include <iomanip>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
 #include <utility>
@@ -43,10 +44,18 @@ constexpr double kIndexSlack = 1e-9;
 constexpr unsigned kTightenRounds = 32;
 constexpr unsigned kTightenBisections = 14;
 constexpr double kTightenStop = 1e-5;
+// A tightening move backs off checkMotion()'s boundary by 1, 3, 9, ... margins until the dense check passes,
+// at most this many times (the last: 81 margins, 8 of the validator's steps).
+constexpr unsigned kTightenBackoffs = 5;
 
 // clear() keeps the node buffers of searches up to this size, and this many spare states, for the next solve.
 constexpr std::size_t kKeptNodes = std::size_t{1} << 16;
 constexpr std::size_t kSpareStates = std::size_t{1} << 14;
+
+// neighbors "auto": the full set (3^d - 1) up to this many dimensions, the axis set (2d) above. On the Lab-Volt
+// 5250's paper scenes (5 joints, lazy edges) the full set expanded 2-5 times fewer nodes than the axis set and
+// solved faster on 5 of 6; beyond 5 dimensions it grows to 728, 2186, ... validity checks per expansion.
+constexpr std::size_t kFullNeighborsUpTo = 5;
 
 // Relative slack under which an any-angle shortcut counts as no longer than the lattice edge it replaces.
 constexpr double kTieTolerance = 1e-12;
@@ -339,9 +348,12 @@ struct AStar::Impl
         double h{0.0};
         double goalDistance{kInf};
         std::uint32_t parent{kNoNode};
+        // Theta* shortcut: the node whose expansion made `parent` (its own parent) this node's parent, so the
+        // shortcut parent -> node stands for parent -> via -> node (via -> node a lattice edge or a join).
+        std::uint32_t via{kNoNode};
         Kind kind{Kind::Lattice};
         bool closed{false};
-        bool verified{true};  // the motion from the parent has passed checkMotion()
+        bool verified{true};  // the motion from the parent has passed the search's motion check
         bool goal{false};     // satisfies the goal
     };
 
@@ -389,6 +401,10 @@ struct AStar::Impl
     double weight{1.0};
     bool anyAngle{true};
     bool lazy{false};
+    // Dense checks (check_substeps): of the returned path always; of every search edge once a lattice edge of a
+    // found path has failed it (the second search).
+    search::DenseMotionCheck dense;
+    bool denseEdges{false};
 
     AStarOutcome outcome{AStarOutcome::None};
     std::size_t expansions{0};
@@ -471,9 +487,10 @@ struct AStar::Impl
             return false;
         }
         const double fraction = si()->getStateValidityCheckingResolution();
+        std::vector<double> steps(out.size());
         for (std::size_t i = 0; i < out.size(); ++i)
         {
-            Dimension &d = out[i];
+            const Dimension &d = out[i];
             const double extent = d.so2 ? kTwoPi : d.high - d.low;
             double step = !s.resolutions.empty() ? s.resolutions[i] : s.resolution;
             if (step <= 0.0)
@@ -483,6 +500,14 @@ struct AStar::Impl
                 error = "lattice resolution must be positive and finite";
                 return false;
             }
+            steps[i] = step;
+        }
+        if (s.resolutions.empty() && s.resolution <= 0.0)
+            boundLatticeSize(out, steps);
+        for (std::size_t i = 0; i < out.size(); ++i)
+        {
+            Dimension &d = out[i];
+            const double step = steps[i];
             if (d.so2)
             {
                 // A whole number of steps per turn, so the lattice wraps onto itself at ±π.
@@ -498,6 +523,49 @@ struct AStar::Impl
     bool analyseSpace()
     {
         return analyseSpace(dims, realVectorOnly, spaceError);
+    }
+
+    /// Lattice nodes with these steps (before SO2 rounding): ⌊extent / step⌋ + 1 per real dimension, 2π / step
+    /// per SO2.
+    static double latticeNodes(const std::vector<Dimension> &dims, const std::vector<double> &steps, double floor)
+    {
+        double nodes = 1.0;
+        for (std::size_t i = 0; i < dims.size(); ++i)
+        {
+            const double step = std::max(steps[i], floor);
+            if (dims[i].so2)
+                nodes *= std::max(1.0, std::round(kTwoPi / step));
+            else if (dims[i].high > dims[i].low)
+                nodes *= std::floor((dims[i].high - dims[i].low) / step + kIndexSlack) + 1.0;
+        }
+        return nodes;
+    }
+
+    /// Default resolution in high dimensions: raises every step to at least a common s, the smallest (to 1e-9
+    /// relative) that keeps the lattice within AStar::kDefaultLatticeNodes. Leaves small lattices alone.
+    static void boundLatticeSize(const std::vector<Dimension> &dims, std::vector<double> &steps)
+    {
+        if (latticeNodes(dims, steps, 0.0) <= AStar::kDefaultLatticeNodes)
+            return;
+        double lo = *std::min_element(steps.begin(), steps.end());  // too many nodes
+        double hi = lo;
+        while (latticeNodes(dims, steps, hi) > AStar::kDefaultLatticeNodes && hi < 1e300)
+            hi *= 2.0;
+        while (hi - lo > 1e-9 * hi)
+        {
+            const double mid = 0.5 * (lo + hi);
+            (latticeNodes(dims, steps, mid) > AStar::kDefaultLatticeNodes ? lo : hi) = mid;
+        }
+        for (double &step : steps)
+            step = std::max(step, hi);
+    }
+
+    AStarNeighbors effectiveNeighbors(std::size_t dimensions) const
+    {
+        const AStarNeighbors n = planner.settings_.neighbors;
+        if (n != AStarNeighbors::Auto)
+            return n;
+        return dimensions <= kFullNeighborsUpTo ? AStarNeighbors::Full : AStarNeighbors::Axis;
     }
 
     /// Places the lattice so that @p anchor is a node; computes counts, strides, the key space and offsets.
@@ -543,7 +611,7 @@ struct AStar::Impl
         const std::size_t n = dims.size();
         offsets.clear();
         offsetCount = 0;
-        if (planner.settings_.neighbors == AStarNeighbors::Axis)
+        if (effectiveNeighbors(n) == AStarNeighbors::Axis)
         {
             for (std::size_t i = 0; i < n; ++i)
                 for (const int sign : {1, -1})
@@ -686,6 +754,8 @@ struct AStar::Impl
             si()->freeState(scratch);
             scratch = nullptr;
         }
+        if (!keep)
+            dense.release();
     }
 
     void resetSearch()
@@ -699,7 +769,6 @@ struct AStar::Impl
         startCorners.clear();
         cornersOf.clear();
         solutionNode = kNoNode;
-        expansions = 0;
     }
 
     /// A state for a node: recycled from earlier searches when possible.
@@ -768,6 +837,12 @@ struct AStar::Impl
         open.push(n.g + n.h, n.g, id);
     }
 
+    /// The search's motion check: checkMotion(), and in the dense search the check_substeps samples too.
+    bool motionValid(const ob::State *a, const ob::State *b) const
+    {
+        return denseEdges ? dense.valid(a, b) : si()->checkMotion(a, b);
+    }
+
     /// Tries to improve @p to through @p from (and, any-angle, through from's parent).
     void relax(std::uint32_t from, std::uint32_t to)
     {
@@ -795,11 +870,12 @@ struct AStar::Impl
             return;
         // Eager mode: `to` must be reachable from `from` itself before any parent is assigned (lazy Theta*'s
         // "visible neighbour"), which also guarantees that a failed shortcut can be repaired through `from`.
-        if (!lazy && !si()->checkMotion(s.state, n.state))
+        if (!lazy && !motionValid(s.state, n.state))
             return;
         Node &m = nodes[to];
         m.g = best;
         m.parent = parent;
+        m.via = shortcut ? from : kNoNode;
         m.verified = !lazy && !shortcut;
         push(to);
     }
@@ -844,7 +920,7 @@ struct AStar::Impl
     {
         {
             const Node &n = nodes[id];
-            if (si()->checkMotion(nodes[n.parent].state, n.state))
+            if (motionValid(nodes[n.parent].state, n.state))
             {
                 nodes[id].verified = true;
                 return true;
@@ -859,16 +935,18 @@ struct AStar::Impl
         std::sort(candidates.begin(), candidates.end());
         Node &n = nodes[id];
         for (const auto &[g, c] : candidates)
-            if (si()->checkMotion(nodes[c].state, n.state))
+            if (motionValid(nodes[c].state, n.state))
             {
                 n.g = g;
                 n.parent = c;
+                n.via = kNoNode;
                 n.verified = true;
                 push(id);
                 return false;
             }
         n.g = kInf;
         n.parent = kNoNode;
+        n.via = kNoNode;
         n.verified = true;
         return false;
     }
@@ -925,29 +1003,58 @@ struct AStar::Impl
     /// itself in collision, so Theta* bends up to a step away from the corners it wraps around (case 2 of the
     /// paper: 1.7% too long at step 1). Each interior vertex slides toward the point of its neighbours' chord
     /// as far as the two checked motions allow (bisection), which pulls the bends onto the corners; vertices
-    /// whose neighbours see each other are dropped. Length never increases, and every segment stays checked.
+    /// whose neighbours see each other are dropped. Length never increases.
+    ///
+    /// The bisection finds where checkMotion() stops passing: there the legs graze the corner, between the
+    /// validator's samples. So a move is taken back by a margin of one dense spacing (check_substeps) and kept
+    /// only when both legs pass the dense check, halving it up to kTightenBackoffs times otherwise; a dropped
+    /// vertex needs the dense check of the chord. Every segment stays densely valid, so the path can be returned
+    /// whenever the termination condition fires (it is polled at every vertex).
     void tighten(std::vector<ob::State *> &states, const ob::PlannerTerminationCondition &ptc) const
     {
         ob::State *target = si()->allocState();
         ob::State *probe = si()->allocState();
+        ob::State *original = si()->allocState();
         auto length = [&] {
             double l = 0.0;
             for (std::size_t i = 0; i + 1 < states.size(); ++i)
                 l += si()->distance(states[i], states[i + 1]);
             return l;
         };
+        const double margin = dense.spacing();
         double before = length();
-        for (unsigned round = 0; round < kTightenRounds && states.size() > 2 && !ptc; ++round)
+        bool stopped = false;
+        // A vertex whose neighbourhood (itself and both neighbours) did not change in the last sweep would be
+        // processed exactly as then, to the same result: it is skipped.
+        std::vector<std::uint8_t> changed(states.size(), 1);
+        std::vector<std::uint8_t> process;
+        for (unsigned round = 0; round < kTightenRounds && states.size() > 2 && !stopped; ++round)
         {
+            process.assign(states.size(), 0);
+            for (std::size_t i = 1; i + 1 < states.size(); ++i)
+                process[i] = changed[i - 1] | changed[i] | changed[i + 1];
+            std::fill(changed.begin(), changed.end(), 0);
             for (std::size_t i = 1; i + 1 < states.size(); ++i)
             {
+                if (process[i] == 0)
+                    continue;
+                if (ptc)
+                {
+                    stopped = true;
+                    break;
+                }
                 const ob::State *a = states[i - 1];
                 ob::State *b = states[i];
                 const ob::State *c = states[i + 1];
-                if (si()->checkMotion(a, c))
+                if (dense.valid(a, c))
                 {
                     si()->freeState(b);
                     states.erase(states.begin() + static_cast<std::ptrdiff_t>(i));
+                    changed.erase(changed.begin() + static_cast<std::ptrdiff_t>(i));
+                    process.erase(process.begin() + static_cast<std::ptrdiff_t>(i));
+                    changed[i - 1] = 1;
+                    changed[i] = 1;
+                    process[i] = 1;  // its neighbourhood just changed
                     --i;
                     continue;
                 }
@@ -955,6 +1062,7 @@ struct AStar::Impl
                 const double bc = si()->distance(b, c);
                 if (ab + bc <= 0.0)
                     continue;
+                si()->copyState(original, b);
                 // Three directions, each shortening a–b–c: toward the chord a–c (the main pull), and along
                 // either leg (which slides the vertex along an obstacle edge once the chord pull is blocked).
                 for (int direction = 0; direction < 3; ++direction)
@@ -965,43 +1073,106 @@ struct AStar::Impl
                         si()->copyState(target, direction == 1 ? a : c);
                     double lo = 0.0;
                     double hi = direction == 0 ? 1.0 : 0.5;  // stay off the neighbours themselves
+                    // Both legs are checked even when sliding along one: a sub-segment of a valid motion need not
+                    // pass a discrete validator, whose samples fall elsewhere on it.
+                    auto validAt = [&](double t, bool denseToo) {
+                        si()->getStateSpace()->interpolate(b, target, t, probe);
+                        return si()->isValid(probe) && si()->checkMotion(a, probe) && si()->checkMotion(probe, c) &&
+                               (!denseToo || (dense.interiorValid(a, probe) && dense.interiorValid(probe, c)));
+                    };
                     for (unsigned k = 0; k < kTightenBisections; ++k)
                     {
                         const double mid = 0.5 * (lo + hi);
-                        si()->getStateSpace()->interpolate(b, target, mid, probe);
-                        // Both legs are checked even when sliding along one: a sub-segment of a valid motion need
-                        // not pass a discrete validator, whose samples fall elsewhere on it.
-                        const bool valid =
-                            si()->isValid(probe) && si()->checkMotion(a, probe) && si()->checkMotion(probe, c);
-                        if (valid)
-                            lo = mid;
-                        else
-                            hi = mid;
+                        (validAt(mid, false) ? lo : hi) = mid;
                     }
-                    if (lo > 0.0)
+                    const double reach = si()->distance(b, target);
+                    if (lo <= 0.0 || !(reach > 0.0))
+                        continue;
+                    // Along a straight move the path length is convex, so any fraction of a shortening move
+                    // shortens too. Back off from checkMotion()'s boundary by the margin, and while the dense check
+                    // fails there (the legs cut a corner between the validator's samples), by 3, 9, ... margins.
+                    double back = margin;
+                    for (unsigned k = 0; k < kTightenBackoffs; ++k, back *= 3.0)
                     {
-                        si()->getStateSpace()->interpolate(b, target, lo, probe);
-                        si()->copyState(b, probe);
+                        const double t = lo - back / reach;
+                        if (!(t > 0.0))
+                            break;
+                        if (validAt(t, true))
+                        {
+                            si()->copyState(b, probe);
+                            break;
+                        }
                     }
                 }
+                // Moves below the margin do not make the neighbourhood worth another sweep: the vertex sits at
+                // the dense check's boundary, and a sweep would find it there again.
+                if (si()->distance(original, b) > margin)
+                    changed[i] = 1;
             }
             const double after = length();
             if (before - after < kTightenStop * after)
                 break;
             before = after;
         }
+        si()->freeState(original);
         si()->freeState(probe);
         si()->freeState(target);
     }
 
-    void addPath(std::uint32_t last, bool approximate, double difference, const ob::PlannerTerminationCondition &ptc)
+    /// The path to @p last as node ids, every segment through the dense check. A Theta* shortcut u -> v that
+    /// fails it is replaced by the two edges it stood for, u -> via -> v (u is via's own parent), recursively.
+    /// @return false, with @p out the densely valid prefix, when a segment that stands for nothing shorter (a
+    /// lattice edge or a start or goal join) fails.
+    bool densePath(std::uint32_t last, std::vector<std::uint32_t> &out) const
+    {
+        std::vector<std::uint32_t> chain;
+        for (std::uint32_t id = last; id != kNoNode; id = nodes[id].parent)
+            chain.push_back(id);
+        std::reverse(chain.begin(), chain.end());
+        out.assign(1, chain.front());
+        std::vector<std::uint32_t> pending;
+        for (std::size_t i = 1; i < chain.size(); ++i)
+        {
+            pending.assign(1, chain[i]);
+            while (!pending.empty())
+            {
+                const std::uint32_t u = out.back();
+                const std::uint32_t v = pending.back();
+                // A goal state on a lattice node would repeat it: zero-length segments are dropped.
+                if (si()->distance(nodes[u].state, nodes[v].state) <= 0.0 ||
+                    dense.valid(nodes[u].state, nodes[v].state))
+                {
+                    if (si()->distance(nodes[u].state, nodes[v].state) > 0.0)
+                        out.push_back(v);
+                    pending.pop_back();
+                    continue;
+                }
+                const std::uint32_t via = nodes[v].via;
+                if (via == kNoNode || nodes[via].parent != u)
+                    return false;
+                pending.push_back(via);
+            }
+        }
+        return true;
+    }
+
+    /// The approximate path to @p closest: its densely valid prefix when a segment fails. @return its end's
+    /// distance to the goal.
+    double addApproximatePath(std::uint32_t closest, const ob::PlannerTerminationCondition &ptc)
+    {
+        std::vector<std::uint32_t> ids;
+        densePath(closest, ids);
+        const double gap = nodes[ids.back()].goalDistance;
+        addPath(ids, true, gap, ptc);
+        return gap;
+    }
+
+    void addPath(const std::vector<std::uint32_t> &ids, bool approximate, double difference,
+                 const ob::PlannerTerminationCondition &ptc)
     {
         std::vector<ob::State *> states;
-        for (std::uint32_t id = last; id != kNoNode; id = nodes[id].parent)
-            // A goal state on a lattice node would repeat it: drop zero-length segments.
-            if (states.empty() || si()->distance(states.back(), nodes[id].state) > 0.0)
-                states.push_back(si()->cloneState(nodes[id].state));
-        std::reverse(states.begin(), states.end());
+        for (const std::uint32_t id : ids)
+            states.push_back(si()->cloneState(nodes[id].state));
         if (anyAngle && planner.settings_.tightenPath)
             tighten(states, ptc);
         auto path = std::make_shared<og::PathGeometric>(si());
@@ -1021,9 +1192,26 @@ struct AStar::Impl
 
     ob::PlannerStatus solve(const ob::PlannerTerminationCondition &ptc)
     {
+        outcome = AStarOutcome::None;
+        expansions = 0;
+        dense.reset(si().get(), planner.settings_.checkSubsteps);
+        // A second search, with every edge checked densely, only when a lattice edge of the first one's path
+        // failed the dense check.
+        for (const bool denseSearch : {false, true})
+        {
+            denseEdges = denseSearch;
+            if (const std::optional<ob::PlannerStatus> status = searchOnce(ptc))
+                return *status;
+        }
+        return finish(AStarOutcome::None, ob::PlannerStatus::CRASH);  // unreachable: a dense search always ends
+    }
+
+    /// One complete search. @return nullopt when the path found has a lattice edge that fails the dense check
+    /// and this was not the dense search yet (the caller searches again with denseEdges set).
+    std::optional<ob::PlannerStatus> searchOnce(const ob::PlannerTerminationCondition &ptc)
+    {
         const std::string &name = planner.getName();
         resetSearch();
-        outcome = AStarOutcome::None;
         if (!analyseSpace())
         {
             OMPL_ERROR("%s: %s", name.c_str(), spaceError.c_str());
@@ -1168,9 +1356,24 @@ struct AStar::Impl
 
         if (solutionNode != kNoNode)
         {
-            addPath(solutionNode, false, 0.0, ptc);
-            OMPL_INFORM("%s: found a path of cost %.6g (%zu nodes expanded, %zu created)", name.c_str(),
-                        nodes[solutionNode].g, expansions, nodes.size());
+            std::vector<std::uint32_t> ids;
+            if (!densePath(solutionNode, ids))
+            {
+                if (!denseEdges && dense.substeps() > 1)
+                {
+                    OMPL_INFORM("%s: a lattice edge of the path failed the check at %u substeps; searching again "
+                                "with every edge checked so",
+                                name.c_str(), dense.substeps());
+                    return std::nullopt;
+                }
+                // Every edge of this search passed the very same check: only a validity checker that changes its
+                // answers gets here.
+                OMPL_ERROR("%s: the path failed a motion check it had passed during the search", name.c_str());
+                return finish(AStarOutcome::None, ob::PlannerStatus::CRASH);
+            }
+            addPath(ids, false, 0.0, ptc);
+            OMPL_INFORM("%s: found a path of cost %.6g (%zu nodes expanded, %zu created%s)", name.c_str(),
+                        nodes[solutionNode].g, expansions, nodes.size(), denseEdges ? ", dense edge checks" : "");
             return finish(AStarOutcome::ExactSolution, ob::PlannerStatus::EXACT_SOLUTION);
         }
         const bool approximate = settings.approximateSolutions && closest != kNoNode;
@@ -1178,10 +1381,10 @@ struct AStar::Impl
         {
             if (approximate)
             {
-                addPath(closest, true, nodes[closest].goalDistance, ptc);
+                const double gap = addApproximatePath(closest, ptc);
                 OMPL_INFORM("%s: stopped after %zu expansions; returning the path to the closest node (distance "
                             "%.6g to the goal)",
-                            name.c_str(), expansions, nodes[closest].goalDistance);
+                            name.c_str(), expansions, gap);
                 return finish(AStarOutcome::ApproximateSolution, ob::PlannerStatus::APPROXIMATE_SOLUTION);
             }
             OMPL_INFORM("%s: stopped after %zu expansions without a path", name.c_str(), expansions);
@@ -1192,10 +1395,10 @@ struct AStar::Impl
             steps << (i == 0 ? "" : " ") << dims[i].step;
         if (approximate)
         {
-            addPath(closest, true, nodes[closest].goalDistance, ptc);
+            const double gap = addApproximatePath(closest, ptc);
             OMPL_INFORM("%s: no path at this resolution (%s; %zu nodes expanded); returning the path to the closest "
                         "node (distance %.6g to the goal)",
-                        name.c_str(), steps.str().c_str(), expansions, nodes[closest].goalDistance);
+                        name.c_str(), steps.str().c_str(), expansions, gap);
             return finish(AStarOutcome::ApproximateSolution, ob::PlannerStatus::APPROXIMATE_SOLUTION);
         }
         OMPL_WARN("%s: no path at this resolution (%s; the open list emptied after %zu expansions). A finer "
@@ -1249,7 +1452,7 @@ AStar::AStar(const ob::SpaceInformationPtr &si) : ob::Planner(si, "AStar"), impl
                          "0.:" + formatDouble(top / 1000.0) + ":" + formatDouble(top));
     // A free-form list has no numeric range; generic GUIs show `resolution` instead.
     declareParam<std::string>("resolutions", this, &AStar::setResolutions, &AStar::getResolutions);
-    declareParam<std::string>("neighbors", this, &AStar::setNeighbors, &AStar::getNeighbors, "full,axis");
+    declareParam<std::string>("neighbors", this, &AStar::setNeighbors, &AStar::getNeighbors, "auto,full,axis");
     declareParam<double>("heuristic_weight", this, &AStar::setHeuristicWeight, &AStar::getHeuristicWeight,
                          "0.:0.1:10.");
     declareParam<bool>("lazy_edges", this, &AStar::setLazyEdges, &AStar::getLazyEdges, "0,1");
@@ -1258,6 +1461,7 @@ AStar::AStar(const ob::SpaceInformationPtr &si) : ob::Planner(si, "AStar"), impl
     declareParam<bool>("approximate_solutions", this, &AStar::setApproximateSolutions,
                        &AStar::getApproximateSolutions, "0,1");
     declareParam<unsigned int>("goal_samples", this, &AStar::setGoalSamples, &AStar::getGoalSamples, "1:1:1000");
+    declareParam<unsigned int>("check_substeps", this, &AStar::setCheckSubsteps, &AStar::getCheckSubsteps, "1:1:32");
 }
 
 AStar::~AStar() = default;
@@ -1278,6 +1482,7 @@ void AStar::clear()
     ob::Planner::clear();
     impl_->release(true);
     impl_->outcome = AStarOutcome::None;
+    impl_->expansions = 0;
 }
 
 ob::PlannerStatus AStar::solve(const ob::PlannerTerminationCondition &ptc)
@@ -1381,13 +1586,21 @@ void AStar::setNeighbors(const std::string &neighbors)
         settings_.neighbors = AStarNeighbors::Full;
     else if (neighbors == "axis")
         settings_.neighbors = AStarNeighbors::Axis;
+    else if (neighbors == "auto")
+        settings_.neighbors = AStarNeighbors::Auto;
     else
-        OMPL_ERROR("%s: neighbors must be 'full' or 'axis', got '%s'", getName().c_str(), neighbors.c_str());
+        OMPL_ERROR("%s: neighbors must be 'auto', 'full' or 'axis', got '%s'", getName().c_str(), neighbors.c_str());
 }
 
 std::string AStar::getNeighbors() const
 {
-    return settings_.neighbors == AStarNeighbors::Full ? "full" : "axis";
+    switch (settings_.neighbors)
+    {
+        case AStarNeighbors::Full: return "full";
+        case AStarNeighbors::Axis: return "axis";
+        case AStarNeighbors::Auto: break;
+    }
+    return "auto";
 }
 
 void AStar::setHeuristicWeight(double weight)
@@ -1453,6 +1666,25 @@ void AStar::setGoalSamples(unsigned int samples)
 unsigned int AStar::getGoalSamples() const
 {
     return settings_.goalSamples;
+}
+
+void AStar::setCheckSubsteps(unsigned int substeps)
+{
+    settings_.checkSubsteps = std::clamp(substeps, 1U, 32U);
+}
+
+unsigned int AStar::getCheckSubsteps() const
+{
+    return settings_.checkSubsteps;
+}
+
+AStarNeighbors AStar::getEffectiveNeighbors() const
+{
+    std::vector<Impl::Dimension> dims;
+    bool realVectorOnly = false;
+    std::string error;
+    impl_->analyseSpace(dims, realVectorOnly, error);
+    return impl_->effectiveNeighbors(dims.size());
 }
 
 std::vector<double> AStar::getLatticeResolution() const

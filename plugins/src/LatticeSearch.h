@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// The open-list / closed-set machinery shared by GridAStar, AStar and WorkspaceAStar (private header).
+/// The open-list / closed-set machinery shared by GridAStar, AStar and WorkspaceAStar, and the dense motion
+/// check AStar and WorkspaceAStar put their returned paths through (private header).
 ///
 /// All three searches are best-first searches over nodes identified by a 64-bit lattice key. They share:
 /// - OpenList: a 4-ary min-heap of (f, node) with lazy deletion. Decrease-key is replaced by pushing a new
@@ -12,12 +13,17 @@
 /// - NodeIndex: lattice key -> node id. A StampedTable when the key space is small enough (one load per lookup),
 ///   an open-addressing hash map (linear probing, power-of-two capacity) otherwise. AStar's node records (with
 ///   OMPL states) live in a std::vector in creation order, so ids are stable and iteration is cheap.
+/// - DenseMotionCheck: checkMotion() plus isValid() at a spacing check_substeps times finer than the space's
+///   longest valid segment, the way PathLab (and any careful user) re-checks a returned path.
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
+
+#include <ompl/base/SpaceInformation.h>
 
 namespace pathlab::planners::search {
 
@@ -352,6 +358,86 @@ private:
     std::vector<Entry> table_;           // hashed
     std::size_t mask_{0};
     std::size_t count_{0};
+};
+
+/// A motion check at `substeps` times the space's resolution: SpaceInformation::checkMotion(a, b), then
+/// isValid() at the interior points a + (b − a)·j/n, n = ⌈|ab| / (L / substeps)⌉, L the space's longest valid
+/// segment. OMPL's DiscreteMotionValidator samples a motion every L, so a segment that grazes an obstacle corner
+/// (a Theta* shortcut, a tightened bend, a lattice diagonal) can pass it and still be found in collision by a
+/// re-check at a finer step; PathLab re-checks every path at L / 10 exactly this way (same n, same fractions,
+/// same interpolation), so with substeps 10 a path that passes here passes there. substeps 1 is checkMotion()
+/// alone. Not thread-safe (one probe state); the owner calls release() before the space information goes.
+class DenseMotionCheck
+{
+public:
+    DenseMotionCheck() = default;
+    DenseMotionCheck(const DenseMotionCheck &) = delete;
+    DenseMotionCheck &operator=(const DenseMotionCheck &) = delete;
+
+    ~DenseMotionCheck()
+    {
+        release();
+    }
+
+    /// Prepares for @p si (kept as a raw pointer: the owner outlives the check) at @p substeps.
+    void reset(const ompl::base::SpaceInformation *si, unsigned int substeps)
+    {
+        if (si != si_)
+            release();
+        si_ = si;
+        substeps_ = std::max(1U, substeps);
+        spacing_ = si->getStateSpace()->getLongestValidSegmentLength() / static_cast<double>(substeps_);
+        if (probe_ == nullptr)
+            probe_ = si->allocState();
+    }
+
+    void release()
+    {
+        if (probe_ != nullptr && si_ != nullptr)
+            si_->freeState(probe_);
+        probe_ = nullptr;
+    }
+
+    unsigned int substeps() const
+    {
+        return substeps_;
+    }
+
+    /// Distance between the dense samples (L / substeps).
+    double spacing() const
+    {
+        return spacing_;
+    }
+
+    /// The dense interior samples only (checkMotion() not called).
+    bool interiorValid(const ompl::base::State *a, const ompl::base::State *b) const
+    {
+        if (substeps_ <= 1)
+            return true;
+        const double n = std::ceil(si_->distance(a, b) / spacing_);
+        if (!(n < 4.0e9))
+            return false;  // not finite, or more samples than a counter holds: treat as invalid
+        const auto count = static_cast<unsigned int>(n);
+        for (unsigned int j = 1; j < count; ++j)
+        {
+            si_->getStateSpace()->interpolate(a, b, static_cast<double>(j) / static_cast<double>(count), probe_);
+            if (!si_->isValid(probe_))
+                return false;
+        }
+        return true;
+    }
+
+    /// checkMotion(a, b), then the dense interior samples.
+    bool valid(const ompl::base::State *a, const ompl::base::State *b) const
+    {
+        return si_->checkMotion(a, b) && interiorValid(a, b);
+    }
+
+private:
+    const ompl::base::SpaceInformation *si_{nullptr};
+    ompl::base::State *probe_{nullptr};
+    unsigned int substeps_{1};
+    double spacing_{1.0};
 };
 
 }  // namespace pathlab::planners::search

@@ -117,6 +117,7 @@ enum class AStarNeighbors
 {
     Full,  ///< All 3^d − 1 nodes differing by at most one step in every dimension ("full").
     Axis,  ///< The 2d nodes one step along a single axis ("axis").
+    Auto,  ///< "full" up to 5 dimensions (242 neighbours), "axis" from 6 on (3^6 − 1 = 728 would be) ("auto").
 };
 
 /// Tunables of AStar; each is also an OMPL parameter (name in brackets).
@@ -124,19 +125,26 @@ struct AStarSettings
 {
     /// [resolution] Lattice step in every dimension, in the space's units (radians for SO2). 0 derives it per
     /// dimension as extent × the space information's state validity checking resolution (the longest valid
-    /// segment fraction, 1% by default): 1 unit on a 100-unit-wide space.
+    /// segment fraction, 1% by default): 1 unit on a 100-unit-wide space. When that lattice would have more than
+    /// kDefaultLatticeNodes nodes (high dimensions: 2000^5 for a 5-DOF arm checked every 0.005 rad), every step
+    /// is raised to at least one common step s chosen so that it has about that many: 0.15 rad for the
+    /// Lab-Volt 5250's joint ranges, where a finer lattice only multiplies the nodes a search must visit. The
+    /// motion between lattice nodes is still checked at the space's own resolution.
     double resolution{0.0};
     /// [resolutions] Per-dimension steps; overrides `resolution` when non-empty (one value per dimension of
     /// the flattened space, in value order: e.g. x, y, θ for SE2).
     std::vector<double> resolutions{};
-    /// [neighbors] "full" or "axis".
-    AStarNeighbors neighbors{AStarNeighbors::Full};
+    /// [neighbors] "full", "axis" or "auto": full up to 5 dimensions, axis above, where each of the 3^d − 1
+    /// neighbours would cost a validity check (with any_angle the path is not bound to lattice directions anyway).
+    /// On the 5-DOF paper scenes full expands 2–5 times fewer nodes than axis.
+    AStarNeighbors neighbors{AStarNeighbors::Auto};
     /// [heuristic_weight] Heuristic (distance to the goal) times this. 1 is optimal on the lattice, more is
     /// bounded-suboptimal weighted A*, 0 is Dijkstra.
     double heuristicWeight{1.0};
     /// [lazy_edges] Check a lattice edge only when its end node is expanded (lazy A*), not when the node is
-    /// reached. Saves motion checks when most edges are never used; the result is the same path.
-    bool lazyEdges{false};
+    /// reached. Saves motion checks when most edges are never used (2–5 times faster on the 5-DOF paper scenes,
+    /// where an edge is 30 checks; no slower in the plane); the path costs the same on the lattice.
+    bool lazyEdges{true};
     /// [any_angle] Theta*-style parent shortcuts through checked motions (lazy Theta*), so paths are not bound
     /// to lattice directions. Off gives the lattice-optimal path.
     bool anyAngle{true};
@@ -144,6 +152,13 @@ struct AStarSettings
     /// its neighbours as far as checked motions allow. Lattice paths bend only at lattice nodes, which sit up to
     /// a step away from the obstacle corners the true shortest path wraps; this pulls the bends onto them.
     bool tightenPath{true};
+    /// [check_substeps] Every segment of the returned path (and every tightening move) is checked, besides
+    /// checkMotion(), at points this many times denser than the space's longest valid segment. A discrete motion
+    /// validator samples each motion at that segment length, so a shortcut or tightened bend that grazes an
+    /// obstacle corner can pass it and fail a finer re-check; PathLab re-checks at 10x. A Theta* shortcut that
+    /// fails is replaced by the lattice edges it stood for; if a lattice edge fails, the search is run again
+    /// with every edge checked densely. 1 trusts checkMotion() alone (the fastest; right for exact validators).
+    unsigned int checkSubsteps{10};
     /// [approximate_solutions] When no exact path is found (time out, or lattice exhausted), return the path to
     /// the expanded node closest to the goal as an approximate solution.
     bool approximateSolutions{false};
@@ -222,7 +237,7 @@ public:
     /// Space-separated per-dimension steps ("1 1 0.05"); empty to use `resolution`.
     void setResolutions(const std::string &resolutions);
     std::string getResolutions() const;
-    /// "full" or "axis".
+    /// "full", "axis" or "auto".
     void setNeighbors(const std::string &neighbors);
     std::string getNeighbors() const;
     void setHeuristicWeight(double weight);
@@ -237,14 +252,22 @@ public:
     bool getApproximateSolutions() const;
     void setGoalSamples(unsigned int samples);
     unsigned int getGoalSamples() const;
+    /// 1..32; 1 turns the dense check off.
+    void setCheckSubsteps(unsigned int substeps);
+    unsigned int getCheckSubsteps() const;
+
+    /// Default lattice size bound (see AStarSettings::resolution).
+    static constexpr double kDefaultLatticeNodes = 16777216.0;  // 2^24
 
     /// Lattice step used per flattened dimension (after setup(); SO2 steps are rounded so that a whole number
     /// of steps makes a full turn).
     std::vector<double> getLatticeResolution() const;
     /// How the last solve() ended.
     AStarOutcome getLastOutcome() const;
-    /// Nodes expanded by the last solve().
+    /// Nodes expanded by the last solve() (both searches, when a failed dense check made it search again).
     std::size_t getExpansionCount() const;
+    /// Neighbour set the last setup() or solve() used ("auto" resolved).
+    AStarNeighbors getEffectiveNeighbors() const;
 
 private:
     struct Impl;
