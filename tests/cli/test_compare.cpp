@@ -243,3 +243,16 @@ TEST_F(CompareTest, UnknownPlannerOrParameterFailsBeforeAnyRun)
     EXPECT_NE(param.text.find("no parameter 'nope'"), std::string::npos) << param.text;
     EXPECT_EQ(param.text.find("run 1/"), std::string::npos);
 }
+
+TEST_F(CompareTest, ShowsAProgressBarOnATerminal)
+{
+    // util-linux `script` gives the command a pseudo-terminal, as an interactive user has.
+    const fs::path out = dir_ / "tty";
+    Output run = shell("script -qec \"" + std::string(PATHLAB_CLI) + " compare " + scene("astar_case2") +
+                       " --planners RRTConnect --runs 3 --no-pictures --out " + out.string() + "\" /dev/null");
+    ASSERT_EQ(run.code, 0) << run.text;
+    EXPECT_NE(run.text.find("\r["), std::string::npos) << run.text;
+    EXPECT_NE(run.text.find("3/3 runs"), std::string::npos) << run.text;
+    EXPECT_NE(run.text.find("ETA"), std::string::npos) << run.text;
+    EXPECT_EQ(run.text.find("run 1/3"), std::string::npos) << run.text;  // no plain lines on a terminal
+}
