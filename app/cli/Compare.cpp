@@ -234,16 +234,20 @@ void runCells(const Matrix &m, const std::vector<core::RunCell> &cells, const fs
         progress.advance(line);
     }
     std::fclose(in);
-    int failed = 0;
-    for (pid_t pid : workers)
+    std::string failures;
+    for (std::size_t w = 0; w < workers.size(); ++w)
     {
         int status = 0;
-        ::waitpid(pid, &status, 0);
-        failed += (WIFEXITED(status) && WEXITSTATUS(status) == 0) ? 0 : 1;
+        ::waitpid(workers[w], &status, 0);
+        if (WIFSIGNALED(status))
+            failures += " worker " + std::to_string(w) + " was killed by signal " + std::to_string(WTERMSIG(status)) +
+                        " (" + strsignal(WTERMSIG(status)) + ");";
+        else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+            failures += " worker " + std::to_string(w) + " exited with code " + std::to_string(WEXITSTATUS(status)) + ";";
     }
-    if (failed)
-        throw core::Error(std::to_string(failed) + " worker process(es) failed; finished runs are kept in " +
-                          runsDir.string());
+    if (!failures.empty())
+        throw core::Error("comparison incomplete:" + failures + " finished runs are kept in " + runsDir.string() +
+                          "; continue with --resume");
 }
 
 }  // namespace
