@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -32,8 +33,28 @@ constexpr double kIndexSlack = 1e-9;
 constexpr std::uint64_t kDenseKeyLimit = std::uint64_t{1} << 20;
 constexpr std::uint64_t kMaxKeySpace = std::uint64_t{1} << 62;
 constexpr unsigned kPtcExpansionMask = 7;
-// Default grid: this many steps along the workspace box's largest side.
+// Default grid step: the start-goal tool distance over this many steps (a tool path of a few dozen grid moves,
+// as the paper's 10 x 10 grid figures have), or, when start and goal share a tool point, the workspace box's
+// largest side over kDefaultStepsPerSide.
+constexpr double kDefaultStepsPerDistance = 30.0;
 constexpr double kDefaultStepsPerSide = 100.0;
+constexpr double kSqrt2 = 1.41421356237309504880;
+constexpr double kSqrt3 = 1.73205080756887729353;
+
+/// Length of the shortest 8- or 26-connected grid path over offsets @p d (per axis, world units; exact for grid
+/// nodes, a lower bound otherwise): the longest axis straight, the middle one diagonally, the shortest through
+/// space diagonals.
+double gridDistance(Eigen::Vector3d d)
+{
+    d = d.cwiseAbs();
+    if (d[0] < d[1])
+        std::swap(d[0], d[1]);
+    if (d[1] < d[2])
+        std::swap(d[1], d[2]);
+    if (d[0] < d[1])
+        std::swap(d[0], d[1]);
+    return d[0] + (kSqrt2 - 1.0) * d[1] + (kSqrt3 - kSqrt2) * d[2];
+}
 
 }  // namespace
 
@@ -41,7 +62,8 @@ struct WorkspaceAStar::Impl
 {
     struct Node
     {
-        ob::State *config{nullptr};  // set once reached: IK of the point seeded by the parent's configuration
+        // Reached: IK of the point seeded by the parent's configuration; a goal state's own configuration.
+        ob::State *config{nullptr};
         std::uint64_t key{0};
         Eigen::Vector3d point{Eigen::Vector3d::Zero()};
         double g{kInf};
@@ -49,8 +71,18 @@ struct WorkspaceAStar::Impl
         double goalDistance{kInf};  // workspace distance to the nearest goal tool point
         std::uint32_t parent{kNoNode};
         bool closed{false};
-        bool isGoalState{false};    // a goal configuration joined to the grid
+        bool verified{true};      // config valid and the transition from the parent checked (lazy: on expansion)
+        bool dead{false};         // out of reach, or no seed tried gave a valid configuration: never reached
+        bool isGoalState{false};  // a goal configuration joined to the grid
         bool satisfiesGoal{false};
+    };
+
+    /// A corner of a goal's grid cell: the grid node and the join's tool travel from it.
+    struct GoalJoin
+    {
+        std::uint64_t key;
+        Eigen::Vector3d point;
+        double cost;
     };
 
     explicit Impl(WorkspaceAStar &owner) : planner(owner)
@@ -77,8 +109,15 @@ struct WorkspaceAStar::Impl
     search::NodeIndex index;
     search::OpenList open;
     std::vector<std::uint32_t> goalNodes;
-    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> goalCorners;
+    std::vector<std::vector<GoalJoin>> goalJoins;  // per goalNodes entry
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> goalCorners;  // corner key -> goal nodes
     ob::State *scratch{nullptr};
+    ob::State *seedState{nullptr};
+    const ob::Goal *goal{nullptr};
+    double weight{1.0};
+    // Dense checks (check_substeps): of the returned path always, of every transition in the second search.
+    search::DenseMotionCheck dense;
+    bool denseEdges{false};
 
     AStarOutcome outcome{AStarOutcome::None};
     std::size_t expansions{0};
@@ -97,9 +136,9 @@ struct WorkspaceAStar::Impl
         nodes.clear();
         open.clear();
         goalNodes.clear();
+        goalJoins.clear();
         goalCorners.clear();
         solutionNode = kNoNode;
-        expansions = 0;
     }
 
     void release()
@@ -108,25 +147,68 @@ struct WorkspaceAStar::Impl
         nodes = {};
         open = {};
         index.release();
+        dense.release();
         if (scratch != nullptr)
         {
             si()->freeState(scratch);
             scratch = nullptr;
         }
+        if (seedState != nullptr)
+        {
+            si()->freeState(seedState);
+            seedState = nullptr;
+        }
+    }
+
+    std::uint64_t keyOf(const std::int64_t k[3]) const
+    {
+        std::uint64_t key = 0;
+        for (unsigned a = 0; a < dim; ++a)
+            key += static_cast<std::uint64_t>(k[a]) * stride[a];
+        return key;
+    }
+
+    void decode(std::uint64_t key, std::int64_t k[3]) const
+    {
+        for (unsigned a = 0; a < 3; ++a)
+            k[a] = a < dim ? static_cast<std::int64_t>((key / stride[a]) % static_cast<std::uint64_t>(count[a])) : 0;
     }
 
     Eigen::Vector3d pointOf(std::uint64_t key) const
     {
+        std::int64_t k[3];
+        decode(key, k);
         Eigen::Vector3d p = anchor;
         for (unsigned a = 0; a < dim; ++a)
-        {
-            const auto k = static_cast<std::int64_t>((key / stride[a]) % static_cast<std::uint64_t>(count[a]));
-            p[a] = anchor[a] + static_cast<double>(k - anchorIndex[a]) * step;
-        }
+            p[a] = anchor[a] + static_cast<double>(k[a] - anchorIndex[a]) * step;
         return p;
     }
 
+    /// Consistent heuristic: over the goals, the grid distance to a corner of the goal's cell plus the join from
+    /// it (exact without obstacles; Euclidean would leave most of a 26-connected grid's detours unpriced).
     double heuristicAt(const Eigen::Vector3d &p) const
+    {
+        double best = kInf;
+        for (const std::vector<GoalJoin> &joins : goalJoins)
+            for (const GoalJoin &j : joins)
+                best = std::min(best, gridDistance(j.point - p) + j.cost);
+        return best;
+    }
+
+    std::uint32_t nearestGoal(const Eigen::Vector3d &p) const
+    {
+        std::uint32_t best = kNoNode;
+        double d = kInf;
+        for (const std::uint32_t g : goalNodes)
+            if ((p - nodes[g].point).norm() < d)
+            {
+                d = (p - nodes[g].point).norm();
+                best = g;
+            }
+        return best;
+    }
+
+    double nearestGoalDistance(const Eigen::Vector3d &p) const
     {
         double best = kInf;
         for (const std::uint32_t g : goalNodes)
@@ -142,8 +224,8 @@ struct WorkspaceAStar::Impl
         Node n;
         n.key = key;
         n.point = pointOf(key);
-        n.goalDistance = heuristicAt(n.point);
-        n.h = planner.settings_.heuristicWeight * n.goalDistance;
+        n.goalDistance = nearestGoalDistance(n.point);
+        n.h = weight * heuristicAt(n.point);
         id = static_cast<std::uint32_t>(nodes.size());
         nodes.push_back(n);
         index.insert(key, id);
@@ -155,49 +237,163 @@ struct WorkspaceAStar::Impl
         open.push(nodes[id].g + nodes[id].h, nodes[id].g, id);
     }
 
-    /// Reaches grid node @p to from @p from: IK seeded with from's configuration, then checked transition.
+    bool motionValid(const ob::State *a, const ob::State *b) const
+    {
+        return denseEdges ? dense.valid(a, b) : si()->checkMotion(a, b);
+    }
+
+    /// IK of grid node @p to's point seeded with @p parent's configuration into scratch, the seed drawn toward
+    /// the nearest goal configuration by step / (tool distance to it): barely far away, fully at the goal's cell.
+    /// A redundant arm's configuration (the 5250's pitch) drifts along a path seeded parent to parent; this brings
+    /// it back to the goal's so that the final join is short, instead of arriving with a pitch that collides
+    /// there. Out of reach (no configuration within the joint limits, whatever the seed) makes the node dead.
+    bool solveIk(std::uint32_t to, const ob::State *parent)
+    {
+        const ob::State *seed = parent;
+        const Node &n = nodes[to];
+        if (const std::uint32_t g = nearestGoal(n.point); g != kNoNode)
+        {
+            const double alpha = std::min(1.0, step / std::max(step, n.goalDistance));
+            si()->getStateSpace()->interpolate(parent, nodes[g].config, alpha, seedState);
+            seed = seedState;
+        }
+        if (planner.kinematics_->inverse(nodes[to].point, seed, scratch) && si()->satisfiesBounds(scratch))
+            return true;
+        nodes[to].dead = true;
+        return false;
+    }
+
+    /// Reaches grid node @p to from @p from. Lazy: its configuration (IK seeded with from's) and the transition
+    /// are computed and checked when it is expanded (verify()), so a node relaxed from several parents costs one
+    /// IK, not one per parent.
     void relax(std::uint32_t from, std::uint32_t to)
     {
-        if (nodes[to].closed)
-            return;
-        const double g = nodes[from].g + (nodes[to].point - nodes[from].point).norm();
-        if (g >= nodes[to].g)
-            return;
-        if (!planner.kinematics_->inverse(nodes[to].point, nodes[from].config, scratch))
-            return;
-        if (!si()->satisfiesBounds(scratch) || !si()->isValid(scratch) ||
-            !si()->checkMotion(nodes[from].config, scratch))
-            return;
         Node &n = nodes[to];
-        if (n.config == nullptr)
-            n.config = si()->allocState();
-        si()->copyState(n.config, scratch);
+        if (n.closed || n.dead)
+            return;
+        const double g = nodes[from].g + (n.point - nodes[from].point).norm();
+        if (g >= n.g)
+            return;
         n.g = g;
         n.parent = from;
-        n.satisfiesGoal = planner.pdef_->getGoal()->isSatisfied(n.config);
+        n.verified = false;
         push(to);
     }
 
-    /// Joins goal configuration @p goalId from grid node @p from.
+    /// Joins goal configuration @p goalId from grid node @p from (checked lazily too).
     void relaxGoal(std::uint32_t from, std::uint32_t goalId)
     {
         Node &gNode = nodes[goalId];
         if (gNode.closed)
             return;
         const double g = nodes[from].g + (gNode.point - nodes[from].point).norm();
-        if (g >= gNode.g || !si()->checkMotion(nodes[from].config, gNode.config))
+        if (g >= gNode.g)
             return;
         gNode.g = g;
         gNode.parent = from;
+        gNode.verified = false;
         push(goalId);
+    }
+
+    /// Checks a popped node's configuration and transition. On failure it tries the node's other closed
+    /// neighbours as parents (IK seeded by each), best first, and re-queues it with the first that works (its g
+    /// grew, so it waits its turn), or leaves it unreached. @return true when the node can be expanded now.
+    bool verify(std::uint32_t id)
+    {
+        if (!nodes[id].isGoalState)
+        {
+            if (!solveIk(id, nodes[nodes[id].parent].config))
+            {
+                nodes[id].g = kInf;
+                nodes[id].parent = kNoNode;
+                return false;  // out of reach: dead
+            }
+            if (nodes[id].config == nullptr)
+                nodes[id].config = si()->allocState();
+            si()->copyState(nodes[id].config, scratch);
+        }
+        Node &n = nodes[id];
+        // OMPL's motion validators check the end state first; its validity alone is asked only on failure, to
+        // tell a configuration in collision from a transition through an obstacle.
+        if (motionValid(nodes[n.parent].config, n.config) && (n.isGoalState || si()->isValid(n.config)))
+        {
+            n.verified = true;
+            if (!n.isGoalState)
+                n.satisfiesGoal = goal->isSatisfied(n.config);
+            return true;
+        }
+        const bool configValid = n.isGoalState || si()->isValid(n.config);
+        std::vector<std::pair<double, std::uint32_t>> candidates;
+        auto consider = [&](std::uint64_t key) {
+            const std::uint32_t c = index.find(key);
+            if (c != kNoNode && c != nodes[id].parent && nodes[c].closed && nodes[c].config != nullptr)
+                candidates.emplace_back(nodes[c].g + (nodes[id].point - nodes[c].point).norm(), c);
+        };
+        if (n.isGoalState)
+        {
+            for (const GoalJoin &j : goalJoins[static_cast<std::size_t>(
+                     std::find(goalNodes.begin(), goalNodes.end(), id) - goalNodes.begin())])
+                consider(j.key);
+        }
+        else
+        {
+            std::int64_t k[3];
+            decode(n.key, k);
+            for (const auto &o : offsets)
+            {
+                std::int64_t m[3] = {k[0] + o[0], k[1] + o[1], k[2] + o[2]};
+                bool inside = true;
+                for (unsigned a = 0; a < dim; ++a)
+                    inside = inside && m[a] >= 0 && m[a] < count[a];
+                if (inside)
+                    consider(keyOf(m));
+            }
+        }
+        std::sort(candidates.begin(), candidates.end());
+        bool anyValidConfig = configValid;
+        for (const auto &[g, c] : candidates)
+        {
+            Node &m = nodes[id];
+            if (m.isGoalState)
+            {
+                if (!motionValid(nodes[c].config, m.config))
+                    continue;
+            }
+            else
+            {
+                if (!solveIk(id, nodes[c].config))
+                    break;  // out of reach: dead
+                if (!si()->isValid(scratch))
+                    continue;
+                anyValidConfig = true;
+                if (!motionValid(nodes[c].config, scratch))
+                    continue;
+                si()->copyState(m.config, scratch);
+            }
+            m.g = g;
+            m.parent = c;
+            m.verified = true;
+            if (!m.isGoalState)
+                m.satisfiesGoal = goal->isSatisfied(m.config);
+            push(id);
+            return false;
+        }
+        Node &m = nodes[id];
+        m.g = kInf;
+        m.parent = kNoNode;
+        m.verified = true;
+        // Every seed tried put the arm in collision there (the tool point is inside an obstacle, most likely):
+        // other parents would only repeat the work.
+        if (!anyValidConfig && !m.isGoalState)
+            m.dead = true;
+        return false;
     }
 
     void expand(std::uint32_t id)
     {
         const std::uint64_t key = nodes[id].key;
-        std::int64_t k[3] = {0, 0, 0};
-        for (unsigned a = 0; a < dim; ++a)
-            k[a] = static_cast<std::int64_t>((key / stride[a]) % static_cast<std::uint64_t>(count[a]));
+        std::int64_t k[3];
+        decode(key, k);
         for (const auto &o : offsets)
         {
             std::uint64_t nkey = 0;
@@ -216,17 +412,42 @@ struct WorkspaceAStar::Impl
                 relaxGoal(id, g);
     }
 
-    void addPath(std::uint32_t last, bool approximate, double difference)
+    /// The path to @p last, every transition through the dense check. @return false, with @p out the densely
+    /// valid prefix, when one fails.
+    bool densePath(std::uint32_t last, std::vector<const ob::State *> &out) const
     {
-        std::vector<const ob::State *> states;
+        std::vector<const ob::State *> chain;
         for (std::uint32_t id = last; id != kNoNode; id = nodes[id].parent)
-            states.push_back(nodes[id].config);
-        std::reverse(states.begin(), states.end());
+            chain.push_back(nodes[id].config);
+        std::reverse(chain.begin(), chain.end());
+        out.assign(1, chain.front());
+        for (std::size_t i = 1; i < chain.size(); ++i)
+        {
+            if (!(si()->distance(out.back(), chain[i]) > 0.0))
+                continue;
+            if (!dense.valid(out.back(), chain[i]))
+                return false;
+            out.push_back(chain[i]);
+        }
+        return true;
+    }
+
+    void addPath(const std::vector<const ob::State *> &states, bool approximate, double difference)
+    {
         auto path = std::make_shared<og::PathGeometric>(si());
         for (const ob::State *s : states)
-            if (path->getStateCount() == 0 || si()->distance(path->getStates().back(), s) > 0.0)
-                path->append(s);
+            path->append(s);
         planner.pdef_->addSolutionPath(path, approximate, difference, planner.getName());
+    }
+
+    /// The approximate path to @p closest (its densely valid prefix). @return its end's tool distance to the goal.
+    double addApproximatePath(std::uint32_t closest)
+    {
+        std::vector<const ob::State *> states;
+        densePath(closest, states);
+        const double gap = nearestGoalDistance(planner.kinematics_->forward(states.back()));
+        addPath(states, true, gap);
+        return gap;
     }
 
     ob::PlannerStatus finish(AStarOutcome o, ob::PlannerStatus::StatusType status)
@@ -237,9 +458,24 @@ struct WorkspaceAStar::Impl
 
     ob::PlannerStatus solve(const ob::PlannerTerminationCondition &ptc)
     {
+        outcome = AStarOutcome::None;
+        expansions = 0;
+        dense.reset(si().get(), planner.settings_.checkSubsteps);
+        // A second search, with every transition checked densely, only when the first one's path fails the dense
+        // check.
+        for (const bool denseSearch : {false, true})
+        {
+            denseEdges = denseSearch;
+            if (const std::optional<ob::PlannerStatus> status = searchOnce(ptc))
+                return *status;
+        }
+        return finish(AStarOutcome::None, ob::PlannerStatus::CRASH);  // unreachable: a dense search always ends
+    }
+
+    std::optional<ob::PlannerStatus> searchOnce(const ob::PlannerTerminationCondition &ptc)
+    {
         const char *name = planner.getName().c_str();
         resetSearch();
-        outcome = AStarOutcome::None;
         const ToolKinematicsPtr &kin = planner.kinematics_;
         if (!kin)
         {
@@ -252,7 +488,7 @@ struct WorkspaceAStar::Impl
             OMPL_ERROR("%s: ToolKinematics::workspaceDimension() must be 2 or 3, not %u", name, dim);
             return finish(AStarOutcome::MissingKinematics, ob::PlannerStatus::ABORT);
         }
-        const ob::Goal *goal = planner.pdef_->getGoal().get();
+        goal = planner.pdef_->getGoal().get();
         if (!goal->hasType(ob::GOAL_SAMPLEABLE_REGION))
         {
             OMPL_ERROR("%s: the goal must give goal states (GoalState, GoalStates or a sampleable region)", name);
@@ -260,6 +496,10 @@ struct WorkspaceAStar::Impl
         }
         if (scratch == nullptr)
             scratch = si()->allocState();
+        if (seedState == nullptr)
+            seedState = si()->allocState();
+        const WorkspaceAStarSettings &s = planner.settings_;
+        weight = s.heuristicWeight;
 
         planner.pis_.restart();
         const ob::State *start = planner.pis_.nextStart();
@@ -282,7 +522,7 @@ struct WorkspaceAStar::Impl
         {
             explicitGoalStates = false;
             const auto *sampleable = static_cast<const ob::GoalSampleableRegion *>(goal);
-            for (unsigned i = 0; i < planner.settings_.goalSamples && sampleable->canSample(); ++i)
+            for (unsigned i = 0; i < s.goalSamples && sampleable->canSample(); ++i)
             {
                 ob::State *st = si()->allocState();
                 sampleable->sampleGoal(st);
@@ -312,12 +552,14 @@ struct WorkspaceAStar::Impl
         }
 
         // Workspace box and grid.
-        const WorkspaceAStarSettings &s = planner.settings_;
         Eigen::Vector3d lo = s.workspaceMin;
         Eigen::Vector3d hi = s.workspaceMax;
         bool derive = false;
         for (unsigned a = 0; a < dim; ++a)
             derive = derive || !(hi[a] > lo[a]);
+        double distance = kInf;  // start to the nearest goal tool point
+        for (const std::uint32_t g : goalNodes)
+            distance = std::min(distance, (nodes[g].point - startPoint).norm());
         if (derive)
         {
             lo = hi = startPoint;
@@ -342,7 +584,17 @@ struct WorkspaceAStar::Impl
         double side = 0.0;
         for (unsigned a = 0; a < dim; ++a)
             side = std::max(side, hi[a] - lo[a]);
-        step = s.resolution > 0.0 ? s.resolution : side / kDefaultStepsPerSide;
+        if (s.resolution > 0.0)
+            step = s.resolution;
+        else if (distance > 0.0 && std::isfinite(distance))
+            step = std::min(distance, side) / kDefaultStepsPerDistance;
+        else
+            step = side / kDefaultStepsPerSide;
+        if (!(step > 0.0) || !std::isfinite(step))
+        {
+            OMPL_ERROR("%s: the workspace box is empty; set workspace bounds or a resolution", name);
+            return finish(AStarOutcome::UnsupportedSpace, ob::PlannerStatus::ABORT);
+        }
         anchor = startPoint;
         long double total = 1.0L;
         std::uint64_t str = 1;
@@ -395,15 +647,19 @@ struct WorkspaceAStar::Impl
                     }
                 keys.swap(next);
             }
+            std::vector<GoalJoin> joins;
             for (const std::uint64_t key : keys)
+            {
                 goalCorners[key].push_back(g);
+                const Eigen::Vector3d p = pointOf(key);
+                joins.push_back({key, p, (nodes[g].point - p).norm()});
+            }
+            goalJoins.push_back(std::move(joins));
         }
 
         {
-            std::uint64_t key = 0;
-            for (unsigned a = 0; a < dim; ++a)
-                key += static_cast<std::uint64_t>(anchorIndex[a]) * stride[a];
-            const std::uint32_t id = node(key);
+            std::int64_t k[3] = {anchorIndex[0], anchorIndex[1], anchorIndex[2]};
+            const std::uint32_t id = node(keyOf(k));
             Node &n = nodes[id];
             n.point = startPoint;  // exactly the start's tool point
             n.config = si()->cloneState(start);
@@ -423,9 +679,14 @@ struct WorkspaceAStar::Impl
                 break;
             }
             const search::OpenEntry e = open.pop();
+            {
+                const Node &n = nodes[e.node()];
+                if (n.closed || e.f() != n.g + n.h)
+                    continue;  // stale entry (lazy deletion)
+                if (!n.verified && !verify(e.node()))
+                    continue;
+            }
             Node &n = nodes[e.node()];
-            if (n.closed || e.f() != n.g + n.h)
-                continue;  // stale entry (lazy deletion)
             n.closed = true;
             ++expansions;
             if (n.isGoalState || n.satisfiesGoal)
@@ -440,18 +701,30 @@ struct WorkspaceAStar::Impl
 
         if (solutionNode != kNoNode)
         {
-            addPath(solutionNode, false, 0.0);
-            OMPL_INFORM("%s: found a path, tool travel %.6g (%zu nodes expanded)", name, nodes[solutionNode].g,
-                        expansions);
+            std::vector<const ob::State *> states;
+            if (!densePath(solutionNode, states))
+            {
+                if (!denseEdges && dense.substeps() > 1)
+                {
+                    OMPL_INFORM("%s: a transition of the path failed the check at %u substeps; searching again with "
+                                "every transition checked so",
+                                name, dense.substeps());
+                    return std::nullopt;
+                }
+                OMPL_ERROR("%s: the path failed a motion check it had passed during the search", name);
+                return finish(AStarOutcome::None, ob::PlannerStatus::CRASH);
+            }
+            addPath(states, false, 0.0);
+            OMPL_INFORM("%s: found a path, tool travel %.6g (%zu nodes expanded, grid step %g%s)", name,
+                        nodes[solutionNode].g, expansions, step, denseEdges ? ", dense transition checks" : "");
             return finish(AStarOutcome::ExactSolution, ob::PlannerStatus::EXACT_SOLUTION);
         }
         const bool approximate = s.approximateSolutions && closest != kNoNode;
         if (approximate)
         {
-            addPath(closest, true, nodes[closest].goalDistance);
+            const double gap = addApproximatePath(closest);
             OMPL_INFORM("%s: %s; returning the path to the closest node (tool point %.6g from the goal's)", name,
-                        interrupted ? "stopped by the termination condition" : "no path at this resolution",
-                        nodes[closest].goalDistance);
+                        interrupted ? "stopped by the termination condition" : "no path at this resolution", gap);
             return finish(AStarOutcome::ApproximateSolution, ob::PlannerStatus::APPROXIMATE_SOLUTION);
         }
         if (interrupted)
@@ -516,6 +789,8 @@ WorkspaceAStar::WorkspaceAStar(const ob::SpaceInformationPtr &si, ToolKinematics
                        &WorkspaceAStar::getApproximateSolutions, "0,1");
     declareParam<unsigned int>("goal_samples", this, &WorkspaceAStar::setGoalSamples,
                                &WorkspaceAStar::getGoalSamples, "1:1:1000");
+    declareParam<unsigned int>("check_substeps", this, &WorkspaceAStar::setCheckSubsteps,
+                               &WorkspaceAStar::getCheckSubsteps, "1:1:32");
 }
 
 WorkspaceAStar::~WorkspaceAStar() = default;
@@ -533,6 +808,7 @@ void WorkspaceAStar::clear()
     ob::Planner::clear();
     impl_->release();
     impl_->outcome = AStarOutcome::None;
+    impl_->expansions = 0;
 }
 
 ob::PlannerStatus WorkspaceAStar::solve(const ob::PlannerTerminationCondition &ptc)
@@ -640,6 +916,16 @@ void WorkspaceAStar::setGoalSamples(unsigned int samples)
 unsigned int WorkspaceAStar::getGoalSamples() const
 {
     return settings_.goalSamples;
+}
+
+void WorkspaceAStar::setCheckSubsteps(unsigned int substeps)
+{
+    settings_.checkSubsteps = std::clamp(substeps, 1U, 32U);
+}
+
+unsigned int WorkspaceAStar::getCheckSubsteps() const
+{
+    return settings_.checkSubsteps;
 }
 
 AStarOutcome WorkspaceAStar::getLastOutcome() const

@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <queue>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -282,6 +283,44 @@ inline PlanarProblem makePlanarProblem(const PlanarCase &c, bool exactMotions = 
     return p;
 }
 
+/// The paper's planar problem as PathLab sets it up for a point robot: OMPL's DiscreteMotionValidator at
+/// PathLab's motion resolution (0.25 % of the bounds' diagonal: 0.354 units here) and the true walls, no margin.
+inline PlanarProblem makePathLabPlanarProblem(const PlanarCase &c)
+{
+    return makePlanarProblem(c, false, 0.0025, 0.0);
+}
+
+/// PathLab's independent re-check (core's recheckPath()): every segment sampled at k / n, n = ⌈|ab| / step⌉,
+/// step = the space's longest valid segment / @p subdivisions, each sample tested with @p exact (a validity
+/// checker independent of the planner's). Returns "" when valid, else the first failing segment and fraction.
+inline std::string recheckPath(const ob::SpaceInformationPtr &si, const std::vector<const ob::State *> &states,
+                               const ob::StateValidityChecker &exact, int subdivisions = 10)
+{
+    if (states.empty())
+        return "empty path";
+    const double step = si->getStateSpace()->getLongestValidSegmentLength() / subdivisions;
+    if (!exact.isValid(states.front()))
+        return "start invalid";
+    ob::State *probe = si->allocState();
+    std::string failure;
+    for (std::size_t s = 0; s + 1 < states.size() && failure.empty(); ++s)
+    {
+        const int n = std::max(1, static_cast<int>(std::ceil(si->distance(states[s], states[s + 1]) / step)));
+        for (int k = 1; k <= n; ++k)
+        {
+            const double t = static_cast<double>(k) / n;
+            si->getStateSpace()->interpolate(states[s], states[s + 1], t, probe);
+            if (!exact.isValid(probe))
+            {
+                failure = "segment " + std::to_string(s) + " at t=" + std::to_string(t);
+                break;
+            }
+        }
+    }
+    si->freeState(probe);
+    return failure;
+}
+
 /// Shortest path length among the rectangles (interiors forbidden, boundaries allowed), by Dijkstra over the
 /// visibility graph of start, goal and rectangle corners. This is the true shortest path for polygonal
 /// obstacles; paths that must keep off the closed boundary can only approach it.
@@ -337,6 +376,122 @@ inline double visibilityGraphLength(const std::vector<OrientedRect> &rects, cons
             path->insert(path->begin(), nodes[v]);
     }
     return dist[1];
+}
+
+// ------------------------------------------------------------------------------------------------------------
+// A 5-joint arm: a planar chain among discs
+// ------------------------------------------------------------------------------------------------------------
+
+/// Distance from point @p p to segment a-b.
+inline double segmentPointDistance(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p)
+{
+    const Eigen::Vector2d ab = b - a;
+    const double t = ab.squaredNorm() > 0.0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    return (a + t * ab - p).norm();
+}
+
+struct Disc
+{
+    Eigen::Vector2d centre;
+    double radius{0.0};
+};
+
+/// A planar chain of five 0.2-long links from the origin, joints in [−π, π] (relative angles), among discs: a
+/// configuration is valid when no link meets a disc (closed). The same dimension and motion resolution as
+/// PathLab's Lab-Volt 5250 problems (0.005 rad of joint distance, OMPL's DiscreteMotionValidator).
+class ChainValidityChecker : public ob::StateValidityChecker
+{
+public:
+    static constexpr unsigned kLinks = 5;
+    static constexpr double kLinkLength = 0.2;
+
+    ChainValidityChecker(ob::SpaceInformation *si, std::vector<Disc> discs)
+      : ob::StateValidityChecker(si), discs_(std::move(discs))
+    {
+    }
+
+    static std::vector<Eigen::Vector2d> joints(const double *q)
+    {
+        std::vector<Eigen::Vector2d> j{Eigen::Vector2d::Zero()};
+        double a = 0.0;
+        for (unsigned i = 0; i < kLinks; ++i)
+        {
+            a += q[i];
+            j.push_back(j.back() + kLinkLength * Eigen::Vector2d(std::cos(a), std::sin(a)));
+        }
+        return j;
+    }
+
+    bool isValid(const double *q) const
+    {
+        const std::vector<Eigen::Vector2d> j = joints(q);
+        for (std::size_t i = 0; i + 1 < j.size(); ++i)
+            for (const Disc &d : discs_)
+                if (segmentPointDistance(j[i], j[i + 1], d.centre) <= d.radius)
+                    return false;
+        return true;
+    }
+
+    bool isValid(const ob::State *s) const override
+    {
+        return si_->satisfiesBounds(s) && isValid(s->as<ob::RealVectorStateSpace::StateType>()->values);
+    }
+
+private:
+    std::vector<Disc> discs_;
+};
+
+/// Random chain problem @p seed (fixed generator): five discs of radius 0.06–0.12 at 0.35–0.9 from the base,
+/// start and goal valid configurations whose tools are at least 0.8 apart and whose straight joint-space motion
+/// collides (so the planner has to find a way around).
+inline PlanarProblem makeChainProblem(unsigned int seed)
+{
+    auto space = std::make_shared<ob::RealVectorStateSpace>(ChainValidityChecker::kLinks);
+    space->setBounds(-M_PI, M_PI);
+    PlanarProblem p;
+    p.si = std::make_shared<ob::SpaceInformation>(space);
+    std::mt19937 gen(9000 + seed);
+    std::uniform_real_distribution<double> angle(-M_PI, M_PI), dist(0.35, 0.9), rad(0.06, 0.12);
+    std::vector<Disc> discs;
+    for (int i = 0; i < 5; ++i)
+    {
+        const double a = angle(gen);
+        const double d = dist(gen);
+        discs.push_back({Eigen::Vector2d(d * std::cos(a), d * std::sin(a)), rad(gen)});
+    }
+    auto checker = std::make_shared<ChainValidityChecker>(p.si.get(), discs);
+    p.si->setStateValidityChecker(checker);
+    p.si->setStateValidityCheckingResolution(0.005 / space->getMaximumExtent());
+    p.si->setup();
+    auto sample = [&] {
+        for (;;)
+        {
+            std::vector<double> q(ChainValidityChecker::kLinks);
+            for (unsigned i = 0; i < q.size(); ++i)
+                q[i] = angle(gen) * (i == 0 ? 1.0 : 0.5);
+            if (checker->isValid(q.data()))
+                return q;
+        }
+    };
+    auto toolDistance = [](const std::vector<double> &a, const std::vector<double> &b) {
+        return (ChainValidityChecker::joints(a.data()).back() - ChainValidityChecker::joints(b.data()).back()).norm();
+    };
+    ob::ScopedState<> start(space);
+    ob::ScopedState<> goal(space);
+    for (;;)
+    {
+        const std::vector<double> a = sample();
+        const std::vector<double> b = sample();
+        if (toolDistance(a, b) < 0.8)
+            continue;
+        start = a;
+        goal = b;
+        if (!p.si->checkMotion(start.get(), goal.get()))
+            break;
+    }
+    p.pdef = std::make_shared<ob::ProblemDefinition>(p.si);
+    p.pdef->setStartAndGoalStates(start, goal);
+    return p;
 }
 
 // ------------------------------------------------------------------------------------------------------------

@@ -530,6 +530,206 @@ TEST(PaperCases, LazyEdgesAnyAngleStaysValid)
     }
 }
 
+/// The states of a path, for recheckPath().
+std::vector<const ob::State *> statesOf(const og::PathGeometric &path)
+{
+    std::vector<const ob::State *> states;
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        states.push_back(path.getState(i));
+    return states;
+}
+
+TEST(PaperCases, PathsPassTenfoldRecheckWithTheDiscreteChecker)
+{
+    // PathLab's set-up: OMPL's DiscreteMotionValidator every 0.354 units and the true walls (no margin). Theta*
+    // shortcuts and tightened bends graze wall corners between the validator's samples; PathLab re-checks every
+    // returned path at 10x that resolution with the exact point test and counts a failure as unsolved. Every
+    // configuration must pass it (check_substeps 10 replicates it; tightening also keeps a small margin).
+    for (const PlanarCase &c : paperCases())
+        for (const bool lazy : {false, true})
+            for (const bool anyAngle : {true, false})
+            {
+                SCOPED_TRACE(c.name + (lazy ? " lazy" : " eager") + (anyAngle ? " any-angle" : " lattice"));
+                PlanarProblem p = makePathLabPlanarProblem(c);
+                auto planner = std::make_shared<AStar>(p.si);
+                planner->setLazyEdges(lazy);
+                planner->setAnyAngle(anyAngle);
+                planner->setProblemDefinition(p.pdef);
+                planner->setup();
+                ASSERT_EQ(planner->solve(seconds(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
+                const og::PathGeometric &path = solutionPath(p.pdef);
+                const WallValidityChecker exact(p.si.get(), p.rects);
+                EXPECT_EQ(recheckPath(p.si, statesOf(path), exact, 10), "");
+                EXPECT_TRUE(path.check());
+                EXPECT_LT(goalGap(p, path), 1e-12);
+                const double shortest = visibilityGraphLength(p.rects, c.start, c.goal);
+                EXPECT_LE(path.length(), (anyAngle ? 1.01 : 1.0824) * shortest + (anyAngle ? 0.0 : 2.0));
+            }
+}
+
+TEST(PaperCases, WorkspaceAStarPassesTenfoldRecheckWithTheDiscreteChecker)
+{
+    // The same for the workspace grid (a point robot: identity kinematics): its diagonal moves can cut wall
+    // corners between the validator's samples (case 2 at step 0.7 did).
+    class Identity : public ToolKinematics
+    {
+    public:
+        unsigned int workspaceDimension() const override
+        {
+            return 2;
+        }
+        Eigen::Vector3d forward(const ob::State *s) const override
+        {
+            return {xy(s).x(), xy(s).y(), 0.0};
+        }
+        bool inverse(const Eigen::Vector3d &point, const ob::State *, ob::State *result) const override
+        {
+            double *v = result->as<ob::RealVectorStateSpace::StateType>()->values;
+            v[0] = point.x();
+            v[1] = point.y();
+            return point.x() >= kPlanarLow && point.x() <= kPlanarHigh && point.y() >= kPlanarLow &&
+                   point.y() <= kPlanarHigh;
+        }
+    };
+    for (const PlanarCase &c : paperCases())
+        for (const double resolution : {0.0, 0.5, 0.7, 1.0, 1.4, 2.0})
+        {
+            SCOPED_TRACE(c.name + " resolution " + std::to_string(resolution));
+            PlanarProblem p = makePathLabPlanarProblem(c);
+            auto planner = std::make_shared<WorkspaceAStar>(p.si, std::make_shared<Identity>());
+            planner->setResolution(resolution);
+            planner->setProblemDefinition(p.pdef);
+            planner->setup();
+            ASSERT_EQ(planner->solve(seconds(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
+            const og::PathGeometric &path = solutionPath(p.pdef);
+            const WallValidityChecker exact(p.si.get(), p.rects);
+            EXPECT_EQ(recheckPath(p.si, statesOf(path), exact, 10), "");
+            EXPECT_TRUE(path.check());
+            EXPECT_LT(goalGap(p, path), 1e-12);
+        }
+}
+
+TEST(PaperCases, WithoutDenseChecksTheRecheckFails)
+{
+    // The control for the two tests above: check_substeps 1 (checkMotion() alone) returns paths that fail the
+    // re-check on these cases, so the dense check is what makes them pass.
+    int failures = 0;
+    for (const PlanarCase &c : paperCases())
+    {
+        PlanarProblem p = makePathLabPlanarProblem(c);
+        auto planner = std::make_shared<AStar>(p.si);
+        planner->setCheckSubsteps(1);
+        planner->setProblemDefinition(p.pdef);
+        planner->setup();
+        ASSERT_EQ(planner->solve(seconds(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
+        const WallValidityChecker exact(p.si.get(), p.rects);
+        failures += recheckPath(p.si, statesOf(solutionPath(p.pdef)), exact, 10).empty() ? 0 : 1;
+    }
+    EXPECT_GE(failures, 2);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// High-dimensional joint spaces
+// ---------------------------------------------------------------------------------------------------------
+
+/// The Lab-Volt 5250's joint space (limits of its URDF) with PathLab's arm motion resolution, all valid.
+ob::SpaceInformationPtr labVoltJointSpace(unsigned int joints = 5)
+{
+    const double limits[][2] = {{-2.705260, 2.705260}, {-0.523599, 2.094395}, {-2.268928, 1.745329},
+                                {-1.745329, 1.745329}, {-M_PI, M_PI},         {-M_PI, M_PI},
+                                {-M_PI, M_PI}};
+    auto space = std::make_shared<ob::RealVectorStateSpace>(joints);
+    ob::RealVectorBounds bounds(joints);
+    for (unsigned i = 0; i < joints; ++i)
+    {
+        bounds.setLow(i, limits[i][0]);
+        bounds.setHigh(i, limits[i][1]);
+    }
+    space->setBounds(bounds);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    si->setStateValidityCheckingResolution(0.005 / space->getMaximumExtent());
+    si->setup();
+    return si;
+}
+
+TEST(AStar, DefaultLatticeIsBoundedInHighDimensions)
+{
+    // 5 joints checked every 0.005 rad: extent x fraction would be ~2000 steps per joint (10^16 nodes). The
+    // default raises every step to one common step that keeps the lattice within kDefaultLatticeNodes.
+    const ob::SpaceInformationPtr si = labVoltJointSpace();
+    AStar planner(si);
+    const std::vector<double> steps = planner.getLatticeResolution();
+    ASSERT_EQ(steps.size(), 5U);
+    const ob::RealVectorBounds &b = si->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+    double nodes = 1.0;
+    for (std::size_t i = 0; i < steps.size(); ++i)
+    {
+        EXPECT_DOUBLE_EQ(steps[i], steps[0]);
+        nodes *= std::floor((b.high[i] - b.low[i]) / steps[i] + 1e-9) + 1.0;
+    }
+    std::cout << "default 5-joint lattice step " << steps[0] << " rad, " << nodes << " nodes\n";
+    EXPECT_LE(nodes, AStar::kDefaultLatticeNodes);
+    EXPECT_GT(nodes, AStar::kDefaultLatticeNodes / 2.0);
+    EXPECT_GT(steps[0], 0.1);
+    EXPECT_LT(steps[0], 0.2);
+    EXPECT_EQ(planner.getEffectiveNeighbors(), AStarNeighbors::Full);
+    // An explicit resolution is taken as it is.
+    planner.setResolution(0.01);
+    EXPECT_EQ(planner.getLatticeResolution(), std::vector<double>(5, 0.01));
+
+    // Seven joints: the axis neighbour set (2186 full neighbours would each cost a validity check).
+    AStar seven(labVoltJointSpace(7));
+    EXPECT_EQ(seven.getEffectiveNeighbors(), AStarNeighbors::Axis);
+    seven.setNeighbors("full");
+    EXPECT_EQ(seven.getEffectiveNeighbors(), AStarNeighbors::Full);
+
+    // Small lattices keep extent x fraction: PathLab's planar scenes, 0.25% of the bounds' diagonal... of 100.
+    PlanarProblem p = makePathLabPlanarProblem(paperCases()[0]);
+    AStar planar(p.si);
+    EXPECT_EQ(planar.getLatticeResolution(), (std::vector<double>{0.25, 0.25}));
+    EXPECT_EQ(planar.getEffectiveNeighbors(), AStarNeighbors::Full);
+}
+
+TEST(AStar, FiveJointChainsPassTheRecheck)
+{
+    // Random 5-joint chains among discs (fixed seeds) with PathLab's arm set-up (DiscreteMotionValidator every
+    // 0.005 rad). Joints span [−π, π] and start and goal are 3–7 rad apart, harder than the 5250's paper scenes: the
+    // first N = 8 problems with heuristic_weight 2 (bounded-suboptimal; typically 10–800 ms each, bound 5 s), and
+    // two of them with the defaults. Every path passes the 10x re-check with the exact validity function.
+    struct Run
+    {
+        unsigned seed;
+        double weight;
+    };
+    std::vector<Run> runs;
+    for (unsigned seed = 0; seed < 8; ++seed)
+        runs.push_back({seed, 2.0});
+    runs.push_back({4, 1.0});
+    runs.push_back({7, 1.0});
+    for (const Run &run : runs)
+    {
+        SCOPED_TRACE("chain " + std::to_string(run.seed) + " weight " + std::to_string(run.weight));
+        PlanarProblem p = makeChainProblem(run.seed);
+        auto planner = std::make_shared<AStar>(p.si);
+        planner->setHeuristicWeight(run.weight);
+        planner->setProblemDefinition(p.pdef);
+        planner->setup();
+        const auto t0 = std::chrono::steady_clock::now();
+        const ob::PlannerStatus status = planner->solve(seconds(5.0));
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << "after " << elapsed << " s";
+        const og::PathGeometric &path = solutionPath(p.pdef);
+        EXPECT_EQ(recheckPath(p.si, statesOf(path), *p.si->getStateValidityChecker(), 10), "");
+        EXPECT_TRUE(path.check());
+        EXPECT_TRUE(p.si->equalStates(path.getState(path.getStateCount() - 1),
+                                      p.pdef->getGoal()->as<ob::GoalState>()->getState()));
+        std::cout << "chain " << run.seed << " weight " << run.weight << ": " << 1000.0 * elapsed << " ms, "
+                  << planner->getExpansionCount() << " expansions, length " << path.length() << " rad, "
+                  << path.getStateCount() << " states\n";
+    }
+}
+
 // ---------------------------------------------------------------------------------------------------------
 // OMPL planner behaviour
 // ---------------------------------------------------------------------------------------------------------
@@ -1113,13 +1313,6 @@ public:
         return true;
     }
 };
-
-double segmentPointDistance(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p)
-{
-    const Eigen::Vector2d ab = b - a;
-    const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    return (a + t * ab - p).norm();
-}
 
 TEST(WorkspaceAStar, PointRobotMatchesTheLattice)
 {

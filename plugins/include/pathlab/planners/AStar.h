@@ -207,9 +207,19 @@ enum class AStarOutcome
    solve/clear/solve and repeated solves return the same result. The termination condition is polled every few
    expansions and every 64 neighbours, so solve() returns within about a millisecond of it.
 
-   Every segment of the returned path has passed SpaceInformation::checkMotion(); no extra densification is
-   needed for PathGeometric::check(), which interpolates the same way. solve() never throws: errors come back as
-   ABORT (bad set-up) or CRASH (an exception during the search, e.g. from a validity checker), with a message.
+   Every segment of the returned path has passed SpaceInformation::checkMotion() and, with check_substeps n > 1
+   (default 10), isValid() at every 1/n of the space's longest valid segment along it: the independent re-check
+   PathLab (and anyone re-sampling the path finer than the motion validator) applies, which a discrete validator's
+   samples miss where a Theta* shortcut or a tightened bend grazes an obstacle corner. A shortcut that fails is
+   replaced by the lattice edges it stood for; should a lattice edge fail, the search runs again with every edge
+   checked so (rare: twice the time). No extra densification is needed for PathGeometric::check(), which
+   interpolates the same way. solve() never throws: errors come back as ABORT (bad set-up) or CRASH (an exception
+   during the search, e.g. from a validity checker), with a message.
+
+   Defaults for high-dimensional spaces (e.g. the 5 joints of the Lab-Volt 5250): the lattice step is bounded
+   from below so that the lattice has at most kDefaultLatticeNodes nodes (0.15 rad instead of the 0.005 rad
+   motion-checking step), edges are checked lazily, and the full neighbour set is used up to 5 dimensions
+   (axis above). heuristic_weight > 1 trades path length for speed (bounded-suboptimal).
    @par External documentation
    P. E. Hart, N. J. Nilsson and B. Raphael, A Formal Basis for the Heuristic Determination of Minimum Cost
    Paths, <em>IEEE Trans. Systems Science and Cybernetics</em> 4(2):100–107, 1968.

@@ -17,7 +17,9 @@ namespace pathlab::planners {
 /// Tunables of WorkspaceAStar; each is also an OMPL parameter (name in brackets).
 struct WorkspaceAStarSettings
 {
-    /// [resolution] Grid step in workspace units. 0: 1/100 of the largest side of the workspace box.
+    /// [resolution] Grid step in workspace units. 0: 1/30 of the distance from the start's tool point to the
+    /// nearest goal's (a path of a few dozen grid moves; 9–12 mm on the 5250's paper scenes), or 1/100 of the
+    /// workspace box's largest side when they coincide.
     double resolution{0.0};
     /// [workspace_min_x, workspace_min_y, workspace_min_z] and [workspace_max_x, ...]: the grid's box.
     /// When max <= min on an axis the planner uses (x, y for a planar workspace), the box is derived: the
@@ -30,6 +32,10 @@ struct WorkspaceAStarSettings
     bool approximateSolutions{false};
     /// [goal_samples] Goal states drawn from a sampleable region that is not GoalState/GoalStates.
     unsigned int goalSamples{16};
+    /// [check_substeps] Every transition of the returned path is checked, besides checkMotion(), at points this
+    /// many times denser than the space's longest valid segment (as AStarSettings::checkSubsteps); when one fails,
+    /// the search is run again with every transition checked so. 1 trusts checkMotion() alone.
+    unsigned int checkSubsteps{10};
 };
 
 /**
@@ -39,9 +45,21 @@ struct WorkspaceAStarSettings
    anchored at the start's tool point. A node's arm configuration is found by the host's inverse kinematics
    (ToolKinematics) with its parent's configuration as the seed, so consecutive configurations stay on one
    branch; the transition between them is checked with SpaceInformation::checkMotion(). Edge cost is the
-   tool point's travel, the heuristic the Euclidean distance to the goal's tool point. Goal states (GoalState,
-   GoalStates, or samples of a sampleable region) are joined from the grid nodes around their tool points by a
-   checked motion to the goal configuration itself, so the path ends exactly at the goal state.
+   tool point's travel, the heuristic the grid distance (octile in the plane, its 3D analogue in space) to the
+   corners of the goal's cell plus the join from there: exact without obstacles, and consistent. Goal states
+   (GoalState, GoalStates, or samples of a sampleable region) are joined from the grid nodes around their tool
+   points by a checked motion to the goal configuration itself, so the path ends exactly at the goal state.
+
+   The seed is drawn toward the nearest goal configuration by the fraction step / (tool distance to the goal):
+   negligible far away, the goal configuration itself in the goal's cell. A redundant arm's free parameter (the
+   5250's tool pitch) drifts along a chain of parent seeds; without this pull the grid nodes around the goal can
+   arrive with a pitch that collides there, and the search floods the workspace without ever joining the goal.
+
+   Configurations and transitions are evaluated lazily, when a node is expanded (one IK and one transition check
+   per expansion, not per neighbour); a node whose transition fails takes the best other closed neighbour that
+   works as its parent, and a node no configuration of which is valid (or that is out of reach) is dropped.
+   Every transition of the returned path also passes the check_substeps dense check (see AStar); when one fails
+   the search runs again with every transition checked so.
 
    Without kinematics (setToolKinematics()), setup() reports an error and solve() returns ABORT. Other
    outcomes are as for AStar: EXACT_SOLUTION, APPROXIMATE_SOLUTION (only when asked), TIMEOUT, and ABORT with
@@ -81,6 +99,9 @@ public:
     bool getApproximateSolutions() const;
     void setGoalSamples(unsigned int samples);
     unsigned int getGoalSamples() const;
+    /// 1..32; 1 turns the dense check off.
+    void setCheckSubsteps(unsigned int substeps);
+    unsigned int getCheckSubsteps() const;
 
     /// How the last solve() ended (MissingKinematics when no kinematics was set).
     AStarOutcome getLastOutcome() const;
