@@ -1450,8 +1450,8 @@ AStar::AStar(const ob::SpaceInformationPtr &si) : ob::Planner(si, "AStar"), impl
     const double top = std::isfinite(extent) && extent > 0.0 ? extent / 2.0 : 100.0;
     declareParam<double>("resolution", this, &AStar::setResolution, &AStar::getResolution,
                          "0.:" + formatDouble(top / 1000.0) + ":" + formatDouble(top));
-    // A free-form list has no numeric range; generic GUIs show `resolution` instead.
-    declareParam<std::string>("resolutions", this, &AStar::setResolutions, &AStar::getResolutions);
+    // A free-form list has no numeric range: the hint offers "auto" (use `resolution`), and a list is typed in.
+    declareParam<std::string>("resolutions", this, &AStar::setResolutions, &AStar::getResolutions, "auto");
     declareParam<std::string>("neighbors", this, &AStar::setNeighbors, &AStar::getNeighbors, "auto,full,axis");
     declareParam<double>("heuristic_weight", this, &AStar::setHeuristicWeight, &AStar::getHeuristicWeight,
                          "0.:0.1:10.");
@@ -1543,6 +1543,11 @@ double AStar::getResolution() const
 
 void AStar::setResolutions(const std::string &resolutions)
 {
+    if (resolutions == "auto")
+    {
+        settings_.resolutions.clear();
+        return;
+    }
     std::string text = resolutions;
     std::replace(text.begin(), text.end(), ',', ' ');
     std::istringstream in(text);
@@ -1573,6 +1578,8 @@ void AStar::setResolutions(const std::string &resolutions)
 
 std::string AStar::getResolutions() const
 {
+    if (settings_.resolutions.empty())
+        return "auto";
     std::ostringstream out;
     out << std::setprecision(17);
     for (std::size_t i = 0; i < settings_.resolutions.size(); ++i)

@@ -1202,7 +1202,8 @@ TEST(AStar, ParametersRoundTrip)
 {
     PlanarProblem p = makePlanarProblem(paperCases()[0]);
     AStar planner(p.si);
-    expectParamsRoundTrip(planner, {"resolutions"});
+    expectParamsRoundTrip(planner, {});
+    EXPECT_EQ(planner.getResolutions(), "auto");
     EXPECT_TRUE(planner.params().setParam("neighbors", "axis"));
     EXPECT_EQ(planner.getNeighbors(), "axis");
     EXPECT_TRUE(planner.params().setParam("resolutions", "0.5 2"));
@@ -1212,6 +1213,12 @@ TEST(AStar, ParametersRoundTrip)
     planner.setProblemDefinition(p.pdef);
     planner.setup();
     EXPECT_EQ(planner.getLatticeResolution(), (std::vector<double>{0.5, 2.0}));
+    EXPECT_TRUE(planner.params().setParam("check_substeps", "4"));
+    EXPECT_EQ(planner.getCheckSubsteps(), 4U);
+    planner.setCheckSubsteps(0);
+    EXPECT_EQ(planner.getCheckSubsteps(), 1U);
+    EXPECT_TRUE(planner.params().setParam("neighbors", "auto"));
+    EXPECT_EQ(planner.getNeighbors(), "auto");
     EXPECT_EQ(planner.getName(), "AStar");
     EXPECT_EQ(planner.getSpecs().recognizedGoal, ob::GOAL_ANY);
     EXPECT_TRUE(planner.getSpecs().approximateSolutions);

@@ -244,7 +244,8 @@ public:
 
     void setResolution(double resolution);
     double getResolution() const;
-    /// Space-separated per-dimension steps ("1 1 0.05"); empty to use `resolution`.
+    /// Space-separated per-dimension steps ("1 1 0.05"); "auto" (or empty) to use `resolution`, which
+    /// getResolutions() reports as "auto".
     void setResolutions(const std::string &resolutions);
     std::string getResolutions() const;
     /// "full", "axis" or "auto".
