@@ -1009,7 +1009,7 @@ struct AStar::Impl
     /// validator's samples. So a move is taken back by a margin of one dense spacing (check_substeps) and kept
     /// only when both legs pass the dense check, halving it up to kTightenBackoffs times otherwise; a dropped
     /// vertex needs the dense check of the chord. Every segment stays densely valid, so the path can be returned
-    /// whenever the termination condition fires (it is polled at every vertex).
+    /// whenever the termination condition fires (it is polled at every probe).
     void tighten(std::vector<ob::State *> &states, const ob::PlannerTerminationCondition &ptc) const
     {
         ob::State *target = si()->allocState();
@@ -1080,22 +1080,27 @@ struct AStar::Impl
                         return si()->isValid(probe) && si()->checkMotion(a, probe) && si()->checkMotion(probe, c) &&
                                (!denseToo || (dense.interiorValid(a, probe) && dense.interiorValid(probe, c)));
                     };
-                    for (unsigned k = 0; k < kTightenBisections; ++k)
+                    // The termination condition is polled at every probe (an arm's probe checks two long legs):
+                    // b changes only when a move has passed, so stopping anywhere leaves a valid path.
+                    for (unsigned k = 0; k < kTightenBisections && !stopped; ++k)
                     {
                         const double mid = 0.5 * (lo + hi);
                         (validAt(mid, false) ? lo : hi) = mid;
+                        stopped = ptc;
                     }
                     const double reach = si()->distance(b, target);
+                    if (stopped)
+                        break;
                     if (lo <= 0.0 || !(reach > 0.0))
                         continue;
                     // Along a straight move the path length is convex, so any fraction of a shortening move
                     // shortens too. Back off from checkMotion()'s boundary by the margin, and while the dense check
                     // fails there (the legs cut a corner between the validator's samples), by 3, 9, ... margins.
                     double back = margin;
-                    for (unsigned k = 0; k < kTightenBackoffs; ++k, back *= 3.0)
+                    for (unsigned k = 0; k < kTightenBackoffs && !stopped; ++k, back *= 3.0)
                     {
                         const double t = lo - back / reach;
-                        if (!(t > 0.0))
+                        if (!(t > 0.0) || (stopped = ptc))
                             break;
                         if (validAt(t, true))
                         {
@@ -1108,6 +1113,8 @@ struct AStar::Impl
                 // the dense check's boundary, and a sweep would find it there again.
                 if (si()->distance(original, b) > margin)
                     changed[i] = 1;
+                if (stopped)
+                    break;
             }
             const double after = length();
             if (before - after < kTightenStop * after)
