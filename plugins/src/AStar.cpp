@@ -1006,9 +1006,10 @@ struct AStar::Impl
     /// whose neighbours see each other are dropped. Length never increases.
     ///
     /// The bisection finds where checkMotion() stops passing: there the legs graze the corner, between the
-    /// validator's samples. So a move is taken back by a margin of one dense spacing (check_substeps) and kept
-    /// only when both legs pass the dense check, halving it up to kTightenBackoffs times otherwise; a dropped
-    /// vertex needs the dense check of the chord. Every segment stays densely valid, so the path can be returned
+    /// validator's samples. So a move is taken back by a margin of one dense spacing (check_substeps), and by 3,
+    /// 9, ... margins while its legs fail the dense check (at most kTightenBackoffs tries); a dropped vertex
+    /// needs the dense check of the chord. A vertex is swept again only when it or a neighbour moved by more
+    /// than the margin. Every segment stays densely valid, so the path can be returned
     /// whenever the termination condition fires (it is polled at every probe).
     void tighten(std::vector<ob::State *> &states, const ob::PlannerTerminationCondition &ptc) const
     {

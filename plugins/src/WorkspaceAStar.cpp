@@ -243,7 +243,7 @@ struct WorkspaceAStar::Impl
     }
 
     /// IK of grid node @p to's point seeded with @p parent's configuration into scratch, the seed drawn toward
-    /// the nearest goal configuration by step / (tool distance to it): barely far away, fully at the goal's cell.
+    /// the nearest goal configuration by step / (tool distance to it): barely far away, entirely within a step.
     /// A redundant arm's configuration (the 5250's pitch) drifts along a path seeded parent to parent; this brings
     /// it back to the goal's so that the final join is short, instead of arriving with a pitch that collides
     /// there. Out of reach (no configuration within the joint limits, whatever the seed) makes the node dead.

@@ -606,6 +606,9 @@ TEST(PaperCases, WorkspaceAStarPassesTenfoldRecheckWithTheDiscreteChecker)
             EXPECT_EQ(recheckPath(p.si, statesOf(path), exact, 10), "");
             EXPECT_TRUE(path.check());
             EXPECT_LT(goalGap(p, path), 1e-12);
+            // The default step: 1/30 of the start-goal distance.
+            const double defaultStep = (c.goal - c.start).norm() / 30.0;
+            EXPECT_DOUBLE_EQ(planner->getLastResolution(), resolution > 0.0 ? resolution : defaultStep);
         }
 }
 
@@ -694,9 +697,9 @@ TEST(AStar, DefaultLatticeIsBoundedInHighDimensions)
 TEST(AStar, FiveJointChainsPassTheRecheck)
 {
     // Random 5-joint chains among discs (fixed seeds) with PathLab's arm set-up (DiscreteMotionValidator every
-    // 0.005 rad). Joints span [−π, π] and start and goal are 3–7 rad apart, harder than the 5250's paper scenes: the
-    // first N = 8 problems with heuristic_weight 2 (bounded-suboptimal; typically 10–800 ms each, bound 5 s), and
-    // two of them with the defaults. Every path passes the 10x re-check with the exact validity function.
+    // 0.005 rad). Joints span [−π, π] and start and goal are 3–7 rad apart, harder than the 5250's paper scenes:
+    // the first N = 8 problems with heuristic_weight 2 (bounded-suboptimal; typically 10–800 ms each, bound 5 s),
+    // and two of them with the defaults. Every path passes the 10x re-check with the exact validity function.
     struct Run
     {
         unsigned seed;

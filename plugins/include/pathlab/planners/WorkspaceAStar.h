@@ -51,7 +51,7 @@ struct WorkspaceAStarSettings
    points by a checked motion to the goal configuration itself, so the path ends exactly at the goal state.
 
    The seed is drawn toward the nearest goal configuration by the fraction step / (tool distance to the goal):
-   negligible far away, the goal configuration itself in the goal's cell. A redundant arm's free parameter (the
+   negligible far away, the goal configuration itself within one step of it. A redundant arm's free parameter (the
    5250's tool pitch) drifts along a chain of parent seeds; without this pull the grid nodes around the goal can
    arrive with a pitch that collides there, and the search floods the workspace without ever joining the goal.
 
