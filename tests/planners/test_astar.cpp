@@ -631,6 +631,46 @@ TEST(PaperCases, WithoutDenseChecksTheRecheckFails)
     EXPECT_GE(failures, 2);
 }
 
+TEST(AStar, DenseCheckCatchesWhatTheValidatorMisses)
+{
+    // A post of radius 0.15 at (10.5, 10.5) on the diagonal from (0, 0) to (20, 20), OMPL's DiscreteMotionValidator
+    // every 2 units: it checks a unit lattice diagonal at its ends only and the start-goal line every 1.9, so the
+    // search's checks miss the post. The dense check (every 0.2 units) cannot: the post's chord on both is 0.3.
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 20.0);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    const Eigen::Vector2d post(10.5, 10.5);
+    si->setStateValidityChecker([post](const ob::State *s) { return (xy(s) - post).norm() > 0.15; });
+    si->setStateValidityCheckingResolution(2.0 / space->getMaximumExtent());
+    si->setup();
+    ASSERT_TRUE(si->checkMotion(point(space, {10.0, 10.0}).get(), point(space, {11.0, 11.0}).get()));
+    ASSERT_TRUE(si->checkMotion(point(space, {0.0, 0.0}).get(), point(space, {20.0, 20.0}).get()));
+    for (const bool anyAngle : {false, true})
+    {
+        SCOPED_TRACE(anyAngle ? "any-angle" : "lattice");
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        pdef->setStartAndGoalStates(point(space, {0.0, 0.0}), point(space, {20.0, 20.0}));
+        auto planner = latticePlanner(si, pdef, 1.0, anyAngle);
+        MessageCapture capture;
+        ASSERT_EQ(planner->solve(seconds(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
+        const og::PathGeometric &path = solutionPath(pdef);
+        EXPECT_EQ(recheckPath(si, statesOf(path), *si->getStateValidityChecker(), 10), "");
+        // The lattice-optimal path is the diagonal itself, whose edge through the post fails only the dense check:
+        // the search runs again with dense edge checks.
+        if (!anyAngle)
+        {
+            EXPECT_TRUE(capture.contains("searching again"));
+        }
+        EXPECT_GT(path.length(), 20.0 * std::sqrt(2.0));
+        EXPECT_LT(path.length(), 20.0 * std::sqrt(2.0) + (anyAngle ? 0.1 : 1.0));
+        // With check_substeps 1 the path goes through the post.
+        planner->setCheckSubsteps(1);
+        pdef->clearSolutionPaths();
+        ASSERT_EQ(planner->solve(seconds(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_NE(recheckPath(si, statesOf(solutionPath(pdef)), *si->getStateValidityChecker(), 10), "");
+    }
+}
+
 // ---------------------------------------------------------------------------------------------------------
 // High-dimensional joint spaces
 // ---------------------------------------------------------------------------------------------------------
