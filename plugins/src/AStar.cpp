@@ -44,8 +44,10 @@ constexpr double kIndexSlack = 1e-9;
 constexpr unsigned kTightenRounds = 32;
 constexpr unsigned kTightenBisections = 14;
 constexpr double kTightenStop = 1e-5;
-// A tightening move backs off checkMotion()'s boundary by 1, 3, 9, ... margins until the dense check passes,
-// at most this many times (the last: 81 margins, 8 of the validator's steps).
+// A tightening move backs off checkMotion()'s boundary by kTightenBackoff, then 3, 9, ... times that many margins
+// (dense check spacings) until the dense check passes there and one margin further, at most kTightenBackoffs times
+// (the last: 162 margins, 16 of the validator's steps).
+constexpr double kTightenBackoff = 2.0;
 constexpr unsigned kTightenBackoffs = 5;
 
 // clear() keeps the node buffers of searches up to this size, and this many spare states, for the next solve.
@@ -1006,9 +1008,9 @@ struct AStar::Impl
     /// whose neighbours see each other are dropped. Length never increases.
     ///
     /// The bisection finds where checkMotion() stops passing: there the legs graze the corner, between the
-    /// validator's samples. So a move is taken back by a margin of one dense spacing (check_substeps), and by 3,
-    /// 9, ... margins while its legs fail the dense check (at most kTightenBackoffs tries); a dropped vertex
-    /// needs the dense check of the chord. A vertex is swept again only when it or a neighbour moved by more
+    /// validator's samples. So a move is taken back by two margins (a margin: one dense spacing, check_substeps),
+    /// and by 6, 18, ... margins while its legs, or the legs of the vertex one margin further along the move, fail
+    /// the dense check (at most kTightenBackoffs tries); a dropped vertex needs the dense check of the chord. A vertex is swept again only when it or a neighbour moved by more
     /// than the margin. Every segment stays densely valid, so the path can be returned
     /// whenever the termination condition fires (it is polled at every probe).
     void tighten(std::vector<ob::State *> &states, const ob::PlannerTerminationCondition &ptc) const
@@ -1095,15 +1097,17 @@ struct AStar::Impl
                     if (lo <= 0.0 || !(reach > 0.0))
                         continue;
                     // Along a straight move the path length is convex, so any fraction of a shortening move
-                    // shortens too. Back off from checkMotion()'s boundary by the margin, and while the dense check
-                    // fails there (the legs cut a corner between the validator's samples), by 3, 9, ... margins.
-                    double back = margin;
+                    // shortens too. Back off from checkMotion()'s boundary by two margins, and while the dense check
+                    // fails (the legs cut a corner between the validator's samples), by 6, 18, ... margins. A move
+                    // is kept when the vertex one margin further along it passes the dense check too (a witness):
+                    // the obstacle is then more than a margin away along the move, not just between samples.
+                    double back = kTightenBackoff * margin;
                     for (unsigned k = 0; k < kTightenBackoffs && !stopped; ++k, back *= 3.0)
                     {
                         const double t = lo - back / reach;
                         if (!(t > 0.0) || (stopped = ptc))
                             break;
-                        if (validAt(t, true))
+                        if (validAt(t + margin / reach, true) && validAt(t, true))
                         {
                             si()->copyState(b, probe);
                             break;
