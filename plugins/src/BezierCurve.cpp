@@ -433,11 +433,21 @@ bool BezierChordStepper::next(double &lambda, Eigen::Ref<Eigen::VectorXd> point)
         done_ = true;
         return true;
     }
-    hodograph_.evaluate(lambda_, velocity_);
-    const double speed = velocity_.norm();
-    step_ = std::min(maxStep_, speed > 0.0 ? 0.9 * maxChord_ / speed : std::max(step_, 1e-6));
-    step_ = std::min(step_, to_ - lambda_);
+    // Aim just under the chord: every node costs the caller a check, so steps close to maxChord matter more
+    // than the curve evaluations a rejected step costs. The first step is predicted from the speed, the next
+    // ones from the last step's two-leg length (a secant, no derivative needed).
+    constexpr double kAim = 0.97;
+    if (!(lastLength_ > 0.0))
+    {
+        hodograph_.evaluate(lambda_, velocity_);
+        const double speed = velocity_.norm();
+        step_ = speed > 0.0 ? kAim * maxChord_ / speed : std::max(step_, 1e-6);
+    }
+    else
+        step_ *= std::min(2.0, std::max(0.5, kAim * maxChord_ / lastLength_));
+    step_ = std::min(std::min(maxStep_, step_), to_ - lambda_);
     double next = lambda_ + step_;
+    double length = 0.0;
     for (int attempt = 0; attempt < 60; ++attempt)
     {
         next = lambda_ + step_;
@@ -445,11 +455,12 @@ bool BezierChordStepper::next(double &lambda, Eigen::Ref<Eigen::VectorXd> point)
             next = to_;
         curve_.evaluate(0.5 * (lambda_ + next), pm_);
         curve_.evaluate(next, pn_);
-        const double length = (pm_ - p0_).norm() + (pn_ - pm_).norm();
+        length = (pm_ - p0_).norm() + (pn_ - pm_).norm();
         if (length <= maxChord_)
             break;
-        step_ *= std::max(0.25, 0.9 * maxChord_ / length);
+        step_ *= std::max(0.25, kAim * maxChord_ / length);
     }
+    lastLength_ = next >= to_ ? 0.0 : length;  // a step cut short by the end says nothing about the speed
     p0_ = pn_;
     lambda_ = next;
     if (lambda_ >= to_)

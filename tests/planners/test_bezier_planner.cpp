@@ -211,6 +211,17 @@ ob::PlannerStatus solveFor(ob::Planner &planner, double seconds)
     return planner.solve(ob::timedPlannerTerminationCondition(seconds));
 }
 
+/// A failure that logs and benchmark statistics can name: ABORT where OMPL's asString() names it, else TIMEOUT
+/// (OMPL 1.5 prints ABORT as "Unknown status"). The reason itself is in lastFailure().
+::testing::AssertionResult isNamedFailure(const ob::PlannerStatus &status)
+{
+    if (status != ob::PlannerStatus::ABORT && status != ob::PlannerStatus::TIMEOUT)
+        return ::testing::AssertionFailure() << "status " << status.asString();
+    if (status.asString() == ob::PlannerStatus(ob::PlannerStatus::UNKNOWN).asString())
+        return ::testing::AssertionFailure() << "the status prints as \"" << status.asString() << "\"";
+    return ::testing::AssertionSuccess();
+}
+
 // ---- A planar two-link arm (unit links) with analytic inverse kinematics, for workspace curves ---------
 
 class TwoLinkArm : public ToolKinematics
@@ -476,7 +487,7 @@ TEST(BezierPaperMode, CurveCrossingAnObstacleIsReportedWithItsInterval)
     Bezier planner(p.si);
     planner.setProblemDefinition(p.pdef);
     planner.setControlPoints({Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.9, 0.9)});
-    EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::ABORT);
+    EXPECT_TRUE(isNamedFailure(solveFor(planner, 1.0)));
     EXPECT_FALSE(p.pdef->hasSolution());
     const auto &failure = planner.lastFailure();
     ASSERT_EQ(failure.kind, BezierFailureKind::Collision);
@@ -484,7 +495,10 @@ TEST(BezierPaperMode, CurveCrossingAnObstacleIsReportedWithItsInterval)
     EXPECT_NEAR(failure.issues[0].lambdaBegin, 0.375, 1e-6);
     EXPECT_NEAR(failure.issues[0].lambdaEnd, 0.625, 1e-6);
     EXPECT_EQ(failure.issues[0].obstacle, "box 'center'");
-    EXPECT_NE(failure.message.find("box 'center'"), std::string::npos);
+    // The interval, then the describer's own words in brackets (nothing added to them).
+    EXPECT_NE(failure.message.find("collision for lambda in ["), std::string::npos) << failure.message;
+    EXPECT_NE(failure.message.find(" (box 'center')"), std::string::npos) << failure.message;
+    EXPECT_EQ(failure.message.find("hits"), std::string::npos) << failure.message;
     // The failing curve stays visible in the planner data, its colliding nodes tagged.
     ob::PlannerData data(p.si);
     planner.getPlannerData(data);
@@ -549,7 +563,7 @@ TEST(BezierPaperMode, PaperTablesInMillimetres)
             Bezier planner(p.si);
             planner.setProblemDefinition(p.pdef);
             planner.setControlPoints(tables[c]);
-            EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::ABORT);
+            EXPECT_TRUE(isNamedFailure(solveFor(planner, 1.0)));
             ASSERT_EQ(planner.lastFailure().issues.size(), 1u) << "case " << c + 1;
             const auto &issue = planner.lastFailure().issues[0];
             EXPECT_EQ(issue.kind, BezierFailureKind::Collision);
@@ -571,7 +585,7 @@ TEST(BezierPaperMode, StartMismatchAndBadInputAreReported)
     EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::INVALID_START);
     EXPECT_EQ(planner.lastFailure().kind, BezierFailureKind::StartMismatch);
     planner.setControlPoints({Eigen::Vector3d(0.1, 0.1, 0.0), Eigen::Vector3d(0.9, 0.9, 0.0)});
-    EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::ABORT);
+    EXPECT_TRUE(isNamedFailure(solveFor(planner, 1.0)));
     EXPECT_EQ(planner.lastFailure().kind, BezierFailureKind::InvalidInput);
     planner.setControlPoints({Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.5, 0.9)});
     EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::INVALID_GOAL);
@@ -609,7 +623,7 @@ TEST(BezierWorkspace, PaperCurvesThroughTheArmKinematics)
 
     // Through the post: P1 (2.0, 0) puts P(0.5) = (1.6, 0) at the post's centre.
     planner.setControlPoints({s, Eigen::Vector2d(2.0, 0.0), g});
-    EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::ABORT);
+    EXPECT_TRUE(isNamedFailure(solveFor(planner, 1.0)));
     ASSERT_FALSE(planner.lastFailure().issues.empty());
     const auto &hit = planner.lastFailure().issues.front();
     EXPECT_EQ(hit.kind, BezierFailureKind::Collision);
@@ -627,7 +641,7 @@ TEST(BezierWorkspace, UnreachableToolPointsAreReported)
     planner.setProblemDefinition(p.pdef);
     planner.setToolKinematics(p.arm);
     planner.setControlPoints({s, Eigen::Vector2d(3.0, 0.0), g});
-    EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::ABORT);
+    EXPECT_TRUE(isNamedFailure(solveFor(planner, 1.0)));
     ASSERT_EQ(planner.lastFailure().issues.size(), 1u) << planner.lastFailure().message;
     const auto &issue = planner.lastFailure().issues[0];
     EXPECT_EQ(issue.kind, BezierFailureKind::Unreachable);
