@@ -4,9 +4,10 @@
 // that resolution (recheckPath).
 //
 //   bench_astar_arm [--runs N] [--time S] [--planners AStar,WorkspaceAStar,RRTConnect]
-//                   [--param PLANNER.NAME=VALUE]... [--verbose] [scene.yaml ...]
+//                   [--param PLANNER.NAME=VALUE]... [--recheck N] [--verbose] [scene.yaml ...]
 //
-// Without scenes it runs scenes/paper/*.yaml. Per scene and planner it prints the median thread CPU time and
+// Without scenes it runs scenes/paper/*.yaml. --recheck N re-checks at N times the resolution (default 10, as
+// PathLab does; other values test robustness beyond the samples PathLab's re-check takes). Per scene and planner it prints the median thread CPU time and
 // wall time of solve() (over all runs; a run that times out counts with its full time), the share of runs that
 // solved exactly, the share of solved runs whose path passed the re-check, and the median joint path length
 // (rad; point robots: scene units) and validity checks. The machine is shared, so CPU time is the figure to
@@ -73,7 +74,7 @@ struct Run
 };
 
 Run runOnce(const core::PlanningProblem &problem, const std::string &plannerName,
-            const std::vector<std::pair<std::string, std::string>> &params, double timeLimit)
+            const std::vector<std::pair<std::string, std::string>> &params, double timeLimit, int recheck)
 {
     og::SimpleSetupPtr setup = problem.makeSetup();
     ob::PlannerPtr planner = core::PlannerRegistry::global().allocate(plannerName, problem.spaceInformation());
@@ -108,7 +109,7 @@ Run runOnce(const core::PlanningProblem &problem, const std::string &plannerName
         const double *v = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
         joints.emplace_back(v, v + dof);
     }
-    r.message = core::recheckPath(problem, joints, 10);
+    r.message = core::recheckPath(problem, joints, recheck);
     r.recheck = r.message.empty();
     return r;
 }
@@ -132,6 +133,7 @@ std::vector<std::string> split(const std::string &text, char sep)
 int main(int argc, char **argv)
 {
     int runs = 5;
+    int recheck = 10;
     double timeLimit = 5.0;
     bool verbose = false;
     std::vector<std::string> planners{"AStar", "WorkspaceAStar", "RRTConnect"};
@@ -150,6 +152,8 @@ int main(int argc, char **argv)
         };
         if (a == "--runs")
             runs = std::max(1, std::atoi(next().c_str()));
+        else if (a == "--recheck")
+            recheck = std::max(1, std::atoi(next().c_str()));
         else if (a == "--time")
             timeLimit = std::atof(next().c_str());
         else if (a == "--planners")
@@ -197,7 +201,7 @@ int main(int argc, char **argv)
             std::string firstFailure;
             for (int r = 0; r < runs; ++r)
             {
-                const Run run = runOnce(problem, planner, params[planner], timeLimit);
+                const Run run = runOnce(problem, planner, params[planner], timeLimit, recheck);
                 cpu.push_back(run.cpu);
                 wall.push_back(run.wall);
                 checks.push_back(run.checks);
