@@ -46,6 +46,8 @@ std::string specToCfg(const core::ComparisonSpec &spec)
         out << p.label << " = " << p.planner;
         for (const auto &[k, v] : p.params)
             out << " " << k << "=" << v;
+        if (p.timeLimit)
+            out << " time_limit=" << *p.timeLimit;
         out << "\n";
     }
     return out.str();

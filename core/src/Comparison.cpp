@@ -106,7 +106,7 @@ std::vector<PlannerConfig> defaultComparisonPlanners()
     std::vector<PlannerConfig> out;
     for (const char *name : {"AStar", "WorkspaceAStar", "Bezier", kBezierPaperName, "RRTConnect", "RRTstar",
                              "PRMstar", "BITstar"})
-        out.push_back({name, name, {}});
+        out.push_back({name, name, {}, std::nullopt});
     return out;
 }
 
@@ -203,6 +203,8 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
                     c.planner = word;
                 else if (peq == std::string::npos || peq == 0)
                     fail("planner." + key, "expected NAME=VALUE parameters, got '" + word + "'");
+                else if (word.substr(0, peq) == "time_limit")
+                    c.timeLimit = toNumber("planner." + key + ".time_limit", word.substr(peq + 1));
                 else
                     c.params.emplace_back(word.substr(0, peq), word.substr(peq + 1));
                 first = false;
@@ -361,7 +363,8 @@ RunRecord runCell(const PlanningProblem &problem, const ComparisonSpec &spec, co
         properties["waypoints INTEGER"] = std::to_string(m.waypoints);
     });
 
-    ot::Benchmark::Request request(spec.timeLimit, spec.memoryLimitMb, 1, 0.05, false, false, spec.simplify);
+    ot::Benchmark::Request request(config.timeLimit.value_or(spec.timeLimit), spec.memoryLimitMb, 1, 0.05, false,
+                                   false, spec.simplify);
     benchmark.benchmark(request);
     const auto &experiment = benchmark.getRecordedExperimentData();
     if (!experiment.planners.empty() && !experiment.planners[0].runs.empty())

@@ -23,6 +23,10 @@ struct PlannerConfig
     std::string label;    ///< name in reports; unique within a comparison ("RRTConnect", "RRTConnect_r0.2")
     std::string planner;  ///< registry name of the planner to allocate
     std::vector<std::pair<std::string, std::string>> params;
+    /// This configuration's time limit per run (s), instead of the comparison's; `time_limit=` in a
+    /// comparison file's [planner] line. Lets exact planners that stop when done get more time than
+    /// optimizing planners, which always use all of it.
+    std::optional<double> timeLimit;
 };
 
 /// What to compare.
@@ -53,7 +57,7 @@ std::vector<PlannerConfig> parsePlannerList(const std::string &list);
 /// [planner]
 /// RRTConnect =
 /// RRTConnect_short = RRTConnect range=0.2
-/// AStar = AStar resolution=0.05 any_angle=0
+/// AStar = AStar resolution=0.05 any_angle=0 time_limit=1
 /// ```
 /// Scene paths are relative to the file. @throws Error naming the file, line and key.
 ComparisonSpec readComparisonFile(const std::filesystem::path &file);
