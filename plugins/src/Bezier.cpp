@@ -100,18 +100,60 @@ private:
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
-/// States allocated from one SpaceInformation and freed with the list (allocState/freeState, no new/delete).
-/// clear() keeps the allocated states for the next push()es, so a list that is filled again and again (a
-/// curve traced node by node, candidate after candidate) allocates only while it grows.
+}  // namespace
+
+/// Spare states of one planner, kept from solve to solve so that tracing curves node by node does not
+/// allocate (allocState() is two heap allocations per state). Freed by clear() and the destructor.
+struct Bezier::StateCache
+{
+    explicit StateCache(const ob::SpaceInformation *si) : si(si)
+    {
+    }
+    StateCache(const StateCache &) = delete;
+    StateCache &operator=(const StateCache &) = delete;
+    ~StateCache()
+    {
+        for (ob::State *s : spare)
+            si->freeState(s);
+    }
+    ob::State *get()
+    {
+        if (spare.empty())
+            return si->allocState();
+        ob::State *s = spare.back();
+        spare.pop_back();
+        return s;
+    }
+    void put(ob::State *s)
+    {
+        if (spare.size() < kMaxSpare)
+            spare.push_back(s);
+        else
+            si->freeState(s);
+    }
+    static constexpr std::size_t kMaxSpare = 1 << 16;
+    const ob::SpaceInformation *si;
+    std::vector<ob::State *> spare;
+};
+
+namespace {
+
+using StateCache = Bezier::StateCache;
+
+/// States allocated from one SpaceInformation and freed with the list (allocState/freeState, no new/delete),
+/// or taken from and given back to a StateCache. clear() keeps the states for the next push()es, so a list
+/// that is filled again and again (a curve traced node by node, candidate after candidate) allocates only
+/// while it grows.
 class StateList
 {
 public:
-    explicit StateList(const ob::SpaceInformation *si) : si_(si)
+    explicit StateList(const ob::SpaceInformation *si, StateCache *cache = nullptr) : si_(si), cache_(cache)
     {
     }
     StateList(const StateList &) = delete;
     StateList &operator=(const StateList &) = delete;
-    StateList(StateList &&other) noexcept : si_(other.si_), states_(std::move(other.states_)), size_(other.size_)
+    StateList(StateList &&other) noexcept
+      : si_(other.si_), cache_(other.cache_), states_(std::move(other.states_)), size_(other.size_)
     {
         other.states_.clear();
         other.size_ = 0;
@@ -122,6 +164,7 @@ public:
         {
             freeAll();
             si_ = other.si_;
+            cache_ = other.cache_;
             states_ = std::move(other.states_);
             size_ = other.size_;
             other.states_.clear();
@@ -140,7 +183,7 @@ public:
         {
             if (states_.size() == states_.capacity())  // grow first, so push_back cannot throw and leak the state
                 states_.reserve(std::max<std::size_t>(16, 2 * states_.capacity()));
-            states_.push_back(si_->allocState());
+            states_.push_back(cache_ ? cache_->get() : si_->allocState());
         }
         return states_[size_++];
     }
@@ -200,12 +243,16 @@ private:
     void freeAll()
     {
         for (ob::State *s : states_)
-            si_->freeState(s);
+            if (cache_)
+                cache_->put(s);
+            else
+                si_->freeState(s);
         states_.clear();
         size_ = 0;
     }
 
     const ob::SpaceInformation *si_;
+    StateCache *cache_ = nullptr;
     std::vector<ob::State *> states_;  // [0, size_) in use, the rest allocated spares
     std::size_t size_ = 0;
 };
@@ -289,7 +336,7 @@ enum class TraceMode
 /// A curve walked node by node: the states after the start state, and what was found.
 struct Trace
 {
-    explicit Trace(const ob::SpaceInformation *si) : states(si)
+    explicit Trace(const ob::SpaceInformation *si, StateCache *cache = nullptr) : states(si, cache)
     {
     }
     StateList states;
@@ -404,7 +451,7 @@ class Engine
 public:
     Engine(const ob::Planner &planner, const ob::SpaceInformationPtr &si, const BezierSettings &settings,
            const ToolKinematics *kinematics, ob::StateSampler &sampler,
-           const ob::PlannerTerminationCondition &ptc, BezierStats &stats)
+           const ob::PlannerTerminationCondition &ptc, BezierStats &stats, StateCache *cache)
       : planner_(planner)
       , si_(si.get())
       , settings_(settings)
@@ -412,6 +459,7 @@ public:
       , sampler_(sampler)
       , ptc_(ptc)
       , stats_(stats)
+      , cache_(cache)
     {
         const ob::StateSpacePtr &ss = si_->getStateSpace();
         segment_ = ss->getLongestValidSegmentLength();
@@ -511,31 +559,34 @@ public:
     /// Straight motions a → b, each between known-valid states, at the space's resolution: the states
     /// DiscreteMotionValidator checks, in its bisection order, level by level across all the motions at once,
     /// so that a blocked one is usually found after a few checks. The invalid state found becomes a witness.
-    /// With @p stride > 1 a probe: only every stride-th of those states. Used for shortcuts and detours: what is
-    /// returned is checked again node by node as part of the curve.
-    bool linesValid(std::initializer_list<std::pair<const ob::State *, const ob::State *>> motions,
-                    unsigned int stride = 1) const
+    /// With @p stride > 1 a probe: only every stride-th of those states. Used for shortcuts, detours and the
+    /// search's chains: what is returned is checked again node by node as part of the curve. @p failed receives
+    /// the index of a blocked motion.
+    using StatePair = std::pair<const ob::State *, const ob::State *>;
+    bool linesValid(const StatePair *motions, std::size_t count, unsigned int stride = 1,
+                    std::size_t *failed = nullptr) const
     {
         bisection_.clear();
-        unsigned int index = 0;
-        for (const auto &[a, b] : motions)
+        for (std::size_t index = 0; index < count; ++index)
         {
+            const auto &[a, b] = motions[index];
             const unsigned int nd = si_->getStateSpace()->validSegmentCount(a, b);
             const unsigned int last = (nd - 1) / stride;  // probed states stride·1 … stride·last
             if (last >= 1)
-                bisection_.push_back({index, 1u, last, nd});
-            ++index;
+                bisection_.push_back({static_cast<unsigned int>(index), 1u, last, nd});
         }
         for (std::size_t head = 0; head < bisection_.size(); ++head)
         {
             const Interval x = bisection_[head];
-            const auto &[a, b] = *(motions.begin() + x.motion);
+            const auto &[a, b] = motions[x.motion];
             const unsigned int mid = (x.lo + x.hi) / 2;
             si_->getStateSpace()->interpolate(a, b, static_cast<double>(mid * stride) / static_cast<double>(x.count),
                                               probe_);
             if (!valid(probe_))
             {
                 addWitness(probe_);
+                if (failed)
+                    *failed = x.motion;
                 return false;
             }
             if (x.lo < mid)
@@ -547,9 +598,14 @@ public:
         }
         return true;
     }
+    bool linesValid(std::initializer_list<StatePair> motions, unsigned int stride = 1) const
+    {
+        return linesValid(motions.begin(), motions.size(), stride);
+    }
     bool lineValid(const ob::State *a, const ob::State *b, unsigned int stride = 1) const
     {
-        return linesValid({{a, b}}, stride);
+        const StatePair motion{a, b};
+        return linesValid(&motion, 1, stride);
     }
 
     // ---- Witnesses: invalid states found by this solve, around which segments get fine checks ------------
@@ -929,8 +985,8 @@ public:
         auto withinBudget = [&] { return stats_.checks - budgetStart < budget; };
         const double lineLength = std::max(1e-12, (g - s).norm());
         double bestScore = score(traceOut);
-        Trace candidateTrace(si_);
-        Trace chosenTrace(si_);
+        Trace candidateTrace(si_, cache_);
+        Trace chosenTrace(si_, cache_);
         unsigned int stalls = 0;
         StateList scratch(si_);
         ob::State *sample = scratch.push();
@@ -974,7 +1030,7 @@ public:
                          (space_.pointOf(sample) - p) * (1.25 + 0.25 * stalls));
                     // A curve much longer than the straight one costs more to check than a detour; rings only
                     // grow from here.
-                    if (candidate.arcLength() > kMaxStretch * lineLength)
+                    if (polylineLength(candidate, 8) > kMaxStretch * lineLength)
                     {
                         ring = 10;
                         break;
@@ -1217,11 +1273,30 @@ public:
                             edges.push_back(m);
                             points.push_back(m->parent->state);
                         }
-                        Motion *broken = nullptr;
-                        if (shortcutChain(points, edges, waypoints, broken, 1))
-                            return true;
-                        if (broken)
-                            cut(broken);
+                        // Lazy: the chain's unchecked motions first, all bisected together (a blocked one is
+                        // usually found in a few checks), then the shortcuts.
+                        std::vector<StatePair> unchecked;
+                        std::vector<Motion *> owners;
+                        for (std::size_t k = 0; k < edges.size(); ++k)
+                            if (!edges[k]->checked)
+                            {
+                                unchecked.emplace_back(points[k], points[k + 1]);
+                                owners.push_back(edges[k]);
+                            }
+                        std::size_t failed = kNone;
+                        if (!linesValid(unchecked.data(), unchecked.size(), 1, &failed))
+                        {
+                            if (failed != kNone)
+                                cut(owners[failed]);
+                        }
+                        else
+                        {
+                            for (Motion *m : owners)
+                                m->checked = true;
+                            Motion *broken = nullptr;
+                            if (shortcutChain(points, edges, waypoints, broken, 1))
+                                return true;
+                        }
                     }
                 }
             }
@@ -1300,7 +1375,7 @@ public:
     }
 
     /// Fits a clamped B-spline of degree segment_degree around the waypoint polyline (see CornerPolygon) and
-    /// repairs it until every piece traces collision-free: a colliding piece at a corner halves that corner's
+    /// repairs it until every piece traces collision-free: a colliding piece at a corner quarters that corner's
     /// rounding; a colliding straight piece (or a corner that fails even when tight) gets a new waypoint: a free
     /// state near the failure that both edge halves reach (joint curves), or the joint-space midpoint of the
     /// edge (workspace curves). Pieces are traced step by step; once all pass, the steps near witnesses get
@@ -1355,7 +1430,7 @@ public:
         } recycle{cache, spare};
         auto newTrace = [&] {
             if (spare.empty())
-                return std::make_unique<Trace>(si_);
+                return std::make_unique<Trace>(si_, cache_);
             std::unique_ptr<Trace> t = std::move(spare.back());
             spare.pop_back();
             return t;
@@ -1487,7 +1562,7 @@ public:
             }
             for (std::size_t j : tighten)
             {
-                alpha[j] *= 0.5;
+                alpha[j] *= 0.25;
                 if (alpha[j] >= alphaMin)
                     continue;
                 // Even a tight corner fails: the polyline itself is the problem near this corner.
@@ -1565,7 +1640,7 @@ private:
     static constexpr unsigned int kProbeStride = 4;  // probes check every 4th state until obstacles are seen
     static constexpr double kDetourBudget = 3.0;     // detour(): at most 3 straight curves' worth of checks
     static constexpr double kFitBudget = 8.0;        // fit() of probed waypoints: 8 polylines' worth
-    static constexpr double kThinRun = 8.0;          // obstacles crossed in fewer steps count as thin
+    static constexpr double kThinRun = 12.0;          // obstacles crossed in fewer steps count as thin
     static constexpr double kMaxStretch = 2.5;       // shaped curves at most 2.5 times the straight one
     static constexpr int kDetourPulls = 1;           // bisection steps pulling a detour waypoint in
     static constexpr std::size_t kMaxWitnesses = 512;  // beyond: fine checks everywhere
@@ -1584,12 +1659,22 @@ private:
         lineRun_ = si_->distance(before, after);
         // Probes step a quarter of the obstacle's thickness along the straight curve (2 to 16 states): thick
         // obstacles are found as surely with fewer checks.
-        // Sub-step cuts happen at obstacles that are thin, or have sharp features, on the scale of the space's
-        // resolution; a straight curve crossing an obstacle thicker than kThinRun steps tells that this problem's
-        // obstacles are thick, and fine checks keep closer to witnesses.
-        thinScale_ = std::min(1.0, kThinRun * segment_ / std::max(lineRun_, 1e-12));
+        observeRun(lineRun_);
         probeStride_ = static_cast<unsigned int>(std::clamp(std::lround(0.25 * lineRun_ / segment_), 2L, 16L));
         hasLineFailure_ = true;
+    }
+
+    /// The straight curve crossed an obstacle in a run of @p length (joint space). Sub-step cuts happen at
+    /// obstacles that are thin, or have sharp features, on the scale of the space's resolution; a crossing longer
+    /// than kThinRun steps tells that this problem's obstacles are thick, and fine checks keep closer to
+    /// witnesses (radius scaled by (kThinRun steps / run)², at most 1). Measured: the paper's arm scenes cross
+    /// in 23 to 100 steps, its planar scenes (walls 2 units thick) in 3 to 7.
+    void observeRun(double length) const
+    {
+        if (length <= thickest_)
+            return;
+        thickest_ = length;
+        thinScale_ = std::pow(std::min(1.0, kThinRun * segment_ / thickest_), 2.0);
     }
 
     static double distanceToSegment(const Vec &q, const Vec &a, const Vec &b)
@@ -1729,8 +1814,10 @@ private:
         {
             // A colliding run stands for an obstacle about as large as the run: its middle node, half its length.
             if (run_.kind == BezierFailureKind::Collision)
-                engine_.addWitness(out_.states[(runFirst_ + runLast_) / 2],
-                                   0.5 * engine_.si_->distance(out_.states[runFirst_], out_.states[runLast_]));
+            {
+                const double length = engine_.si_->distance(out_.states[runFirst_], out_.states[runLast_]);
+                engine_.addWitness(out_.states[(runFirst_ + runLast_) / 2], 0.5 * length);
+            }
             out_.issues.push_back(run_);
             out_.issueNodes.emplace_back(runFirst_, runLast_);
             open_ = false;
@@ -1750,6 +1837,24 @@ private:
         std::size_t runFirst_ = 0;
         std::size_t runLast_ = 0;
     };
+
+    /// Length of the polyline through @p count + 1 points of @p curve uniform in λ (a lower bound of the arc
+    /// length, for cheap comparisons).
+    double polylineLength(const BezierCurve &curve, int count) const
+    {
+        Vec &a = point_;
+        Vec b(curve.dimension());
+        a.resize(curve.dimension());
+        curve.evaluate(0.0, a);
+        double length = 0.0;
+        for (int k = 1; k <= count; ++k)
+        {
+            curve.evaluate(static_cast<double>(k) / count, b);
+            length += (b - a).norm();
+            a.swap(b);
+        }
+        return length;
+    }
 
     /// Shaping progress: the later the first failure starts and the shorter it is, the better.
     static double score(const Trace &t)
@@ -1798,6 +1903,7 @@ private:
     const ob::PlannerTerminationCondition &ptc_;
     BezierStats &stats_;
     const CollisionDescriber *describer_ = nullptr;
+    StateCache *cache_ = nullptr;
     // Scratch (an Engine serves one thread): a probe state, a point, the bisection queue of lineValid().
     StateList scratch_{si_};
     ob::State *probe_ = nullptr;
@@ -1823,7 +1929,8 @@ private:
     double segment_ = 0.0;
     double fineSpacing_ = 0.0;
     double fineRadius_ = 0.0;
-    double thinScale_ = 1.0;
+    mutable double thinScale_ = 1.0;
+    mutable double thickest_ = 0.0;  // longest colliding run seen
     double jointStep_ = 0.0;
     double workspaceStep_ = 1.0;
     double range_ = 0.0;
@@ -1988,6 +2095,7 @@ void Bezier::clear()
     Planner::clear();
     sampler_.reset();
     resetResults();
+    stateCache_.reset();
 }
 
 void Bezier::fail(BezierFailure failure)
@@ -2036,8 +2144,10 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
         }
         const ob::Goal *goal = pdef_->getGoal().get();
         const auto *sampleable = dynamic_cast<const ob::GoalSampleableRegion *>(goal);
-        Engine engine(*this, si_, settings_, useWorkspace() ? kinematics_.get() : nullptr, *sampler_, ptc,
-                      stats_);
+        if (!stateCache_)
+            stateCache_ = std::make_unique<StateCache>(si_.get());
+        Engine engine(*this, si_, settings_, useWorkspace() ? kinematics_.get() : nullptr, *sampler_, ptc, stats_,
+                      stateCache_.get());
         lastCurveInWorkspace_ = useWorkspace();
         const ob::State *start = starts.front();
 
@@ -2104,7 +2214,7 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
                 return ob::PlannerStatus::INVALID_START;
             }
             const std::vector<double> base = engine.paperNodes(curve);
-            Trace t(si_.get());
+            Trace t(si_.get(), stateCache_.get());
             engine.trace(curve, &base, start, TraceMode::Full, true, t);
             // A failing curve stays in the planner data, failing nodes tagged, so a GUI can show where it fails.
             auto keepFailingCurve = [&] {
@@ -2193,7 +2303,7 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             engine.setCurveSpace(workspaceShaping ? kinematics_.get() : nullptr);
             lastCurveInWorkspace_ = workspaceShaping;
             BezierCurve curve;
-            Trace t(si_.get());
+            Trace t(si_.get(), stateCache_.get());
             bool shaped = false;
             {
                 ScopedTimer timer(stats_.shapingSeconds);
@@ -2319,7 +2429,10 @@ ob::PlannerStatus Bezier::smoothPath(const og::PathGeometric &input, og::PathGeo
             }
         // Joint-space curves whenever the space allows (as the planning mode's piecewise curves).
         const bool workspaceFit = useWorkspace() && si_->getStateSpace()->getType() != ob::STATE_SPACE_REAL_VECTOR;
-        Engine engine(*this, si_, settings_, workspaceFit ? kinematics_.get() : nullptr, *sampler_, ptc, stats_);
+        if (!stateCache_)
+            stateCache_ = std::make_unique<StateCache>(si_.get());
+        Engine engine(*this, si_, settings_, workspaceFit ? kinematics_.get() : nullptr, *sampler_, ptc, stats_,
+                      stateCache_.get());
         lastCurveInWorkspace_ = workspaceFit;
         if (settings_.shortcut)
         {

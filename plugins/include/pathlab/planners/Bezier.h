@@ -3,6 +3,7 @@
 /// The paper's Bézier method as an OMPL planner, and a smooth collision-free planner built on Bézier curves.
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -124,7 +125,7 @@ struct BezierSettings
     /// [lazy_search] The waypoint search checks only new states while growing its trees, and checks motions
     /// of a start–goal chain only where it keeps them after shortcutting (off: every extension is checked,
     /// as RRT-Connect does).
-    bool lazySearch = true;
+    bool lazySearch = false;
 };
 
 /// How the last path was produced.
@@ -365,6 +366,10 @@ private:
     void fail(BezierFailure failure);
     void resetResults();
 
+public:
+    struct StateCache;  // spare states reused from solve to solve (defined in Bezier.cpp)
+
+private:
     BezierSettings settings_;
     std::vector<Eigen::VectorXd> controlPoints_;
     ToolKinematicsPtr kinematics_;
@@ -378,6 +383,7 @@ private:
     ompl::geometric::PathGeometric dataPolygon_;
     ompl::geometric::PathGeometric dataNodes_;
     std::vector<char> dataNodeValid_;
+    std::unique_ptr<StateCache> stateCache_;
 };
 
 }  // namespace pathlab::planners
