@@ -593,7 +593,7 @@ public:
                 bisection_.push_back({x.motion, x.lo, mid - 1, x.count});
             if (x.hi > mid)
                 bisection_.push_back({x.motion, mid + 1, x.hi, x.count});
-            if ((head & 63) == 63 && ptc_)
+            if ((head & 15) == 15 && ptc_)
                 return false;
         }
         return true;
@@ -674,11 +674,6 @@ public:
         for (std::size_t i = 0; i < t.states.size(); ++i)
         {
             const ob::State *s = t.states[i];
-            if (!t.fine[i] && (i & 31) == 31 && ptc_)
-            {
-                t.timedOut = true;
-                return i;
-            }
             if (!t.fine[i])
             {
                 bool need = everywhere;
@@ -691,6 +686,12 @@ public:
                 }
                 if (need)
                 {
+                    if (ptc_)  // a step's fine checks cost check_substeps − 1 checks: ask every time
+                    {
+                        t.timedOut = true;
+                        t.complete = false;
+                        return i;
+                    }
                     if (!fineInterior(prev, s))
                     {
                         t.failAt(i);
@@ -753,7 +754,7 @@ public:
         };
         std::size_t counter = 0;
         auto timedOut = [&] {
-            if ((++counter & 31) != 0 || !ptc_)
+            if ((++counter & 7) != 0 || !ptc_)
                 return false;
             out.timedOut = true;
             checker.finish(false);
@@ -835,7 +836,7 @@ public:
         const ob::State *prev = start;
         for (std::size_t i = 0; i < t.states.size(); ++i)
         {
-            if ((i & 31) == 31 && ptc_)
+            if ((i & 7) == 7 && ptc_)
             {
                 t.timedOut = true;
                 t.complete = false;
