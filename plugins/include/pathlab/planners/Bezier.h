@@ -3,7 +3,6 @@
 /// The paper's Bézier method as an OMPL planner, and a smooth collision-free planner built on Bézier curves.
 
 #include <cstddef>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -86,45 +85,28 @@ struct BezierSettings
     /// [max_degree] Highest degree the single curve may be elevated to while it is shaped around obstacles.
     unsigned int maxDegree = 8;
     /// [max_iterations] Shaping rounds on the single curve (each tries up to 6 pushes) before switching to
-    /// piecewise curves; 0 goes straight to them after the straight curve. shaping_budget also ends shaping.
+    /// piecewise curves; 0 goes straight to them after the straight curve. A budget of four straight curves'
+    /// worth of checks also ends shaping.
     unsigned int maxIterations = 12;
-    /// [shaping_budget] Validity checks single-curve shaping may spend after the straight curve failed, in
-    /// units of the straight curve's own checks (its length over the longest valid segment). When shaping
-    /// does not succeed within it, the planner moves on to the waypoint search and piecewise curves; 0 goes
-    /// there right after the straight curve.
-    double shapingBudget = 1.0;
     /// [segment_degree] Degree of the pieces of a piecewise curve: 3 (C2) to 5 (C4).
     unsigned int segmentDegree = 3;
-    /// [use_workspace] With tool kinematics set: the paper's control points are tool points, and the planning
-    /// mode shapes its single curve in the workspace when the tool point fixes the configuration up to the
-    /// branch (no more joints than tool coordinates, e.g. a planar two-link arm or a point robot). With more
-    /// joints than tool coordinates (the 5-joint 5250) inverse kinematics would pick the free joints node by
-    /// node, so the planning mode uses joint-space curves. Piecewise curves around searched waypoints are in
-    /// joint space whenever the state space is a RealVectorStateSpace. Off: joint space only.
+    /// [use_workspace] With tool kinematics set: curves live in the workspace (tool points); otherwise in
+    /// joint space.
     bool useWorkspace = true;
-    /// [range] Longest motion of one extension of the internal bidirectional search (0: automatic, as
-    /// RRT-Connect: a fifth of the space's maximum extent).
+    /// [range] Longest motion of one extension of the internal bidirectional search (0: automatic).
     double range = 0.0;
     /// [shortcut] Shortcut waypoint sequences (the search's and smoothPath()'s input) before fitting.
     bool shortcut = true;
     /// [endpoint_tolerance] Paper's mode: how far P0 may be from the start (curve-space units).
     double endpointTolerance = 1e-6;
-    /// [check_substeps] Besides checkMotion(), returned segments are checked at points this many times denser
-    /// than the space's longest valid segment where fine checks apply (fine_checks). Curves are shaped and
-    /// repaired until they just clear obstacles, where sampling at the space's resolution alone misses
-    /// shallow cuts; 1 relies on checkMotion() only.
+    /// [check_substeps] Besides checkMotion(), each returned segment (and each shortcut) is checked at points
+    /// this many times denser than the space's longest valid segment. Curves are shaped and repaired until
+    /// they just clear obstacles, where sampling at the space's resolution alone misses shallow cuts; 1
+    /// relies on checkMotion() only (fastest).
     unsigned int checkSubsteps = 10;
-    /// [fine_checks] Where check_substeps applies in the planning mode and smoothPath(): 0 nowhere,
-    /// 1 (default) near obstacles — on every segment within fine_radius of a state some check of this solve
-    /// found invalid (a failed shortcut, a colliding curve node), which is where shaping, shortcuts and
-    /// corner repairs leave the path grazing — 2 on every segment. The paper's mode checks every segment.
-    unsigned int fineChecks = 1;
-    /// [fine_radius] Joint-space distance from an invalid state within which segments get fine checks, in
-    /// units of the space's longest valid segment.
-    double fineRadius = 80.0;
-    /// [lazy_search] The waypoint search checks only new states while growing its trees, and checks motions
-    /// of a start–goal chain only where it keeps them after shortcutting (off: every extension is checked,
-    /// as RRT-Connect does).
+    /// [lazy_search] The waypoint search checks only new states while growing its trees and checks the
+    /// motions of a start–goal chain once the trees connect (off: every extension is checked, as RRT-Connect;
+    /// measured faster on cluttered arm-like scenes, where lazy chains are often cut).
     bool lazySearch = false;
 };
 
@@ -148,11 +130,9 @@ struct BezierStats
     std::size_t segments = 0;            ///< Bézier pieces of the returned curve.
     unsigned int degree = 0;             ///< Degree of the returned curve's pieces.
     std::size_t states = 0;              ///< States in the returned path.
-    std::size_t checks = 0;              ///< Validity checks asked for (a checkMotion() counts its steps).
-    std::size_t fineChecks = 0;          ///< Of which check_substeps interior checks.
     double shapingSeconds = 0.0;         ///< Time in single-curve shaping (including the straight curve).
     double searchSeconds = 0.0;          ///< Time in the waypoint search.
-    double shortcutSeconds = 0.0;        ///< Time shortcutting waypoints (within searchSeconds in solve()).
+    double shortcutSeconds = 0.0;        ///< Time shortcutting waypoints.
     double fitSeconds = 0.0;             ///< Time fitting and repairing piecewise curves.
 };
 
@@ -297,11 +277,6 @@ public:
     {
         return settings_.maxIterations;
     }
-    void setShapingBudget(double budget);
-    double getShapingBudget() const
-    {
-        return settings_.shapingBudget;
-    }
     void setSegmentDegree(unsigned int degree);
     unsigned int getSegmentDegree() const
     {
@@ -333,16 +308,6 @@ public:
     {
         return settings_.checkSubsteps;
     }
-    void setFineChecks(unsigned int where);
-    unsigned int getFineChecks() const
-    {
-        return settings_.fineChecks;
-    }
-    void setFineRadius(double radius);
-    double getFineRadius() const
-    {
-        return settings_.fineRadius;
-    }
     void setLazySearch(bool lazy)
     {
         settings_.lazySearch = lazy;
@@ -366,10 +331,6 @@ private:
     void fail(BezierFailure failure);
     void resetResults();
 
-public:
-    struct StateCache;  // spare states reused from solve to solve (defined in Bezier.cpp)
-
-private:
     BezierSettings settings_;
     std::vector<Eigen::VectorXd> controlPoints_;
     ToolKinematicsPtr kinematics_;
@@ -383,7 +344,6 @@ private:
     ompl::geometric::PathGeometric dataPolygon_;
     ompl::geometric::PathGeometric dataNodes_;
     std::vector<char> dataNodeValid_;
-    std::unique_ptr<StateCache> stateCache_;
 };
 
 }  // namespace pathlab::planners
