@@ -14,7 +14,10 @@
 #include <sstream>
 #include <utility>
 
+#include <typeinfo>
+
 #include <Eigen/Cholesky>
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -62,6 +65,19 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using Vec = Eigen::VectorXd;
 
+/// The status of a solve that ends without a path for a reason other than the start, the goal or the clock
+/// (the paper's curve collides, bad input, nothing found). ABORT says that, but OMPL 1.5's
+/// PlannerStatus::asString() has no name for ABORT and prints it as "Unknown status" (so do Benchmark logs and
+/// ompl_benchmark_statistics.py, which store asString()'s names). Where OMPL does not name ABORT, TIMEOUT is
+/// returned instead: OMPL documents it as "the planner failed to find a solution", the status its own planners
+/// return for no solution. lastFailure() and the log say what actually happened.
+ob::PlannerStatus noSolutionStatus()
+{
+    static const bool abortHasName =
+        ob::PlannerStatus(ob::PlannerStatus::ABORT).asString() != ob::PlannerStatus(ob::PlannerStatus::UNKNOWN).asString();
+    return abortHasName ? ob::PlannerStatus::ABORT : ob::PlannerStatus::TIMEOUT;
+}
+
 /// Adds the lifetime of the scope to a stats counter (seconds).
 class ScopedTimer
 {
@@ -82,42 +98,94 @@ private:
 };
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
-/// States allocated from one SpaceInformation and freed with the list (allocState/freeState, no new/delete).
+}  // namespace
+
+/// Spare states of one planner, kept from solve to solve so that tracing curves node by node does not
+/// allocate (allocState() is two heap allocations per state). Freed by clear() and the destructor.
+struct Bezier::StateCache
+{
+    explicit StateCache(const ob::SpaceInformation *si) : si(si)
+    {
+    }
+    StateCache(const StateCache &) = delete;
+    StateCache &operator=(const StateCache &) = delete;
+    ~StateCache()
+    {
+        for (ob::State *s : spare)
+            si->freeState(s);
+    }
+    ob::State *get()
+    {
+        if (spare.empty())
+            return si->allocState();
+        ob::State *s = spare.back();
+        spare.pop_back();
+        return s;
+    }
+    void put(ob::State *s)
+    {
+        if (spare.size() < kMaxSpare)
+            spare.push_back(s);
+        else
+            si->freeState(s);
+    }
+    static constexpr std::size_t kMaxSpare = 1 << 16;
+    const ob::SpaceInformation *si;
+    std::vector<ob::State *> spare;
+};
+
+namespace {
+
+using StateCache = Bezier::StateCache;
+
+/// States allocated from one SpaceInformation and freed with the list (allocState/freeState, no new/delete),
+/// or taken from and given back to a StateCache. clear() keeps the states for the next push()es, so a list
+/// that is filled again and again (a curve traced node by node, candidate after candidate) allocates only
+/// while it grows.
 class StateList
 {
 public:
-    explicit StateList(const ob::SpaceInformation *si) : si_(si)
+    explicit StateList(const ob::SpaceInformation *si, StateCache *cache = nullptr) : si_(si), cache_(cache)
     {
     }
     StateList(const StateList &) = delete;
     StateList &operator=(const StateList &) = delete;
-    StateList(StateList &&other) noexcept : si_(other.si_), states_(std::move(other.states_))
+    StateList(StateList &&other) noexcept
+      : si_(other.si_), cache_(other.cache_), states_(std::move(other.states_)), size_(other.size_)
     {
         other.states_.clear();
+        other.size_ = 0;
     }
     StateList &operator=(StateList &&other) noexcept
     {
         if (this != &other)
         {
-            clear();
+            freeAll();
             si_ = other.si_;
+            cache_ = other.cache_;
             states_ = std::move(other.states_);
+            size_ = other.size_;
             other.states_.clear();
+            other.size_ = 0;
         }
         return *this;
     }
     ~StateList()
     {
-        clear();
+        freeAll();
     }
 
     ob::State *push()
     {
-        if (states_.size() == states_.capacity())  // grow first, so push_back cannot throw and leak the state
-            states_.reserve(std::max<std::size_t>(16, 2 * states_.capacity()));
-        states_.push_back(si_->allocState());
-        return states_.back();
+        if (size_ == states_.size())
+        {
+            if (states_.size() == states_.capacity())  // grow first, so push_back cannot throw and leak the state
+                states_.reserve(std::max<std::size_t>(16, 2 * states_.capacity()));
+            states_.push_back(cache_ ? cache_->get() : si_->allocState());
+        }
+        return states_[size_++];
     }
     ob::State *push(const ob::State *state)
     {
@@ -125,33 +193,42 @@ public:
         si_->copyState(copy, state);
         return copy;
     }
+    /// Forgets the states but keeps them allocated for reuse.
     void clear()
     {
-        for (ob::State *s : states_)
-            si_->freeState(s);
-        states_.clear();
+        size_ = 0;
+    }
+    /// Drops the last state (kept allocated for reuse).
+    void pop()
+    {
+        if (size_ > 0)
+            --size_;
     }
     /// Moves all of @p other's states to the end of this list (no copies).
     void splice(StateList &other)
     {
-        states_.reserve(states_.size() + other.states_.size());
-        states_.insert(states_.end(), other.states_.begin(), other.states_.end());
-        other.states_.clear();
+        states_.reserve(states_.size() + other.size_);
+        states_.insert(states_.begin() + static_cast<std::ptrdiff_t>(size_), other.states_.begin(),
+                       other.states_.begin() + static_cast<std::ptrdiff_t>(other.size_));
+        size_ += other.size_;
+        other.states_.erase(other.states_.begin(), other.states_.begin() + static_cast<std::ptrdiff_t>(other.size_));
+        other.size_ = 0;
     }
     /// Hands the states over to the caller (e.g. a PathGeometric, which frees its states).
     std::vector<ob::State *> release()
     {
-        std::vector<ob::State *> out;
-        out.swap(states_);
+        std::vector<ob::State *> out(states_.begin(), states_.begin() + static_cast<std::ptrdiff_t>(size_));
+        states_.erase(states_.begin(), states_.begin() + static_cast<std::ptrdiff_t>(size_));
+        size_ = 0;
         return out;
     }
     std::size_t size() const
     {
-        return states_.size();
+        return size_;
     }
     bool empty() const
     {
-        return states_.empty();
+        return size_ == 0;
     }
     ob::State *operator[](std::size_t i) const
     {
@@ -159,12 +236,25 @@ public:
     }
     ob::State *back() const
     {
-        return states_.back();
+        return states_[size_ - 1];
     }
 
 private:
+    void freeAll()
+    {
+        for (ob::State *s : states_)
+            if (cache_)
+                cache_->put(s);
+            else
+                si_->freeState(s);
+        states_.clear();
+        size_ = 0;
+    }
+
     const ob::SpaceInformation *si_;
-    std::vector<ob::State *> states_;
+    StateCache *cache_ = nullptr;
+    std::vector<ob::State *> states_;  // [0, size_) in use, the rest allocated spares
+    std::size_t size_ = 0;
 };
 
 /// Where control points live: the joint values of a RealVectorStateSpace, or the tool points of
@@ -246,13 +336,15 @@ enum class TraceMode
 /// A curve walked node by node: the states after the start state, and what was found.
 struct Trace
 {
-    explicit Trace(const ob::SpaceInformation *si) : states(si)
+    explicit Trace(const ob::SpaceInformation *si, StateCache *cache = nullptr) : states(si, cache)
     {
     }
     StateList states;
     std::vector<double> lambdas;
     std::vector<NodeMap> mapping;
     std::vector<char> valid;
+    std::vector<char> fine;    // the step into the node has had its fine checks
+    std::vector<char> probed;  // a probe pass checked the node's validity
     std::vector<BezierCurveIssue> issues;
     std::vector<std::pair<std::size_t, std::size_t>> issueNodes;  // first and last node of each issue
     bool complete = false;
@@ -272,10 +364,19 @@ struct Trace
         lambdas.clear();
         mapping.clear();
         valid.clear();
+        fine.clear();
+        probed.clear();
         issues.clear();
         issueNodes.clear();
         complete = false;
         timedOut = false;
+    }
+    /// Turns a complete, valid trace into one failing at node @p i (a fine check found a collision there).
+    void failAt(std::size_t i)
+    {
+        valid[i] = 0;
+        issues.push_back(BezierCurveIssue{BezierFailureKind::Collision, lambdas[i], lambdas[i], 0, {}});
+        issueNodes.emplace_back(i, i);
     }
 };
 
@@ -286,8 +387,8 @@ struct Motion
     const ob::State *root = nullptr;
     std::vector<Motion *> children;
     bool checked = false;  // the motion from the parent has been checked (lazy search)
+    bool startTree = true;
 };
-
 /// The control polygon of a waypoint sequence for a clamped B-spline of degree p, built so that the spline
 /// stays close to the waypoint polyline: every interior waypoint W_j gets ⌈(p−1)/2⌉ extra points on each
 /// adjacent edge within r_j = α_j·min(adjacent edge lengths) of it. Any p+1 consecutive control points then
@@ -350,7 +451,7 @@ class Engine
 public:
     Engine(const ob::Planner &planner, const ob::SpaceInformationPtr &si, const BezierSettings &settings,
            const ToolKinematics *kinematics, ob::StateSampler &sampler,
-           const ob::PlannerTerminationCondition &ptc, BezierStats &stats)
+           const ob::PlannerTerminationCondition &ptc, BezierStats &stats, StateCache *cache)
       : planner_(planner)
       , si_(si.get())
       , settings_(settings)
@@ -358,22 +459,33 @@ public:
       , sampler_(sampler)
       , ptc_(ptc)
       , stats_(stats)
+      , cache_(cache)
     {
         const ob::StateSpacePtr &ss = si_->getStateSpace();
-        jointStep_ = std::max(1e-12, 0.999 * std::min(1.0, std::max(1e-3, settings_.resolution)) *
-                                         ss->getLongestValidSegmentLength() /
+        segment_ = ss->getLongestValidSegmentLength();
+        jointStep_ = std::max(1e-12, 0.999 * std::min(1.0, std::max(1e-3, settings_.resolution)) * segment_ /
                                          std::max(1u, ss->getValidSegmentCountFactor()));
-        fineSpacing_ = ss->getLongestValidSegmentLength() / std::max(1u, settings_.checkSubsteps);
+        fineSpacing_ = segment_ / std::max(1u, settings_.checkSubsteps);
         probe_ = scratch_.push();
         describer_ = dynamic_cast<const CollisionDescriber *>(si_->getStateValidityChecker().get());
         range_ = settings_.range;
         if (!(range_ > 0.0))
             range_ = 0.2 * si_->getMaximumExtent();  // what ompl::tools::SelfConfig picks for RRT-Connect
+        realVector_ = ss->getType() == ob::STATE_SPACE_REAL_VECTOR;
+        const ob::MotionValidator *validator = si_->getMotionValidator().get();
+        discreteValidator_ = validator && typeid(*validator) == typeid(ob::DiscreteMotionValidator);
+        dimension_ = si_->getStateDimension();
+        fineRadius_ = std::max(0.0, settings_.fineRadius) * segment_;
     }
 
     const CurveSpace &space() const
     {
         return space_;
+    }
+    /// Curves from now on live in joint space (nullptr) or the workspace of @p kinematics.
+    void setCurveSpace(const ToolKinematics *kinematics)
+    {
+        space_ = CurveSpace(si_, kinematics);
     }
     double jointStep() const
     {
@@ -384,6 +496,8 @@ public:
         workspaceStep_ = std::max(1e-9, length) / std::max(2u, settings_.nodes);
     }
 
+    // ---- Checks ------------------------------------------------------------------------------------------
+
     enum class Step
     {
         Ok,
@@ -391,28 +505,207 @@ public:
         Invalid    // a state on the motion is invalid
     };
 
-    /// checkMotion(a, b); then, when @p fine and check_substeps > 1, the interior points a + (b − a)·j/n with
-    /// n = ⌈|ab| / (L / check_substeps)⌉ (L: the space's longest valid segment). Paths pass the same test run
-    /// check_substeps times finer than the space's resolution, which matters where a curve grazes an obstacle.
+    bool valid(const ob::State *state) const
+    {
+        ++stats_.checks;
+        return si_->isValid(state);
+    }
+
+    /// checkMotion(a, b); then, when @p fine and check_substeps > 1, the interior points (fineInterior()).
     Step checkStep(const ob::State *a, const ob::State *b, bool fine) const
     {
-        if (!si_->checkMotion(a, b))
-            return si_->isValid(b) ? Step::Rejected : Step::Invalid;
-        if (!fine || settings_.checkSubsteps <= 1)
-            return Step::Ok;
-        const auto n = static_cast<unsigned int>(std::ceil(si_->distance(a, b) / fineSpacing_));
-        for (unsigned int j = 1; j < n; ++j)
+        const unsigned int steps = si_->getStateSpace()->validSegmentCount(a, b);
+        if (discreteValidator_ && steps <= 1)
         {
-            si_->getStateSpace()->interpolate(a, b, static_cast<double>(j) / static_cast<double>(n), probe_);
-            if (!si_->isValid(probe_))
+            // What DiscreteMotionValidator::checkMotion() does for one step (it checks b alone), without the
+            // queue it allocates on every call: curves are traced one step at a time.
+            if (!valid(b))
                 return Step::Invalid;
         }
-        return Step::Ok;
+        else
+        {
+            stats_.checks += steps;
+            if (!si_->checkMotion(a, b))
+                return valid(b) ? Step::Rejected : Step::Invalid;
+        }
+        if (!fine || settings_.checkSubsteps <= 1)
+            return Step::Ok;
+        return fineInterior(a, b) ? Step::Ok : Step::Invalid;
     }
     bool fineMotion(const ob::State *a, const ob::State *b) const
     {
         return checkStep(a, b, true) == Step::Ok;
     }
+
+    /// The interior points a + (b − a)·j/n, n = ⌈|ab| / (L / check_substeps)⌉ (L: the space's longest valid
+    /// segment): the segment passes a test run check_substeps times finer than the space's resolution, which
+    /// matters where a curve grazes an obstacle. A failing point becomes a witness.
+    bool fineInterior(const ob::State *a, const ob::State *b) const
+    {
+        const auto n = static_cast<unsigned int>(std::ceil(si_->distance(a, b) / fineSpacing_));
+        for (unsigned int j = 1; j < n; ++j)
+        {
+            si_->getStateSpace()->interpolate(a, b, static_cast<double>(j) / static_cast<double>(n), probe_);
+            ++stats_.fineChecks;
+            if (!valid(probe_))
+            {
+                addWitness(probe_);
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /// Straight motions a → b, each between known-valid states, at the space's resolution: the states
+    /// DiscreteMotionValidator checks, in its bisection order, level by level across all the motions at once,
+    /// so that a blocked one is usually found after a few checks. The invalid state found becomes a witness.
+    /// With @p stride > 1 a probe: only every stride-th of those states. Used for shortcuts, detours and the
+    /// search's chains: what is returned is checked again node by node as part of the curve. @p failed receives
+    /// the index of a blocked motion.
+    using StatePair = std::pair<const ob::State *, const ob::State *>;
+    bool linesValid(const StatePair *motions, std::size_t count, unsigned int stride = 1,
+                    std::size_t *failed = nullptr) const
+    {
+        bisection_.clear();
+        for (std::size_t index = 0; index < count; ++index)
+        {
+            const auto &[a, b] = motions[index];
+            const unsigned int nd = si_->getStateSpace()->validSegmentCount(a, b);
+            const unsigned int last = (nd - 1) / stride;  // probed states stride·1 … stride·last
+            if (last >= 1)
+                bisection_.push_back({static_cast<unsigned int>(index), 1u, last, nd});
+        }
+        for (std::size_t head = 0; head < bisection_.size(); ++head)
+        {
+            const Interval x = bisection_[head];
+            const auto &[a, b] = motions[x.motion];
+            const unsigned int mid = (x.lo + x.hi) / 2;
+            si_->getStateSpace()->interpolate(a, b, static_cast<double>(mid * stride) / static_cast<double>(x.count),
+                                              probe_);
+            if (!valid(probe_))
+            {
+                addWitness(probe_);
+                if (failed)
+                    *failed = x.motion;
+                return false;
+            }
+            if (x.lo < mid)
+                bisection_.push_back({x.motion, x.lo, mid - 1, x.count});
+            if (x.hi > mid)
+                bisection_.push_back({x.motion, mid + 1, x.hi, x.count});
+            if ((head & 15) == 15 && ptc_)
+                return false;
+        }
+        return true;
+    }
+    bool linesValid(std::initializer_list<StatePair> motions, unsigned int stride = 1) const
+    {
+        return linesValid(motions.begin(), motions.size(), stride);
+    }
+    bool lineValid(const ob::State *a, const ob::State *b, unsigned int stride = 1) const
+    {
+        const StatePair motion{a, b};
+        return linesValid(&motion, 1, stride);
+    }
+
+    // ---- Witnesses: invalid states found by this solve, around which segments get fine checks ------------
+
+    bool fineChecksOn() const
+    {
+        return settings_.checkSubsteps > 1 && settings_.fineChecks > 0;
+    }
+
+    /// Records an invalid state, standing for an obstacle of about @p extent (joint-space radius) around it.
+    void addWitness(const ob::State *state, double extent = 0.0) const
+    {
+        if (!fineChecksOn() || settings_.fineChecks != 1 || witnessCount_ >= kMaxWitnesses)
+            return;
+        ++witnessCount_;
+        witnessExtent_.push_back(extent);
+        if (realVector_)
+        {
+            const double *v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+            witnessValues_.insert(witnessValues_.end(), v, v + dimension_);
+        }
+        else
+            witnessStates_.push(state);
+    }
+
+    /// Distance from @p state to the nearest witness's obstacle (its distance less its extent; kInf without
+    /// witnesses).
+    double witnessDistance(const ob::State *state) const
+    {
+        double best = kInf;
+        if (realVector_)
+        {
+            const double *v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+            for (std::size_t k = 0, w = 0; k < witnessValues_.size(); k += dimension_, ++w)
+            {
+                const double reach = best + witnessExtent_[w];  // a farther witness cannot improve
+                const double reach2 = reach * reach;
+                double d2 = 0.0;
+                for (unsigned int j = 0; j < dimension_ && d2 < reach2; ++j)
+                {
+                    const double x = v[j] - witnessValues_[k + j];
+                    d2 += x * x;
+                }
+                if (d2 < reach2)
+                    best = std::sqrt(d2) - witnessExtent_[w];
+            }
+            return best;
+        }
+        for (std::size_t w = 0; w < witnessStates_.size(); ++w)
+            best = std::min(best, si_->distance(state, witnessStates_[w]) - witnessExtent_[w]);
+        return best;
+    }
+
+    /// Fine checks (fineInterior()) of the steps of @p t (a complete, valid trace from @p start) where
+    /// fine_checks asks for them: every step, or the steps ending within fine_radius of a witness. Steps
+    /// already fine-checked are skipped. Returns the first failing node (marked in the trace), or kNone.
+    std::size_t fineVerify(const ob::State *start, Trace &t, bool everywhere = false) const
+    {
+        if (!fineChecksOn())
+            return kNone;
+        everywhere = everywhere || settings_.fineChecks >= 2 || witnessCount_ >= kMaxWitnesses;
+        t.fine.resize(t.states.size(), 0);
+        const ob::State *prev = start;
+        const ob::State *anchor = nullptr;  // states within `slack` of it are farther than fine_radius from
+        double slack = -1.0;                // every witness (triangle inequality)
+        for (std::size_t i = 0; i < t.states.size(); ++i)
+        {
+            const ob::State *s = t.states[i];
+            if (!t.fine[i])
+            {
+                bool need = everywhere;
+                if (!need && witnessCount_ > 0 && !(anchor && si_->distance(anchor, s) < slack))
+                {
+                    const double d = witnessDistance(s);
+                    need = d <= fineRadius_ * thinScale_;
+                    anchor = s;
+                    slack = d - fineRadius_ * thinScale_;
+                }
+                if (need)
+                {
+                    if (ptc_)  // a step's fine checks cost check_substeps − 1 checks: ask every time
+                    {
+                        t.timedOut = true;
+                        t.complete = false;
+                        return i;
+                    }
+                    if (!fineInterior(prev, s))
+                    {
+                        t.failAt(i);
+                        return i;
+                    }
+                    t.fine[i] = 1;
+                }
+            }
+            prev = s;
+        }
+        return kNone;
+    }
+
+    // ---- Curves node by node ------------------------------------------------------------------------------
 
     /// The paper's partition: `nodes` parameters uniform in λ (or arc length); joint curves are densified
     /// between them so that each straight step is one checkMotion() step.
@@ -438,13 +731,15 @@ public:
     /// length, refined while mapping). Joint nodes are the curve's points themselves; workspace nodes come from
     /// inverse kinematics seeded with the previous node (branch continuity), with the step halved while
     /// consecutive configurations are more than one joint step apart (a step still long at 1e-9 in λ is a
-    /// branch jump).
+    /// branch jump). With @p stride > 1 a probe pass: only every stride-th node (and the last) is checked,
+    /// for validity alone, which finds a blocked curve at a fraction of the cost of checking it.
     void trace(const BezierCurve &curve, const std::vector<double> *base, const ob::State *start, TraceMode mode,
-               bool fine, Trace &out) const
+               bool fine, Trace &out, unsigned int stride = 1) const
     {
         out.reset();
-        NodeChecker checker(*this, start, mode, fine, out);
-        Vec p(curve.dimension());
+        NodeChecker checker(*this, start, mode, fine, stride, out);
+        Vec &p = point_;
+        p.resize(curve.dimension());
         std::optional<BezierChordStepper> stepper;
         if (!base)
             stepper.emplace(curve, space_.workspace() ? workspaceStep_ : jointStep_);
@@ -459,7 +754,7 @@ public:
         };
         std::size_t counter = 0;
         auto timedOut = [&] {
-            if ((++counter & 31) != 0 || !ptc_)
+            if ((++counter & 7) != 0 || !ptc_)
                 return false;
             out.timedOut = true;
             checker.finish(false);
@@ -530,6 +825,44 @@ public:
             }
         }
         checker.finish(true);
+    }
+
+    /// Finishes a probe pass that found nothing (trace() with stride > 1): checks the steps between the nodes
+    /// it checked, in order, as a stride-1 trace would (same nodes, checkStep() from each node to the next).
+    /// With DiscreteMotionValidator, a one-step motion to a node the probe checked is not checked again.
+    /// A failing step turns the trace into one failing there.
+    void completeProbe(const ob::State *start, Trace &t) const
+    {
+        const ob::State *prev = start;
+        for (std::size_t i = 0; i < t.states.size(); ++i)
+        {
+            if ((i & 7) == 7 && ptc_)
+            {
+                t.timedOut = true;
+                t.complete = false;
+                return;
+            }
+            const ob::State *s = t.states[i];
+            const bool known = t.probed[i] && discreteValidator_ &&
+                               si_->getStateSpace()->validSegmentCount(prev, s) <= 1;
+            if (!known)
+            {
+                const Step step = !si_->satisfiesBounds(s) ? Step::Invalid : checkStep(prev, s, false);
+                if (step != Step::Ok || t.mapping[i] == NodeMap::Jump)
+                {
+                    const BezierFailureKind kind = t.mapping[i] == NodeMap::Jump && step == Step::Ok
+                                                       ? BezierFailureKind::BranchJump
+                                                   : step == Step::Rejected ? BezierFailureKind::InvalidMotion
+                                                                            : BezierFailureKind::Collision;
+                    if (kind == BezierFailureKind::Collision)
+                        addWitness(s);
+                    t.failAt(i);
+                    t.issues.back().kind = kind;
+                    return;
+                }
+            }
+            prev = s;
+        }
     }
 
     /// Bisects the ends of every issue of a full trace to ~1e-6 of the node spacing and names what the
@@ -607,8 +940,10 @@ public:
     /// rings of doubling radius, each moving the interior control points (least-norm change weighted by their
     /// Bernstein values at the interval's middle) so the curve passes through it. Candidates are scored by
     /// how late and how short their first failure is; the best one replaces the curve if it is better,
-    /// otherwise the degree goes up. The whole stage traces at most a few times the straight curve's nodes,
-    /// so when one curve cannot do it the planner moves on to piecewise curves quickly.
+    /// otherwise the degree goes up. Every curve is first probed at every probe-stride-th node (validity
+    /// only); only a curve that passes is traced step by step, then fine-checked near witnesses. Shaping
+    /// stops once it has spent shaping_budget times the straight curve's checks, so when one curve cannot do
+    /// it the planner moves on to the waypoint search quickly.
     bool shape(const ob::State *start, const ob::State *goal, BezierCurve &curveOut, Trace &traceOut)
     {
         const Vec s = space_.pointOf(start);
@@ -616,35 +951,48 @@ public:
         BezierCurve best = BezierCurve::line(s, g);
         if (space_.workspace())
             setWorkspaceScale((g - s).norm());
-        std::size_t traced = 0;
-        // Iterations trace at the space's resolution; a curve that passes is then traced finely.
-        auto traceShaped = [&](const BezierCurve &curve, Trace &t) {
-            trace(curve, nullptr, start, TraceMode::FirstRun, false, t);
-            traced += t.states.size();
-            // The budget counts coarse nodes only: fine verification runs for promising curves alone.
-            if (t.ok() && settings_.checkSubsteps > 1)
-                trace(curve, nullptr, start, TraceMode::FirstRun, true, t);
+        auto evaluate = [&](const BezierCurve &curve, Trace &t) {
+            trace(curve, nullptr, start, TraceMode::FirstRun, false, t, probeStride_);
+            if (t.ok())
+                completeProbe(start, t);
+            if (t.ok())
+                fineVerify(start, t);
         };
-        traceShaped(best, traceOut);
+        // The straight curve: probed, traced, and when free fine-checked everywhere (nothing else was checked
+        // around it; still the cheapest solution there is).
+        trace(best, nullptr, start, TraceMode::FirstRun, false, traceOut, probeStride_);
+        if (traceOut.ok())
+            completeProbe(start, traceOut);
+        if (traceOut.ok())
+            fineVerify(start, traceOut, true);
+        if (!traceOut.issues.empty())
+            rememberLineFailure(start, traceOut);
         if (traceOut.ok())
         {
             curveOut = best;
             return true;
         }
-        if (traceOut.timedOut || traceOut.issues.empty() || settings_.maxIterations == 0)
+        if (traceOut.timedOut || traceOut.issues.empty() || settings_.maxIterations == 0 ||
+            !(settings_.shapingBudget > 0.0))
             return false;
-        // Budget: a few straight curves' worth of nodes (checks), so failing here stays cheap.
-        const double lineNodes = (g - s).norm() / (space_.workspace() ? workspaceStep_ : jointStep_);
-        const auto budget = static_cast<std::size_t>(4.0 * std::max(32.0, lineNodes));
-        traced = 0;
+        // Budget: shaping_budget times the straight curve's checks (its length in checkMotion() steps).
+        // Workspace curves: the nodes mapped so far, extrapolated over the whole curve.
+        const double lineChecks =
+            std::max(16.0, space_.workspace() ? static_cast<double>(traceOut.states.size()) /
+                                                    std::max(1e-3, traceOut.lambdas.back())
+                                              : (g - s).norm() / jointStep_);
+        const auto budget = static_cast<std::size_t>(settings_.shapingBudget * lineChecks);
+        const std::size_t budgetStart = stats_.checks;
+        auto withinBudget = [&] { return stats_.checks - budgetStart < budget; };
+        const double lineLength = std::max(1e-12, (g - s).norm());
         double bestScore = score(traceOut);
-        Trace candidateTrace(si_);
-        Trace chosenTrace(si_);
+        Trace candidateTrace(si_, cache_);
+        Trace chosenTrace(si_, cache_);
         unsigned int stalls = 0;
         StateList scratch(si_);
         ob::State *sample = scratch.push();
         const double limit = 2.0 * si_->getMaximumExtent();
-        for (unsigned int iteration = 0; iteration < settings_.maxIterations && traced < budget && !ptc_;
+        for (unsigned int iteration = 0; iteration < settings_.maxIterations && withinBudget() && !ptc_;
              ++iteration)
         {
             ++stats_.shapingIterations;
@@ -670,17 +1018,25 @@ public:
             std::optional<BezierCurve> chosen;
             double chosenScore = -kInf;
             int candidates = 0;
-            for (int ring = 0; ring < 10 && candidates < 6 && radius <= limit && !ptc_; ++ring, radius *= 2.0)
+            for (int ring = 0; ring < 10 && candidates < 6 && radius <= limit && withinBudget() && !ptc_;
+                 ++ring, radius *= 2.0)
                 for (int k = 0; k < 8 && candidates < 6 && !ptc_; ++k)
                 {
                     sampler_.sampleUniformNear(sample, around, radius);
-                    if (!si_->satisfiesBounds(sample) || !si_->isValid(sample))
+                    if (!si_->satisfiesBounds(sample) || !valid(sample))
                         continue;
                     ++candidates;
                     BezierCurve candidate = best;
                     push(candidate, {issue.lambdaBegin, lambda, issue.lambdaEnd},
                          (space_.pointOf(sample) - p) * (1.25 + 0.25 * stalls));
-                    traceShaped(candidate, candidateTrace);
+                    // A curve much longer than the straight one costs more to check than a detour; rings only
+                    // grow from here.
+                    if (polylineLength(candidate, 8) > kMaxStretch * lineLength)
+                    {
+                        ring = 10;
+                        break;
+                    }
+                    evaluate(candidate, candidateTrace);
                     if (candidateTrace.timedOut)
                         return false;
                     if (candidateTrace.ok())
@@ -715,11 +1071,66 @@ public:
 
     // ---- Stage 2: waypoints, then a C2 piecewise curve ---------------------------------------------------
 
-    /// Lazy bidirectional search for a collision-free waypoint sequence: RRT-Connect's grow and connect,
-    /// but growing checks only each new state; the motions of a connected start–goal chain are checked
-    /// afterwards, and a failing motion cuts its subtree off (Lazy RRT, Bohlin and Kavraki's lazy checking).
-    /// Most motions of a tree are never on a candidate chain, so this costs far fewer checks than checking
-    /// every extension.
+    /// Stage 2a, after the straight curve failed: a free waypoint W sampled around the middle of its first
+    /// failing run (rings of doubling radius, from half the run's length) such that both legs start → W → goal
+    /// pass a probe (linesValid() at the probe stride, both legs bisected together, so most blocked candidates cost
+    /// a few checks); @p fitAround then fits and checks the curve around start, W, goal (the legs only
+    /// probed). One obstacle across the straight curve is usually passed this way, with a path much shorter
+    /// than a tree search's. Spends at most kDetourBudget times the straight curve's checks.
+    bool detour(const ob::State *start, const ob::State *goal, StateList &store,
+                const std::function<bool(const std::vector<const ob::State *> &)> &fitAround) const
+    {
+        if (!hasLineFailure_)
+            return false;
+        const double lineChecks = std::max(16.0, si_->distance(start, goal) / segment_);
+        const auto budget = static_cast<std::size_t>(kDetourBudget * lineChecks);
+        const std::size_t checksBefore = stats_.checks;
+        StateList scratch(si_);
+        double radius = std::max(2.0 * jointStep_, 0.5 * lineRun_);
+        const double limit = 2.0 * si_->getMaximumExtent();
+        for (int ring = 0; ring < 16 && radius <= limit; ++ring, radius *= 2.0)
+            for (int k = 0; k < 3; ++k)
+            {
+                if (ptc_ || stats_.checks - checksBefore >= budget)
+                    return false;
+                ob::State *w = store.push();
+                sampler_.sampleUniformNear(w, lineAround_, radius);
+                if (!si_->satisfiesBounds(w) || !valid(w) || !linesValid({{start, w}, {w, goal}}, probeStride_))
+                {
+                    store.pop();
+                    continue;
+                }
+                // Pull W towards the straight curve while both legs still pass (bisection): a shorter path.
+                ob::State *pulled = scratch.empty() ? scratch.push() : scratch[0];
+                ob::State *from = scratch.size() < 2 ? scratch.push() : scratch[1];
+                si_->copyState(from, w);
+                double lo = 0.0;
+                double hi = 1.0;
+                for (int pull = 0; pull < kDetourPulls && !ptc_; ++pull)
+                {
+                    const double t = 0.5 * (lo + hi);
+                    si_->getStateSpace()->interpolate(from, lineAround_, t, pulled);
+                    if (valid(pulled) && linesValid({{start, pulled}, {pulled, goal}}, probeStride_))
+                    {
+                        lo = t;
+                        si_->copyState(w, pulled);
+                    }
+                    else
+                        hi = t;
+                }
+                if (fitAround({start, w, goal}))
+                    return true;
+            }
+        return false;
+    }
+
+    /// Bidirectional search for a collision-free waypoint sequence: RRT-Connect's grow and connect (same
+    /// range, nearest-neighbour structure and alternation). With lazy_search, growing checks only each new
+    /// state; once the trees connect, the start–goal chain is shortcut (shortcutChain()), which checks the
+    /// motions it keeps and nothing else, and a chain motion found invalid cuts its subtree off (Lazy RRT,
+    /// Bohlin and Kavraki's lazy checking). Most motions of a tree are never on the chain, and most chain
+    /// motions are skipped by shortcuts, so this costs far fewer checks than checking every extension.
+    /// The waypoints returned are shortcut already (when the shortcut parameter is on).
     bool search(const std::vector<const ob::State *> &starts, std::vector<const ob::State *> &goalStates,
                 const std::function<const ob::State *()> &nextGoal, const ob::GoalSampleableRegion *goal,
                 StateList &store, std::vector<const ob::State *> &waypoints)
@@ -736,21 +1147,22 @@ public:
         };
         Tree startTree = makeTree();
         Tree goalTree = makeTree();
-        auto newMotion = [&](const ob::State *state, Motion *parent) {
+        auto newMotion = [&](const ob::State *state, Motion *parent, bool inStartTree) {
             motions.emplace_back();
             Motion *m = &motions.back();
             m->state = store.push(state);
             m->parent = parent;
             m->root = parent ? parent->root : m->state;
             m->checked = parent == nullptr;
+            m->startTree = inStartTree;
             if (parent)
                 parent->children.push_back(m);
             return m;
         };
         for (const ob::State *s : starts)
-            startTree->add(newMotion(s, nullptr));
+            startTree->add(newMotion(s, nullptr, true));
         for (const ob::State *g : goalStates)
-            goalTree->add(newMotion(g, nullptr));
+            goalTree->add(newMotion(g, nullptr, false));
 
         StateList scratch(si_);
         ob::State *random = scratch.push();
@@ -775,20 +1187,26 @@ public:
                 destination = step;
                 reach = false;
             }
-            const bool valid = !settings_.lazySearch
-                                   ? (fromStart ? si_->checkMotion(nearest->state, destination)
-                                                : si_->isValid(destination) &&
-                                                      si_->checkMotion(destination, nearest->state))
-                                   : si_->isValid(destination);
-            if (!valid)
+            bool ok = false;
+            if (settings_.lazySearch)
+                ok = valid(destination);
+            else
+            {
+                // Directed: motions are checked in path direction, towards the goal.
+                stats_.checks += si_->getStateSpace()->validSegmentCount(nearest->state, destination);
+                ok = fromStart ? si_->checkMotion(nearest->state, destination)
+                               : valid(destination) && si_->checkMotion(destination, nearest->state);
+            }
+            if (!ok)
                 return Grow::Trapped;
-            added = newMotion(destination, nearest);
+            added = newMotion(destination, nearest, fromStart);
             added->checked = !settings_.lazySearch;
             tree->add(added);
             return reach ? Grow::Reached : Grow::Advanced;
         };
         // Cuts `m` and everything grown from it off its tree.
-        auto cut = [&](Tree &tree, Motion *m) {
+        auto cut = [&](Motion *m) {
+            Tree &tree = m->startTree ? startTree : goalTree;
             if (m->parent)
             {
                 auto &siblings = m->parent->children;
@@ -803,50 +1221,6 @@ public:
                 stack.insert(stack.end(), x->children.begin(), x->children.end());
             }
         };
-        // Checks the unchecked motions of a start–goal chain in path direction (start tree: parent → child,
-        // goal tree: child → parent), alternating from both ends; cuts the first failing one.
-        auto validate = [&](Motion *startSide, Motion *goalSide) {
-            std::vector<Motion *> a;  // start side, from the connection towards the start root
-            for (Motion *m = startSide; m && m->parent; m = m->parent)
-                a.push_back(m);
-            std::vector<Motion *> b;  // goal side
-            for (Motion *m = goalSide; m && m->parent; m = m->parent)
-                b.push_back(m);
-            std::size_t ia = a.size();
-            std::size_t ib = b.size();
-            bool fromA = true;
-            while ((ia > 0 || ib > 0) && !ptc_)
-            {
-                if ((fromA && ia > 0) || ib == 0)
-                {
-                    Motion *m = a[--ia];
-                    if (!m->checked)
-                    {
-                        if (!si_->checkMotion(m->parent->state, m->state))
-                        {
-                            cut(startTree, m);
-                            return false;
-                        }
-                        m->checked = true;
-                    }
-                }
-                else
-                {
-                    Motion *m = b[--ib];
-                    if (!m->checked)
-                    {
-                        if (!si_->checkMotion(m->state, m->parent->state))
-                        {
-                            cut(goalTree, m);
-                            return false;
-                        }
-                        m->checked = true;
-                    }
-                }
-                fromA = !fromA;
-            }
-            return !ptc_;
-        };
 
         bool fromStart = true;
         unsigned int sampledGoals = static_cast<unsigned int>(goalStates.size());
@@ -857,7 +1231,7 @@ public:
                 if (const ob::State *g = nextGoal())
                 {
                     goalStates.push_back(g);
-                    goalTree->add(newMotion(g, nullptr));
+                    goalTree->add(newMotion(g, nullptr, false));
                     ++sampledGoals;
                 }
                 if (goalTree->size() == 0)
@@ -880,16 +1254,50 @@ public:
                 {
                     Motion *startSide = fromStart ? added : connected;
                     Motion *goalSide = fromStart ? connected : added;
-                    if (goal->isStartGoalPairValid(startSide->root, goalSide->root) && validate(startSide, goalSide))
+                    if (goal->isStartGoalPairValid(startSide->root, goalSide->root))
                     {
-                        // Both ends hold the connection state: keep it once.
-                        std::vector<const ob::State *> head;
-                        for (const Motion *m = startSide; m; m = m->parent)
-                            head.push_back(m->state);
-                        waypoints.assign(head.rbegin(), head.rend());
-                        for (const Motion *m = goalSide->parent; m; m = m->parent)
-                            waypoints.push_back(m->state);
-                        return true;
+                        // The chain in path order; edge[k] is the motion joining points k and k+1. Both trees
+                        // hold the connection state: keep it once.
+                        std::vector<const ob::State *> points;
+                        std::vector<Motion *> edges;
+                        std::vector<Motion *> head;
+                        for (Motion *m = startSide; m; m = m->parent)
+                            head.push_back(m);
+                        for (std::size_t i = head.size(); i-- > 0;)
+                        {
+                            points.push_back(head[i]->state);
+                            if (i > 0)
+                                edges.push_back(head[i - 1]);
+                        }
+                        for (Motion *m = goalSide; m->parent; m = m->parent)
+                        {
+                            edges.push_back(m);
+                            points.push_back(m->parent->state);
+                        }
+                        // Lazy: the chain's unchecked motions first, all bisected together (a blocked one is
+                        // usually found in a few checks), then the shortcuts.
+                        std::vector<StatePair> unchecked;
+                        std::vector<Motion *> owners;
+                        for (std::size_t k = 0; k < edges.size(); ++k)
+                            if (!edges[k]->checked)
+                            {
+                                unchecked.emplace_back(points[k], points[k + 1]);
+                                owners.push_back(edges[k]);
+                            }
+                        std::size_t failed = kNone;
+                        if (!linesValid(unchecked.data(), unchecked.size(), 1, &failed))
+                        {
+                            if (failed != kNone)
+                                cut(owners[failed]);
+                        }
+                        else
+                        {
+                            for (Motion *m : owners)
+                                m->checked = true;
+                            Motion *broken = nullptr;
+                            if (shortcutChain(points, edges, waypoints, broken, 1))
+                                return true;
+                        }
                     }
                 }
             }
@@ -898,44 +1306,85 @@ public:
         return false;
     }
 
-    /// Removes waypoints where a straight checked motion can replace them: first every vertex whose
-    /// neighbours see each other, then greedy longest jumps (bounded work).
-    void shortcut(std::vector<const ob::State *> &w) const
+    /// Greedy shortcut of a chain whose motions may be unchecked: from each kept waypoint, the farthest later
+    /// one it sees (lineValid(), probing every @p stride-th state) is next; where none is seen, the chain's own motion to the next point is
+    /// checked (checkMotion(), once: it is marked checked). Work is bounded by twice the chain's length in
+    /// checks. False when a chain motion is invalid (@p broken) or the termination condition fired.
+    bool shortcutChain(const std::vector<const ob::State *> &points, const std::vector<Motion *> &edges,
+                       std::vector<const ob::State *> &out, Motion *&broken, unsigned int stride) const
     {
-        for (std::size_t i = 0; i + 2 < w.size() && !ptc_;)
+        ScopedTimer timer(stats_.shortcutSeconds);
+        broken = nullptr;
+        double length = 0.0;
+        for (std::size_t i = 0; i + 1 < points.size(); ++i)
+            length += si_->distance(points[i], points[i + 1]);
+        const std::size_t budgetStart = stats_.checks;
+        const auto budget = static_cast<std::size_t>(2.0 * length / segment_) + 16;
+        std::vector<const ob::State *> result{points.front()};
+        const std::size_t last = points.size() - 1;
+        for (std::size_t i = 0; i < last;)
         {
-            if (si_->checkMotion(w[i], w[i + 2]))
-                w.erase(w.begin() + static_cast<std::ptrdiff_t>(i + 1));
-            else
-                ++i;
-        }
-        if (w.size() <= 3)
-            return;
-        std::vector<const ob::State *> result{w.front()};
-        std::size_t budget = 4 * w.size();
-        for (std::size_t i = 0; i + 1 < w.size() && !ptc_;)
-        {
-            std::size_t next = i + 1;
-            for (std::size_t j = w.size() - 1; j > i + 2 && budget > 0; --j, --budget)
-                if (si_->checkMotion(w[i], w[j]))
+            if (ptc_)
+                return false;
+            std::size_t next = kNone;
+            if (settings_.shortcut)
+                for (std::size_t j = last; j > i + 1 && stats_.checks - budgetStart < budget; --j)
+                    if (lineValid(points[i], points[j], stride))
+                    {
+                        next = j;
+                        break;
+                    }
+            if (next == kNone)
+            {
+                Motion *m = edges[i];
+                if (!m->checked)
                 {
-                    next = j;
-                    break;
+                    // Path direction: parent → child in the start tree, child → parent in the goal tree.
+                    stats_.checks += si_->getStateSpace()->validSegmentCount(points[i], points[i + 1]);
+                    if (!si_->checkMotion(points[i], points[i + 1]))
+                    {
+                        broken = m;
+                        return false;
+                    }
+                    m->checked = true;
                 }
-            result.push_back(w[next]);
+                next = i + 1;
+            }
+            result.push_back(points[next]);
             i = next;
         }
-        if (result.back() == w.back())
-            w = std::move(result);
+        out = std::move(result);
+        return true;
+    }
+
+    /// Greedy shortcut of a waypoint sequence whose motions are valid (smoothPath()'s input).
+    void shortcut(std::vector<const ob::State *> &w) const
+    {
+        if (w.size() <= 2)
+            return;
+        std::deque<Motion> checkedEdges(w.size() - 1);
+        std::vector<Motion *> edges;
+        for (Motion &m : checkedEdges)
+        {
+            m.checked = true;
+            edges.push_back(&m);
+        }
+        std::vector<const ob::State *> out;
+        Motion *broken = nullptr;
+        if (shortcutChain(w, edges, out, broken, 1))
+            w = std::move(out);
     }
 
     /// Fits a clamped B-spline of degree segment_degree around the waypoint polyline (see CornerPolygon) and
-    /// repairs it until every piece traces collision-free: a colliding piece at a corner halves that corner's
+    /// repairs it until every piece traces collision-free: a colliding piece at a corner quarters that corner's
     /// rounding; a colliding straight piece (or a corner that fails even when tight) gets a new waypoint: a free
     /// state near the failure that both edge halves reach (joint curves), or the joint-space midpoint of the
-    /// edge (workspace curves).
+    /// edge (workspace curves). Pieces are traced step by step; once all pass, the steps near witnesses get
+    /// their fine checks, and a piece failing those is repaired the same way. With @p probedEdges the input's
+    /// motions were only probed: a straight piece that fails has its edge checked in full first, and the fit
+    /// gives up (false) when the edge itself is blocked, or after kFitBudget polylines' worth of checks.
     bool fit(const std::vector<const ob::State *> &input, StateList &store, PiecewiseBezier &curveOut,
-             StateList &pathOut)
+             StateList &pathOut, bool probedEdges = false)
     {
         std::vector<const ob::State *> states;
         std::vector<Vec> w;
@@ -957,6 +1406,7 @@ public:
 
         const unsigned int p = std::min(5u, std::max(3u, settings_.segmentDegree));
         std::vector<double> alpha(w.size(), 0.5);
+        std::vector<char> edgeChecked(w.size() - 1, probedEdges ? 0 : 1);
         const double alphaMin = 1.0 / 1024.0;
         const std::size_t maxWaypoints = 4 * w.size() + 64;
 
@@ -967,17 +1417,43 @@ public:
             std::unique_ptr<Trace> trace;
         };
         std::vector<Cached> cache;
+        std::vector<std::unique_ptr<Trace>> &spare = tracePool_;  // traces (and their states) for reuse
+        struct Recycle  // gives the cached traces back to the pool however fit() ends
+        {
+            std::vector<Cached> &cache;
+            std::vector<std::unique_ptr<Trace>> &pool;
+            ~Recycle()
+            {
+                for (Cached &c : cache)
+                    if (c.trace)
+                        pool.push_back(std::move(c.trace));
+            }
+        } recycle{cache, spare};
+        auto newTrace = [&] {
+            if (spare.empty())
+                return std::make_unique<Trace>(si_, cache_);
+            std::unique_ptr<Trace> t = std::move(spare.back());
+            spare.pop_back();
+            return t;
+        };
         const ob::State *start = states.front();
+        // Planning mode: a fit that needs many repairs gives up, so the planner can try other waypoints.
+        double jointLength = 0.0;
+        for (std::size_t i = 1; i < states.size(); ++i)
+            jointLength += si_->distance(states[i - 1], states[i]);
+        const std::size_t checksBefore = stats_.checks;
+        const auto budget = static_cast<std::size_t>(kFitBudget * jointLength / segment_) + 512;
 
         for (unsigned int pass = 0; pass < 64; ++pass)
         {
-            if (ptc_)
+            if (ptc_ || (probedEdges && stats_.checks - checksBefore > budget))
                 return false;
             ++stats_.repairPasses;
             const CornerPolygon poly = buildCornerPolygon(w, alpha, p);
             const PiecewiseBezier pw = BSpline::clampedUniform(p, poly.points).toPiecewiseBezier();
             std::vector<Cached> traced(pw.segmentCount());
             std::vector<std::size_t> failing;
+            std::vector<const ob::State *> starts(pw.segmentCount());
             const ob::State *segmentStart = start;
             for (std::size_t s = 0; s < pw.segmentCount(); ++s)
             {
@@ -985,6 +1461,7 @@ public:
                 Cached &c = traced[s];
                 c.points = segment.controlPoints();
                 c.start = segmentStart;
+                starts[s] = segmentStart;
                 // Reuse an unchanged piece that starts from the same state.
                 for (Cached &old : cache)
                     if (old.trace && old.points.cols() == c.points.cols() && old.points == c.points &&
@@ -995,8 +1472,8 @@ public:
                     }
                 if (!c.trace)
                 {
-                    c.trace = std::make_unique<Trace>(si_);
-                    trace(segment, nullptr, segmentStart, TraceMode::FirstFailure, true, *c.trace);
+                    c.trace = newTrace();
+                    trace(segment, nullptr, segmentStart, TraceMode::FirstFailure, false, *c.trace);
                     if (c.trace->timedOut)
                         return false;
                 }
@@ -1013,7 +1490,22 @@ public:
                     segmentStart = join;
                 }
             }
+            for (Cached &old : cache)
+                if (old.trace)
+                    spare.push_back(std::move(old.trace));
             cache = std::move(traced);
+            if (failing.empty())
+            {
+                // Every piece passes step by step: now the fine checks near witnesses, piece by piece.
+                for (std::size_t s = 0; s < cache.size(); ++s)
+                {
+                    fineVerify(starts[s], *cache[s].trace);
+                    if (cache[s].trace->timedOut)
+                        return false;
+                    if (!cache[s].trace->ok())
+                        failing.push_back(s);
+                }
+            }
             if (failing.empty())
             {
                 pathOut.push(start);
@@ -1022,7 +1514,6 @@ public:
                 curveOut = pw;
                 return true;
             }
-
             // Repair. Corners to tighten: owners of points off the edge most of the piece's points lie on.
             // Edges to split, with a failing state of the piece (nullptr: split in the middle).
             std::set<std::size_t> tighten;
@@ -1049,7 +1540,15 @@ public:
                     }
                 if (most == static_cast<int>(p + 1))
                 {
-                    split.emplace(static_cast<std::size_t>(edge), bad);  // straight piece on a waypoint edge
+                    // A straight piece on a waypoint edge: is the edge itself free?
+                    const auto e = static_cast<std::size_t>(edge);
+                    if (!edgeChecked[e] && !space_.workspace())  // workspace pieces do not follow joint edges
+                    {
+                        if (!lineValid(states[e], states[e + 1]))
+                            return false;
+                        edgeChecked[e] = 1;
+                    }
+                    split.emplace(e, bad);
                     continue;
                 }
                 for (std::size_t i = s; i <= s + p; ++i)
@@ -1064,7 +1563,7 @@ public:
             }
             for (std::size_t j : tighten)
             {
-                alpha[j] *= 0.5;
+                alpha[j] *= 0.25;
                 if (alpha[j] >= alphaMin)
                     continue;
                 // Even a tight corner fails: the polyline itself is the problem near this corner.
@@ -1088,16 +1587,24 @@ public:
                 {
                     const std::size_t e = it->first;
                     ob::State *inserted = store.push();
+                    char checked = edgeChecked[e];
                     if (space_.workspace() || !it->second)
                         // Workspace curves: the tool-point polyline is not the joint path; halving the joint
                         // edge brings the two together.
                         si_->getStateSpace()->interpolate(states[e], states[e + 1], 0.5, inserted);
                     else if (!freeWaypoint(states[e], states[e + 1], it->second, inserted))
                         return false;
+                    else
+                        checked = 1;  // both new edges were checked in full
+                    edgeChecked[e] = checked;
+                    edgeChecked.insert(edgeChecked.begin() + static_cast<std::ptrdiff_t>(e + 1), checked);
                     states.insert(states.begin() + static_cast<std::ptrdiff_t>(e + 1), inserted);
                     w.insert(w.begin() + static_cast<std::ptrdiff_t>(e + 1), space_.pointOf(inserted));
                     alpha.insert(alpha.begin() + static_cast<std::ptrdiff_t>(e + 1), 0.5);
                 }
+                for (Cached &c : cache)
+                    if (c.trace)
+                        spare.push_back(std::move(c.trace));
                 cache.clear();
             }
         }
@@ -1131,6 +1638,46 @@ public:
     }
 
 private:
+    static constexpr unsigned int kProbeStride = 4;  // probes check every 4th state until obstacles are seen
+    static constexpr double kDetourBudget = 3.0;     // detour(): at most 3 straight curves' worth of checks
+    static constexpr double kFitBudget = 8.0;        // fit() of probed waypoints: 8 polylines' worth
+    static constexpr double kThinRun = 12.0;          // obstacles crossed in fewer steps count as thin
+    static constexpr double kMaxStretch = 2.5;       // shaped curves at most 2.5 times the straight one
+    static constexpr int kDetourPulls = 1;           // bisection steps pulling a detour waypoint in
+    static constexpr std::size_t kMaxWitnesses = 512;  // beyond: fine checks everywhere
+
+    /// Where the straight curve failed first, for detour(): a state in the middle of the failing run (or the
+    /// last mapped one before it) and the run's joint-space length.
+    void rememberLineFailure(const ob::State *start, const Trace &t)
+    {
+        const auto [first, last] = t.issueNodes.front();
+        const std::size_t mid = (first + last) / 2;
+        const ob::State *before = first == 0 ? start : t.states[first - 1];
+        const ob::State *after = t.states[std::min(last + 1, t.states.size() - 1)];
+        if (!lineAround_)
+            lineAround_ = scratch_.push();
+        si_->copyState(lineAround_, t.mapping[mid] == NodeMap::Ok ? t.states[mid] : before);
+        lineRun_ = si_->distance(before, after);
+        // Probes step a quarter of the obstacle's thickness along the straight curve (2 to 16 states): thick
+        // obstacles are found as surely with fewer checks.
+        observeRun(lineRun_);
+        probeStride_ = static_cast<unsigned int>(std::clamp(std::lround(0.25 * lineRun_ / segment_), 2L, 16L));
+        hasLineFailure_ = true;
+    }
+
+    /// The straight curve crossed an obstacle in a run of @p length (joint space). Sub-step cuts happen at
+    /// obstacles that are thin, or have sharp features, on the scale of the space's resolution; a crossing longer
+    /// than kThinRun steps tells that this problem's obstacles are thick, and fine checks keep closer to
+    /// witnesses (radius scaled by (kThinRun steps / run)², at most 1). Measured: the paper's arm scenes cross
+    /// in 23 to 100 steps, its planar scenes (walls 2 units thick) in 3 to 7.
+    void observeRun(double length) const
+    {
+        if (length <= thickest_)
+            return;
+        thickest_ = length;
+        thinScale_ = std::pow(std::min(1.0, kThinRun * segment_ / thickest_), 2.0);
+    }
+
     static double distanceToSegment(const Vec &q, const Vec &a, const Vec &b)
     {
         const Vec ab = b - a;
@@ -1139,44 +1686,79 @@ private:
         return (a + t * ab - q).norm();
     }
 
-    /// A free state near @p bad (rings of doubling radius) joined to @p a and @p b by finely checked motions:
-    /// the waypoint that routes a failing edge around what it grazes.
+    /// A free state near @p bad (rings of doubling radius) joined to @p a and @p b by free motions (checked at
+    /// the space's resolution): the waypoint that routes a failing edge around what it grazes.
     bool freeWaypoint(const ob::State *a, const ob::State *b, const ob::State *bad, ob::State *out) const
     {
         for (double radius = jointStep_; radius <= si_->getMaximumExtent() && !ptc_; radius *= 2.0)
             for (int k = 0; k < 12; ++k)
             {
                 sampler_.sampleUniformNear(out, bad, radius);
-                if (si_->satisfiesBounds(out) && si_->isValid(out) && fineMotion(a, out) && fineMotion(out, b))
+                if (si_->satisfiesBounds(out) && valid(out) && linesValid({{a, out}, {out, b}}))
                     return true;
             }
         return false;
     }
 
     /// The checking half of trace(): bounds, then checkStep() from the previous node when that one was
-    /// valid, else plain validity. Consecutive failing nodes of one kind form one issue.
+    /// valid, else plain validity. Consecutive failing nodes of one kind form one issue. A probe pass
+    /// (stride > 1) checks the validity of every stride-th node and of the last one only.
     class NodeChecker
     {
     public:
-        NodeChecker(const Engine &engine, const ob::State *start, TraceMode mode, bool fine, Trace &out)
-          : engine_(engine), prev_(start), mode_(mode), fine_(fine), out_(out)
+        NodeChecker(const Engine &engine, const ob::State *start, TraceMode mode, bool fine, unsigned int stride,
+                    Trace &out)
+          : engine_(engine), prev_(start), mode_(mode), fine_(fine), stride_(std::max(1u, stride)), out_(out)
         {
         }
 
         /// Checks the state just pushed onto the trace; false when the mode has seen what it needs.
         bool add(double lambda, NodeMap mapping)
         {
-            const ob::SpaceInformation *si = engine_.si_;
-            const std::size_t i = out_.states.size() - 1;
-            const ob::State *s = out_.states[i];
             out_.lambdas.push_back(lambda);
             out_.mapping.push_back(mapping);
-            out_.valid.push_back(0);
+            out_.valid.push_back(1);
+            out_.fine.push_back(fine_ ? 1 : 0);
+            out_.probed.push_back(0);
+            if (stride_ > 1 && mapping == NodeMap::Ok && ++skipped_ < stride_)
+            {
+                pending_ = true;  // not checked in this pass
+                return true;
+            }
+            skipped_ = 0;
+            pending_ = false;
+            return check(out_.states.size() - 1, mapping);
+        }
+
+        void finish(bool complete)
+        {
+            if (complete && pending_)
+            {
+                pending_ = false;
+                check(out_.states.size() - 1, out_.mapping.back());
+            }
+            if (open_)
+                close();
+            out_.complete = complete;
+        }
+
+    private:
+        bool check(std::size_t i, NodeMap mapping)
+        {
+            const ob::SpaceInformation *si = engine_.si_;
+            const ob::State *s = out_.states[i];
+            out_.valid[i] = 0;
+            out_.probed[i] = stride_ > 1 ? 1 : 0;
             BezierFailureKind kind = BezierFailureKind::None;
             if (mapping == NodeMap::Unreachable)
                 kind = BezierFailureKind::Unreachable;
             else if (!si->satisfiesBounds(s))
                 kind = BezierFailureKind::OutOfBounds;
+            else if (stride_ > 1)
+            {
+                if (!engine_.valid(s))
+                    kind = BezierFailureKind::Collision;
+            }
             else if (prevValid_)
             {
                 const Step step = engine_.checkStep(prev_, s, fine_);
@@ -1187,7 +1769,7 @@ private:
                 else if (mapping == NodeMap::Jump)
                     kind = BezierFailureKind::BranchJump;
             }
-            else if (!si->isValid(s))
+            else if (!engine_.valid(s))
                 kind = BezierFailureKind::Collision;
 
             if (kind == BezierFailureKind::None)
@@ -1211,11 +1793,11 @@ private:
             }
             if (!open_)
             {
-                run_ = BezierCurveIssue{kind, lambda, lambda, 0, {}};
+                run_ = BezierCurveIssue{kind, out_.lambdas[i], out_.lambdas[i], 0, {}};
                 runFirst_ = i;
                 open_ = true;
             }
-            run_.lambdaEnd = lambda;
+            run_.lambdaEnd = out_.lambdas[i];
             runLast_ = i;
             if (mode_ == TraceMode::FirstFailure)
             {
@@ -1229,16 +1811,14 @@ private:
             return true;
         }
 
-        void finish(bool complete)
-        {
-            if (open_)
-                close();
-            out_.complete = complete;
-        }
-
-    private:
         void close()
         {
+            // A colliding run stands for an obstacle about as large as the run: its middle node, half its length.
+            if (run_.kind == BezierFailureKind::Collision)
+            {
+                const double length = engine_.si_->distance(out_.states[runFirst_], out_.states[runLast_]);
+                engine_.addWitness(out_.states[(runFirst_ + runLast_) / 2], 0.5 * length);
+            }
             out_.issues.push_back(run_);
             out_.issueNodes.emplace_back(runFirst_, runLast_);
             open_ = false;
@@ -1249,12 +1829,33 @@ private:
         bool prevValid_ = true;
         TraceMode mode_;
         bool fine_;
+        unsigned int stride_;
+        unsigned int skipped_ = 0;
+        bool pending_ = false;
         Trace &out_;
         bool open_ = false;
         BezierCurveIssue run_;
         std::size_t runFirst_ = 0;
         std::size_t runLast_ = 0;
     };
+
+    /// Length of the polyline through @p count + 1 points of @p curve uniform in λ (a lower bound of the arc
+    /// length, for cheap comparisons).
+    double polylineLength(const BezierCurve &curve, int count) const
+    {
+        Vec &a = point_;
+        Vec b(curve.dimension());
+        a.resize(curve.dimension());
+        curve.evaluate(0.0, a);
+        double length = 0.0;
+        for (int k = 1; k <= count; ++k)
+        {
+            curve.evaluate(static_cast<double>(k) / count, b);
+            length += (b - a).norm();
+            a.swap(b);
+        }
+        return length;
+    }
 
     /// Shaping progress: the later the first failure starts and the shorter it is, the better.
     static double score(const Trace &t)
@@ -1303,13 +1904,79 @@ private:
     const ob::PlannerTerminationCondition &ptc_;
     BezierStats &stats_;
     const CollisionDescriber *describer_ = nullptr;
+    StateCache *cache_ = nullptr;
+    // Scratch (an Engine serves one thread): a probe state, a point, the bisection queue of lineValid().
     StateList scratch_{si_};
-    ob::State *probe_ = nullptr;  // scratch for interior checks (an Engine serves one thread)
+    ob::State *probe_ = nullptr;
+    mutable Vec point_;
+    std::vector<std::unique_ptr<Trace>> tracePool_;  // fit()'s traces, kept with their states between fits
+    ob::State *lineAround_ = nullptr;
+    unsigned int probeStride_ = kProbeStride;
+    double lineRun_ = 0.0;
+    bool hasLineFailure_ = false;
+    struct Interval
+    {
+        unsigned int motion, lo, hi, count;  // states lo…hi of motion's count steps are still to check
+    };
+    mutable std::vector<Interval> bisection_;
+    // Witnesses: flat joint values (RealVectorStateSpace) or states.
+    mutable std::vector<double> witnessValues_;
+    mutable std::vector<double> witnessExtent_;
+    mutable StateList witnessStates_{si_};
+    mutable std::size_t witnessCount_ = 0;
+    bool realVector_ = false;
+    bool discreteValidator_ = false;  // the space's motion validator is exactly OMPL's DiscreteMotionValidator
+    unsigned int dimension_ = 0;
+    double segment_ = 0.0;
     double fineSpacing_ = 0.0;
+    double fineRadius_ = 0.0;
+    mutable double thinScale_ = 1.0;
+    mutable double thickest_ = 0.0;  // longest colliding run seen
     double jointStep_ = 0.0;
     double workspaceStep_ = 1.0;
     double range_ = 0.0;
 };
+
+/// True when the tool point of every probe state is its joint values (a point robot: the workspace is the state
+/// space itself, and curves there are the same as joint curves without inverse kinematics at every node).
+/// Probes: @p a, @p b, and the bounds' corners and centre.
+bool isIdentity(const ob::SpaceInformation &si, const ToolKinematics &kinematics, const ob::State *a,
+                const ob::State *b)
+{
+    const unsigned int n = si.getStateDimension();
+    if (n != kinematics.workspaceDimension() || n > 3)
+        return false;
+    const auto &bounds = si.getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+    StateList probes(&si);
+    probes.push(a);
+    probes.push(b);
+    for (double t : {0.0, 0.5, 1.0})
+    {
+        auto *v = probes.push()->as<ob::RealVectorStateSpace::StateType>()->values;
+        for (unsigned int i = 0; i < n; ++i)
+            v[i] = bounds.low[i] + t * (bounds.high[i] - bounds.low[i]);
+    }
+    for (std::size_t k = 0; k < probes.size(); ++k)
+    {
+        const Eigen::Vector3d p = kinematics.forward(probes[k]);
+        const auto *v = probes[k]->as<ob::RealVectorStateSpace::StateType>()->values;
+        for (unsigned int i = 0; i < n; ++i)
+            if (std::abs(p[i] - v[i]) > 1e-12 * std::max(1.0, std::abs(v[i])))
+                return false;
+    }
+    return true;
+}
+
+/// Whether the planning mode's curves live in the workspace of @p kinematics: always for a space that is no
+/// RealVectorStateSpace (joint curves need one), else where the tool point fixes the configuration up to the
+/// branch (no more joints than tool coordinates) and the kinematics are not the identity.
+bool planInWorkspace(const ob::SpaceInformation &si, const ToolKinematics &kinematics, const ob::State *a,
+                     const ob::State *b)
+{
+    if (si.getStateSpace()->getType() != ob::STATE_SPACE_REAL_VECTOR)
+        return true;
+    return si.getStateDimension() <= kinematics.workspaceDimension() && !isIdentity(si, kinematics, a, b);
+}
 
 std::string describeIssues(const char *what, const std::vector<BezierCurveIssue> &issues)
 {
@@ -1323,7 +1990,7 @@ std::string describeIssues(const char *what, const std::vector<BezierCurveIssue>
         if (issue.segment > 0)
             out << " of segment " << issue.segment;
         if (!issue.obstacle.empty())
-            out << " (hits " << issue.obstacle << ")";
+            out << " (" << issue.obstacle << ")";  // the describer's words, e.g. "link 'a' hits obstacle 'b'"
     }
     return out.str();
 }
@@ -1349,6 +2016,8 @@ Bezier::Bezier(const ob::SpaceInformationPtr &si) : ob::Planner(si, "Bezier"), d
     declareParam<unsigned int>("max_degree", this, &Bezier::setMaxDegree, &Bezier::getMaxDegree, "1:1:24");
     declareParam<unsigned int>("max_iterations", this, &Bezier::setMaxIterations, &Bezier::getMaxIterations,
                                "0:1:1000");
+    declareParam<double>("shaping_budget", this, &Bezier::setShapingBudget, &Bezier::getShapingBudget,
+                         "0.:0.25:16.");
     declareParam<unsigned int>("segment_degree", this, &Bezier::setSegmentDegree, &Bezier::getSegmentDegree,
                                "3:1:5");
     declareParam<bool>("use_workspace", this, &Bezier::setUseWorkspace, &Bezier::getUseWorkspace, "0,1");
@@ -1356,6 +2025,8 @@ Bezier::Bezier(const ob::SpaceInformationPtr &si) : ob::Planner(si, "Bezier"), d
     declareParam<bool>("shortcut", this, &Bezier::setShortcut, &Bezier::getShortcut, "0,1");
     declareParam<unsigned int>("check_substeps", this, &Bezier::setCheckSubsteps, &Bezier::getCheckSubsteps,
                                "1:1:32");
+    declareParam<unsigned int>("fine_checks", this, &Bezier::setFineChecks, &Bezier::getFineChecks, "0:1:2");
+    declareParam<double>("fine_radius", this, &Bezier::setFineRadius, &Bezier::getFineRadius, "0.:1.:1000.");
     declareParam<bool>("lazy_search", this, &Bezier::setLazySearch, &Bezier::getLazySearch, "0,1");
     declareParam<double>("endpoint_tolerance", this, &Bezier::setEndpointTolerance, &Bezier::getEndpointTolerance,
                          "0.:0.000001:1.");
@@ -1380,6 +2051,7 @@ void Bezier::setSettings(const BezierSettings &settings)
     setResolution(settings.resolution);
     setMaxDegree(settings.maxDegree);
     setMaxIterations(settings.maxIterations);
+    setShapingBudget(settings.shapingBudget);
     setSegmentDegree(settings.segmentDegree);
     setUseWorkspace(settings.useWorkspace);
     setRange(settings.range);
@@ -1387,6 +2059,8 @@ void Bezier::setSettings(const BezierSettings &settings)
     setEndpointTolerance(settings.endpointTolerance);
     setCheckSubsteps(settings.checkSubsteps);
     setLazySearch(settings.lazySearch);
+    setFineChecks(settings.fineChecks);
+    setFineRadius(settings.fineRadius);
 }
 
 void Bezier::setNodes(unsigned int nodes)
@@ -1402,6 +2076,21 @@ void Bezier::setResolution(double resolution)
 void Bezier::setMaxDegree(unsigned int degree)
 {
     settings_.maxDegree = std::max(1u, degree);
+}
+
+void Bezier::setShapingBudget(double budget)
+{
+    settings_.shapingBudget = std::min(16.0, std::max(0.0, budget));
+}
+
+void Bezier::setFineChecks(unsigned int where)
+{
+    settings_.fineChecks = std::min(2u, where);
+}
+
+void Bezier::setFineRadius(double radius)
+{
+    settings_.fineRadius = std::min(1000.0, std::max(0.0, radius));
 }
 
 void Bezier::setSegmentDegree(unsigned int degree)
@@ -1448,6 +2137,7 @@ void Bezier::clear()
     Planner::clear();
     sampler_.reset();
     resetResults();
+    stateCache_.reset();
 }
 
 void Bezier::fail(BezierFailure failure)
@@ -1479,7 +2169,7 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             fail({BezierFailureKind::InvalidInput,
                   "joint-space curves need a RealVectorStateSpace (set tool kinematics for other spaces)",
                   {}});
-            return ob::PlannerStatus::ABORT;
+            return noSolutionStatus();
         }
         if (!sampler_)
             sampler_ = si_->allocStateSampler();
@@ -1496,8 +2186,10 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
         }
         const ob::Goal *goal = pdef_->getGoal().get();
         const auto *sampleable = dynamic_cast<const ob::GoalSampleableRegion *>(goal);
-        Engine engine(*this, si_, settings_, useWorkspace() ? kinematics_.get() : nullptr, *sampler_, ptc,
-                      stats_);
+        if (!stateCache_)
+            stateCache_ = std::make_unique<StateCache>(si_.get());
+        Engine engine(*this, si_, settings_, useWorkspace() ? kinematics_.get() : nullptr, *sampler_, ptc, stats_,
+                      stateCache_.get());
         lastCurveInWorkspace_ = useWorkspace();
         const ob::State *start = starts.front();
 
@@ -1507,7 +2199,7 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             path->getStates() = states.release();  // the path owns and frees them
             dataNodes_ = *path;
             dataNodeValid_.assign(count, 1);
-            if (!useWorkspace())
+            if (!lastCurveInWorkspace_)
                 for (const Eigen::VectorXd &q : curve.controlPointList())
                 {
                     StateList one(si_.get());
@@ -1542,14 +2234,14 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
                     msg << "control point P" << i << " has " << q.size() << " coordinates, the "
                         << (useWorkspace() ? "workspace" : "state space") << " has " << d;
                     fail({BezierFailureKind::InvalidInput, msg.str(), {}});
-                    return ob::PlannerStatus::ABORT;
+                    return noSolutionStatus();
                 }
                 points.push_back(std::move(q));
             }
             if (points.size() < 2)
             {
                 fail({BezierFailureKind::InvalidInput, "the paper's curve needs at least two control points", {}});
-                return ob::PlannerStatus::ABORT;
+                return noSolutionStatus();
             }
             const BezierCurve curve(points);
             lastCurve_ = PiecewiseBezier({curve});
@@ -1564,7 +2256,7 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
                 return ob::PlannerStatus::INVALID_START;
             }
             const std::vector<double> base = engine.paperNodes(curve);
-            Trace t(si_.get());
+            Trace t(si_.get(), stateCache_.get());
             engine.trace(curve, &base, start, TraceMode::Full, true, t);
             // A failing curve stays in the planner data, failing nodes tagged, so a GUI can show where it fails.
             auto keepFailingCurve = [&] {
@@ -1599,7 +2291,7 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
                 BezierFailure failure{t.issues.front().kind, {}, t.issues};
                 failure.message = describeIssues("the paper's curve is not a valid path", failure.issues);
                 fail(std::move(failure));
-                return ob::PlannerStatus::ABORT;
+                return noSolutionStatus();
             }
             StateList states(si_.get());
             states.push(start);
@@ -1641,10 +2333,20 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::INVALID_GOAL;
         }
 
+        // Curve spaces: the workspace where the tool point fixes the configuration up to the branch (and the
+        // kinematics are not the identity, where both are the same), else joint space, which any
+        // RealVectorStateSpace allows.
+        const bool workspaceCurves =
+            useWorkspace() && planInWorkspace(*si_, *kinematics_, start, goals.front());
+        const bool workspaceShaping = workspaceCurves;
+        const bool workspaceFit = workspaceCurves;
+
         // Stage 1: one curve from the straight start–goal curve.
         {
+            engine.setCurveSpace(workspaceShaping ? kinematics_.get() : nullptr);
+            lastCurveInWorkspace_ = workspaceShaping;
             BezierCurve curve;
-            Trace t(si_.get());
+            Trace t(si_.get(), stateCache_.get());
             bool shaped = false;
             {
                 ScopedTimer timer(stats_.shapingSeconds);
@@ -1660,7 +2362,37 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             }
         }
 
-        // Stage 2: waypoints from a bidirectional search, then a C2 piecewise curve around them.
+        // Stage 2: waypoints (a detour around the straight curve's obstacle, else a bidirectional search,
+        // shortcut), then a C2 piecewise curve around them. The waypoints' motions are only probed; the
+        // curve's own checks are the ones that count.
+        engine.setCurveSpace(workspaceFit ? kinematics_.get() : nullptr);
+        lastCurveInWorkspace_ = workspaceFit;
+        StateList fitStore(si_.get());
+        std::optional<ob::PlannerStatus> solved;
+        auto fitAround = [&](const std::vector<const ob::State *> &waypoints) {
+            PiecewiseBezier curve;
+            StateList states(si_.get());
+            bool fitted = false;
+            {
+                ScopedTimer timer(stats_.fitSeconds);
+                fitted = engine.fit(waypoints, fitStore, curve, states, true);
+                fitted = fitted && engine.closeToGoal(states, waypoints.back(), goal);
+            }
+            if (!fitted)
+                return false;
+            if (workspaceFit)
+                for (const ob::State *s : waypoints)
+                    dataPolygon_.append(s);
+            solved = finish(states, std::move(curve), BezierMethod::PiecewiseCurve);
+            return true;
+        };
+        {
+            StateList detourStore(si_.get());
+            ScopedTimer timer(stats_.searchSeconds);
+            const bool found = engine.detour(start, goals.front(), detourStore, fitAround);
+            if (found)
+                return *solved;
+        }
         auto nextGoal = [&]() -> const ob::State * {
             const ob::State *g = pis_.nextGoal();
             return g ? store.push(g) : nullptr;
@@ -1676,26 +2408,8 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             }
             if (!found)
                 break;
-            if (settings_.shortcut)
-            {
-                ScopedTimer timer(stats_.shortcutSeconds);
-                engine.shortcut(waypoints);
-            }
-            PiecewiseBezier curve;
-            StateList states(si_.get());
-            bool fitted = false;
-            {
-                ScopedTimer timer(stats_.fitSeconds);
-                fitted = engine.fit(waypoints, searchStore, curve, states) &&
-                         engine.closeToGoal(states, waypoints.back(), goal);
-            }
-            if (fitted)
-            {
-                if (useWorkspace())
-                    for (const ob::State *s : waypoints)
-                        dataPolygon_.append(s);
-                return finish(states, std::move(curve), BezierMethod::PiecewiseCurve);
-            }
+            if (fitAround(waypoints))
+                return *solved;
         }
         if (ptc)
         {
@@ -1703,7 +2417,7 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             return ob::PlannerStatus::TIMEOUT;
         }
         fail({BezierFailureKind::NoPath, "no goal state to connect to", {}});
-        return ob::PlannerStatus::ABORT;
+        return noSolutionStatus();
     }
     catch (const std::exception &e)
     {
@@ -1730,12 +2444,12 @@ ob::PlannerStatus Bezier::smoothPath(const og::PathGeometric &input, og::PathGeo
             fail({BezierFailureKind::InvalidInput,
                   "joint-space curves need a RealVectorStateSpace (set tool kinematics for other spaces)",
                   {}});
-            return ob::PlannerStatus::ABORT;
+            return noSolutionStatus();
         }
         if (input.getStateCount() < 2)
         {
             fail({BezierFailureKind::InvalidInput, "the path to smooth needs at least two states", {}});
-            return ob::PlannerStatus::ABORT;
+            return noSolutionStatus();
         }
         if (!sampler_)
             sampler_ = si_->allocStateSampler();
@@ -1746,7 +2460,7 @@ ob::PlannerStatus Bezier::smoothPath(const og::PathGeometric &input, og::PathGeo
         if (!si_->isValid(waypoints.front()))
         {
             fail({BezierFailureKind::InvalidInput, "the path to smooth starts in an invalid state", {}});
-            return ob::PlannerStatus::ABORT;
+            return noSolutionStatus();
         }
         for (std::size_t i = 1; i < waypoints.size(); ++i)
             if (!si_->checkMotion(waypoints[i - 1], waypoints[i]))
@@ -1754,13 +2468,21 @@ ob::PlannerStatus Bezier::smoothPath(const og::PathGeometric &input, og::PathGeo
                 fail({BezierFailureKind::InvalidInput,
                       "edge " + std::to_string(i - 1) + "-" + std::to_string(i) + " of the path to smooth is invalid",
                       {}});
-                return ob::PlannerStatus::ABORT;
+                return noSolutionStatus();
             }
-        Engine engine(*this, si_, settings_, useWorkspace() ? kinematics_.get() : nullptr, *sampler_, ptc,
-                      stats_);
-        lastCurveInWorkspace_ = useWorkspace();
+        // The planning mode's curve space.
+        const bool workspaceFit =
+            useWorkspace() && planInWorkspace(*si_, *kinematics_, waypoints.front(), waypoints.back());
+        if (!stateCache_)
+            stateCache_ = std::make_unique<StateCache>(si_.get());
+        Engine engine(*this, si_, settings_, workspaceFit ? kinematics_.get() : nullptr, *sampler_, ptc, stats_,
+                      stateCache_.get());
+        lastCurveInWorkspace_ = workspaceFit;
         if (settings_.shortcut)
+        {
+            ScopedTimer timer(stats_.shortcutSeconds);
             engine.shortcut(waypoints);
+        }
         PiecewiseBezier curve;
         StateList states(si_.get());
         const ob::State *goalState = waypoints.back();
@@ -1784,7 +2506,7 @@ ob::PlannerStatus Bezier::smoothPath(const og::PathGeometric &input, og::PathGeo
                 return ob::PlannerStatus::TIMEOUT;
             }
             fail({BezierFailureKind::NoPath, "no collision-free curve around the given path", {}});
-            return ob::PlannerStatus::ABORT;
+            return noSolutionStatus();
         }
         output = og::PathGeometric(si_);
         for (std::size_t i = 0; i < states.size(); ++i)

@@ -25,7 +25,28 @@ double clamp01(double lambda)
 
 // de Casteljau on one coordinate row of a control-point matrix; b must hold cols entries.
 // de Casteljau on a contiguous copy of the d × (n+1) control points: every level is a column-wise convex
-// combination, which the compiler vectorises over the d coordinates.
+// combination, which the compiler vectorises over the d coordinates (unrolled for the usual dimensions:
+// planners trace curves node by node, so this is their innermost loop).
+template <int D>
+void deCasteljauFixed(const double *points, Eigen::Index count, double lambda, double *out)
+{
+    const double mu = 1.0 - lambda;
+    std::array<double, 32 * D> b;  // count ≤ 32 (the caller checks)
+    // Level 1 straight from the control points, then in place.
+    for (Eigen::Index i = 0; i + 1 < count; ++i)
+        for (int r = 0; r < D; ++r)
+            b[i * D + r] = mu * points[i * D + r] + lambda * points[(i + 1) * D + r];
+    if (count == 1)
+        for (int r = 0; r < D; ++r)
+            b[r] = points[r];
+    for (Eigen::Index level = count - 2; level > 0; --level)
+        for (Eigen::Index i = 0; i < level; ++i)
+            for (int r = 0; r < D; ++r)
+                b[i * D + r] = mu * b[i * D + r] + lambda * b[(i + 1) * D + r];
+    for (int r = 0; r < D; ++r)
+        out[r] = b[r];
+}
+
 void deCasteljauInPlace(double *b, Eigen::Index d, Eigen::Index count, double lambda)
 {
     const double mu = 1.0 - lambda;
@@ -43,6 +64,27 @@ void deCasteljau(const Eigen::MatrixXd &points, double lambda, Eigen::Ref<Eigen:
 {
     const Eigen::Index d = points.rows();
     const Eigen::Index count = points.cols();
+    if (count <= 32 && count >= 1)
+    {
+        double result[8];
+        bool fixed = true;
+        switch (d)
+        {
+            case 2: deCasteljauFixed<2>(points.data(), count, lambda, result); break;
+            case 3: deCasteljauFixed<3>(points.data(), count, lambda, result); break;
+            case 4: deCasteljauFixed<4>(points.data(), count, lambda, result); break;
+            case 5: deCasteljauFixed<5>(points.data(), count, lambda, result); break;
+            case 6: deCasteljauFixed<6>(points.data(), count, lambda, result); break;
+            case 7: deCasteljauFixed<7>(points.data(), count, lambda, result); break;
+            default: fixed = false; break;
+        }
+        if (fixed)
+        {
+            for (Eigen::Index r = 0; r < d; ++r)
+                out[r] = result[r];
+            return;
+        }
+    }
     const auto size = static_cast<std::size_t>(d * count);
     std::array<double, 256> stack;  // written before read; no zeroing in the hot loop
     std::vector<double> heap;
@@ -433,11 +475,21 @@ bool BezierChordStepper::next(double &lambda, Eigen::Ref<Eigen::VectorXd> point)
         done_ = true;
         return true;
     }
-    hodograph_.evaluate(lambda_, velocity_);
-    const double speed = velocity_.norm();
-    step_ = std::min(maxStep_, speed > 0.0 ? 0.9 * maxChord_ / speed : std::max(step_, 1e-6));
-    step_ = std::min(step_, to_ - lambda_);
+    // Aim just under the chord: every node costs the caller a check, so steps close to maxChord matter more
+    // than the curve evaluations a rejected step costs. The first step is predicted from the speed, the next
+    // ones from the last step's two-leg length (a secant, no derivative needed).
+    constexpr double kAim = 0.97;
+    if (!(lastLength_ > 0.0))
+    {
+        hodograph_.evaluate(lambda_, velocity_);
+        const double speed = velocity_.norm();
+        step_ = speed > 0.0 ? kAim * maxChord_ / speed : std::max(step_, 1e-6);
+    }
+    else
+        step_ *= std::min(2.0, std::max(0.5, kAim * maxChord_ / lastLength_));
+    step_ = std::min(std::min(maxStep_, step_), to_ - lambda_);
     double next = lambda_ + step_;
+    double length = 0.0;
     for (int attempt = 0; attempt < 60; ++attempt)
     {
         next = lambda_ + step_;
@@ -445,11 +497,12 @@ bool BezierChordStepper::next(double &lambda, Eigen::Ref<Eigen::VectorXd> point)
             next = to_;
         curve_.evaluate(0.5 * (lambda_ + next), pm_);
         curve_.evaluate(next, pn_);
-        const double length = (pm_ - p0_).norm() + (pn_ - pm_).norm();
+        length = (pm_ - p0_).norm() + (pn_ - pm_).norm();
         if (length <= maxChord_)
             break;
-        step_ *= std::max(0.25, 0.9 * maxChord_ / length);
+        step_ *= std::max(0.25, kAim * maxChord_ / length);
     }
+    lastLength_ = next >= to_ ? 0.0 : length;  // a step cut short by the end says nothing about the speed
     p0_ = pn_;
     lambda_ = next;
     if (lambda_ >= to_)

@@ -3,6 +3,7 @@
 /// The paper's Bézier method as an OMPL planner, and a smooth collision-free planner built on Bézier curves.
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -85,28 +86,49 @@ struct BezierSettings
     /// [max_degree] Highest degree the single curve may be elevated to while it is shaped around obstacles.
     unsigned int maxDegree = 8;
     /// [max_iterations] Shaping rounds on the single curve (each tries up to 6 pushes) before switching to
-    /// piecewise curves; 0 goes straight to them after the straight curve. A budget of four straight curves'
-    /// worth of checks also ends shaping.
+    /// piecewise curves; 0 goes straight to them after the straight curve. shaping_budget also ends shaping.
     unsigned int maxIterations = 12;
+    /// [shaping_budget] Validity checks single-curve shaping may spend after the straight curve failed, in
+    /// units of the straight curve's own checks (its length over the longest valid segment). When shaping
+    /// does not succeed within it, the planner moves on to piecewise curves (a detour, then the waypoint
+    /// search); 0 goes there right after the straight curve.
+    double shapingBudget = 2.0;
     /// [segment_degree] Degree of the pieces of a piecewise curve: 3 (C2) to 5 (C4).
     unsigned int segmentDegree = 3;
-    /// [use_workspace] With tool kinematics set: curves live in the workspace (tool points); otherwise in
-    /// joint space.
+    /// [use_workspace] With tool kinematics set: the paper's control points are tool points, and the planning
+    /// mode's curves live in the workspace when the tool point fixes the configuration up to the branch (no
+    /// more joints than tool coordinates, e.g. a planar two-link arm). With more joints than tool coordinates
+    /// (the 5-joint 5250) inverse kinematics would pick the free joints node by node, and with the identity
+    /// (a point robot) both spaces are the same: the planning mode then uses joint-space curves, as it does
+    /// with this off.
     bool useWorkspace = true;
-    /// [range] Longest motion of one extension of the internal bidirectional search (0: automatic).
+    /// [range] Longest motion of one extension of the internal bidirectional search (0: automatic, as
+    /// RRT-Connect: a fifth of the space's maximum extent).
     double range = 0.0;
     /// [shortcut] Shortcut waypoint sequences (the search's and smoothPath()'s input) before fitting.
     bool shortcut = true;
     /// [endpoint_tolerance] Paper's mode: how far P0 may be from the start (curve-space units).
     double endpointTolerance = 1e-6;
-    /// [check_substeps] Besides checkMotion(), each returned segment (and each shortcut) is checked at points
-    /// this many times denser than the space's longest valid segment. Curves are shaped and repaired until
-    /// they just clear obstacles, where sampling at the space's resolution alone misses shallow cuts; 1
-    /// relies on checkMotion() only (fastest).
+    /// [check_substeps] Besides checkMotion(), returned segments are checked at points this many times denser
+    /// than the space's longest valid segment where fine checks apply (fine_checks). Curves are shaped and
+    /// repaired until they just clear obstacles, where sampling at the space's resolution alone misses
+    /// shallow cuts; 1 relies on checkMotion() only.
     unsigned int checkSubsteps = 10;
-    /// [lazy_search] The waypoint search checks only new states while growing its trees and checks the
-    /// motions of a start–goal chain once the trees connect (off: every extension is checked, as RRT-Connect;
-    /// measured faster on cluttered arm-like scenes, where lazy chains are often cut).
+    /// [fine_checks] Where check_substeps applies in the planning mode and smoothPath(): 0 nowhere;
+    /// 1 (default) on the straight start–goal curve when it is free, and near obstacles elsewhere: on every
+    /// segment within fine_radius of an obstacle some check of this solve ran into (a colliding curve node or
+    /// run, a blocked shortcut or detour leg), which is where shaping, shortcuts and corner repairs leave the
+    /// path grazing; 2 on every segment (paths then pass a check_substeps-times finer re-check by
+    /// construction, at about check_substeps times the cost). The paper's mode checks every segment.
+    unsigned int fineChecks = 1;
+    /// [fine_radius] How far from such an obstacle segments get fine checks, in units of the space's longest
+    /// valid segment, for thin obstacles (the straight curve crossed one in at most 12 such steps); scaled by
+    /// (12 / steps)² for thicker ones, whose boundaries are smooth on the scale of one step and rarely cut
+    /// between samples (the 5250's scenes: 23 to 100 steps, radius 1 to 22 steps).
+    double fineRadius = 80.0;
+    /// [lazy_search] The waypoint search checks only new states while growing its trees, then the motions of a
+    /// start–goal chain (all bisected together) once the trees connect (off: every extension is checked, as
+    /// RRT-Connect does; measured faster on cluttered 5-DOF problems, where lazy chains are often cut).
     bool lazySearch = false;
 };
 
@@ -130,9 +152,11 @@ struct BezierStats
     std::size_t segments = 0;            ///< Bézier pieces of the returned curve.
     unsigned int degree = 0;             ///< Degree of the returned curve's pieces.
     std::size_t states = 0;              ///< States in the returned path.
+    std::size_t checks = 0;              ///< Validity checks asked for (a checkMotion() counts its steps).
+    std::size_t fineChecks = 0;          ///< Of which check_substeps interior checks.
     double shapingSeconds = 0.0;         ///< Time in single-curve shaping (including the straight curve).
     double searchSeconds = 0.0;          ///< Time in the waypoint search.
-    double shortcutSeconds = 0.0;        ///< Time shortcutting waypoints.
+    double shortcutSeconds = 0.0;        ///< Time shortcutting waypoints (within searchSeconds in solve()).
     double fitSeconds = 0.0;             ///< Time fitting and repairing piecewise curves.
 };
 
@@ -147,17 +171,21 @@ struct BezierStats
    validated. If the curve collides, leaves the bounds or the reachable workspace, the planner returns no
    path and reports every failing λ interval, its ends bisected, with what it hits when the validity
    checker is a CollisionDescriber (lastFailure(), OMPL's log, planner data with the failing nodes tagged).
-   Without control points it plans. Stage 1 starts from the straight start–goal curve and, while part of
-   it fails, moves its interior control points towards nearby free states found by sampling (least-norm
-   change that shifts the whole failing run), keeping the best of a few candidates per round and raising
-   the degree when no candidate helps, within a budget of a few straight curves' worth of checks. Stage 2,
-   when one curve cannot do it: a bidirectional search (RRT-Connect's grow and connect, optionally with lazy
-   motion checks) finds collision-free waypoints, which are shortcut and wrapped in a clamped B-spline of
-   degree segment_degree (C2 for cubics, converted to Bézier pieces) whose control polygon hugs the
-   waypoint polyline; a piece that collides tightens its corner, or gets a new free waypoint when it lies on
-   a waypoint edge. smoothPath() applies stage 2's fit to another planner's path. Every returned path is
-   densified so each straight segment between consecutive states is exactly one checkMotion() step, and
-   every segment is checked (also at check_substeps interior points) before the path is returned.
+   Without control points it plans, in joint space (any RealVectorStateSpace), or in the workspace when the
+   tool point fixes the configuration (see use_workspace). Every curve is first probed at every few nodes
+   (validity only), so a blocked one costs a few checks; one that passes is checked step by step, then
+   fine-checked near obstacles (fine_checks). Stage 1 starts from the straight start–goal curve and, while
+   part of it fails, moves its interior control points towards nearby free states found by sampling
+   (least-norm change that shifts the whole failing run), keeping the best of a few candidates per round and
+   raising the degree when no candidate helps, within shaping_budget. Stage 2, when one curve cannot do it:
+   waypoints — first a detour, one free state near the straight curve's obstacle whose two legs are free,
+   else a bidirectional search (RRT-Connect's grow and connect and range, optionally with lazy motion checks)
+   whose chain is shortcut — are wrapped in a clamped B-spline of degree segment_degree (C2 for cubics,
+   converted to Bézier pieces) whose control polygon hugs the waypoint polyline; a piece that collides
+   tightens its corner, or gets a new free waypoint when it lies on a waypoint edge. smoothPath() applies
+   stage 2's fit to another planner's path. Every returned path is densified so each straight segment between
+   consecutive states is exactly one checkMotion() step, and every segment is checked before the path is
+   returned.
    @par External documentation
    Obstacle Avoidance Techniques for Robot Path Planning (Bézier curve and A-star algorithm for the Lab-Volt
    5250 manipulator), sections 2.1, 5 and 6.<br>
@@ -277,6 +305,11 @@ public:
     {
         return settings_.maxIterations;
     }
+    void setShapingBudget(double budget);
+    double getShapingBudget() const
+    {
+        return settings_.shapingBudget;
+    }
     void setSegmentDegree(unsigned int degree);
     unsigned int getSegmentDegree() const
     {
@@ -308,6 +341,16 @@ public:
     {
         return settings_.checkSubsteps;
     }
+    void setFineChecks(unsigned int where);
+    unsigned int getFineChecks() const
+    {
+        return settings_.fineChecks;
+    }
+    void setFineRadius(double radius);
+    double getFineRadius() const
+    {
+        return settings_.fineRadius;
+    }
     void setLazySearch(bool lazy)
     {
         settings_.lazySearch = lazy;
@@ -331,6 +374,10 @@ private:
     void fail(BezierFailure failure);
     void resetResults();
 
+public:
+    struct StateCache;  // spare states reused from solve to solve (defined in Bezier.cpp)
+
+private:
     BezierSettings settings_;
     std::vector<Eigen::VectorXd> controlPoints_;
     ToolKinematicsPtr kinematics_;
@@ -344,6 +391,7 @@ private:
     ompl::geometric::PathGeometric dataPolygon_;
     ompl::geometric::PathGeometric dataNodes_;
     std::vector<char> dataNodeValid_;
+    std::unique_ptr<StateCache> stateCache_;
 };
 
 }  // namespace pathlab::planners

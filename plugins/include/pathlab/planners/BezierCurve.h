@@ -154,6 +154,7 @@ private:
     BezierCurve hodograph_;
     double maxChord_;
     double from_, to_, lambda_, maxStep_, step_;
+    double lastLength_ = 0.0;  // two-leg length of the last step (0: predict the next one from the speed)
     Eigen::VectorXd p0_, pm_, pn_, velocity_;
     bool done_ = false;
 };
