@@ -2388,8 +2388,14 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
         };
         {
             StateList detourStore(si_.get());
-            ScopedTimer timer(stats_.searchSeconds);
-            const bool found = engine.detour(start, goals.front(), detourStore, fitAround);
+            const double fitBefore = stats_.fitSeconds;
+            double detourSeconds = 0.0;
+            bool found = false;
+            {
+                ScopedTimer timer(detourSeconds);
+                found = engine.detour(start, goals.front(), detourStore, fitAround);
+            }
+            stats_.searchSeconds += detourSeconds - (stats_.fitSeconds - fitBefore);  // its fits count as fitting
             if (found)
                 return *solved;
         }

@@ -147,7 +147,7 @@ struct BezierStats
 {
     BezierMethod method = BezierMethod::None;
     unsigned int shapingIterations = 0;  ///< Single-curve shaping iterations.
-    unsigned int searchRounds = 0;       ///< Waypoint searches started.
+    unsigned int searchRounds = 0;       ///< Waypoint searches started (after the detour).
     unsigned int repairPasses = 0;       ///< Fit-and-repair passes of the piecewise curve.
     std::size_t segments = 0;            ///< Bézier pieces of the returned curve.
     unsigned int degree = 0;             ///< Degree of the returned curve's pieces.
@@ -155,7 +155,7 @@ struct BezierStats
     std::size_t checks = 0;              ///< Validity checks asked for (a checkMotion() counts its steps).
     std::size_t fineChecks = 0;          ///< Of which check_substeps interior checks.
     double shapingSeconds = 0.0;         ///< Time in single-curve shaping (including the straight curve).
-    double searchSeconds = 0.0;          ///< Time in the waypoint search.
+    double searchSeconds = 0.0;          ///< Time finding waypoints (the detour and the search).
     double shortcutSeconds = 0.0;        ///< Time shortcutting waypoints (within searchSeconds in solve()).
     double fitSeconds = 0.0;             ///< Time fitting and repairing piecewise curves.
 };
