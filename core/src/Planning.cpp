@@ -139,7 +139,17 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
     result.planner = request.planner;
     problem.validityChecker()->resetCheckCount();
     // A timed condition, not solve(double): the latter adds a watcher thread that misstates fast planners.
-    ob::PlannerStatus status = setup->solve(ob::timedPlannerTerminationCondition(request.timeLimit));
+    const std::atomic<bool> *cancel = request.cancel;
+    auto stopCondition = [&request, cancel]
+    {
+        ob::PlannerTerminationCondition timed = ob::timedPlannerTerminationCondition(request.timeLimit);
+        if (cancel == nullptr)
+            return timed;
+        return ob::plannerOrTerminationCondition(
+            timed, ob::PlannerTerminationCondition([cancel] { return cancel->load(std::memory_order_relaxed); }));
+    };
+    ob::PlannerStatus status = setup->solve(stopCondition());
+    result.cancelled = cancel != nullptr && cancel->load();
     result.collisionChecks = problem.validityChecker()->checkCount();
     if (request.keepPlannerData)
     {
@@ -164,7 +174,7 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
         return result;
     if (request.simplify && result.solved)
     {
-        setup->simplifySolution(ob::timedPlannerTerminationCondition(request.timeLimit));
+        setup->simplifySolution(stopCondition());
         result.simplifyTime = setup->getLastSimplificationTime();
     }
     og::PathGeometric &path = setup->getSolutionPath();

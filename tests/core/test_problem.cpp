@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -195,4 +198,29 @@ TEST(Problem, MissingGoalIsAnError)
     {
         EXPECT_NE(std::string(e.what()).find("goal"), std::string::npos) << e.what();
     }
+}
+
+TEST(Problem, CancelStopsAPlanFromAnotherThread)
+{
+    PlanningProblem p = PlanningProblem::load(paper("bezier_case1"));
+    std::atomic<bool> cancel{false};
+    PlanRequest request;
+    request.planner = "RRTstar";  // optimizing: without the cancel it would use the whole minute
+    request.timeLimit = 60.0;
+    request.seed = 3;
+    request.cancel = &cancel;
+    std::thread canceller([&cancel] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        cancel = true;
+    });
+    PlanResult r = plan(p, request);
+    canceller.join();
+    EXPECT_TRUE(r.cancelled);
+    EXPECT_LT(r.planningTime, 30.0) << r.status;
+
+    // Without the flag set, the same request is not reported cancelled.
+    std::atomic<bool> never{false};
+    request.timeLimit = 0.05;
+    request.cancel = &never;
+    EXPECT_FALSE(plan(p, request).cancelled);
 }

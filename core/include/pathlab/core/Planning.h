@@ -2,6 +2,7 @@
 /// @file
 /// Running one planner on a PlanningProblem and describing the result.
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -28,6 +29,9 @@ struct PlanRequest
     /// Planner parameters by name, as OMPL's ParamSet takes them ("range" = "0.5").
     std::vector<std::pair<std::string, std::string>> params;
     bool keepPlannerData = false;           ///< copy the planner's graph into PlanResult
+    /// Set to true from any thread to stop solve() (and simplification) early, as the time limit would: the
+    /// planner returns within its reaction time to OMPL's termination condition. Not owned; may be null.
+    const std::atomic<bool> *cancel = nullptr;
 };
 
 /// The outcome of one plan.
@@ -37,6 +41,7 @@ struct PlanResult
     std::string status;                    ///< OMPL's PlannerStatus as text ("Exact solution", "Timeout", ...)
     bool solved = false;                   ///< an exact solution was found
     bool approximate = false;
+    bool cancelled = false;                ///< PlanRequest::cancel was set before solve() returned
     double planningTime = 0.0;             ///< s, OMPL's measured solve time
     double simplifyTime = 0.0;             ///< s
     std::vector<std::vector<double>> jointPath;  ///< rad (point robots: m)
