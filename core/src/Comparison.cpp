@@ -319,7 +319,11 @@ RunRecord runCell(const PlanningProblem &problem, const ComparisonSpec &spec, co
     ob::PlannerPtr planner = PlannerRegistry::global().allocate(config.planner, problem.spaceInformation());
     configurePlanner(problem, *planner);
     applyPlannerParams(*planner, config.params);
-    planner->setName(config.label);
+    // BIT* names its default k-nearest variant "kBITstar" and refuses (with a warning per run) to be renamed
+    // "BITstar", a name OMPL keeps for the r-disc variant; records carry the label either way.
+    if (planner->getName() != "k" + config.label)
+        planner->setName(config.label);
+    dropProgressProperties(*planner);
     benchmark.addPlanner(planner);
 
     RunRecord record;

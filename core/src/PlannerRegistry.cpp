@@ -63,6 +63,15 @@ PlannerFactory stock(const char *name, const char *description)
             [](const ob::SpaceInformationPtr &si) -> ob::PlannerPtr { return std::make_shared<P>(si); }};
 }
 
+// BIT* and ABIT* default to their k-nearest variants, which OMPL names "kBITstar" and "kABITstar": constructed
+// under the plain name, they rename themselves in every setup() with a warning.
+template <class P>
+PlannerFactory stockNamed(const char *name, const char *omplName, const char *description)
+{
+    return {name, description, PlannerOrigin::Ompl, {},
+            [omplName](const ob::SpaceInformationPtr &si) -> ob::PlannerPtr { return std::make_shared<P>(si, omplName); }};
+}
+
 // OMPL 1.5.2's geometric planners that work on a plain SpaceInformation (planners that need extra inputs,
 // such as TSRRT's task space or VFRRT's vector field, are left out).
 std::vector<PlannerFactory> stockPlanners()
@@ -97,8 +106,8 @@ std::vector<PlannerFactory> stockPlanners()
         stock<og::PDST>("PDST", "Path-directed subdivision tree"),
         stock<og::FMT>("FMT", "Fast marching tree"),
         stock<og::BFMT>("BFMT", "Bidirectional fast marching tree"),
-        stock<og::BITstar>("BITstar", "Batch informed trees"),
-        stock<og::ABITstar>("ABITstar", "Advanced batch informed trees"),
+        stockNamed<og::BITstar>("BITstar", "kBITstar", "Batch informed trees"),
+        stockNamed<og::ABITstar>("ABITstar", "kABITstar", "Advanced batch informed trees"),
         stock<og::AITstar>("AITstar", "Adaptively informed trees"),
         stock<og::SST>("SST", "Stable sparse RRT"),
         stock<og::RLRT>("RLRT", "Range-limited random tree"),

@@ -119,6 +119,17 @@ std::string recheckPath(const PlanningProblem &problem, const std::vector<std::v
     return {};
 }
 
+void dropProgressProperties(ob::Planner &planner)
+{
+    // The map is protected and OMPL offers no way to clear it; a member pointer through a derived class is
+    // the standard-conforming way to reach it.
+    struct Access : ob::Planner
+    {
+        using ob::Planner::plannerProgressProperties_;
+    };
+    (planner.*(&Access::plannerProgressProperties_)).clear();
+}
+
 PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
 {
     if (!problem.usable())

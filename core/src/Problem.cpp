@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "pathlab/core/Error.h"
@@ -341,6 +342,8 @@ og::SimpleSetupPtr PlanningProblem::makeSetup() const
         goal[i] = goal_[i];
     }
     setup->setStartAndGoalStates(start, goal);
+    // Path length, stated: the optimizing planners would default to it anyway, some with a warning per run.
+    setup->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si_));
     return setup;
 }
 

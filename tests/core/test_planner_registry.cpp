@@ -121,8 +121,10 @@ TEST_F(PlannerRegistryTest, OmplGeometricPlannersUnderTheirOmplNames)
         EXPECT_FALSE(factory->description.empty());
         ob::PlannerPtr planner = registry.allocate(name, si);
         ASSERT_NE(planner, nullptr);
-        // The registry name is the planner's own name, so results and logs agree with OMPL's tools.
-        EXPECT_EQ(planner->getName(), name);
+        // The registry name is the planner's own name, so results and logs agree with OMPL's tools; BIT* and
+        // ABIT* default to their k-nearest variants, which OMPL itself names (and in setup() renames) "k" + name.
+        const bool kNearest = std::string(name) == "BITstar" || std::string(name) == "ABITstar";
+        EXPECT_EQ(planner->getName(), kNearest ? "k" + std::string(name) : std::string(name));
     }
 }
 

@@ -12,6 +12,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "pathlab/core/Error.h"
+#include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/core/Planning.h"
 #include "pathlab/core/Problem.h"
 #include "pathlab/core/SceneIO.h"
@@ -223,4 +224,17 @@ TEST(Problem, CancelStopsAPlanFromAnotherThread)
     request.timeLimit = 0.05;
     request.cancel = &never;
     EXPECT_FALSE(plan(p, request).cancelled);
+}
+
+TEST(Problem, ComparisonPlannersHaveNoProgressPropertiesForBenchmarkToSample)
+{
+    // Benchmark samples progress properties from a second thread; BIT*'s crash when read during solve().
+    PlanningProblem p = PlanningProblem::load(paper("bezier_case1"));
+    for (const char *name : {"BITstar", "RRTstar", "PRMstar"})
+    {
+        ompl::base::PlannerPtr planner = PlannerRegistry::global().allocate(name, p.spaceInformation());
+        ASSERT_FALSE(planner->getPlannerProgressProperties().empty()) << name;
+        dropProgressProperties(*planner);
+        EXPECT_TRUE(planner->getPlannerProgressProperties().empty()) << name;
+    }
 }

@@ -59,6 +59,12 @@ struct PlanResult
 
 /// Allocates the planner through the registry, applies the parameters, solves with a timed termination
 /// condition, optionally simplifies, and re-checks the path independently.
+/// Removes the planner's progress properties, so that ompl::tools::Benchmark starts no thread sampling them.
+/// OMPL 1.5.2's Benchmark calls them from a second thread while solve() runs, unlocked; BIT*'s walk its
+/// nearest-neighbour structure as solve() changes it, which crashed about one BIT* run in 300 in the demo.
+/// PathLab's logs carry no progress data, so comparisons call this on every planner.
+void dropProgressProperties(ompl::base::Planner &planner);
+
 /// @throws Error for an unknown planner or parameter, or an unusable problem.
 PlanResult plan(const PlanningProblem &problem, const PlanRequest &request);
 
