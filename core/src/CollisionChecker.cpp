@@ -7,6 +7,7 @@
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
@@ -301,6 +302,29 @@ bool CollisionChecker::inCollision(const double *q) const
             return true;
     }
     return settings_.selfCollision && selfCollide(*context, CollisionQuery{}, nullptr);
+}
+
+bool CollisionChecker::capsuleFree(const Eigen::Vector3d &from, const Eigen::Vector3d &to, double radius) const
+{
+    const double r = radius + settings_.padding;
+    const Eigen::Vector3d axis = to - from;
+    const double length = axis.norm();
+    std::shared_ptr<fcl::CollisionGeometryd> shape;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = 0.5 * (from + to);
+    if (length > 0.0)
+    {
+        // FCL's capsule lies along its local z axis, centred on the origin.
+        shape = std::make_shared<fcl::Capsuled>(r, length);
+        pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length).toRotationMatrix();
+    }
+    else
+        shape = std::make_shared<fcl::Sphered>(r);
+    fcl::CollisionObjectd object(shape, pose);
+    object.computeAABB();
+    CollideData data;
+    fcl_->manager.collide(&object, &data, collideCallback);
+    return !data.hit;
 }
 
 CollisionReport CollisionChecker::check(const double *q, const CollisionQuery &query) const

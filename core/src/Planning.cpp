@@ -55,6 +55,10 @@ void applyPlannerParams(ob::Planner &planner, const std::vector<std::pair<std::s
 void configurePlanner(const PlanningProblem &problem, ob::Planner &planner)
 {
     const Scene &scene = problem.scene();
+    // A point robot's motions are checked exactly (SweptSphereMotionValidator): PathLab's planners' extra
+    // samples along each motion, there for sampled validators, could find nothing more.
+    if (problem.pointRobot() && planner.params().hasParam("check_substeps"))
+        planner.params().setParam("check_substeps", "1");
     if (auto *workspace = dynamic_cast<planners::WorkspaceAStar *>(&planner))
     {
         workspace->setToolKinematics(problem.toolKinematics());

@@ -249,6 +249,9 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
     else
         p.motionFraction_ = kDefaultArmMotionStep / space->getMaximumExtent();
     p.si_->setStateValidityCheckingResolution(p.motionFraction_);
+    if (const PointRobot *point = scene->pointRobot())
+        p.si_->setMotionValidator(std::make_shared<SweptSphereMotionValidator>(
+            p.si_, p.validity_, point->radius > 0.0 ? point->radius : 1e-9));
     p.si_->setup();
 
     // Endpoints.

@@ -488,7 +488,9 @@ struct AStar::Impl
                     std::to_string(out.size()) + " dimensions";
             return false;
         }
-        const double fraction = si()->getStateValidityCheckingResolution();
+        // A host that checks motions more finely than OMPL's default (PathLab: 0.25 % for point robots) wants
+        // finer motion checks, not a lattice with 16 times the nodes.
+        const double fraction = std::max(si()->getStateValidityCheckingResolution(), AStar::kDefaultLatticeFraction);
         std::vector<double> steps(out.size());
         for (std::size_t i = 0; i < out.size(); ++i)
         {

@@ -228,3 +228,67 @@ TEST(Collision, ConcurrentQueriesMatchSequentialOnes)
         ASSERT_DOUBLE_EQ(clearance[i], expectedClearance[i]) << "sample " << i;
     }
 }
+
+TEST(Collision, CapsuleSweepIsExactWhereSamplesStepOverAThinWall)
+{
+    // A wall 1 mm thick in the plane x = 0.5, spanning |y| <= 0.2, |z| <= 0.2.
+    Obstacle wall;
+    wall.name = "wall";
+    wall.shape.type = ShapeType::Box;
+    wall.shape.size = {0.001, 0.4, 0.4};
+    wall.pose.translation() = Eigen::Vector3d(0.5, 0.0, 0.0);
+    CollisionChecker checker(stickArm(), {wall});
+    const double r = 0.01;
+    // Straight through it: both ends are far from the wall, and a 5 cm sampling would step over it.
+    EXPECT_FALSE(checker.capsuleFree({0.2, 0.0, 0.0}, {0.8, 0.0, 0.0}, r));
+    // Beside it: the capsule's surface passes 1e-4 m from the wall's edge at y = 0.2 (analytic), and touches
+    // it once moved 2e-4 m closer.
+    EXPECT_TRUE(checker.capsuleFree({0.2, 0.2 + r + 1e-4, 0.0}, {0.8, 0.2 + r + 1e-4, 0.0}, r));
+    EXPECT_FALSE(checker.capsuleFree({0.2, 0.2 + r - 1e-4, 0.0}, {0.8, 0.2 + r - 1e-4, 0.0}, r));
+    // Oblique, ending short of the wall face (x = 0.4995) by 1e-4 beyond the radius, and crossing it.
+    EXPECT_TRUE(checker.capsuleFree({0.1, -0.1, 0.05}, {0.4995 - r - 1e-4, 0.1, 0.05}, r));
+    EXPECT_FALSE(checker.capsuleFree({0.1, -0.1, 0.05}, {0.4995 - r + 1e-4, 0.1, 0.05}, r));
+    // A zero-length sweep is the sphere.
+    EXPECT_TRUE(checker.capsuleFree({0.4995 - r - 1e-4, 0.0, 0.0}, {0.4995 - r - 1e-4, 0.0, 0.0}, r));
+    EXPECT_FALSE(checker.capsuleFree({0.4995 - r + 1e-4, 0.0, 0.0}, {0.4995 - r + 1e-4, 0.0, 0.0}, r));
+}
+
+TEST(Collision, CapsuleSweepAgreesWithDenseSamplingOfTheSphere)
+{
+    // Brute force: 400 random segments among three balls; the sphere sampled every 0.1 mm along each. A sweep
+    // that samples find colliding must be colliding; a free-by-samples sweep may only disagree when it grazes
+    // (distance within the 0.1 mm sampling gap).
+    CollisionChecker checker(stickArm(), {ball({0.3, 0.0, 0.1}, 0.05, "a"), ball({0.0, 0.3, 0.1}, 0.08, "b"),
+                                          ball({-0.2, -0.2, 0.2}, 0.04, "c")});
+    const std::vector<std::pair<Eigen::Vector3d, double>> balls = {
+        {{0.3, 0.0, 0.1}, 0.05}, {{0.0, 0.3, 0.1}, 0.08}, {{-0.2, -0.2, 0.2}, 0.04}};
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-0.45, 0.45);
+    const double r = 0.02;
+    int colliding = 0, grazing = 0;
+    for (int i = 0; i < 400; ++i)
+    {
+        const Eigen::Vector3d a(u(rng), u(rng), 0.1 + 0.2 * u(rng)), b(u(rng), u(rng), 0.1 + 0.2 * u(rng));
+        double nearest = std::numeric_limits<double>::infinity();  // closest sampled approach, surface to surface
+        const int n = static_cast<int>(std::ceil((b - a).norm() / 1e-4));
+        for (int k = 0; k <= n; ++k)
+        {
+            const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(k) / n);
+            for (const auto &[c, rb] : balls)
+                nearest = std::min(nearest, (p - c).norm() - rb - r);
+        }
+        const bool free = checker.capsuleFree(a, b, r);
+        if (nearest < 0.0)
+        {
+            ++colliding;
+            EXPECT_FALSE(free) << "segment " << i << " collides at a sample, the sweep says free";
+        }
+        else if (!free)
+        {
+            ++grazing;
+            EXPECT_LT(nearest, 1e-4) << "segment " << i << " is " << nearest << " m clear, the sweep says colliding";
+        }
+    }
+    EXPECT_GT(colliding, 40);  // the test exercises both outcomes
+    EXPECT_LT(colliding, 360);
+}

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <thread>
 
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
@@ -237,4 +238,48 @@ TEST(Problem, ComparisonPlannersHaveNoProgressPropertiesForBenchmarkToSample)
         dropProgressProperties(*planner);
         EXPECT_TRUE(planner->getPlannerProgressProperties().empty()) << name;
     }
+}
+
+TEST(Problem, PointRobotMotionsAreCheckedExactlyBySweptSpheres)
+{
+    // A wall 0.2 mm thick across a 1 m square: thinner than the motion resolution (0.25% of the diagonal,
+    // 3.5 mm), so sampled checks would step over it. The point robot (radius 1 mm) cannot cross it.
+    const std::string yaml = R"(
+name: thin_wall
+units: {length: m, angle: rad}
+robot: {point: 2, radius: 0.001}
+bounds: {min: [0, 0], max: [1, 1]}
+obstacles:
+  - {name: foil, box: {size: [0.0002, 0.8, 0.1]}, position: [0.5, 0.5, 0]}
+start: {position: [0.1, 0.5]}
+goal: {position: [0.9, 0.5]}
+)";
+    PlanningProblem p = PlanningProblem::fromScene(parseScene(yaml, "thin_wall.yaml", "."));
+    const auto &si = p.spaceInformation();
+    ompl::base::ScopedState<> a(si), b(si), last(si);
+    a[0] = 0.1, a[1] = 0.5, b[0] = 0.9, b[1] = 0.5;
+    ASSERT_TRUE(si->isValid(a.get()));
+    ASSERT_TRUE(si->isValid(b.get()));
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));
+    // OMPL's sampling validator, at the same resolution, misses it: the reason for the swept check.
+    ompl::base::DiscreteMotionValidator sampled(si);
+    EXPECT_TRUE(sampled.checkMotion(a.get(), b.get()));
+    // The last valid state stops at the foil: its face at x = 0.4999 less the radius, i.e. 0.3989 of the way.
+    std::pair<ompl::base::State *, double> lastValid{last.get(), 0.0};
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get(), lastValid));
+    EXPECT_NEAR(lastValid.second, (0.4999 - 0.001 - 0.1) / 0.8, 1e-5);
+    EXPECT_NEAR(last[0], 0.4999 - 0.001, 1e-5);
+    // Around it (above the foil's end at y = 0.9) is free, and a planner finds that way.
+    ompl::base::ScopedState<> c(si);
+    c[0] = 0.5, c[1] = 0.95;
+    EXPECT_TRUE(si->checkMotion(a.get(), c.get()));
+    PlanRequest request;
+    request.planner = "AStar";
+    PlanResult r = plan(p, request);
+    ASSERT_TRUE(r.solved) << r.status;
+    EXPECT_TRUE(r.recheckValid) << r.recheckMessage;
+    double highest = 0.0;
+    for (const auto &q : r.jointPath)
+        highest = std::max(highest, q[1]);
+    EXPECT_GT(highest, 0.9 + 0.001);  // it went round the end of the foil
 }

@@ -552,6 +552,9 @@ TEST(PaperCases, PathsPassTenfoldRecheckWithTheDiscreteChecker)
                 SCOPED_TRACE(c.name + (lazy ? " lazy" : " eager") + (anyAngle ? " any-angle" : " lattice"));
                 PlanarProblem p = makePathLabPlanarProblem(c);
                 auto planner = std::make_shared<AStar>(p.si);
+                // A quarter-unit lattice: with a sampled validator, tightening stops a margin short of each wall
+                // corner, which on the default 1-unit lattice leaves case 2 1.4% over the shortest path.
+                planner->setResolution(0.25);
                 planner->setLazyEdges(lazy);
                 planner->setAnyAngle(anyAngle);
                 planner->setProblemDefinition(p.pdef);
@@ -727,10 +730,15 @@ TEST(AStar, DefaultLatticeIsBoundedInHighDimensions)
     seven.setNeighbors("full");
     EXPECT_EQ(seven.getEffectiveNeighbors(), AStarNeighbors::Full);
 
-    // Small lattices keep extent x fraction: PathLab's planar scenes, 0.25% of the bounds' diagonal... of 100.
+    // Small lattices keep extent x fraction, but no finer than 1% of the extent: PathLab's planar scenes check
+    // motions every 0.25% of the bounds' diagonal, and their lattice is 1 unit on 100 (100 x 100 nodes).
     PlanarProblem p = makePathLabPlanarProblem(paperCases()[0]);
     AStar planar(p.si);
-    EXPECT_EQ(planar.getLatticeResolution(), (std::vector<double>{0.25, 0.25}));
+    EXPECT_EQ(planar.getLatticeResolution(), (std::vector<double>{1.0, 1.0}));
+    // A coarser checking resolution (OMPL's 1% default is the floor) gives a coarser lattice.
+    p.si->setStateValidityCheckingResolution(0.05);
+    AStar coarse(p.si);
+    EXPECT_NEAR(coarse.getLatticeResolution()[0], 0.05 * 100.0, 1e-12);
     EXPECT_EQ(planar.getEffectiveNeighbors(), AStarNeighbors::Full);
 }
 

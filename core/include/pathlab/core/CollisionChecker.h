@@ -110,6 +110,12 @@ public:
     /// Like clearance(), naming the closest pair and the witness points.
     DistanceReport distance(const double *q) const;
 
+    /// Whether a sphere of @p radius (plus the padding) swept along the segment @p from – @p to, i.e. a capsule,
+    /// is clear of every obstacle: an exact motion check for a robot that is one translating sphere (a point
+    /// robot), where sampled checks can step over an obstacle thinner than their spacing. A zero-length segment
+    /// is the sphere itself. Points in metres.
+    bool capsuleFree(const Eigen::Vector3d &from, const Eigen::Vector3d &to, double radius) const;
+
     /// Link pairs excluded from self-collision, and why.
     const std::vector<DisabledPair> &disabledPairs() const { return disabledPairs_; }
     /// Link pairs that are checked (indices into robot().links()).

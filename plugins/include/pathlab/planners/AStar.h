@@ -125,7 +125,8 @@ struct AStarSettings
 {
     /// [resolution] Lattice step in every dimension, in the space's units (radians for SO2). 0 derives it per
     /// dimension as extent × the space information's state validity checking resolution (the longest valid
-    /// segment fraction, 1% by default): 1 unit on a 100-unit-wide space. When that lattice would have more than
+    /// segment fraction, 1% by default), but never finer than 1% (AStar::kDefaultLatticeFraction): 1 unit on a
+    /// 100-unit-wide space. When that lattice would have more than
     /// kDefaultLatticeNodes nodes (high dimensions: 2000^5 for a 5-DOF arm checked every 0.005 rad), every step
     /// is raised to at least one common step s chosen so that it has about that many: 0.15 rad for the
     /// Lab-Volt 5250's joint ranges, where a finer lattice only multiplies the nodes a search must visit. The
@@ -269,6 +270,8 @@ public:
 
     /// Default lattice size bound (see AStarSettings::resolution).
     static constexpr double kDefaultLatticeNodes = 16777216.0;  // 2^24
+    /// Finest default lattice step, as a fraction of each dimension's extent (see AStarSettings::resolution).
+    static constexpr double kDefaultLatticeFraction = 0.01;
 
     /// Lattice step used per flattened dimension (after setup(); SO2 steps are rounded so that a whole number
     /// of steps makes a full turn).
