@@ -30,6 +30,19 @@ namespace ot = ompl::tools;
 
 namespace {
 
+/// The items written into @p detail, each followed by "; ", without the last separator.
+std::string listed(const std::ostringstream &detail)
+{
+    std::string text = detail.str();
+    if (text.size() >= 2 && text.compare(text.size() - 2, 2, "; ") == 0)
+        text.resize(text.size() - 2);
+    return text;
+}
+
+}  // namespace
+
+namespace {
+
 std::string trim(const std::string &s)
 {
     const auto b = s.find_first_not_of(" \t\r\n");
@@ -335,8 +348,17 @@ RunRecord runCell(const PlanningProblem &problem, const ComparisonSpec &spec, co
     record.seed = cell.seed;
 
     benchmark.setPreRunEvent([&](const ob::PlannerPtr &) { problem.validityChecker()->resetCheckCount(); });
-    benchmark.setPostRunEvent([&](const ob::PlannerPtr &, ot::Benchmark::RunProperties &properties) {
+    benchmark.setPostRunEvent([&](const ob::PlannerPtr &ran, ot::Benchmark::RunProperties &properties) {
         const std::uint64_t checks = problem.validityChecker()->checkCount();
+        // Bezier says why a curve failed (interval, link, obstacle): the report quotes it. OMPL's log separates
+        // values with ';', so none may appear in one.
+        if (const auto *bezier = dynamic_cast<const planners::Bezier *>(ran.get()); bezier && bezier->lastFailure().failed())
+        {
+            std::string why = bezier->lastFailure().message;
+            std::replace(why.begin(), why.end(), ';', ',');
+            std::replace(why.begin(), why.end(), '\n', ' ');
+            properties["failure STRING"] = why;
+        }
         const ob::ProblemDefinitionPtr &pdef = setup->getProblemDefinition();
         properties["collision checks INTEGER"] = std::to_string(checks);
         properties["peak rss REAL"] = formatNumber(currentMemoryUsage().peakRssMiB);
@@ -814,7 +836,7 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
             else
                 md << (near == cases ? "Holds" : "Does not hold everywhere") << ": in " << near << " of " << cases
                    << " planar cases A*'s median path is within 1% of the shortest median of all planners ("
-                   << detail.str() << ").\n";
+                   << listed(detail) << ").\n";
         }
         // 2. Bezier smoother than A*.
         md << "- **Bezier paths are smoother than A*'s** (A* = " << (astar.empty() ? std::string("none") : astar) << "). ";
@@ -844,7 +866,7 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
             else
                 md << (smoother == cases ? "Holds" : (smoother == 0 ? "Does not hold" : "Holds only partly")) << ": Bezier's "
                    << "median OMPL smoothness (lower is smoother) is lower in " << smoother << " of " << cases
-                   << " scenes where both solved (" << detail.str() << ").\n";
+                   << " scenes where both solved (" << listed(detail) << ").\n";
         }
         // 3. Traversal time.
         md << "- **A* paths are faster to traverse than Bezier paths** (the paper's Table 4; A* = " << (astar.empty() ? std::string("none") : astar) << "). ";
@@ -867,7 +889,7 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
             if (cases == 0)
                 md << "Not measured.\n";
             else
-                md << "A* is faster in " << faster << " of " << cases << " scenes where both solved (" << detail.str()
+                md << "A* is faster in " << faster << " of " << cases << " scenes where both solved (" << listed(detail)
                    << "). The paper's gap (A* 0.5-1.7 s against Bezier 73-158 s of elapsed time) is far larger than "
                       "anything a path's geometry explains under the same joint limits: it reflects the paper's "
                       "implementation (its Bezier method moved the arm through 100s of IK points), not the methods.\n";
@@ -890,11 +912,23 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
             ++cases;
             bool ok = !it->second.empty() && it->second.front()->solved();
             free += ok ? 1 : 0;
-            detail << "case " << c.number << ": " << (ok ? "collision-free" : "collides or is unreachable") << "; ";
+            detail << "case " << c.number << ": ";
+            if (ok)
+                detail << "collision-free";
+            else if (it->second.empty())
+                detail << "not run";
+            else
+            {
+                const RunRecord &r = *it->second.front();
+                auto failure = r.properties.find("failure STRING");
+                detail << (failure != r.properties.end() && !failure->second.empty() ? failure->second
+                                                                                     : std::string("no valid path"));
+            }
+            detail << "; ";
         }
-        md << free << " of " << cases << " (" << detail.str()
-           << "). The curve is deterministic, so one run decides; where it fails, the planner's log names the "
-              "curve-parameter interval and the colliding link and obstacle.\n";
+        md << free << " of " << cases << " (" << listed(detail)
+           << "). The curve is deterministic, so one run decides; a failure gives the planner's own account: the "
+              "curve-parameter interval and the colliding links and obstacles.\n";
     }
     md << "\n";
     return md.str();

@@ -256,3 +256,18 @@ TEST_F(CompareTest, ShowsAProgressBarOnATerminal)
     EXPECT_NE(run.text.find("ETA"), std::string::npos) << run.text;
     EXPECT_EQ(run.text.find("run 1/3"), std::string::npos) << run.text;  // no plain lines on a terminal
 }
+
+TEST_F(CompareTest, ReportQuotesWhyThePapersOwnCurveFails)
+{
+    // The paper's case 1 curve passes through obstacle 1 with the gripper (see the scene's header): the report
+    // and the OMPL log carry the planner's own account, interval and link included.
+    const fs::path out = dir_ / "paper-curve";
+    Output run = compare(scene("bezier_case1") + " --planners BezierPaper --runs 1", out);
+    ASSERT_EQ(run.code, 0) << run.text;
+    const std::string summary = read(out / "summary.md");
+    EXPECT_NE(summary.find("0 of 1 (case 1: the paper's curve is not a valid path: collision for lambda in ["),
+              std::string::npos)
+        << summary;
+    EXPECT_NE(summary.find("hits obstacle 'obstacle1')). The curve is deterministic"), std::string::npos) << summary;
+    EXPECT_NE(read(out / "bezier_case1.log").find("failure STRING"), std::string::npos);
+}
