@@ -11,12 +11,18 @@ function(pathlab_add_gtest source label)
     PATHLAB_TEST_DATA_DIR="${PATHLAB_TEST_DATA_DIR}"
     PATHLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
   pathlab_set_warnings(${stem})
-  gtest_discover_tests(${stem} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${stem} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
 foreach(t ${CORE_TESTS})
-  pathlab_add_gtest(${t} core pathlab::core)
+  get_filename_component(stem ${t} NAME_WE)
+  if(stem STREQUAL "test_concurrency")
+    # Also `concurrency`: the ThreadSanitizer build runs the tests that plan from several threads by this label.
+    pathlab_add_gtest(${t} "core;concurrency" pathlab::core)
+  else()
+    pathlab_add_gtest(${t} core pathlab::core)
+  endif()
 endforeach()
 
 file(GLOB PLANNER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planners/test_*.cpp)

@@ -2,14 +2,125 @@
 
 #include <cmath>
 
+#include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/tools/config/MagicConstants.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 namespace pathlab::core {
+
+namespace {
+
+std::recursive_mutex &seedMutex()
+{
+    static std::recursive_mutex mutex;
+    return mutex;
+}
+
+/// The calling thread's active SeedScope stream.
+struct SeedStream
+{
+    std::uint32_t seed = 0;
+    std::uint64_t next = 0;
+};
+thread_local SeedStream *tlsStream = nullptr;
+
+std::uint32_t mix(std::uint64_t x)
+{
+    // splitmix64's finalizer: nearby (seed, n) pairs give unrelated sampler seeds.
+    x += 0x9e3779b97f4a7c15ULL;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<std::uint32_t>(x ^ (x >> 31));
+}
+
+class SeededRealVectorSampler : public ompl::base::RealVectorStateSampler
+{
+public:
+    SeededRealVectorSampler(const ompl::base::StateSpace *space, std::uint32_t seed)
+      : ompl::base::RealVectorStateSampler(space)
+    {
+        rng_.setLocalSeed(seed);
+    }
+};
+
+/// OMPL 1.5.2's RealVectorIdentityProjectionEvaluator, the default projection of 1- and 2-D spaces, keeps
+/// its copy size in bytes and projects that many doubles: KPIECE1, BKPIECE1, LBKPIECE1, SBL, ProjEST, PDST
+/// abort in Eigen (or read past the state) on planar point-robot scenes. This is the same projection, right.
+class IdentityProjection : public ompl::base::ProjectionEvaluator
+{
+public:
+    explicit IdentityProjection(const ompl::base::StateSpace *space) : ompl::base::ProjectionEvaluator(space) {}
+    unsigned int getDimension() const override { return space_->getDimension(); }
+    void defaultCellSizes() override
+    {
+        bounds_ = space_->as<ompl::base::RealVectorStateSpace>()->getBounds();
+        cellSizes_.resize(getDimension());
+        for (unsigned int i = 0; i < getDimension(); ++i)
+            cellSizes_[i] = (bounds_.high[i] - bounds_.low[i]) / ompl::magic::PROJECTION_DIMENSION_SPLITS;
+    }
+    void project(const ompl::base::State *state, Eigen::Ref<Eigen::VectorXd> projection) const override
+    {
+        const double *values = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+        for (unsigned int i = 0; i < getDimension(); ++i)
+            projection[i] = values[i];
+    }
+};
+
+class JointStateSpace : public ompl::base::RealVectorStateSpace
+{
+public:
+    using ompl::base::RealVectorStateSpace::RealVectorStateSpace;
+    void registerProjections() override
+    {
+        if (getDimension() > 2)
+            ompl::base::RealVectorStateSpace::registerProjections();
+        else if (getDimension() > 0)
+            registerDefaultProjection(std::make_shared<IdentityProjection>(this));
+    }
+};
+
+}  // namespace
+
+SeedScope::SeedScope(std::uint32_t seed) : lock_(seedMutex())
+{
+    // setSeed() logs an error once any RNG exists but still reseeds the generator, which is what is wanted.
+    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(seed == 0 ? 1 : seed);
+    ompl::msg::setLogLevel(level);
+    previous_ = tlsStream;
+    tlsStream = new SeedStream{seed, 0};
+}
+
+SeedScope::~SeedScope()
+{
+    delete tlsStream;
+    tlsStream = static_cast<SeedStream *>(const_cast<void *>(previous_));
+}
+
+void SeedScope::release()
+{
+    if (lock_.owns_lock())
+        lock_.unlock();
+}
+
+void useSeededSamplers(ompl::base::StateSpace &space)
+{
+    space.setStateSamplerAllocator([](const ompl::base::StateSpace *s) -> ompl::base::StateSamplerPtr {
+        std::lock_guard<std::recursive_mutex> lock(seedMutex());
+        if (tlsStream == nullptr)
+            return s->allocDefaultStateSampler();
+        const std::uint64_t n = tlsStream->next++;
+        return std::make_shared<SeededRealVectorSampler>(s, mix((std::uint64_t{tlsStream->seed} << 32) ^ n));
+    });
+}
 
 std::shared_ptr<ompl::base::RealVectorStateSpace> makeJointStateSpace(const RobotModel &robot)
 {
     const auto &joints = robot.joints();
-    auto space = std::make_shared<ompl::base::RealVectorStateSpace>(static_cast<unsigned int>(joints.size()));
+    auto space = std::make_shared<JointStateSpace>(static_cast<unsigned int>(joints.size()));
     ompl::base::RealVectorBounds bounds(static_cast<unsigned int>(joints.size()));
     for (std::size_t i = 0; i < joints.size(); ++i)
     {

@@ -125,8 +125,11 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
         throw Error(!problem.startStatus().valid ? problem.startStatus().message : problem.goalStatus().message);
     if (!(request.timeLimit > 0.0) || !std::isfinite(request.timeLimit))
         throw Error("time limit must be a positive number of seconds");
+    // With a seed, the planner and its samplers draw their seeds as in a single-threaded run even while other
+    // threads plan (SeedScope in OmplGlue.h).
+    std::optional<SeedScope> seeding;
     if (request.seed)
-        ompl::RNG::setSeed(*request.seed);
+        seeding.emplace(*request.seed);
 
     og::SimpleSetupPtr setup = problem.makeSetup();
     ob::PlannerPtr planner = PlannerRegistry::global().allocate(request.planner, problem.spaceInformation());
@@ -134,6 +137,8 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
     applyPlannerParams(*planner, request.params);
     setup->setPlanner(planner);
     setup->setup();
+    if (seeding)
+        seeding->release();
 
     PlanResult result;
     result.planner = request.planner;
@@ -148,7 +153,12 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
         return ob::plannerOrTerminationCondition(
             timed, ob::PlannerTerminationCondition([cancel] { return cancel->load(std::memory_order_relaxed); }));
     };
-    ob::PlannerStatus status = setup->solve(stopCondition());
+    ob::PlannerTerminationCondition solveCondition = stopCondition();
+    if (request.onSolveStart)
+        request.onSolveStart();
+    ob::PlannerStatus status = setup->solve(solveCondition);
+    if (request.onSolveEnd)
+        request.onSolveEnd();
     result.cancelled = cancel != nullptr && cancel->load();
     result.collisionChecks = problem.validityChecker()->checkCount();
     if (request.keepPlannerData)

@@ -238,6 +238,7 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
 
     // OMPL space and validity.
     auto space = makeJointStateSpace(*p.robot_);
+    useSeededSamplers(*space);
     p.si_ = std::make_shared<ob::SpaceInformation>(space);
     p.validity_ = std::make_shared<FclStateValidityChecker>(p.si_, p.collision_);
     p.si_->setStateValidityChecker(p.validity_);

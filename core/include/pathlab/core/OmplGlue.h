@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -40,5 +41,39 @@ private:
     std::shared_ptr<const CollisionChecker> checker_;
     mutable std::atomic<std::uint64_t> checks_{0};
 };
+
+/// Reproducible randomness for one thread's plan while other threads plan too.
+///
+/// OMPL 1.5.2 seeds every RNG, when it is constructed, from one process-wide seed generator
+/// (ompl::RNG::setSeed() reseeds it). Planners construct their RNGs when allocated and set up, and their state
+/// samplers (each with its own RNG) lazily inside solve(). With several threads planning at once the draws
+/// from that generator interleave at random, so a fixed seed alone reproduces nothing. A SeedScope fixes both:
+///   - from construction until release() it holds a process-wide lock and reseeds OMPL's generator, so the
+///     planner and setup allocated meanwhile draw the same seeds as in a single-threaded run;
+///   - until destruction, every state sampler that this thread allocates from a space prepared with
+///     useSeededSamplers() gets its RNG seeded from (seed, how many samplers this scope has allocated), not
+///     from the generator.
+/// What stays nondeterministic: planners that start their own threads (CForest, AnytimePathShortening, PRM's
+/// roadmap thread, pRRT, pSBL) or construct RNGs in solve() other than through samplers, and any planner that
+/// stops on the time limit rather than on a solution.
+class SeedScope
+{
+public:
+    explicit SeedScope(std::uint32_t seed);
+    ~SeedScope();
+    SeedScope(const SeedScope &) = delete;
+    SeedScope &operator=(const SeedScope &) = delete;
+    /// Ends the locked part (call once the planner is allocated and set up); the sampler seeding stays.
+    void release();
+
+private:
+    std::unique_lock<std::recursive_mutex> lock_;
+    const void *previous_ = nullptr;
+};
+
+/// Installs a sampler allocator on @p space: RealVectorStateSampler seeded from the calling thread's SeedScope
+/// when one is active, else from OMPL's generator as usual. Sampler construction is serialized with
+/// SeedScope's locked part, so unseeded threads cannot shift a seeded thread's draws.
+void useSeededSamplers(ompl::base::StateSpace &space);
 
 }  // namespace pathlab::core

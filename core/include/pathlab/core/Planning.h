@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -32,6 +33,11 @@ struct PlanRequest
     /// Set to true from any thread to stop solve() (and simplification) early, as the time limit would: the
     /// planner returns within its reaction time to OMPL's termination condition. Not owned; may be null.
     const std::atomic<bool> *cancel = nullptr;
+    /// Called on the planning thread just before the planner's solve() starts and just after it returns
+    /// (setup and post-processing excluded), so callers can time cancel and deadline latency or show
+    /// progress. Either may be empty; they must not throw.
+    std::function<void()> onSolveStart;
+    std::function<void()> onSolveEnd;
 };
 
 /// The outcome of one plan.
