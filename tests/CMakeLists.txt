@@ -46,7 +46,7 @@ add_subdirectory(package)
 # Plugin fixtures (issue 3): a third-party plugin, a library without the entry point and one with the wrong
 # ABI, each in its own folder under build/test-plugins/. The registry and contract tests load them from there.
 add_subdirectory(plugins)
-foreach(t test_planner_registry test_planner_contract)
+foreach(t test_planner_registry test_planner_contract test_robustness)
   if(TARGET ${t})
     target_compile_definitions(${t} PRIVATE ${PATHLAB_TEST_PLUGIN_DEFINITIONS})
     add_dependencies(${t} ${PATHLAB_TEST_PLUGIN_TARGETS})

@@ -1,6 +1,7 @@
 // `pathlab compare` and `pathlab merge`: run the matrix (in this process or in --jobs worker processes),
 // append one JSON line per finished run under OUT/runs/, then write the reports from those records.
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -132,9 +133,28 @@ void appendRecord(int fd, const core::RunRecord &record)
 
 int openRecordFile(const fs::path &file)
 {
-    int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
     if (fd < 0)
         throw core::Error(file.string() + ": cannot open for writing: " + std::strerror(errno));
+    // A comparison killed mid-write leaves a partial last line (readRunRecords() skips it and its run is
+    // redone). Cut it off before appending, or the next record would be glued onto it and lost as well.
+    struct stat st{};
+    if (::fstat(fd, &st) == 0 && st.st_size > 0)
+    {
+        off_t end = st.st_size;
+        char c = 0;
+        while (end > 0 && ::pread(fd, &c, 1, end - 1) == 1 && c != '\n')
+            --end;
+        if (end != st.st_size)
+        {
+            std::fprintf(stderr, "pathlab compare: %s: dropping an incomplete last record (%lld bytes) left by an "
+                                 "interrupted run; that run is redone\n",
+                         file.c_str(), static_cast<long long>(st.st_size - end));
+            if (::ftruncate(fd, end) != 0)
+                throw core::Error(file.string() + ": cannot cut off the incomplete last record: " +
+                                  std::strerror(errno));
+        }
+    }
     return fd;
 }
 
@@ -276,8 +296,12 @@ int runCompare(const CompareOptions &options)
         spec.seed = *options.seed;
     spec.simplify = spec.simplify || options.simplify;
     applyParamOverrides(spec, options.params);
-    if (spec.runs == 0)
-        throw core::Error("--runs must be at least 1");
+    if (spec.runs == 0 || spec.runs > core::kMaxComparisonRuns)
+        throw core::Error("--runs must be from 1 to " + std::to_string(core::kMaxComparisonRuns) + ", got " +
+                          std::to_string(spec.runs));
+    if (spec.timeLimit > core::kMaxComparisonTimeLimit)
+        throw core::Error("--time must be at most " + std::to_string(static_cast<int>(core::kMaxComparisonTimeLimit)) +
+                          " s per run");
 
     Matrix m = loadMatrix(spec);
     // Planner names and parameters are checked before any run starts.

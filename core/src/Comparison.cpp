@@ -1,4 +1,5 @@
 #include "pathlab/core/Comparison.h"
+#include "pathlab/core/SceneIO.h"
 
 #include <algorithm>
 #include <cmath>
@@ -140,9 +141,7 @@ std::vector<PlannerConfig> parsePlannerList(const std::string &list)
 
 ComparisonSpec readComparisonFile(const std::filesystem::path &file)
 {
-    std::ifstream in(file);
-    if (!in)
-        throw Error(file.string() + ": cannot read comparison file");
+    std::istringstream in(readTextFile(file, "comparison file"));
     ComparisonSpec spec;
     std::string section;
     std::string line;
@@ -165,6 +164,31 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
             fail(section + "." + key, "expected a positive number, got '" + value + "'");
         }
         return 0.0;
+    };
+    // Whole numbers in [lo, hi]: "runs = 2.5" or "runs = 99999999999" is an error, not 2 or a wrapped value.
+    auto toInteger = [&](const std::string &key, const std::string &value, unsigned long long lo,
+                         unsigned long long hi) {
+        std::size_t used = 0;
+        unsigned long long v = 0;
+        try
+        {
+            v = std::stoull(value, &used);
+        }
+        catch (const std::exception &)
+        {
+            used = 0;
+        }
+        if (used == 0 || used != value.size() || value[0] == '-' || v < lo || v > hi)
+            fail(section + "." + key, "expected a whole number from " + std::to_string(lo) + " to " +
+                                          std::to_string(hi) + ", got '" + value + "'");
+        return v;
+    };
+    auto toSeconds = [&](const std::string &key, const std::string &value) {
+        const double v = toNumber(key, value);
+        if (v > kMaxComparisonTimeLimit)
+            fail(section + "." + key, "time limit over " + std::to_string(static_cast<int>(kMaxComparisonTimeLimit)) +
+                                          " s per run, got '" + value + "'");
+        return v;
     };
     while (std::getline(in, line))
     {
@@ -204,7 +228,7 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
                 else if (peq == std::string::npos || peq == 0)
                     fail("planner." + key, "expected NAME=VALUE parameters, got '" + word + "'");
                 else if (word.substr(0, peq) == "time_limit")
-                    c.timeLimit = toNumber("planner." + key + ".time_limit", word.substr(peq + 1));
+                    c.timeLimit = toSeconds("planner." + key + ".time_limit", word.substr(peq + 1));
                 else
                     c.params.emplace_back(word.substr(0, peq), word.substr(peq + 1));
                 first = false;
@@ -215,15 +239,19 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
             spec.planners.push_back(c);
         }
         else if (key == "time_limit" || key == "time")
-            spec.timeLimit = toNumber(key, value);
+            spec.timeLimit = toSeconds(key, value);
         else if (key == "mem_limit" || key == "memory_limit")
             spec.memoryLimitMb = toNumber(key, value);
         else if (key == "runs" || key == "run_count")
-            spec.runs = static_cast<unsigned int>(toNumber(key, value));
+            spec.runs = static_cast<unsigned int>(toInteger(key, value, 1, kMaxComparisonRuns));
         else if (key == "seed")
-            spec.seed = static_cast<unsigned int>(toNumber(key, value));
+            spec.seed = static_cast<unsigned int>(toInteger(key, value, 1, 4294967295ull));
         else if (key == "simplify")
+        {
+            if (value != "0" && value != "1" && value != "true" && value != "false")
+                fail(section + "." + key, "expected 0, 1, true or false, got '" + value + "'");
             spec.simplify = value == "1" || value == "true";
+        }
         else if (key == "scenes" || key == "scene")
         {
             std::stringstream words(value);

@@ -4,6 +4,7 @@
 
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/tools/config/MagicConstants.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -25,6 +26,7 @@ struct SeedStream
     std::uint64_t next = 0;
 };
 thread_local SeedStream *tlsStream = nullptr;
+thread_local const ompl::base::PlannerTerminationCondition *tlsStop = nullptr;
 
 std::uint32_t mix(std::uint64_t x)
 {
@@ -104,6 +106,39 @@ void SeedScope::release()
 {
     if (lock_.owns_lock())
         lock_.unlock();
+}
+
+StopChecksScope::StopChecksScope(const ompl::base::PlannerTerminationCondition &stop) : previous_(tlsStop)
+{
+    tlsStop = &stop;
+}
+
+StopChecksScope::~StopChecksScope()
+{
+    tlsStop = previous_;
+}
+
+bool StoppableMotionValidator::stopped()
+{
+    return tlsStop != nullptr && (*tlsStop)();
+}
+
+bool StoppableMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
+{
+    return !stopped() && ompl::base::DiscreteMotionValidator::checkMotion(s1, s2);
+}
+
+bool StoppableMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                                           std::pair<ompl::base::State *, double> &lastValid) const
+{
+    if (stopped())
+    {
+        if (lastValid.first != nullptr)
+            si_->copyState(lastValid.first, s1);
+        lastValid.second = 0.0;
+        return false;
+    }
+    return ompl::base::DiscreteMotionValidator::checkMotion(s1, s2, lastValid);
 }
 
 void useSeededSamplers(ompl::base::StateSpace &space)

@@ -33,7 +33,6 @@
 #include <ompl/geometric/planners/rrt/BiTRRT.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/LBTRRT.h>
-#include <ompl/geometric/planners/rrt/LazyLBTRRT.h>
 #include <ompl/geometric/planners/rrt/LazyRRT.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -79,7 +78,8 @@ std::vector<PlannerFactory> stockPlanners()
         stock<og::TRRT>("TRRT", "Transition-based RRT"),
         stock<og::BiTRRT>("BiTRRT", "Bidirectional transition-based RRT"),
         stock<og::LBTRRT>("LBTRRT", "Lower-bound tree RRT"),
-        stock<og::LazyLBTRRT>("LazyLBTRRT", "Lazy lower-bound tree RRT"),
+        // Not LazyLBTRRT: OMPL 1.5.2's aborts the process (LPAstarOnGraph::removeEdge assertion) on some seeds,
+        // e.g. `pathlab plan scenes/paper/astar_case1.yaml --planner LazyLBTRRT --time 0.04 --seed 4`.
         stock<og::PRM>("PRM", "Probabilistic roadmap"),
         stock<og::PRMstar>("PRMstar", "Asymptotically optimal PRM"),
         stock<og::LazyPRM>("LazyPRM", "PRM with lazy collision checking"),
@@ -278,7 +278,9 @@ std::vector<std::filesystem::path> PlannerRegistry::pluginSearchPath()
         std::stringstream stream(env);
         std::string folder;
         while (std::getline(stream, folder, ':'))
-            if (!folder.empty())  // an empty entry would mean the current directory: never searched
+            // An empty entry would mean the current directory, a relative one a folder under it: neither is
+            // searched (discoverPlugins() reports the relative ones), so what loads never depends on the cwd.
+            if (!folder.empty() && std::filesystem::path(folder).is_absolute())
                 out.emplace_back(folder);
     }
     return out;
@@ -287,6 +289,16 @@ std::vector<std::filesystem::path> PlannerRegistry::pluginSearchPath()
 void PlannerRegistry::discoverPlugins()
 {
     std::vector<std::filesystem::path> folders = pluginSearchPath();
+    if (const char *env = std::getenv("PATHLAB_PLUGIN_PATH"))
+    {
+        std::stringstream stream(env);
+        std::string folder;
+        while (std::getline(stream, folder, ':'))
+            if (!folder.empty() && std::filesystem::path(folder).is_relative())
+                errors_.push_back({folder, "PATHLAB_PLUGIN_PATH entry is relative and was not searched: plugin "
+                                           "folders must be absolute, so what loads does not depend on the "
+                                           "current directory"});
+    }
     for (std::size_t i = 0; i < folders.size(); ++i)
     {
         std::error_code ec;

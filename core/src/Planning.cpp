@@ -1,6 +1,7 @@
 #include "pathlab/core/Planning.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include <ompl/base/PlannerData.h>
@@ -22,6 +23,47 @@ namespace pathlab::core {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+namespace {
+
+/// Empty when @p value fits OMPL's range suggestion (or the suggestion says nothing), else why not.
+std::string outsideRange(const std::string &value, const std::string &suggestion)
+{
+    if (suggestion.empty())
+        return {};
+    if (suggestion.find(':') != std::string::npos)
+    {
+        const std::size_t a = suggestion.find(':'), b = suggestion.rfind(':');
+        char *end = nullptr;
+        const double lo = std::strtod(suggestion.c_str(), &end);
+        if (end != suggestion.c_str() + a)
+            return {};
+        const std::string hiText = suggestion.substr(b + 1);
+        const double hi = std::strtod(hiText.c_str(), &end);
+        if (end != hiText.c_str() + hiText.size())
+            return {};
+        const double x = std::strtod(value.c_str(), &end);
+        if (end == value.c_str() || *end != '\0')
+            return {};  // not a number: setParam() below rejects it with the type's own check
+        if (!(x >= lo && x <= hi))
+            return "is outside its range " + suggestion + " (low:step:high)";
+        return {};
+    }
+    if (suggestion.find(',') != std::string::npos)
+    {
+        std::stringstream list(suggestion);
+        std::string choice;
+        while (std::getline(list, choice, ','))
+            if (choice == value)
+                return {};
+        if (suggestion == "0,1" && (value == "true" || value == "false"))
+            return {};
+        return "is not one of " + suggestion;
+    }
+    return {};
+}
+
+}  // namespace
+
 void applyPlannerParams(ob::Planner &planner, const std::vector<std::pair<std::string, std::string>> &params)
 {
     ob::ParamSet &set = planner.params();
@@ -37,6 +79,10 @@ void applyPlannerParams(ob::Planner &planner, const std::vector<std::pair<std::s
             throw Error("planner '" + planner.getName() + "' has no parameter '" + name + "' (it has: " +
                         (names.empty() ? std::string("none") : known.str()) + ")");
         }
+        // OMPL's range hint ("lo:step:hi" or "a,b,c") is only advice to GUIs; setParam() itself takes any
+        // number, so goal_bias=5 or range=-1 would run silently wrong. Values outside the hint are refused.
+        if (std::string why = outsideRange(value, set[name].getRangeSuggestion()); !why.empty())
+            throw Error("planner '" + planner.getName() + "': parameter '" + name + "' value '" + value + "' " + why);
         bool accepted = false;
         try
         {
@@ -156,7 +202,11 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
     ob::PlannerTerminationCondition solveCondition = stopCondition();
     if (request.onSolveStart)
         request.onSolveStart();
-    ob::PlannerStatus status = setup->solve(solveCondition);
+    ob::PlannerStatus status;
+    {
+        const StopChecksScope stopChecks(solveCondition);
+        status = setup->solve(solveCondition);
+    }
     if (request.onSolveEnd)
         request.onSolveEnd();
     result.cancelled = cancel != nullptr && cancel->load();
@@ -260,11 +310,7 @@ PlanResult readPlanResultJson(const std::filesystem::path &file)
     YAML::Node n;
     try
     {
-        n = YAML::LoadFile(file.string());  // JSON is YAML; yaml-cpp is already a dependency
-    }
-    catch (const YAML::BadFile &)
-    {
-        throw Error(file.string() + ": cannot read result file");
+        n = YAML::Load(readTextFile(file, "result file"));  // JSON is YAML; yaml-cpp is already a dependency
     }
     catch (const YAML::Exception &e)
     {

@@ -242,6 +242,7 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
     p.si_ = std::make_shared<ob::SpaceInformation>(space);
     p.validity_ = std::make_shared<FclStateValidityChecker>(p.si_, p.collision_);
     p.si_->setStateValidityChecker(p.validity_);
+    p.si_->setMotionValidator(std::make_shared<StoppableMotionValidator>(p.si_.get()));
     if (scene->planning.motionResolution)
         p.motionFraction_ = *scene->planning.motionResolution;
     else if (p.pointRobot_)

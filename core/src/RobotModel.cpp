@@ -1,4 +1,5 @@
 #include "pathlab/core/RobotModel.h"
+#include "pathlab/core/SceneIO.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -277,30 +278,15 @@ LinkGeometry toGeometry(const urdf::GeometrySharedPtr &geometry, const urdf::Pos
     return out;
 }
 
-std::string fileErrorText()
-{
-    return errno != 0 ? std::string(std::strerror(errno)) : std::string("read error");
-}
-
 }  // namespace
 
 RobotModel RobotModel::loadUrdfFile(const std::filesystem::path &path, const std::string &toolLink)
 {
     const std::string source = path.string();
     std::error_code ec;
-    if (!std::filesystem::exists(path, ec))
-        throw Error(formatLocation(source, 0, 0, "", "cannot read URDF file: no such file"));
-    if (std::filesystem::is_directory(path, ec))
-        throw Error(formatLocation(source, 0, 0, "", "cannot read URDF file: is a directory"));
-    errno = 0;
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw Error(formatLocation(source, 0, 0, "", "cannot read URDF file: " + fileErrorText()));
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad())
-        throw Error(formatLocation(source, 0, 0, "", "cannot read URDF file: " + fileErrorText()));
-    RobotModel model = loadUrdfString(text.str(), toolLink, source);
+    // "cannot read URDF file: no such file", "...: is a directory", "...: not a regular file", size limit.
+    const std::string text = readTextFile(path, "URDF file");
+    RobotModel model = loadUrdfString(text, toolLink, source);
     model.urdfPath_ = std::filesystem::absolute(path, ec).lexically_normal();
     if (ec)
         model.urdfPath_ = path;

@@ -1234,7 +1234,7 @@ private:
 // Files.
 
 /// Reads a whole text file with the size limit; errors name @p file.
-std::string readTextFile(const std::filesystem::path &file, const char *what)
+std::string readInputText(const std::filesystem::path &file, const char *what)
 {
     const std::string name = file.string();
     std::error_code ec;
@@ -1243,6 +1243,9 @@ std::string readTextFile(const std::filesystem::path &file, const char *what)
         throw Error(formatLocation(name, 0, 0, "", std::string("cannot open ") + what + ": no such file"));
     if (std::filesystem::is_directory(status))
         throw Error(formatLocation(name, 0, 0, "", std::string("cannot open ") + what + ": is a directory"));
+    // A FIFO or device would block the open or never end: only regular files (or links to them) are read.
+    if (!std::filesystem::is_regular_file(status))
+        throw Error(formatLocation(name, 0, 0, "", std::string("cannot open ") + what + ": not a regular file"));
     std::ifstream in(file, std::ios::binary);
     if (!in)
         throw Error(formatLocation(name, 0, 0, "", std::string("cannot open ") + what + ": " + std::strerror(errno)));
@@ -1259,6 +1262,10 @@ std::string readTextFile(const std::filesystem::path &file, const char *what)
     }
     if (in.bad())
         throw Error(formatLocation(name, 0, 0, "", std::string("cannot read ") + what + ": " + std::strerror(errno)));
+    // Text formats only: a NUL byte means binary data, which would otherwise be echoed into error messages.
+    if (const auto nul = text.find('\0'); nul != std::string::npos)
+        throw Error(formatLocation(name, 0, 0, "", std::string("not a text file (NUL byte at offset ") +
+                                                        std::to_string(nul) + "); expected a " + what));
     return text;
 }
 
@@ -1417,6 +1424,8 @@ Eigen::Isometry3d readMoveItPose(MoveItReader &in, const std::string &field)
 
 }  // namespace
 
+std::string readTextFile(const std::filesystem::path &file, const char *what) { return readInputText(file, what); }
+
 // -------------------------------------------------------------------------------------------------------------
 // Public functions.
 
@@ -1496,7 +1505,7 @@ Scene parseScene(const std::string &yamlText, const std::string &sourceName, con
 
 Scene loadScene(const std::filesystem::path &file)
 {
-    const std::string text = readTextFile(file, "scene file");
+    const std::string text = readInputText(file, "scene file");
     std::error_code ec;
     std::filesystem::path dir = std::filesystem::absolute(file, ec).parent_path();
     if (ec)
@@ -1539,7 +1548,7 @@ void saveScene(const Scene &scene, const std::filesystem::path &file, const Scen
 Scene importMoveItScene(const std::filesystem::path &file)
 {
     const std::string source = file.string();
-    const std::string text = readTextFile(file, "MoveIt scene file");
+    const std::string text = readInputText(file, "MoveIt scene file");
     if (trim(text).empty())
         throw Error(formatLocation(source, 1, 0, "", "empty MoveIt scene file"));
 

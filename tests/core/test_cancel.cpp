@@ -167,7 +167,7 @@ TEST_P(CancelLatency, EveryPlannerStopsWithin50ms)
     const PlanningProblem problem = PlanningProblem::load(file);
     ASSERT_TRUE(problem.usable());
     const std::vector<std::string> planners = PlannerRegistry::global().names();
-    ASSERT_GE(planners.size(), 40u) << "OMPL's 36 geometric planners and PathLab's own";
+    ASSERT_GE(planners.size(), 39u) << "OMPL's 35 geometric planners (not LazyLBTRRT, see PlannerRegistry.cpp) and PathLab's own";
     int measured = 0;
     for (const std::string &planner : planners)
     {

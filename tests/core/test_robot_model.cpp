@@ -516,7 +516,7 @@ TEST(RobotModelErrors, MissingFile)
 {
     const std::string msg = errorOf([] { RobotModel::loadUrdfFile("/nonexistent/dir/robot.urdf", "tcp"); });
     EXPECT_NE(msg.find("/nonexistent/dir/robot.urdf"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("cannot read URDF file"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("cannot open URDF file"), std::string::npos) << msg;
 }
 
 TEST(RobotModelErrors, DirectoryInsteadOfFile)

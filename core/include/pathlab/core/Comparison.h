@@ -29,6 +29,11 @@ struct PlannerConfig
     std::optional<double> timeLimit;
 };
 
+/// Most runs per planner and scene a comparison accepts (a larger count is taken for a typo).
+inline constexpr unsigned int kMaxComparisonRuns = 100000;
+/// Longest time limit per run a comparison accepts, s.
+inline constexpr double kMaxComparisonTimeLimit = 86400.0;
+
 /// What to compare.
 struct ComparisonSpec
 {

@@ -7,6 +7,8 @@
 #include <memory>
 #include <mutex>
 
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
@@ -75,5 +77,37 @@ private:
 /// when one is active, else from OMPL's generator as usual. Sampler construction is serialized with
 /// SeedScope's locked part, so unseeded threads cannot shift a seeded thread's draws.
 void useSeededSamplers(ompl::base::StateSpace &space);
+
+/// While alive, StoppableMotionValidator answers "invalid" on this thread without checking once @p stop
+/// holds. A planner in the middle of a long batch of motion checks (FMT*'s neighbourhood expansion checks
+/// dozens of motions between two looks at its termination condition) then reaches its own check within
+/// microseconds, so cancel and deadline take effect promptly for every planner. It can only reject motions,
+/// never accept one, and plan() re-checks every path independently anyway. States are not rejected: some
+/// OMPL planners assert that a state they found valid stays valid (SPARStwo::addGuard).
+class StopChecksScope
+{
+public:
+    explicit StopChecksScope(const ompl::base::PlannerTerminationCondition &stop);
+    ~StopChecksScope();
+    StopChecksScope(const StopChecksScope &) = delete;
+    StopChecksScope &operator=(const StopChecksScope &) = delete;
+
+private:
+    const ompl::base::PlannerTerminationCondition *previous_;
+};
+
+/// OMPL's DiscreteMotionValidator that rejects every motion once the calling thread's StopChecksScope
+/// condition holds. PlanningProblem installs it.
+class StoppableMotionValidator : public ompl::base::DiscreteMotionValidator
+{
+public:
+    using ompl::base::DiscreteMotionValidator::DiscreteMotionValidator;
+    bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+    bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                     std::pair<ompl::base::State *, double> &lastValid) const override;
+
+private:
+    static bool stopped();
+};
 
 }  // namespace pathlab::core

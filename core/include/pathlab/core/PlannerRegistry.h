@@ -63,7 +63,8 @@ public:
     bool loadPlugin(const std::filesystem::path &library);
     /// Scans PathLab's own library folder and every folder of PATHLAB_PLUGIN_PATH (colon-separated)
     /// for plugin libraries (`libpathlab_*.so` in the own folder, any `*.so` in the named folders).
-    /// Never the current directory, never a scene file's folder.
+    /// Never the current directory, never a scene file's folder: empty entries are ignored and relative
+    /// entries are not searched but reported in loadErrors().
     void discoverPlugins();
     const std::vector<PluginLoadError> &loadErrors() const { return errors_; }
 

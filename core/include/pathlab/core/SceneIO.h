@@ -30,6 +30,11 @@ inline constexpr double kMaxSceneLength = 1.0e4;
 /// Largest magnitude accepted for an angle, in radians.
 inline constexpr double kMaxSceneAngle = 1.0e3;
 
+/// Reads a whole input file for @p what ("scene file", "URDF file", ...). Refuses, with an Error naming the file
+/// and the reason, a missing file, a folder, anything but a regular file (a FIFO would block) and files over
+/// kMaxSceneFileBytes.
+std::string readTextFile(const std::filesystem::path &file, const char *what);
+
 /// Reads a scene file. Relative URDF paths are resolved against the file's folder; error messages use
 /// @p file as given.
 /// @throws Error when the file is missing, unreadable, too big, not valid YAML or not a valid scene.
