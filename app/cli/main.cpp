@@ -3,7 +3,9 @@
 //   1  the job ran but failed (scene not usable, no solution, path failed its re-check)
 //   2  command-line usage error
 //   3  bad input (file, scene, URDF, planner or parameter), with a one-line message on stderr
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -25,6 +27,17 @@ int main(int argc, char **argv)
     bool verbose = false;
     app.add_flag("-v,--verbose", verbose, "Print OMPL's informational messages");
 
+    // CLI::PositiveNumber lets "nan" through and prints DBL_MAX as its upper bound.
+    const CLI::Validator positiveSeconds(
+        [](std::string &text) -> std::string {
+            char *end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0)
+                return "expected a positive number of seconds, got '" + text + "'";
+            return {};
+        },
+        "SECONDS");
+
     cli::CheckOptions check;
     auto *checkCmd = app.add_subcommand("check", "Check a scene: robot, obstacles, start and goal validity");
     checkCmd->add_option("scene", check.scene, "Scene file (YAML)")->required();
@@ -35,7 +48,7 @@ int main(int argc, char **argv)
     planCmd->add_option("--planner", planOpts.planner, "Planner name (see `pathlab planners`)")
         ->capture_default_str();
     planCmd->add_option("--time", planOpts.time, "Time limit in seconds")->capture_default_str()->check(
-        CLI::PositiveNumber);
+        positiveSeconds);
     planCmd->add_option("--seed", planOpts.seed, "OMPL random seed");
     planCmd->add_flag("--simplify", planOpts.simplify, "Simplify the path with OMPL's PathSimplifier");
     planCmd->add_option("--param", planOpts.params, "Planner parameter NAME=VALUE (repeatable)");
@@ -67,7 +80,7 @@ int main(int argc, char **argv)
                            "Comma-separated planners (LABEL=PLANNER allowed); default: PathLab's and a stock set");
     compareCmd->add_option("--runs", compare.runs, "Runs per planner and scene (default 20)");
     compareCmd->add_option("--time", compare.time, "Time limit per run in seconds (default 1)")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveSeconds);
     compareCmd->add_option("--seed", compare.seed, "Base seed (default 1)");
     compareCmd->add_option("--jobs", compare.jobs, "Worker processes")->check(CLI::Range(1u, 256u))->capture_default_str();
     compareCmd->add_option("--shard", compare.shard, "Run only part K of N of the run matrix (K/N)");

@@ -325,13 +325,25 @@ PlanResult readPlanResultJson(const std::filesystem::path &file)
         result.solved = n["solved"] && n["solved"].as<bool>();
         result.planningTime = n["planning_time_s"] ? n["planning_time_s"].as<double>() : 0.0;
         const std::string units = n["joint_path_units"] ? n["joint_path_units"].as<std::string>() : "rad";
+        if (units != "rad" && units != "mm" && units != "cm" && units != "m")
+            throw Error("joint_path_units: unknown unit '" + units + "' (expected rad, mm, cm or m)");
         const double scale = units == "mm" ? 0.001 : units == "cm" ? 0.01 : 1.0;
+        if (!n["joint_path"].IsSequence())
+            throw Error("joint_path: expected a list of joint-value lists");
+        std::size_t index = 0;
         for (const auto &q : n["joint_path"])
         {
+            if (!q.IsSequence())
+                throw Error("joint_path[" + std::to_string(index) + "]: expected a list of numbers");
             std::vector<double> row = q.as<std::vector<double>>();
             for (double &x : row)
+            {
+                if (!std::isfinite(x))
+                    throw Error("joint_path[" + std::to_string(index) + "]: not a finite number");
                 x *= scale;
+            }
             result.jointPath.push_back(std::move(row));
+            ++index;
         }
     }
     catch (const Error &e)

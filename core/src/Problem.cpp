@@ -1,4 +1,5 @@
 #include "pathlab/core/Problem.h"
+#include "pathlab/core/PlannerRegistry.h"
 
 #include <cmath>
 #include <sstream>
@@ -202,6 +203,11 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
     PlanningProblem p;
     auto scene = std::make_shared<Scene>(sceneIn);
     p.scene_ = scene;
+    // A scene names a planner only by registry name (never a library): an unknown one is an error here, not
+    // a silent fall-back when someone plans with the scene's settings.
+    if (scene->planning.planner && !PlannerRegistry::global().find(*scene->planning.planner))
+        throw Error(sceneLocation(*scene, {}, "planning.planner",
+                                  "unknown planner '" + *scene->planning.planner + "' (run pathlab planners for the list)"));
 
     // Robot.
     if (const PointRobot *point = scene->pointRobot())

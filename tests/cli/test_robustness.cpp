@@ -463,10 +463,28 @@ TEST_F(Robustness, EveryCommandLineRowGivesItsErrorWithoutCrashOrHang)
         }
         EXPECT_EQ(std::to_string(out.exit), row.exit) << "docs/robustness.md:" << row.line << ": " << command
                                                        << "\nstderr: " << out.err;
+        // "…" in the table stands for text left out (a folder that varies, the list of known planners): the
+        // parts around it must appear in this order.
         const std::string expected = substituted(row.message, dir);
-        EXPECT_NE(out.err.find(expected), std::string::npos)
-            << "docs/robustness.md:" << row.line << ": " << command << "\nexpected in stderr: " << expected
-            << "\nstderr: " << out.err;
+        const std::string ellipsis = "\u2026";
+        std::size_t from = 0, at = 0;
+        bool found = !expected.empty() || out.err.empty();
+        for (std::size_t start = 0; found && start <= expected.size();)
+        {
+            std::size_t cut = expected.find(ellipsis, start);
+            const std::string part = expected.substr(start, cut == std::string::npos ? std::string::npos : cut - start);
+            if (!part.empty())
+            {
+                at = out.err.find(part, from);
+                found = at != std::string::npos;
+                from = found ? at + part.size() : from;
+            }
+            if (cut == std::string::npos)
+                break;
+            start = cut + ellipsis.size();
+        }
+        EXPECT_TRUE(found) << "docs/robustness.md:" << row.line << ": " << command
+                           << "\nexpected in stderr: " << expected << "\nstderr: " << out.err;
     }
 }
 
