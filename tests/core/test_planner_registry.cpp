@@ -19,6 +19,9 @@
 
 #include "pathlab/core/Error.h"
 #include "pathlab/core/PlannerRegistry.h"
+#include <fstream>
+#include "pathlab/core/SceneIO.h"
+#include "pathlab/core/Problem.h"
 #include "pathlab/planners/Plugin.h"
 
 namespace {
@@ -369,6 +372,55 @@ TEST_F(PlannerRegistryTest, EmptyPluginPathEntryIsNotTheWorkingDirectory)
         for (const auto &e : registry.loadErrors())
             EXPECT_TRUE(fs::equivalent(e.library, kNotAPlugin)) << e.library << ": " << e.message;
     }
+}
+
+TEST_F(PlannerRegistryTest, RelativePluginPathEntryIsReportedNotSearched)
+{
+    // Decision (docs/robustness.md): a relative entry would make what loads depend on the working directory,
+    // so it is not searched, and the user is told why.
+    fs::path dir = makeTempDir();
+    fs::create_directories(dir / "plugins");
+    fs::copy_file(kThirdParty, dir / "plugins" / "libthirdparty_planner.so");
+    fs::current_path(dir);
+    setenv("PATHLAB_PLUGIN_PATH", ("plugins:./plugins:" + kWrongAbiDir.string()).c_str(), 1);
+    const auto searched = PlannerRegistry::pluginSearchPath();
+    ASSERT_EQ(searched.size(), 2u);  // own folder and the absolute entry
+    EXPECT_EQ(searched[1], kWrongAbiDir);
+    PlannerRegistry registry;
+    registry.discoverPlugins();
+    EXPECT_EQ(registry.find("StraightLine"), nullptr) << "a relative PATHLAB_PLUGIN_PATH entry was searched";
+    int relative = 0;
+    for (const auto &e : registry.loadErrors())
+        if (e.message.find("relative") != std::string::npos)
+        {
+            ++relative;
+            EXPECT_TRUE(e.library == "plugins" || e.library == "./plugins") << e.library;
+        }
+    EXPECT_EQ(relative, 2) << describeErrors(registry);
+}
+
+TEST_F(PlannerRegistryTest, SceneFileCannotNameAPlugin)
+{
+    // A scene has no key that loads code: a `plugin:` key is an error, and a planner named in the scene is
+    // looked up by name only (a library path is just an unknown planner name).
+    fs::path dir = makeTempDir();
+    fs::copy_file(kThirdParty, dir / "libthirdparty_planner.so");
+    const std::string head = "name: p\nrobot: {point: 2}\nbounds: {min: [0, 0], max: [1, 1]}\n"
+                             "start: {position: [0.1, 0.1]}\ngoal: {position: [0.9, 0.9]}\n";
+    std::ofstream(dir / "a.yaml") << head << "plugin: " << (dir / "libthirdparty_planner.so").string() << "\n";
+    EXPECT_THROW(pathlab::core::loadScene(dir / "a.yaml"), pathlab::core::Error);
+    std::ofstream(dir / "b.yaml") << head << "planning: {planner: " << (dir / "libthirdparty_planner.so").string()
+                                  << "}\n";
+    try
+    {
+        pathlab::core::PlanningProblem::load(dir / "b.yaml");
+        ADD_FAILURE() << "a library path as planning.planner was accepted";
+    }
+    catch (const pathlab::core::Error &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("planning.planner: unknown planner"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(PlannerRegistry::global().find("StraightLine"), nullptr) << "the plugin was loaded";
 }
 
 TEST_F(PlannerRegistryTest, GlobalRegistryHasOmplAndPathLabPlanners)
