@@ -1,6 +1,7 @@
 #include "pathlab/core/Planning.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include <ompl/base/PlannerData.h>
@@ -22,6 +23,47 @@ namespace pathlab::core {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+namespace {
+
+/// Empty when @p value fits OMPL's range suggestion (or the suggestion says nothing), else why not.
+std::string outsideRange(const std::string &value, const std::string &suggestion)
+{
+    if (suggestion.empty())
+        return {};
+    if (suggestion.find(':') != std::string::npos)
+    {
+        const std::size_t a = suggestion.find(':'), b = suggestion.rfind(':');
+        char *end = nullptr;
+        const double lo = std::strtod(suggestion.c_str(), &end);
+        if (end != suggestion.c_str() + a)
+            return {};
+        const std::string hiText = suggestion.substr(b + 1);
+        const double hi = std::strtod(hiText.c_str(), &end);
+        if (end != hiText.c_str() + hiText.size())
+            return {};
+        const double x = std::strtod(value.c_str(), &end);
+        if (end == value.c_str() || *end != '\0')
+            return {};  // not a number: setParam() below rejects it with the type's own check
+        if (!(x >= lo && x <= hi))
+            return "is outside its range " + suggestion + " (low:step:high)";
+        return {};
+    }
+    if (suggestion.find(',') != std::string::npos)
+    {
+        std::stringstream list(suggestion);
+        std::string choice;
+        while (std::getline(list, choice, ','))
+            if (choice == value)
+                return {};
+        if (suggestion == "0,1" && (value == "true" || value == "false"))
+            return {};
+        return "is not one of " + suggestion;
+    }
+    return {};
+}
+
+}  // namespace
+
 void applyPlannerParams(ob::Planner &planner, const std::vector<std::pair<std::string, std::string>> &params)
 {
     ob::ParamSet &set = planner.params();
@@ -37,6 +79,10 @@ void applyPlannerParams(ob::Planner &planner, const std::vector<std::pair<std::s
             throw Error("planner '" + planner.getName() + "' has no parameter '" + name + "' (it has: " +
                         (names.empty() ? std::string("none") : known.str()) + ")");
         }
+        // OMPL's range hint ("lo:step:hi" or "a,b,c") is only advice to GUIs; setParam() itself takes any
+        // number, so goal_bias=5 or range=-1 would run silently wrong. Values outside the hint are refused.
+        if (std::string why = outsideRange(value, set[name].getRangeSuggestion()); !why.empty())
+            throw Error("planner '" + planner.getName() + "': parameter '" + name + "' value '" + value + "' " + why);
         bool accepted = false;
         try
         {
@@ -140,8 +186,11 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
         throw Error(!problem.startStatus().valid ? problem.startStatus().message : problem.goalStatus().message);
     if (!(request.timeLimit > 0.0) || !std::isfinite(request.timeLimit))
         throw Error("time limit must be a positive number of seconds");
+    // With a seed, the planner and its samplers draw their seeds as in a single-threaded run even while other
+    // threads plan (SeedScope in OmplGlue.h).
+    std::optional<SeedScope> seeding;
     if (request.seed)
-        ompl::RNG::setSeed(*request.seed);
+        seeding.emplace(*request.seed);
 
     og::SimpleSetupPtr setup = problem.makeSetup();
     ob::PlannerPtr planner = PlannerRegistry::global().allocate(request.planner, problem.spaceInformation());
@@ -149,6 +198,8 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
     applyPlannerParams(*planner, request.params);
     setup->setPlanner(planner);
     setup->setup();
+    if (seeding)
+        seeding->release();
 
     PlanResult result;
     result.planner = request.planner;
@@ -163,7 +214,16 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
         return ob::plannerOrTerminationCondition(
             timed, ob::PlannerTerminationCondition([cancel] { return cancel->load(std::memory_order_relaxed); }));
     };
-    ob::PlannerStatus status = setup->solve(stopCondition());
+    ob::PlannerTerminationCondition solveCondition = stopCondition();
+    if (request.onSolveStart)
+        request.onSolveStart();
+    ob::PlannerStatus status;
+    {
+        const StopChecksScope stopChecks(solveCondition);
+        status = setup->solve(solveCondition);
+    }
+    if (request.onSolveEnd)
+        request.onSolveEnd();
     result.cancelled = cancel != nullptr && cancel->load();
     result.collisionChecks = problem.validityChecker()->checkCount();
     if (request.keepPlannerData)
@@ -265,11 +325,7 @@ PlanResult readPlanResultJson(const std::filesystem::path &file)
     YAML::Node n;
     try
     {
-        n = YAML::LoadFile(file.string());  // JSON is YAML; yaml-cpp is already a dependency
-    }
-    catch (const YAML::BadFile &)
-    {
-        throw Error(file.string() + ": cannot read result file");
+        n = YAML::Load(readTextFile(file, "result file"));  // JSON is YAML; yaml-cpp is already a dependency
     }
     catch (const YAML::Exception &e)
     {
@@ -284,13 +340,25 @@ PlanResult readPlanResultJson(const std::filesystem::path &file)
         result.solved = n["solved"] && n["solved"].as<bool>();
         result.planningTime = n["planning_time_s"] ? n["planning_time_s"].as<double>() : 0.0;
         const std::string units = n["joint_path_units"] ? n["joint_path_units"].as<std::string>() : "rad";
+        if (units != "rad" && units != "mm" && units != "cm" && units != "m")
+            throw Error("joint_path_units: unknown unit '" + units + "' (expected rad, mm, cm or m)");
         const double scale = units == "mm" ? 0.001 : units == "cm" ? 0.01 : 1.0;
+        if (!n["joint_path"].IsSequence())
+            throw Error("joint_path: expected a list of joint-value lists");
+        std::size_t index = 0;
         for (const auto &q : n["joint_path"])
         {
+            if (!q.IsSequence())
+                throw Error("joint_path[" + std::to_string(index) + "]: expected a list of numbers");
             std::vector<double> row = q.as<std::vector<double>>();
             for (double &x : row)
+            {
+                if (!std::isfinite(x))
+                    throw Error("joint_path[" + std::to_string(index) + "]: not a finite number");
                 x *= scale;
+            }
             result.jointPath.push_back(std::move(row));
+            ++index;
         }
     }
     catch (const Error &e)

@@ -1,4 +1,5 @@
 #include "pathlab/core/Problem.h"
+#include "pathlab/core/PlannerRegistry.h"
 
 #include <cmath>
 #include <sstream>
@@ -203,6 +204,11 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
     PlanningProblem p;
     auto scene = std::make_shared<Scene>(sceneIn);
     p.scene_ = scene;
+    // A scene names a planner only by registry name (never a library): an unknown one is an error here, not
+    // a silent fall-back when someone plans with the scene's settings.
+    if (scene->planning.planner && !PlannerRegistry::global().find(*scene->planning.planner))
+        throw Error(sceneLocation(*scene, {}, "planning.planner",
+                                  "unknown planner '" + *scene->planning.planner + "' (run pathlab planners for the list)"));
 
     // Robot.
     if (const PointRobot *point = scene->pointRobot())
@@ -239,6 +245,7 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
 
     // OMPL space and validity.
     auto space = makeJointStateSpace(*p.robot_);
+    useSeededSamplers(*space);
     p.si_ = std::make_shared<ob::SpaceInformation>(space);
     p.validity_ = std::make_shared<FclStateValidityChecker>(p.si_, p.collision_);
     p.si_->setStateValidityChecker(p.validity_);
@@ -252,6 +259,8 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
     if (const PointRobot *point = scene->pointRobot())
         p.si_->setMotionValidator(std::make_shared<SweptSphereMotionValidator>(
             p.si_, p.validity_, point->radius > 0.0 ? point->radius : 1e-9));
+    else
+        p.si_->setMotionValidator(std::make_shared<StoppableMotionValidator>(p.si_.get()));
     p.si_->setup();
 
     // Endpoints.

@@ -5,8 +5,11 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
@@ -44,12 +47,79 @@ private:
     mutable std::atomic<std::uint64_t> checks_{0};
 };
 
+/// Reproducible randomness for one thread's plan while other threads plan too.
+///
+/// OMPL 1.5.2 seeds every RNG, when it is constructed, from one process-wide seed generator
+/// (ompl::RNG::setSeed() reseeds it). Planners construct their RNGs when allocated and set up, and their state
+/// samplers (each with its own RNG) lazily inside solve(). With several threads planning at once the draws
+/// from that generator interleave at random, so a fixed seed alone reproduces nothing. A SeedScope fixes both:
+///   - from construction until release() it holds a process-wide lock and reseeds OMPL's generator, so the
+///     planner and setup allocated meanwhile draw the same seeds as in a single-threaded run;
+///   - until destruction, every state sampler that this thread allocates from a space prepared with
+///     useSeededSamplers() gets its RNG seeded from (seed, how many samplers this scope has allocated), not
+///     from the generator.
+/// What stays nondeterministic: planners that start their own threads (CForest, AnytimePathShortening, PRM's
+/// roadmap thread, pRRT, pSBL) or construct RNGs in solve() other than through samplers, and any planner that
+/// stops on the time limit rather than on a solution.
+class SeedScope
+{
+public:
+    explicit SeedScope(std::uint32_t seed);
+    ~SeedScope();
+    SeedScope(const SeedScope &) = delete;
+    SeedScope &operator=(const SeedScope &) = delete;
+    /// Ends the locked part (call once the planner is allocated and set up); the sampler seeding stays.
+    void release();
+
+private:
+    std::unique_lock<std::recursive_mutex> lock_;
+    const void *previous_ = nullptr;
+};
+
+/// Installs a sampler allocator on @p space: RealVectorStateSampler seeded from the calling thread's SeedScope
+/// when one is active, else from OMPL's generator as usual. Sampler construction is serialized with
+/// SeedScope's locked part, so unseeded threads cannot shift a seeded thread's draws.
+void useSeededSamplers(ompl::base::StateSpace &space);
+
+/// While alive, StoppableMotionValidator answers "invalid" on this thread without checking once @p stop
+/// holds. A planner in the middle of a long batch of motion checks (FMT*'s neighbourhood expansion checks
+/// dozens of motions between two looks at its termination condition) then reaches its own check within
+/// microseconds, so cancel and deadline take effect promptly for every planner. It can only reject motions,
+/// never accept one, and plan() re-checks every path independently anyway. States are not rejected: some
+/// OMPL planners assert that a state they found valid stays valid (SPARStwo::addGuard).
+class StopChecksScope
+{
+public:
+    explicit StopChecksScope(const ompl::base::PlannerTerminationCondition &stop);
+    ~StopChecksScope();
+    StopChecksScope(const StopChecksScope &) = delete;
+    StopChecksScope &operator=(const StopChecksScope &) = delete;
+
+private:
+    const ompl::base::PlannerTerminationCondition *previous_;
+};
+
+/// Whether the calling thread's StopChecksScope condition holds: motion validators then reject at once.
+bool motionChecksStopped();
+
+/// OMPL's DiscreteMotionValidator that rejects every motion once the calling thread's StopChecksScope
+/// condition holds. PlanningProblem installs it for arms.
+class StoppableMotionValidator : public ompl::base::DiscreteMotionValidator
+{
+public:
+    using ompl::base::DiscreteMotionValidator::DiscreteMotionValidator;
+    bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+    bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                     std::pair<ompl::base::State *, double> &lastValid) const override;
+};
+
 /// Exact motion checking for a point robot (one sphere on prismatic joints, so a straight joint-space motion
 /// is a straight tool-point motion): the end state is checked with isValid() (bounds, collision), and the
 /// motion with one swept-sphere test, CollisionChecker::capsuleFree(), instead of states sampled every
 /// resolution step. Exact, so no obstacle is stepped over, and one check per motion however long: Theta*-style
 /// line-of-sight checks and path shortening cost the same for long and short motions. Each motion counts as
-/// two checks in the validity checker's count (end state, sweep).
+/// two checks in the validity checker's count (end state, sweep). Like StoppableMotionValidator, it rejects
+/// every motion once the thread's StopChecksScope condition holds. PlanningProblem installs it for point robots.
 class SweptSphereMotionValidator : public ompl::base::MotionValidator
 {
 public:
