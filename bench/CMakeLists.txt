@@ -6,3 +6,15 @@ foreach(source ${BENCH_SOURCES})
   target_link_libraries(${stem} PRIVATE pathlab::core benchmark::benchmark)
   target_compile_definitions(${stem} PRIVATE PATHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# Soak: many plans in one process, RSS at start, after warm-up and at the end (issue 6). Not a Google
+# Benchmark program; `soak --plans 10000` by hand, a short version as the CTest test below.
+add_executable(soak soak.cpp)
+target_link_libraries(soak PRIVATE pathlab::core)
+target_compile_definitions(soak PRIVATE PATHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pathlab_set_warnings(soak)
+if(PATHLAB_BUILD_TESTS)
+  # 390 plans, 10 ms each: every planner on every scene at least once before the measurement starts.
+  add_test(NAME soak.rss_flat COMMAND soak --plans 780 --warmup 390 --time 0.01 --max-growth-mib 16)
+  set_tests_properties(soak.rss_flat PROPERTIES LABELS soak TIMEOUT 300)
+endif()

@@ -2,10 +2,16 @@
 // shards, resume, comparison files.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
+#include <thread>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +20,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "pathlab/core/Comparison.h"
 
 namespace fs = std::filesystem;
 
@@ -256,3 +264,110 @@ TEST_F(CompareTest, ShowsAProgressBarOnATerminal)
     EXPECT_NE(run.text.find("ETA"), std::string::npos) << run.text;
     EXPECT_EQ(run.text.find("run 1/3"), std::string::npos) << run.text;  // no plain lines on a terminal
 }
+
+// ---- killed part-way (issue 6): SIGINT and SIGKILL, then --resume
+
+namespace {
+
+
+std::size_t completeLines(const fs::path &runs)
+{
+    std::size_t n = 0;
+    std::error_code ec;
+    for (const auto &e : fs::directory_iterator(runs, ec))
+    {
+        const std::string text = read(e.path());
+        n += static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    }
+    return n;
+}
+
+/// The fields of a record that do not depend on timing: which cell, its seed, and for RRTConnect (which
+/// stops at its first solution) the path itself.
+std::map<std::size_t, std::string> deterministic(const std::vector<pathlab::core::RunRecord> &records)
+{
+    std::map<std::size_t, std::string> out;
+    for (const auto &r : records)
+    {
+        std::ostringstream s;
+        s << r.scene << "|" << r.label << "|" << r.run << "|" << r.seed;
+        if (r.label == "RRTConnect")
+            for (const auto &q : r.jointPath)
+                for (double x : q)
+                    s << " " << x;
+        out[r.cell] = s.str();
+    }
+    return out;
+}
+
+}  // namespace
+
+class CompareKillTest : public CompareTest, public ::testing::WithParamInterface<int>
+{
+};
+
+TEST_P(CompareKillTest, KilledComparisonKeepsFinishedRunsAndResumeCompletesIt)
+{
+    const int signal = GetParam();
+    // 20 runs; RRTstar uses its whole 0.05 s, so the comparison lasts long enough to be killed part-way.
+    const std::vector<std::string> args = {scene("astar_case2"), "--planners", "RRTConnect,RRTstar", "--runs", "10",
+                                           "--time", "0.05", "--seed", "11", "--no-pictures"};
+    ASSERT_EQ(compare(args[0] + " --planners RRTConnect,RRTstar --runs 10 --time 0.05 --seed 11", dir_ / "whole").code, 0);
+    const auto reference = deterministic(pathlab::core::readRunRecords(dir_ / "whole"));
+    ASSERT_EQ(reference.size(), 20u);
+
+    const fs::path out = dir_ / "killed";
+    std::vector<std::string> argv = {PATHLAB_CLI, "compare"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    argv.insert(argv.end(), {"--out", out.string()});
+    std::vector<char *> cargv;
+    for (auto &a : argv)
+        cargv.push_back(a.data());
+    cargv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    pid_t child = 0;
+    ASSERT_EQ(posix_spawn(&child, PATHLAB_CLI, &actions, nullptr, cargv.data(), ::environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+    // Kill it once a few runs are on disk, long before all 20 are.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (completeLines(out / "runs") < 4 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    ::kill(child, signal);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the comparison finished before it could be killed";
+
+    // Every finished run is on disk in a readable file.
+    const auto kept = pathlab::core::readRunRecords(out);
+    ASSERT_GE(kept.size(), 4u);
+    ASSERT_LT(kept.size(), 20u) << "killed too late to prove anything";
+    for (const auto &[cell, fields] : deterministic(kept))
+        EXPECT_EQ(fields, reference.at(cell)) << "cell " << cell;
+    // As if the kill had come in the middle of a write: a partial last line.
+    const fs::path part = out / "runs" / "part-0.jsonl";
+    ASSERT_TRUE(fs::exists(part));
+    std::ofstream(part, std::ios::app) << "{\"cell\":19,\"scene\":\"astar_ca";
+    EXPECT_EQ(pathlab::core::readRunRecords(out).size(), kept.size()) << "the partial line was not tolerated";
+
+    std::string resumeArgs;
+    for (const auto &a : args)
+        resumeArgs += a + " ";
+    Output resumed = shell(std::string(PATHLAB_CLI) + " compare " + resumeArgs + "--resume --out " + out.string());
+    ASSERT_EQ(resumed.code, 0) << resumed.text;
+    EXPECT_NE(resumed.text.find(std::to_string(kept.size()) + " already done"), std::string::npos) << resumed.text;
+    EXPECT_NE(resumed.text.find("dropping an incomplete last record"), std::string::npos) << resumed.text;
+    // Not redone: exactly the missing runs were added, one line each, and nothing is lost or doubled.
+    EXPECT_EQ(completeLines(out / "runs"), 20u);
+    const std::string partText = read(part);
+    EXPECT_EQ(partText.back(), '\n');
+    const auto all = pathlab::core::readRunRecords(out);
+    EXPECT_EQ(deterministic(all), reference);
+    EXPECT_EQ(csv(out / "results.csv").size(), 21u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, CompareKillTest, ::testing::Values(SIGINT, SIGKILL),
+                         [](const ::testing::TestParamInfo<int> &info) {
+                             return std::string(info.param == SIGINT ? "SIGINT" : "SIGKILL");
+                         });

@@ -16,4 +16,19 @@ using FileWriter = std::function<void(int fd, std::string_view bytes)>;
 /// naming @p file and the reason. @p writer (default: a loop over write(2)) lets tests inject failures.
 void writeFileAtomically(const std::filesystem::path &file, std::string_view bytes, const FileWriter &writer = {});
 
+/// The steps of writeFileAtomically(), in order.
+enum class AtomicStep
+{
+    Create,  ///< mkstemp() of the temporary file
+    Write,
+    Sync,    ///< fsync() of the temporary file
+    Close,
+    Rename   ///< rename() over the target
+};
+/// Called before each step; throwing from it fails the save at that step as a failing system call would
+/// (tests prove the previous file survives a failure at every point).
+using AtomicFaultHook = std::function<void(AtomicStep)>;
+void writeFileAtomically(const std::filesystem::path &file, std::string_view bytes, const FileWriter &writer,
+                         const AtomicFaultHook &fault);
+
 }  // namespace pathlab::core

@@ -1,0 +1,96 @@
+// Soak (issue 6): many plans across the paper scenes and planners in one process, reporting resident memory
+// (VmRSS, VmHWM from /proc/self/status) at start, after warm-up and at the end. Memory that keeps growing
+// after warm-up is a leak: caches and pools (FCL contexts, OMPL's planner-allocator tables) fill during
+// warm-up and stay flat afterwards.
+//
+//   soak [--plans N] [--warmup W] [--time S] [--max-growth-mib M]
+// With --max-growth-mib it exits 1 when RSS at the end exceeds RSS after warm-up by more than M MiB (the
+// CTest test `soak.rss_flat` runs a short version; the 10,000-plan soak runs by hand).
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <ompl/util/Console.h>
+
+#include "pathlab/core/Metrics.h"
+#include "pathlab/core/PlannerRegistry.h"
+#include "pathlab/core/Planning.h"
+#include "pathlab/core/Problem.h"
+
+using namespace pathlab::core;
+namespace fs = std::filesystem;
+
+int main(int argc, char **argv)
+{
+    long plans = 10000, warmup = 500;
+    double time = 0.01, maxGrowth = -1.0;
+    for (int i = 1; i + 1 < argc; i += 2)
+    {
+        const std::string a = argv[i];
+        if (a == "--plans")
+            plans = std::atol(argv[i + 1]);
+        else if (a == "--warmup")
+            warmup = std::atol(argv[i + 1]);
+        else if (a == "--time")
+            time = std::atof(argv[i + 1]);
+        else if (a == "--max-growth-mib")
+            maxGrowth = std::atof(argv[i + 1]);
+        else
+        {
+            std::fprintf(stderr, "soak: unknown option %s\n", argv[i]);
+            return 2;
+        }
+    }
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const MemoryUsage start = currentMemoryUsage();
+    std::vector<PlanningProblem> problems;
+    for (const auto &e : fs::directory_iterator(fs::path(PATHLAB_SOURCE_DIR) / "scenes/paper"))
+        if (e.path().extension() == ".yaml")
+            problems.push_back(PlanningProblem::load(e.path()));
+    // Every planner PathLab ships, each on every paper scene in turn.
+    const std::vector<std::string> planners = PlannerRegistry::global().names();
+    std::printf("soak: %zu scenes, %zu planners, %ld plans (%ld warm-up), %.3f s limit each\n", problems.size(),
+                planners.size(), plans, warmup, time);
+    std::printf("soak: start          VmRSS %8.1f MiB  VmHWM %8.1f MiB\n", start.rssMiB, start.peakRssMiB);
+    MemoryUsage afterWarmup{};
+    long solved = 0, done = 0;
+    for (long i = 0; done < plans; ++i)
+    {
+        const PlanningProblem &p = problems[static_cast<std::size_t>(i) % problems.size()];
+        const std::string &planner = planners[static_cast<std::size_t>(i / problems.size()) % planners.size()];
+        if (planner == kBezierPaperName && !p.scene().bezier)
+            continue;
+        PlanRequest request;
+        request.planner = planner;
+        request.timeLimit = time;
+        request.seed = static_cast<unsigned int>(i + 1);
+        solved += plan(p, request).solved;
+        ++done;
+        if (done == warmup)
+        {
+            afterWarmup = currentMemoryUsage();
+            std::printf("soak: after warm-up  VmRSS %8.1f MiB  VmHWM %8.1f MiB  (%ld plans)\n", afterWarmup.rssMiB,
+                        afterWarmup.peakRssMiB, done);
+        }
+        if (done % 1000 == 0)
+        {
+            const MemoryUsage m = currentMemoryUsage();
+            std::printf("soak: %6ld plans    VmRSS %8.1f MiB  VmHWM %8.1f MiB\n", done, m.rssMiB, m.peakRssMiB);
+            std::fflush(stdout);
+        }
+    }
+    const MemoryUsage end = currentMemoryUsage();
+    std::printf("soak: end            VmRSS %8.1f MiB  VmHWM %8.1f MiB  (%ld plans, %ld solved)\n", end.rssMiB,
+                end.peakRssMiB, done, solved);
+    const double growth = end.rssMiB - afterWarmup.rssMiB;
+    std::printf("soak: growth after warm-up %.1f MiB\n", growth);
+    if (maxGrowth >= 0.0 && growth > maxGrowth)
+    {
+        std::printf("soak: FAILED: RSS grew %.1f MiB after warm-up (bound %.1f MiB)\n", growth, maxGrowth);
+        return 1;
+    }
+    return 0;
+}
