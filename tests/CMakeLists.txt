@@ -11,15 +11,22 @@ function(pathlab_add_gtest source label)
     PATHLAB_TEST_DATA_DIR="${PATHLAB_TEST_DATA_DIR}"
     PATHLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
   pathlab_set_warnings(${stem})
-  gtest_discover_tests(${stem} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${stem} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
 foreach(t ${CORE_TESTS})
   get_filename_component(stem ${t} NAME_WE)
   if(stem STREQUAL "test_concurrency")
-    # Also `concurrency`: the ThreadSanitizer build runs the tests that plan from several threads by this label.
-    pathlab_add_gtest(${t} "core;concurrency" pathlab::core)
+    # Labels `core` and `concurrency` (the ThreadSanitizer build runs the tests that plan from several threads
+    # by the latter). gtest_discover_tests() cannot pass a list of labels (CMake 3.25 splits it into separate
+    # arguments), so the whole program is one CTest test here.
+    add_executable(${stem} ${t})
+    target_link_libraries(${stem} PRIVATE GTest::gtest GTest::gtest_main pathlab::core)
+    target_compile_definitions(${stem} PRIVATE PATHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    pathlab_set_warnings(${stem})
+    add_test(NAME concurrency.eight_threads COMMAND ${stem})
+    set_tests_properties(concurrency.eight_threads PROPERTIES LABELS "core;concurrency" TIMEOUT 300)
   else()
     pathlab_add_gtest(${t} core pathlab::core)
   endif()
