@@ -3,7 +3,7 @@
 // after warm-up is a leak: caches and pools (FCL contexts, OMPL's planner-allocator tables) fill during
 // warm-up and stay flat afterwards.
 //
-//   soak [--plans N] [--warmup W] [--time S] [--max-growth-mib M]
+//   soak [--plans N] [--warmup W] [--time S] [--planner NAME] [--max-growth-mib M]
 // With --max-growth-mib it exits 1 when RSS at the end exceeds RSS after warm-up by more than M MiB (the
 // CTest test `soak.rss_flat` runs a short version; the 10,000-plan soak runs by hand).
 #include <cstdio>
@@ -27,6 +27,7 @@ int main(int argc, char **argv)
 {
     long plans = 10000, warmup = 500;
     double time = 0.01, maxGrowth = -1.0;
+    std::string only;  // --planner NAME: one planner only (to find which one grows)
     for (int i = 1; i + 1 < argc; i += 2)
     {
         const std::string a = argv[i];
@@ -36,6 +37,8 @@ int main(int argc, char **argv)
             warmup = std::atol(argv[i + 1]);
         else if (a == "--time")
             time = std::atof(argv[i + 1]);
+        else if (a == "--planner")
+            only = argv[i + 1];
         else if (a == "--max-growth-mib")
             maxGrowth = std::atof(argv[i + 1]);
         else
@@ -51,7 +54,8 @@ int main(int argc, char **argv)
         if (e.path().extension() == ".yaml")
             problems.push_back(PlanningProblem::load(e.path()));
     // Every planner PathLab ships, each on every paper scene in turn.
-    const std::vector<std::string> planners = PlannerRegistry::global().names();
+    const std::vector<std::string> planners =
+        only.empty() ? PlannerRegistry::global().names() : std::vector<std::string>{only};
     std::printf("soak: %zu scenes, %zu planners, %ld plans (%ld warm-up), %.3f s limit each\n", problems.size(),
                 planners.size(), plans, warmup, time);
     std::printf("soak: start          VmRSS %8.1f MiB  VmHWM %8.1f MiB\n", start.rssMiB, start.peakRssMiB);
