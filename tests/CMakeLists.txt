@@ -11,8 +11,14 @@ function(pathlab_add_gtest source label)
     PATHLAB_TEST_DATA_DIR="${PATHLAB_TEST_DATA_DIR}"
     PATHLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
   pathlab_set_warnings(${stem})
-  gtest_discover_tests(${stem} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # Latency tests (cancel within 50 ms) measure the planner, not the other tests sharing a 2-core machine.
+  set(serial FALSE)
+  if(stem IN_LIST PATHLAB_SERIAL_TEST_PROGRAMS)
+    set(serial TRUE)
+  endif()
+  gtest_discover_tests(${stem} PROPERTIES LABELS ${label} RUN_SERIAL ${serial} DISCOVERY_TIMEOUT 60)
 endfunction()
+set(PATHLAB_SERIAL_TEST_PROGRAMS test_cancel)
 
 file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
 foreach(t ${CORE_TESTS})
