@@ -3,9 +3,14 @@
 // after warm-up is a leak: caches and pools (FCL contexts, OMPL's planner-allocator tables) fill during
 // warm-up and stay flat afterwards.
 //
-//   soak [--plans N] [--warmup W] [--time S] [--planner NAME] [--max-growth-mib M]
+//   soak [--plans N] [--warmup W] [--time S] [--planner NAME] [--skip A,B,...] [--max-growth-mib M]
+// --skip leaves planners out: OMPL 1.5.2's SST (SST::monteCarloProp) and LazyPRM/LazyPRMstar (LazyPRM::solve)
+// leak a state per rejected sample (valgrind --leak-check=full: "definitely lost", allocated by
+// RealVectorStateSpace::allocState inside those functions), about 30 KiB and 8 KiB per 5 ms plan; with them
+// in, RSS grows for a reason outside PathLab.
 // With --max-growth-mib it exits 1 when RSS at the end exceeds RSS after warm-up by more than M MiB (the
 // CTest test `soak.rss_flat` runs a short version; the 10,000-plan soak runs by hand).
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -28,10 +33,33 @@ int main(int argc, char **argv)
     long plans = 10000, warmup = 500;
     double time = 0.01, maxGrowth = -1.0;
     std::string only;  // --planner NAME: one planner only (to find which one grows)
-    for (int i = 1; i + 1 < argc; i += 2)
+    std::vector<std::string> skip;
+    for (int i = 1; i < argc; i += 2)
     {
         const std::string a = argv[i];
-        if (a == "--plans")
+        if (a == "--help" || a == "-h")
+        {
+            std::printf("usage: soak [--plans N] [--warmup W] [--time S] [--planner NAME] [--skip A,B,...] "
+                        "[--max-growth-mib M]\n");
+            return 0;
+        }
+        if (i + 1 >= argc)
+        {
+            std::fprintf(stderr, "soak: %s needs a value\n", argv[i]);
+            return 2;
+        }
+        if (a == "--skip")
+        {
+            std::string list = argv[i + 1];
+            for (std::size_t at = 0; at <= list.size();)
+            {
+                const std::size_t comma = std::min(list.find(',', at), list.size());
+                if (comma > at)
+                    skip.push_back(list.substr(at, comma - at));
+                at = comma + 1;
+            }
+        }
+        else if (a == "--plans")
             plans = std::atol(argv[i + 1]);
         else if (a == "--warmup")
             warmup = std::atol(argv[i + 1]);
@@ -54,8 +82,10 @@ int main(int argc, char **argv)
         if (e.path().extension() == ".yaml")
             problems.push_back(PlanningProblem::load(e.path()));
     // Every planner PathLab ships, each on every paper scene in turn.
-    const std::vector<std::string> planners =
-        only.empty() ? PlannerRegistry::global().names() : std::vector<std::string>{only};
+    std::vector<std::string> planners;
+    for (const std::string &name : only.empty() ? PlannerRegistry::global().names() : std::vector<std::string>{only})
+        if (std::find(skip.begin(), skip.end(), name) == skip.end())
+            planners.push_back(name);
     std::printf("soak: %zu scenes, %zu planners, %ld plans (%ld warm-up), %.3f s limit each\n", problems.size(),
                 planners.size(), plans, warmup, time);
     std::printf("soak: start          VmRSS %8.1f MiB  VmHWM %8.1f MiB\n", start.rssMiB, start.peakRssMiB);
