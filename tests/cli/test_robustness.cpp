@@ -27,6 +27,8 @@
 #include <string>
 #include <vector>
 
+#include "../support/RobustnessTable.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -35,62 +37,12 @@ const std::string kPaper = std::string(PATHLAB_SOURCE_DIR) + "/scenes/paper";
 const std::string kRobot = std::string(PATHLAB_SOURCE_DIR) + "/scenes/robots/labvolt5250/labvolt5250.urdf";
 const std::string kFixtures = std::string(PATHLAB_BINARY_DIR) + "/test-plugins";
 
-struct Row
-{
-    std::string id, input, wrong, command, exit, message;
-    int line = 0;
-};
-
-std::string trim(const std::string &s)
-{
-    const auto a = s.find_first_not_of(" \t");
-    const auto b = s.find_last_not_of(" \t");
-    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-}
-
-/// `text` -> text (the table writes commands and messages as code).
-std::string unquote(std::string s)
-{
-    s = trim(s);
-    if (s.size() >= 2 && s.front() == '`' && s.back() == '`')
-        s = s.substr(1, s.size() - 2);
-    std::string out;
-    for (std::size_t i = 0; i < s.size(); ++i)
-        if (!(s[i] == '\\' && i + 1 < s.size() && s[i + 1] == '|'))
-            out += s[i];
-    return out;
-}
+using Row = pathlab::test::RobustnessRow;
 
 /// Rows of every table in docs/robustness.md whose first cell is a `row-id`.
 std::vector<Row> tableRows()
 {
-    std::ifstream in(std::string(PATHLAB_SOURCE_DIR) + "/docs/robustness.md");
-    std::vector<Row> rows;
-    std::string line;
-    int number = 0;
-    while (std::getline(in, line))
-    {
-        ++number;
-        if (line.rfind("| `", 0) != 0)
-            continue;
-        std::vector<std::string> cells;
-        std::string cell;
-        for (std::size_t i = 1; i < line.size(); ++i)
-        {
-            if (line[i] == '|' && line[i - 1] != '\\')
-            {
-                cells.push_back(cell);
-                cell.clear();
-            }
-            else
-                cell += line[i];
-        }
-        if (cells.size() < 6)
-            continue;
-        rows.push_back({unquote(cells[0]), trim(cells[1]), trim(cells[2]), unquote(cells[3]), trim(cells[4]),
-                        unquote(cells[5]), number});
-    }
-    return rows;
+    return pathlab::test::robustnessRows(std::string(PATHLAB_SOURCE_DIR) + "/docs/robustness.md");
 }
 
 void write(const fs::path &file, const std::string &text)

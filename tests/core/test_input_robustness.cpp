@@ -19,60 +19,22 @@
 #include "pathlab/core/Error.h"
 #include "pathlab/core/SceneIO.h"
 
+#include "../support/RobustnessTable.h"
+
 using namespace pathlab::core;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Row
-{
-    std::string id, command, message;
-    int line = 0;
-};
-
-std::string trim(const std::string &s)
-{
-    const auto a = s.find_first_not_of(" \t");
-    const auto b = s.find_last_not_of(" \t");
-    return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
-}
-
-std::string unquote(std::string s)
-{
-    s = trim(s);
-    if (s.size() >= 2 && s.front() == '`' && s.back() == '`')
-        s = s.substr(1, s.size() - 2);
-    return s;
-}
+using Row = pathlab::test::RobustnessRow;
 
 /// Rows whose command is a core call (not `pathlab ...`).
 std::vector<Row> coreRows()
 {
-    std::ifstream in(std::string(PATHLAB_SOURCE_DIR) + "/docs/robustness.md");
     std::vector<Row> rows;
-    std::string line;
-    int number = 0;
-    while (std::getline(in, line))
-    {
-        ++number;
-        if (line.rfind("| `", 0) != 0)
-            continue;
-        std::vector<std::string> cells;
-        std::string cell;
-        for (std::size_t i = 1; i < line.size(); ++i)
-            if (line[i] == '|' && line[i - 1] != '\\')
-            {
-                cells.push_back(cell);
-                cell.clear();
-            }
-            else
-                cell += line[i];
-        if (cells.size() < 6)
-            continue;
-        Row row{unquote(cells[0]), unquote(cells[3]), unquote(cells[5]), number};
+    for (Row &row : pathlab::test::robustnessRows(std::string(PATHLAB_SOURCE_DIR) + "/docs/robustness.md"))
         if (row.command.find("pathlab ") == std::string::npos)
-            rows.push_back(row);
-    }
+            rows.push_back(std::move(row));
     return rows;
 }
 
