@@ -30,27 +30,11 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// Writes the spec back as a comparison file (absolute scene paths), so `merge` and `--resume` read the same
-// matrix the comparison ran.
+// The spec written back as a comparison file (absolute scene paths), so `merge` and `--resume` read the same
+// matrix the comparison ran (shared with the desktop app's export).
 std::string specToCfg(const core::ComparisonSpec &spec)
 {
-    std::ostringstream out;
-    out << "# Written by pathlab compare; readable with --config.\n[benchmark]\n";
-    out << "time_limit = " << spec.timeLimit << "\nmem_limit = " << spec.memoryLimitMb << "\nruns = " << spec.runs
-        << "\nseed = " << spec.seed << "\nsimplify = " << (spec.simplify ? 1 : 0) << "\nscenes =";
-    for (const auto &s : spec.scenes)
-        out << " " << fs::absolute(s).lexically_normal().string();
-    out << "\n[planner]\n";
-    for (const auto &p : spec.planners)
-    {
-        out << p.label << " = " << p.planner;
-        for (const auto &[k, v] : p.params)
-            out << " " << k << "=" << v;
-        if (p.timeLimit)
-            out << " time_limit=" << *p.timeLimit;
-        out << "\n";
-    }
-    return out.str();
+    return core::comparisonFileText(spec);
 }
 
 // "Planner.name=value" (or "Label.name=value") applies to the matching configurations; "name=value" to all

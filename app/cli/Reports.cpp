@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "pathlab/core/AtomicFile.h"
+#include "pathlab/core/Comparison.h"
 
 namespace pathlab::cli {
 
@@ -32,17 +32,7 @@ ReportTiming writeReports(const fs::path &out, const core::ComparisonSpec &spec,
 {
     const auto start = Clock::now();
     ReportTiming timing;
-    for (std::size_t s = 0; s < problems.size(); ++s)
-    {
-        std::vector<core::RunRecord> sceneRecords;
-        for (const auto &r : records)
-            if (r.scene == sceneNames[s])
-                sceneRecords.push_back(r);
-        if (!sceneRecords.empty())
-            core::writeOmplLog(*problems[s], spec, sceneRecords, out / (sceneNames[s] + ".log"));
-    }
-    core::writeResultsCsv(records, out / "results.csv");
-    core::writeFileAtomically(out / "summary.md", core::summaryMarkdown(spec, sceneNames, records));
+    core::writeComparisonTables(out, spec, problems, sceneNames, records);
     timing.plots = writePlots(out, spec, sceneNames, records);
     if (pictures)
         timing.pictures = writePictures(out, spec, problems, records);

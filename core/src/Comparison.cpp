@@ -896,4 +896,42 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
     return md.str();
 }
 
+std::string comparisonFileText(const ComparisonSpec &spec)
+{
+    std::ostringstream out;
+    out << "# Written by pathlab compare; readable with --config.\n[benchmark]\n";
+    out << "time_limit = " << spec.timeLimit << "\nmem_limit = " << spec.memoryLimitMb << "\nruns = " << spec.runs
+        << "\nseed = " << spec.seed << "\nsimplify = " << (spec.simplify ? 1 : 0) << "\nscenes =";
+    for (const auto &s : spec.scenes)
+        out << " " << std::filesystem::absolute(s).lexically_normal().string();
+    out << "\n[planner]\n";
+    for (const auto &p : spec.planners)
+    {
+        out << p.label << " = " << p.planner;
+        for (const auto &[k, v] : p.params)
+            out << " " << k << "=" << v;
+        if (p.timeLimit)
+            out << " time_limit=" << *p.timeLimit;
+        out << "\n";
+    }
+    return out.str();
+}
+
+void writeComparisonTables(const std::filesystem::path &out, const ComparisonSpec &spec,
+                           const std::vector<std::shared_ptr<PlanningProblem>> &problems,
+                           const std::vector<std::string> &sceneNames, const std::vector<RunRecord> &records)
+{
+    for (std::size_t s = 0; s < problems.size() && s < sceneNames.size(); ++s)
+    {
+        std::vector<RunRecord> sceneRecords;
+        for (const auto &r : records)
+            if (r.scene == sceneNames[s])
+                sceneRecords.push_back(r);
+        if (!sceneRecords.empty())
+            writeOmplLog(*problems[s], spec, sceneRecords, out / (sceneNames[s] + ".log"));
+    }
+    writeResultsCsv(records, out / "results.csv");
+    writeFileAtomically(out / "summary.md", summaryMarkdown(spec, sceneNames, records));
+}
+
 }  // namespace pathlab::core

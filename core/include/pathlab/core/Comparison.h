@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -134,6 +135,17 @@ void writeResultsCsv(const std::vector<RunRecord> &records, const std::filesyste
 /// beside PathLab's measurements and the conclusions drawn from them.
 std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::string> &sceneNames,
                             const std::vector<RunRecord> &records);
+
+/// The comparison file text of @p spec, readable with readComparisonFile() (scene paths made absolute): what
+/// `pathlab compare` and the desktop app write as `comparison.cfg`, so `merge` and `--resume` see the same matrix.
+std::string comparisonFileText(const ComparisonSpec &spec);
+
+/// Writes a comparison's tables into @p out: `<scene>.log` (writeOmplLog()) for every scene with records,
+/// `results.csv` and `summary.md`. @p problems and @p sceneNames are parallel (one per scene of @p spec).
+/// `pathlab compare` and the desktop app's export both call it, so they write the same files.
+void writeComparisonTables(const std::filesystem::path &out, const ComparisonSpec &spec,
+                           const std::vector<std::shared_ptr<PlanningProblem>> &problems,
+                           const std::vector<std::string> &sceneNames, const std::vector<RunRecord> &records);
 
 /// Quartiles by linear interpolation between order statistics (numpy's default, type 7).
 struct Quartiles

@@ -1,0 +1,114 @@
+#pragma once
+/// @file
+/// Planning and comparisons off the GUI thread. Each controller owns one QThread at a time; results come back
+/// as signals on the GUI thread (the QThread object lives there, so its finished() is delivered there).
+/// Cancel sets the std::atomic<bool> that core's termination condition polls.
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <QtCore/QObject>
+#include <QtCore/QString>
+
+#include "pathlab/core/Comparison.h"
+#include "pathlab/core/Metrics.h"
+#include "pathlab/core/Planning.h"
+
+QT_FORWARD_DECLARE_CLASS(QThread)
+
+namespace pathlab::gui {
+
+/// One plan and the metrics of its path.
+struct PlanOutcome
+{
+    core::PlanResult result;
+    std::optional<core::PathMetrics> metrics;  ///< set when there is a path
+    std::string error;                         ///< core's message when plan() threw (bad parameter, ...)
+};
+
+/// Runs core::plan() in a worker thread.
+class PlanController : public QObject
+{
+    Q_OBJECT
+public:
+    explicit PlanController(QObject *parent = nullptr);
+    ~PlanController() override;
+
+    bool isRunning() const { return thread_ != nullptr; }
+    /// Starts planning; ignored while a plan runs. The problem is shared, so the document may change meanwhile.
+    void start(std::shared_ptr<const core::PlanningProblem> problem, core::PlanRequest request);
+    /// Asks the running plan to stop; planningFinished() follows with PlanResult::cancelled.
+    void cancel();
+    /// Blocks until the worker is done (tests, shutdown); true when it finished within @p ms.
+    bool wait(int ms);
+    const std::optional<PlanOutcome> &lastOutcome() const { return last_; }
+
+signals:
+    void planningStarted();
+    /// On the GUI thread; lastOutcome() holds the same outcome.
+    void planningFinished();
+
+private:
+    void onThreadFinished(unsigned generation);
+
+    QThread *thread_ = nullptr;
+    unsigned generation_ = 0;  ///< the worker a queued finished() belongs to (wait() may have handled it)
+    std::atomic<bool> cancel_{false};
+    PlanOutcome pending_;  ///< written by the worker, read after it finished
+    std::optional<PlanOutcome> last_;
+};
+
+/// A comparison of planner configurations on one or more scenes.
+struct CompareJob
+{
+    core::ComparisonSpec spec;
+    std::vector<std::shared_ptr<core::PlanningProblem>> problems;  ///< parallel to sceneNames
+    std::vector<std::string> sceneNames;
+};
+
+/// Runs the cells of a comparison one after another (core::runCell) in a worker thread, checking Cancel
+/// between runs; each run is bounded by its time limit.
+class CompareController : public QObject
+{
+    Q_OBJECT
+public:
+    explicit CompareController(QObject *parent = nullptr);
+    ~CompareController() override;
+
+    bool isRunning() const { return thread_ != nullptr; }
+    /// @throws core::Error for an unknown planner or parameter (checked before any run, as `pathlab compare` does).
+    void start(CompareJob job);
+    void cancel();
+    bool wait(int ms);
+    bool wasCancelled() const { return cancelled_; }
+    const CompareJob &job() const { return job_; }
+    /// Finished runs so far (a copy; safe while running).
+    std::vector<core::RunRecord> records() const;
+    std::size_t totalRuns() const { return cells_.size(); }
+
+signals:
+    void comparisonStarted(int totalRuns);
+    /// After each run, on the GUI thread.
+    void runFinished(int done, int total, const QString &what);
+    void comparisonFinished();
+    void comparisonFailed(const QString &message);
+
+private:
+    void onThreadFinished(unsigned generation);
+
+    QThread *thread_ = nullptr;
+    unsigned generation_ = 0;  ///< the worker a queued finished() belongs to (wait() may have handled it)
+    std::atomic<bool> cancel_{false};
+    bool cancelled_ = false;
+    CompareJob job_;
+    std::vector<core::RunCell> cells_;
+    mutable std::mutex mutex_;
+    std::vector<core::RunRecord> records_;
+    std::string error_;
+};
+
+}  // namespace pathlab::gui
