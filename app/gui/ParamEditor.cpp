@@ -121,7 +121,9 @@ void ParamEditor::setPlanner(const std::string &planner, const ompl::base::Space
         {
             if (steps.size() == 2)
                 step = (hi - lo) / 100.0;
-            if (isInteger(lo) && isInteger(hi) && isInteger(step) && step >= 1.0 && isInteger(current) &&
+            // As OMPL.app: a hint written with decimal points ("0.:1.:10000.") is a real parameter.
+            const bool real = param.range.find('.') != std::string::npos || param.defaultValue.find('.') != std::string::npos;
+            if (!real && isInteger(lo) && isInteger(hi) && isInteger(step) && step >= 1.0 && isInteger(current) &&
                 std::abs(hi) < 2e9 && std::abs(lo) < 2e9)
             {
                 auto *spin = new QSpinBox(this);

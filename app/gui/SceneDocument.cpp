@@ -166,6 +166,7 @@ void SceneDocument::save()
     if (path_.empty())
         throw core::Error("save: the scene has no file yet (use Save As)");
     core::saveScene(scene_, path_);
+    syncWithSavedFile();
     undo_.setClean();
     removeAutosave();
     emit fileStateChanged();
@@ -175,16 +176,19 @@ void SceneDocument::saveAs(const fs::path &file)
 {
     const fs::path target = fs::absolute(file).lexically_normal();
     core::saveScene(scene_, target);
-    // saveScene rewrites a relative URDF path for the new folder: take the robot as written, so the document
-    // equals what is on disk. The undo history stays.
-    const core::Scene saved = core::loadScene(target);
-    scene_.robot = saved.robot;
-    scene_.sourceName = saved.sourceName;
-    scene_.baseDir = saved.baseDir;
     path_ = target;
+    syncWithSavedFile();
     undo_.setClean();
     removeAutosave();
     emit fileStateChanged();
+}
+
+void SceneDocument::syncWithSavedFile()
+{
+    // The document takes the file's content as read back, so it equals what is on disk: saveScene rewrites a
+    // relative URDF path for the file's folder, and a computed length (a midpoint, a drag) written in mm can
+    // read back one ulp away. The undo history stays.
+    scene_ = core::loadScene(path_);
 }
 
 void SceneDocument::importMoveIt(const fs::path &file)

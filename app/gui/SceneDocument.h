@@ -142,6 +142,7 @@ signals:
 
 private:
     void rebuildProblem();
+    void syncWithSavedFile();
     void replaceDocument(core::Scene scene, std::filesystem::path path);
     std::string uniqueObstacleName(const std::string &stem) const;
 

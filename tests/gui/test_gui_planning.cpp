@@ -1,0 +1,255 @@
+// Planning and comparing off the GUI thread: PlanController (AStar finds a path; Cancel stops a long plan
+// promptly), the generated parameter editor, ComparePanel (two planners, three runs, the statistics table) and
+// its export, which must write the files `pathlab compare` writes. No display needed.
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+#include <QtCharts/QChart>
+#include <QtCharts/QChartView>
+#include <QtTest/QSignalSpy>
+#include <QtTest/QTest>
+#include <QtWidgets/QCheckBox>
+#include <QtWidgets/QComboBox>
+#include <QtWidgets/QDoubleSpinBox>
+#include <QtWidgets/QLineEdit>
+#include <QtWidgets/QTableWidget>
+
+#include "ComparePanel.h"
+#include "GuiTestSupport.h"
+#include "ParamEditor.h"
+#include "PlanningPanel.h"
+#include "SceneDocument.h"
+#include "Workers.h"
+#include "pathlab/core/Comparison.h"
+#include "pathlab/core/Error.h"
+
+using namespace pathlab;
+using namespace pathlab::gui;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+bool waitFor(const std::function<bool()> &done, int ms)
+{
+    const auto end = Clock::now() + std::chrono::milliseconds(ms);
+    while (!done() && Clock::now() < end)
+        QTest::qWait(10);
+    return done();
+}
+
+}  // namespace
+
+class PlanningTest : public QObject
+{
+    Q_OBJECT
+private slots:
+    void aStarFindsAPathInTheWorker()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("astar_case1"));
+        PlanController controller;
+        QSignalSpy finished(&controller, &PlanController::planningFinished);
+        core::PlanRequest request;
+        request.planner = "AStar";
+        request.timeLimit = 5.0;
+        controller.start(doc.problem(), request);
+        QVERIFY(controller.isRunning());
+        // The GUI thread keeps processing events while the worker plans.
+        QVERIFY(finished.wait(20000));
+        QVERIFY(!controller.isRunning());
+        const auto &outcome = controller.lastOutcome();
+        QVERIFY(outcome.has_value());
+        QVERIFY2(outcome->error.empty(), outcome->error.c_str());
+        QVERIFY(outcome->result.solved);
+        QVERIFY(outcome->result.jointPath.size() >= 2);
+        QVERIFY(outcome->metrics.has_value());
+        QVERIFY(outcome->metrics->jointPathLength > 0.9);  // (0,0) to (0.7,0.6) m around the walls: > 0.92 m
+    }
+
+    void cancelStopsALongPlanPromptly()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("bezier_case2"));
+        PlanController controller;
+        QSignalSpy finished(&controller, &PlanController::planningFinished);
+        core::PlanRequest request;
+        request.planner = "RRTstar";  // optimizing: would use all of its 60 s
+        request.timeLimit = 60.0;
+        controller.start(doc.problem(), request);
+        QTest::qWait(300);
+        QVERIFY(controller.isRunning());
+        const auto cancelled = Clock::now();
+        controller.cancel();
+        QVERIFY(finished.wait(5000));
+        const double seconds = std::chrono::duration<double>(Clock::now() - cancelled).count();
+        QVERIFY2(seconds < 5.0, qPrintable(QString::number(seconds)));
+        QVERIFY(controller.lastOutcome()->result.cancelled);
+        QVERIFY(controller.lastOutcome()->result.planningTime < 30.0);
+    }
+
+    void planErrorsComeBackAsMessages()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("astar_case1"));
+        PlanController controller;
+        core::PlanRequest request;
+        request.planner = "RRTConnect";
+        request.params = {{"no_such_param", "1"}};
+        controller.start(doc.problem(), request);
+        QVERIFY(controller.wait(10000));
+        QVERIFY(QString::fromStdString(controller.lastOutcome()->error).contains(QStringLiteral("no_such_param")));
+    }
+
+    void paramEditorIsGeneratedFromDeclaredParams()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("bezier_case1"));
+        ParamEditor editor;
+        editor.setPlanner("RRTConnect", doc.problem()->spaceInformation());
+        QVERIFY(editor.fieldCount() >= 2);
+        // range has a "lo:step:hi" hint: a spin box; intermediate_states "0,1": a check box.
+        auto *range = editor.findChild<QDoubleSpinBox *>(QStringLiteral("param_range"));
+        QVERIFY(range != nullptr);
+        QVERIFY(editor.findChild<QCheckBox *>(QStringLiteral("param_intermediate_states")) != nullptr);
+        QVERIFY(editor.changedValues().empty());
+        range->setValue(0.25);
+        const auto values = editor.changedValues();
+        QCOMPARE(values.size(), std::size_t(1));
+        QCOMPARE(values[0].first, std::string("range"));
+        QCOMPARE(values[0].second, std::string("0.25"));
+        // The values are what plan() accepts.
+        core::PlanRequest request;
+        request.planner = "RRTConnect";
+        request.timeLimit = 2.0;
+        request.params = values;
+        QVERIFY(core::plan(*doc.problem(), request).solved);
+        editor.resetToDefaults();
+        QVERIFY(editor.changedValues().empty());
+        // Our own planner's parameters too.
+        editor.setPlanner("AStar", doc.problem()->spaceInformation());
+        QVERIFY(editor.fieldCount() >= 1);
+    }
+
+    void planningPanelPlansWithAStar()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("astar_case1"));
+        PlanningPanel panel(&doc);
+        QVERIFY(panel.setPlanner(QStringLiteral("AStar")));
+        QVERIFY(!panel.setPlanner(QStringLiteral("NoSuchPlanner")));
+        panel.setTimeLimit(5.0);
+        QSignalSpy finished(panel.controller(), &PlanController::planningFinished);
+        panel.plan();
+        QVERIFY(finished.wait(20000));
+        QVERIFY(doc.planResult().has_value());
+        QVERIFY(doc.planResult()->solved);
+        QVERIFY(panel.statusText().contains(QStringLiteral("Exact solution")));
+        // Scrubbing moves the arm (here the point) along the path, from start to goal.
+        panel.scrubber()->setValue(0);
+        const auto first = panel.animatedConfiguration();
+        panel.scrubber()->setValue(panel.scrubber()->maximum());
+        const auto last = panel.animatedConfiguration();
+        QVERIFY(first && last);
+        QVERIFY(std::abs((*first)[0] - doc.problem()->start()[0]) < 1e-9);
+        QVERIFY(std::abs((*last)[0] - doc.problem()->goal()[0]) < 1e-9);
+        // Any edit invalidates the result.
+        doc.addObstacle(ShapeKind::Box);
+        QVERIFY(!doc.planResult().has_value());
+    }
+
+    void compareTwoPlannersThreeRunsAndExport()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("astar_case1"));
+        ComparePanel panel(&doc);
+        panel.setCheckedPlanners({QStringLiteral("AStar"), QStringLiteral("RRTConnect")});
+        panel.setRuns(3);
+        panel.setTimeLimit(0.5);
+        QSignalSpy finished(panel.controller(), &CompareController::comparisonFinished);
+        QSignalSpy progress(panel.controller(), &CompareController::runFinished);
+        panel.run();
+        QVERIFY(panel.controller()->isRunning());
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(progress.count(), 6);
+        QTableWidget *table = panel.statisticsTable();
+        QCOMPARE(table->rowCount(), 2);
+        QCOMPARE(table->item(0, kColPlanner)->text(), QStringLiteral("AStar"));
+        QCOMPARE(table->item(1, kColPlanner)->text(), QStringLiteral("RRTConnect"));
+        for (int r = 0; r < 2; ++r)
+        {
+            QCOMPARE(table->item(r, kColRuns)->text(), QStringLiteral("3"));
+            QCOMPARE(table->item(r, kColSuccess)->text(), QStringLiteral("100 %"));
+            QVERIFY(table->item(r, kColTime)->text().contains(QLatin1Char('[')));
+            QVERIFY(table->item(r, kColLength)->text() != QStringLiteral("–"));
+        }
+        // The chart shows the chosen metric; the best paths are there for the view.
+        QVERIFY(panel.chartView()->chart() != nullptr);
+        QVERIFY(panel.chartView()->chart()->title().contains(QStringLiteral("Planning time")));
+        panel.metricCombo()->setCurrentIndex(0);
+        QVERIFY(panel.chartView()->chart()->title().contains(QStringLiteral("Success")));
+        QCOMPARE(panel.bestPaths().size(), std::size_t(2));
+
+        // Export writes what `pathlab compare --out` writes.
+        QTemporaryDir dir;
+        const std::filesystem::path out = dir.path().toStdString();
+        panel.exportTo(out);
+        for (const char *f : {"comparison.cfg", "results.csv", "summary.md", "astar_case1.log", "runs/gui-0.jsonl"})
+            QVERIFY2(std::filesystem::exists(out / f), f);
+        const std::vector<core::RunRecord> records = core::readRunRecords(out);
+        QCOMPARE(records.size(), std::size_t(6));
+        const core::ComparisonSpec spec = core::readComparisonFile(out / "comparison.cfg");
+        QCOMPARE(spec.runs, 3u);
+        QCOMPARE(spec.planners.size(), std::size_t(2));
+        std::ifstream csv(out / "results.csv");
+        std::string header;
+        std::getline(csv, header);
+        QVERIFY(QString::fromStdString(header).contains(QStringLiteral("planner")));
+    }
+
+    void compareCancelsBetweenRuns()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("astar_case1"));
+        ComparePanel panel(&doc);
+        panel.setCheckedPlanners({QStringLiteral("RRTstar")});
+        panel.setRuns(50);
+        panel.setTimeLimit(0.2);
+        QSignalSpy finished(panel.controller(), &CompareController::comparisonFinished);
+        panel.run();
+        QVERIFY(waitFor([&]() { return !panel.controller()->records().empty(); }, 10000));
+        panel.cancel();
+        QVERIFY(finished.wait(5000));
+        QVERIFY(panel.controller()->wasCancelled());
+        const int rows = panel.statisticsTable()->item(0, kColRuns)->text().toInt();
+        QVERIFY(rows >= 1 && rows < 50);
+        QVERIFY(panel.statusText().contains(QStringLiteral("Cancelled")));
+    }
+
+    void compareRefusesBadConfigurations()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("astar_case1"));
+        ComparePanel panel(&doc);
+        panel.setCheckedPlanners({QStringLiteral("RRTConnect")});
+        QTableWidget *configs = panel.configurationTable();
+        for (int r = 0; r < configs->rowCount(); ++r)
+            if (configs->item(r, 0)->text() == QStringLiteral("RRTConnect"))
+                configs->item(r, 2)->setText(QStringLiteral("range"));
+        try
+        {
+            panel.configurations();
+            QFAIL("a parameter without '=' must be refused");
+        }
+        catch (const core::Error &e)
+        {
+            QVERIFY(QString(e.what()).contains(QStringLiteral("expected name=value")));
+        }
+        panel.run();
+        QVERIFY(!panel.controller()->isRunning());
+        QVERIFY(panel.statusText().contains(QStringLiteral("expected name=value")));
+    }
+};
+
+PATHLAB_GUI_TEST_MAIN(PlanningTest)
+#include "test_gui_planning.moc"
