@@ -12,7 +12,8 @@
 #include <QtWidgets/QCheckBox>
 #include <QtWidgets/QComboBox>
 #include <QtWidgets/QDoubleSpinBox>
-#include <QtWidgets/QFormLayout>
+#include <QtWidgets/QGridLayout>
+#include <QtWidgets/QStyle>
 #include <QtWidgets/QGroupBox>
 #include <QtWidgets/QHBoxLayout>
 #include <QtWidgets/QHeaderView>
@@ -95,6 +96,8 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     configs_->horizontalHeader()->setSectionResizeMode(kCfgParams, QHeaderView::Stretch);
     configs_->verticalHeader()->hide();
     configs_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    configs_->setMinimumHeight(120);
+    configs_->verticalHeader()->setDefaultSectionSize(configs_->fontMetrics().height() + 8);
     configs_->setToolTip(tr("Tick the configurations to compare. Parameters as name=value separated by spaces "
                             "(range=0.2); an empty time uses the comparison's time limit."));
     configLayout->addWidget(configs_);
@@ -111,39 +114,44 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     setupLayout->addWidget(configBox, 1);
 
     auto *runBox = new QGroupBox(tr("Runs"), setup);
-    auto *form = new QFormLayout(runBox);
+    auto *grid = new QGridLayout(runBox);
     runs_ = new QSpinBox(runBox);
     runs_->setObjectName(QStringLiteral("runs"));
     runs_->setRange(1, 10000);
     runs_->setValue(10);
-    form->addRow(tr("Runs per planner"), runs_);
+    grid->addWidget(new QLabel(tr("Runs per planner"), runBox), 0, 0);
+    grid->addWidget(runs_, 0, 1);
     time_ = new QDoubleSpinBox(runBox);
     time_->setObjectName(QStringLiteral("compareTime"));
     time_->setRange(0.01, 3600.0);
     time_->setSuffix(QStringLiteral(" s"));
     time_->setValue(1.0);
-    form->addRow(tr("Time limit per run"), time_);
+    time_->setToolTip(tr("Time limit per run (a configuration's Time column overrides it)"));
+    grid->addWidget(new QLabel(tr("Time limit"), runBox), 0, 2);
+    grid->addWidget(time_, 0, 3);
     seed_ = new QSpinBox(runBox);
     seed_->setRange(0, 1 << 30);
     seed_->setValue(1);
     seed_->setToolTip(tr("Base seed; every run's seed derives from it, scene, label and run number"));
-    form->addRow(tr("Base seed"), seed_);
-    auto *buttons = new QHBoxLayout;
-    runButton_ = new QPushButton(tr("Run comparison"), runBox);
+    grid->addWidget(new QLabel(tr("Base seed"), runBox), 1, 0);
+    grid->addWidget(seed_, 1, 1);
+    runButton_ = new QPushButton(style()->standardIcon(QStyle::SP_MediaPlay), tr("Run"), runBox);
     runButton_->setObjectName(QStringLiteral("runCompare"));
-    cancelButton_ = new QPushButton(tr("Cancel"), runBox);
+    cancelButton_ = new QPushButton(style()->standardIcon(QStyle::SP_BrowserStop), tr("Cancel"), runBox);
     cancelButton_->setObjectName(QStringLiteral("cancelCompare"));
+    auto *buttons = new QHBoxLayout;
     buttons->addWidget(runButton_, 1);
     buttons->addWidget(cancelButton_);
-    form->addRow(buttons);
+    grid->addLayout(buttons, 1, 2, 1, 2);
     progress_ = new QProgressBar(runBox);
     progress_->setObjectName(QStringLiteral("compareProgress"));
-    progress_->setFormat(tr("%v / %m runs"));
+    progress_->setRange(0, 1);
     progress_->setValue(0);
-    form->addRow(progress_);
-    status_ = new QLabel(tr("Tick planners and press Run comparison."), runBox);
+    progress_->setFormat(tr("idle"));
+    grid->addWidget(progress_, 2, 0, 1, 4);
+    status_ = new QLabel(tr("Tick planners, then Run."), runBox);
     status_->setWordWrap(true);
-    form->addRow(status_);
+    grid->addWidget(status_, 3, 0, 1, 4);
     setupLayout->addWidget(runBox);
     splitter->addWidget(setup);
 
@@ -188,6 +196,7 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     results->setStretchFactor(0, 1);
     results->setStretchFactor(1, 2);
     splitter->addWidget(results);
+    setup->setMinimumWidth(430);
     splitter->setStretchFactor(0, 2);
     splitter->setStretchFactor(1, 5);
 
@@ -350,6 +359,7 @@ void ComparePanel::run()
         settings.setValue(QStringLiteral("compare/timeLimit"), time_->value());
         records_.clear();
         controller_->start(std::move(job));
+        progress_->setFormat(tr("%v / %m runs"));
         progress_->setRange(0, static_cast<int>(controller_->totalRuns()));
         progress_->setValue(0);
         status_->setText(tr("Running %1 runs…").arg(controller_->totalRuns()));

@@ -16,6 +16,7 @@
 #include <QtWidgets/QStatusBar>
 #include <QtWidgets/QStyle>
 #include <QtWidgets/QToolBar>
+#include <QtWidgets/QToolButton>
 #include <QtWidgets/QTreeWidget>
 
 #include "ComparePanel.h"
@@ -310,6 +311,10 @@ void MainWindow::buildActions()
     main->addAction(duplicateAction_);
     main->addAction(deleteAction_);
     main->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    // Undo and redo texts name the edit ("Undo Move box1"): icons only, so the toolbar does not jump.
+    for (QAction *a : {undo, redo})
+        if (auto *button = qobject_cast<QToolButton *>(main->widgetForAction(a)))
+            button->setToolButtonStyle(Qt::ToolButtonIconOnly);
     addToolBar(viewBar);
 }
 

@@ -85,7 +85,7 @@ PlanningPanel::PlanningPanel(SceneDocument *document, QWidget *parent)
     scroll->setWidget(params_);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setMinimumHeight(120);
+    scroll->setMinimumHeight(90);
     plannerLayout->addWidget(scroll, 1);
     auto *reset = new QPushButton(tr("Reset parameters"), plannerBox);
     connect(reset, &QPushButton::clicked, params_, &ParamEditor::resetToDefaults);
@@ -107,9 +107,11 @@ PlanningPanel::PlanningPanel(SceneDocument *document, QWidget *parent)
     seed_->setToolTip(tr("OMPL's process-wide seed; it takes effect only before the first random sample of the "
                          "session, so set it before the first plan for reproducible runs."));
     form->addRow(tr("Seed"), seed_);
-    simplify_ = new QCheckBox(tr("Simplify the path (OMPL PathSimplifier)"), runBox);
+    simplify_ = new QCheckBox(tr("Simplify the path"), runBox);
+    simplify_->setToolTip(tr("Run OMPL's PathSimplifier on the solution"));
     form->addRow(simplify_);
-    graph_ = new QCheckBox(tr("Show the planner's graph (tree, roadmap, expanded nodes)"), runBox);
+    graph_ = new QCheckBox(tr("Show the planner's graph"), runBox);
+    graph_->setToolTip(tr("Draw the planner's tree, roadmap or expanded lattice (OMPL PlannerData) in the view"));
     connect(graph_, &QCheckBox::toggled, this, &PlanningPanel::displayChanged);
     form->addRow(graph_);
     auto *buttons = new QHBoxLayout;
@@ -156,6 +158,8 @@ PlanningPanel::PlanningPanel(SceneDocument *document, QWidget *parent)
     anim->addWidget(timeLabel_);
     resultLayout->addLayout(anim);
     layout->addWidget(resultBox);
+    layout->setStretch(0, 3);
+    layout->setStretch(2, 2);
 
     timer_ = new QTimer(this);
     timer_->setInterval(33);
