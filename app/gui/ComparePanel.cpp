@@ -69,10 +69,11 @@ QString quartileText(std::vector<double> values, int precision = 3)
     if (values.empty())
         return QStringLiteral("–");
     const core::Quartiles q = core::quartiles(values);
+    // The median to the table's precision, the quartiles one digit shorter: they only say how wide the spread is.
     return QStringLiteral("%1 [%2–%3]")
         .arg(q.median, 0, 'g', precision)
-        .arg(q.q1, 0, 'g', precision)
-        .arg(q.q3, 0, 'g', precision);
+        .arg(q.q1, 0, 'g', std::max(2, precision - 1))
+        .arg(q.q3, 0, 'g', std::max(2, precision - 1));
 }
 
 }  // namespace
@@ -119,7 +120,8 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     runs_->setObjectName(QStringLiteral("runs"));
     runs_->setRange(1, 10000);
     runs_->setValue(10);
-    grid->addWidget(new QLabel(tr("Runs per planner"), runBox), 0, 0);
+    grid->addWidget(new QLabel(tr("Runs"), runBox), 0, 0);
+    runs_->setToolTip(tr("Runs per planner configuration"));
     grid->addWidget(runs_, 0, 1);
     time_ = new QDoubleSpinBox(runBox);
     time_->setObjectName(QStringLiteral("compareTime"));
@@ -166,6 +168,8 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     stats_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     stats_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     stats_->horizontalHeader()->setStretchLastSection(true);
+    stats_->setMinimumHeight(110);
+    stats_->verticalHeader()->setDefaultSectionSize(stats_->fontMetrics().height() + 6);
     results->addWidget(stats_);
     auto *chartPane = new QWidget(results);
     auto *chartLayout = new QVBoxLayout(chartPane);
@@ -177,7 +181,8 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     for (const ChartMetric &m : kChartMetrics)
         metric_->addItem(tr(m.title));
     metric_->setCurrentIndex(1);
-    showBest_ = new QCheckBox(tr("Overlay each planner's best path in the view"), chartPane);
+    showBest_ = new QCheckBox(tr("Best paths in the view"), chartPane);
+    showBest_->setToolTip(tr("Overlay each planner's best (shortest solved) path in the 3D view, in its colour"));
     showBest_->setChecked(true);
     exportButton_ = new QPushButton(tr("Export…"), chartPane);
     exportButton_->setToolTip(tr("Write the OMPL log, results.csv, summary.md and plots, as `pathlab compare` does"));
@@ -190,13 +195,14 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     chart_ = new QChartView(chartPane);
     chart_->setObjectName(QStringLiteral("chartView"));
     chart_->setRenderHint(QPainter::Antialiasing);
-    chart_->setMinimumHeight(220);
+    chart_->setMinimumHeight(180);
     chartLayout->addWidget(chart_, 1);
     results->addWidget(chartPane);
     results->setStretchFactor(0, 1);
     results->setStretchFactor(1, 2);
     splitter->addWidget(results);
-    setup->setMinimumWidth(430);
+    setup->setMinimumWidth(420);
+    results->setSizes({150, 300});
     splitter->setStretchFactor(0, 2);
     splitter->setStretchFactor(1, 5);
 
@@ -212,8 +218,9 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
                 const QString name = QString::fromStdString(f.name);
                 addConfigurationRow(name, name, QString(), checked.contains(name));
             }
-    configs_->resizeColumnToContents(kCfgLabel);
-    configs_->resizeColumnToContents(kCfgPlanner);
+    configs_->setColumnWidth(kCfgLabel, 115);
+    configs_->setColumnWidth(kCfgPlanner, 105);
+    configs_->setColumnWidth(kCfgTime, 58);
     runs_->setValue(settings.value(QStringLiteral("compare/runs"), 10).toInt());
     time_->setValue(settings.value(QStringLiteral("compare/timeLimit"), 1.0).toDouble());
 

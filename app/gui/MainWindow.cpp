@@ -113,7 +113,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), document_(new Sce
     autosave_->start();
 
     QSettings settings;
-    resize(1500, 920);
+    resize(1500, 940);
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
     updateTitle();
@@ -135,7 +135,7 @@ void MainWindow::buildDocks()
     tree_ = new QTreeWidget(this);
     tree_->setObjectName(QStringLiteral("sceneTree"));
     tree_->setHeaderHidden(true);
-    tree_->setMinimumWidth(240);
+    tree_->setMinimumWidth(220);
     connect(tree_, &QTreeWidget::itemSelectionChanged, this, &MainWindow::onTreeSelection);
     treeDock_ = new QDockWidget(tr("Scene"), this);
     treeDock_->setObjectName(QStringLiteral("sceneDock"));
@@ -151,7 +151,7 @@ void MainWindow::buildDocks()
 
     planning_ = new PlanningPanel(document_, this);
     planning_->setObjectName(QStringLiteral("planningPanel"));
-    planning_->setMinimumWidth(320);
+    planning_->setMinimumWidth(300);
     planningDock_ = new QDockWidget(tr("Planning"), this);
     planningDock_->setObjectName(QStringLiteral("planningDock"));
     planningDock_->setWidget(planning_);
@@ -172,8 +172,8 @@ void MainWindow::buildDocks()
     addDockWidget(Qt::BottomDockWidgetArea, logDock_);
     tabifyDockWidget(compareDock_, logDock_);
     compareDock_->raise();
-    resizeDocks({compareDock_}, {300}, Qt::Vertical);
-    resizeDocks({treeDock_, planningDock_}, {270, 360}, Qt::Horizontal);
+    resizeDocks({compareDock_}, {380}, Qt::Vertical);
+    resizeDocks({treeDock_, planningDock_}, {260, 340}, Qt::Horizontal);
 }
 
 void MainWindow::buildActions()
@@ -412,6 +412,18 @@ void MainWindow::refreshView(bool fit)
     }
     else if (const auto q = planning_->animatedConfiguration(); q && planning_->scrubber()->value() > 0)
         options.robotAt = *q;
+    else if (!problem->startStatus().valid)
+    {
+        // The arm is drawn at the start: show what makes the start unusable.
+        for (const auto &pair : problem->startStatus().collision.pairs)
+        {
+            options.highlightLinks.push_back(pair.link);
+            if (pair.self)
+                options.highlightLinks.push_back(pair.other);
+            else
+                options.highlightObstacles.push_back(pair.other);
+        }
+    }
     if (sel.kind == Selection::Kind::Obstacle && sel.index >= 0 && sel.index < static_cast<int>(document_->scene().obstacles.size()))
     {
         const auto &o = document_->scene().obstacles[static_cast<std::size_t>(sel.index)];

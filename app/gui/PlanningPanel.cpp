@@ -281,6 +281,7 @@ void PlanningPanel::plan()
     setAnimationPlaying(false);
     status_->setText(tr("Planning with %1 (up to %2 s)…").arg(planner()).arg(timeLimit_->value()));
     metrics_->clear();
+    planRevision_ = document_->revision();
     controller_->start(problem, request());
 }
 
@@ -307,6 +308,12 @@ void PlanningPanel::onPlanningFinished()
     {
         status_->setText(QStringLiteral("<span style='color:#c62828'>%1</span>")
                              .arg(QString::fromStdString(outcome->error).toHtmlEscaped()));
+        return;
+    }
+    if (document_->revision() != planRevision_)
+    {
+        // The path was planned around obstacles that have moved since: showing it would mislead.
+        status_->setText(tr("The scene changed while planning; the result was discarded. Plan again."));
         return;
     }
     document_->setPlanResult(outcome->result);

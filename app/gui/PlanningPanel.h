@@ -84,6 +84,7 @@ private:
     QComboBox *speed_ = nullptr;
     QLabel *timeLabel_ = nullptr;
     QTimer *timer_ = nullptr;
+    unsigned long planRevision_ = 0;  ///< the document revision the running plan was started on
     double duration_ = 2.0;  ///< s of animation at 1x: the path's traversal time when known
     std::vector<std::vector<double>> densePath_;
     std::vector<double> arcLength_;  ///< cumulative, joint space, parallel to densePath_

@@ -96,6 +96,7 @@ QString SceneDocument::displayName() const
 void SceneDocument::setSceneFromCommand(const core::Scene &scene)
 {
     scene_ = scene;
+    ++revision_;
     if (planResult_)
     {
         planResult_.reset();

@@ -75,6 +75,8 @@ public:
     std::shared_ptr<const core::PlanningProblem> problem() const { return problem_; }
     /// Why the current scene is not a plannable problem (unreachable target, bad joint count); empty when it is.
     const QString &problemError() const { return problemError_; }
+    /// Counts scene changes (edits, undo, redo, open), so a worker's result can be matched to its scene.
+    unsigned long revision() const { return revision_; }
     /// True when problem() was built from the current scene (not an older one).
     bool problemCurrent() const { return problemCurrent_; }
 
@@ -152,6 +154,7 @@ private:
     std::shared_ptr<const core::PlanningProblem> problem_;
     QString problemError_;
     bool problemCurrent_ = false;
+    unsigned long revision_ = 0;
     std::optional<core::PlanResult> planResult_;
 };
 

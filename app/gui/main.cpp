@@ -1,4 +1,5 @@
-// pathlab-gui [SCENE]: the PathLab desktop app.
+// pathlab-gui [SCENE]: the PathLab desktop app (docs/gui.md).
+// Exit codes: 0 normal, 2 usage error, 3 no scene could be opened (not even a new one: the robot is missing).
 #include <cstdio>
 #include <filesystem>
 
@@ -15,25 +16,35 @@ int main(int argc, char **argv)
     QApplication::setOrganizationName(QStringLiteral("PathLab"));
     QApplication::setApplicationName(QStringLiteral("pathlab-gui"));
     QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
-    pathlab::gui::MainWindow window;
-    window.show();
     const QStringList args = QApplication::arguments();
-    if (args.size() > 2)
+    if (args.size() > 2 || (args.size() == 2 && args[1].startsWith(QLatin1Char('-'))))
     {
         std::fprintf(stderr, "usage: pathlab-gui [SCENE]\n");
         return 2;
     }
-    bool opened = false;
-    if (args.size() == 2)
-        opened = window.openFile(args[1].toStdString());
-    if (!opened)
+    pathlab::gui::MainWindow window;
+    window.show();
+    // An autosave copy means the last session ended without saving: offer it before anything else.
+    window.offerRecovery();
+    if (window.document()->problem() == nullptr)
     {
-        window.offerRecovery();
-        if (window.document()->problem() == nullptr)
+        bool opened = false;
+        if (args.size() == 2)
+            opened = window.openFile(args[1].toStdString());
+        const auto first = pathlab::gui::scenesFolder() / "paper" / "bezier_case1.yaml";
+        if (!opened && std::filesystem::exists(first))
+            opened = window.openFile(first);
+        if (!opened)
         {
-            const auto first = pathlab::gui::scenesFolder() / "paper" / "bezier_case1.yaml";
-            if (!std::filesystem::exists(first) || !window.openFile(first))
+            try
+            {
                 window.document()->newScene();
+            }
+            catch (const std::exception &e)
+            {
+                std::fprintf(stderr, "pathlab-gui: error: %s\n", e.what());
+                return 3;
+            }
         }
     }
     return QApplication::exec();

@@ -13,6 +13,7 @@ rules=(
   "app/cli@#include *[<\"](Q[A-Za-z]*|pathlab/charts/Charts|pathlab/charts/Export)@pathlab must not link Qt (libOpenGL beside OSMesa); plots live in pathlab-plot"
   "examples@#include *[<\"](pathlab/core)@the examples use only the planners, as any OMPL program would"
   "app@#include *[<\"](fcl/|urdf_parser)@the app is thin: it goes through core"
+  "app/gui@#include *[<\"](GL/osmesa|pathlab/offscreen|GL/gl\\.h)@the GUI draws through Qt's GL context (OSMesa must not share its process)"
 )
 for rule in "${rules[@]}"; do
   IFS='@' read -r folder pattern why <<<"$rule"

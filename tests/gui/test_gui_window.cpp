@@ -75,7 +75,7 @@ private slots:
     {
         window_ = new MainWindow;
         window_->setPromptsEnabled(false);
-        window_->resize(1560, 960);
+        window_->resize(1600, 960);
         window_->show();
         QVERIFY(QTest::qWaitForWindowExposed(window_));
         QVERIFY(window_->openFile(test::paperScene("bezier_case1")));
@@ -221,6 +221,8 @@ private slots:
         QVERIFY(greyVariance(shot, status.adjusted(600, 2, -2, -2)) < kMinViewportVariance);
         // Laid out: the viewport is large and every dock has a real size (the log shares the compare dock's tab).
         QVERIFY(window_->viewport()->width() >= 500 && window_->viewport()->height() >= 300);
+        // The window fits the 1600-pixel screen it was given: no minimum size forces it wider.
+        QVERIFY2(window_->width() <= 1600, qPrintable(QString::number(window_->width())));
         for (QDockWidget *dock : window_->docks())
         {
             // A dock behind another's tab is not shown; its tab is.
