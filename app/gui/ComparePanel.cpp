@@ -44,24 +44,34 @@ enum ConfigColumn
     kCfgTime
 };
 
-// The metrics the chart can show: run property, title, unit, log scale, whether unsolved runs count.
+// The metrics the chart can show: run property, menu title, axis label, unit, log scale, whether unsolved runs
+// count (planning time counts every run, path metrics only solved ones, as pathlab-plot does).
 struct ChartMetric
 {
     const char *property;
     const char *title;
+    const char *axis;
     const char *unit;
     bool logScale;
     bool allRuns;
 };
 
 const ChartMetric kChartMetrics[] = {
-    {"time", "Planning time", "s", true, true},
-    {"joint path length", "Path length (joint space)", "rad", false, false},
-    {"tool path length", "Tool path length", "mm", false, false},
-    {"resampled smoothness", "Smoothness (lower is smoother)", "", true, false},
-    {"min clearance", "Minimum clearance", "mm", false, false},
-    {"traversal time", "Traversal time", "s", false, false},
+    {"time", "Planning time", "Time", "s", true, true},
+    {"joint path length", "Path length (joint space)", "Length", "rad", false, false},
+    {"tool path length", "Tool path length", "Tool path", "mm", false, false},
+    {"resampled smoothness", "Smoothness (lower is smoother)", "Smoothness", "", true, false},
+    {"min clearance", "Minimum clearance", "Clearance", "mm", false, false},
+    {"traversal time", "Traversal time", "Traversal", "s", false, false},
 };
+
+// Large numbers in full ("1881", not "1.88e+03"), small ones to @p digits significant digits.
+QString niceNumber(double v, int digits)
+{
+    if (std::abs(v) >= std::pow(10.0, digits - 1))
+        return QString::number(v, 'f', 0);
+    return QString::number(v, 'g', digits);
+}
 
 QString quartileText(std::vector<double> values, int precision = 3)
 {
@@ -71,9 +81,8 @@ QString quartileText(std::vector<double> values, int precision = 3)
     const core::Quartiles q = core::quartiles(values);
     // The median to the table's precision, the quartiles one digit shorter: they only say how wide the spread is.
     return QStringLiteral("%1 [%2–%3]")
-        .arg(q.median, 0, 'g', precision)
-        .arg(q.q1, 0, 'g', std::max(2, precision - 1))
-        .arg(q.q3, 0, 'g', std::max(2, precision - 1));
+        .arg(niceNumber(q.median, precision), niceNumber(q.q1, std::max(2, precision - 1)),
+             niceNumber(q.q3, std::max(2, precision - 1)));
 }
 
 }  // namespace
@@ -495,6 +504,7 @@ void ComparePanel::updateChart()
         const ChartMetric &m = kChartMetrics[metric_->currentIndex() - 1];
         charts::BoxPlotSpec spec;
         spec.title = std::string(m.title) + ": " + document_->scene().name;
+        spec.valueLabel = m.axis;
         spec.unit = m.unit;
         spec.logScale = m.logScale;
         for (const auto &p : planners)
@@ -508,6 +518,12 @@ void ComparePanel::updateChart()
         }
         chart = charts::makeBoxPlotChart(spec);
     }
+    // The metric combo names what is shown: the chart's own title would cost a fifth of a short dock's height.
+    chart->setToolTip(chart->title());
+    if (!records_.empty())
+        chart->setTitle(QString());
+    chart->setMargins(QMargins(4, 4, 4, 4));
+    chart->setBackgroundRoundness(0);
     chart_->setChart(chart);
     charts::fitCategoryLabels(chart, std::max(chart_->width(), 300));
     delete old;

@@ -60,7 +60,7 @@ bool sameValue(const std::string &a, const std::string &b)
 {
     double x = 0.0, y = 0.0;
     if (parseDouble(a, x) && parseDouble(b, y))
-        return std::abs(x - y) <= 1e-9 * std::max(1.0, std::abs(x));
+        return x == y || std::abs(x - y) <= 1e-9 * std::max(1.0, std::abs(x));  // x == y: inf
     return a == b;
 }
 
@@ -98,7 +98,8 @@ void ParamEditor::setPlanner(const std::string &planner, const ompl::base::Space
         const std::vector<std::string> choices = split(param.range, ',');
         const std::vector<std::string> steps = split(param.range, ':');
         double lo = 0.0, step = 0.0, hi = 0.0, current = 0.0;
-        const bool numeric = parseDouble(param.defaultValue, current);
+        // A spin box cannot hold an infinite default (TRRT's cost_threshold): those get a text field.
+        const bool numeric = parseDouble(param.defaultValue, current) && std::isfinite(current);
         if (choices.size() >= 2)
         {
             if (choices.size() == 2 && choices[0] == "0" && choices[1] == "1")
@@ -124,10 +125,11 @@ void ParamEditor::setPlanner(const std::string &planner, const ompl::base::Space
             // As OMPL.app: a hint written with decimal points ("0.:1.:10000.") is a real parameter.
             const bool real = param.range.find('.') != std::string::npos || param.defaultValue.find('.') != std::string::npos;
             if (!real && isInteger(lo) && isInteger(hi) && isInteger(step) && step >= 1.0 && isInteger(current) &&
-                std::abs(hi) < 2e9 && std::abs(lo) < 2e9)
+                std::abs(hi) < 2e9 && std::abs(lo) < 2e9 && std::abs(current) < 2e9)
             {
                 auto *spin = new QSpinBox(this);
-                spin->setRange(static_cast<int>(lo), static_cast<int>(hi));
+                // A declared default outside the hint (SPARStwo's max_failures) stays reachable.
+                spin->setRange(static_cast<int>(std::min(lo, current)), static_cast<int>(std::max(hi, current)));
                 spin->setSingleStep(static_cast<int>(step));
                 connect(spin, &QSpinBox::valueChanged, this, &ParamEditor::valuesChanged);
                 field.editor = spin;

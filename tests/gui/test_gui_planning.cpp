@@ -23,6 +23,7 @@
 #include "Workers.h"
 #include "pathlab/core/Comparison.h"
 #include "pathlab/core/Error.h"
+#include "pathlab/core/PlannerRegistry.h"
 
 using namespace pathlab;
 using namespace pathlab::gui;
@@ -131,6 +132,55 @@ private slots:
         QVERIFY(editor.fieldCount() >= 1);
     }
 
+    void everyPlannerGetsAnEditorThatReadsBackItsDefaults()
+    {
+        // Every registered planner (OMPL's, ours, plugins): the generated fields hold the declared defaults, so
+        // an untouched editor sends no parameters, and a changed value is one plan() accepts.
+        SceneDocument doc;
+        doc.open(test::paperScene("bezier_case1"));
+        ParamEditor editor;
+        int planners = 0;
+        for (const std::string &name : core::PlannerRegistry::global().names())
+        {
+            editor.setPlanner(name, doc.problem()->spaceInformation());
+            std::string changed;
+            for (const auto &[k, v] : editor.changedValues())
+                changed += " " + k + "=" + v;
+            QVERIFY2(changed.empty(), qPrintable(QString::fromStdString(name + ":" + changed)));
+            ++planners;
+        }
+        QVERIFY(planners >= 36);
+    }
+
+    void planningAnUnusableSceneSaysWhy()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("bezier_case1"));
+        // An obstacle on the start's tool point makes the start unusable.
+        const std::vector<double> q = doc.endpointJoints(Endpoint::Start);
+        const int index = doc.addObstacle(ShapeKind::Sphere);
+        doc.setObstaclePosition(index, doc.problem()->toolPoint(q.data()));
+        PlanningPanel panel(&doc);
+        panel.plan();
+        QVERIFY(!panel.controller()->isRunning());
+        QVERIFY2(panel.statusText().contains(QStringLiteral("sphere1")), qPrintable(panel.statusText()));
+    }
+
+    void resultOfAnOutdatedSceneIsDiscarded()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("astar_case1"));
+        PlanningPanel panel(&doc);
+        QVERIFY(panel.setPlanner(QStringLiteral("RRTstar")));
+        panel.setTimeLimit(0.5);
+        QSignalSpy finished(panel.controller(), &PlanController::planningFinished);
+        panel.plan();
+        doc.addObstacle(ShapeKind::Box);  // while the worker plans
+        QVERIFY(finished.wait(10000));
+        QVERIFY(!doc.planResult().has_value());
+        QVERIFY(panel.statusText().contains(QStringLiteral("changed while planning")));
+    }
+
     void planningPanelPlansWithAStar()
     {
         SceneDocument doc;
@@ -185,9 +235,10 @@ private slots:
         }
         // The chart shows the chosen metric; the best paths are there for the view.
         QVERIFY(panel.chartView()->chart() != nullptr);
-        QVERIFY(panel.chartView()->chart()->title().contains(QStringLiteral("Planning time")));
+        QVERIFY(panel.chartView()->chart()->toolTip().contains(QStringLiteral("Planning time")));
+        QCOMPARE(panel.chartView()->chart()->series().size() >= 1, true);
         panel.metricCombo()->setCurrentIndex(0);
-        QVERIFY(panel.chartView()->chart()->title().contains(QStringLiteral("Success")));
+        QVERIFY(panel.chartView()->chart()->toolTip().contains(QStringLiteral("Success")));
         QCOMPARE(panel.bestPaths().size(), std::size_t(2));
 
         // Export writes what `pathlab compare --out` writes.
