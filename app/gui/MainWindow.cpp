@@ -76,6 +76,13 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), document_(new Sce
     viewport_ = new Viewport(this);
     viewport_->setObjectName(QStringLiteral("viewport"));
     setCentralWidget(viewport_);
+    // Presets and fits frame the scene as `pathlab render` does (planar scenes: from the top, whole area).
+    viewport_->setFraming([this](const std::string &view, double aspect) {
+        const auto problem = document_->problem();
+        if (!problem)
+            return viewport_->camera();
+        return view::cameraFor(*problem, viewport_->renderScene(), view, aspect);
+    });
     buildDocks();
     buildActions();
     statusBar()->showMessage(tr("Left drag: orbit · Middle/Shift drag: pan · Wheel: zoom · Click: select · "
@@ -237,6 +244,8 @@ void MainWindow::buildActions()
         select({});
     });
     deleteAction_->setShortcut(QKeySequence::Delete);
+    duplicateAction_->setEnabled(false);
+    deleteAction_->setEnabled(false);
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     QToolBar *viewBar = new QToolBar(tr("View"), this);

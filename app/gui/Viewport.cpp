@@ -175,7 +175,8 @@ void Viewport::setCamera(const render::Camera &camera)
 void Viewport::setPreset(render::CameraPreset preset)
 {
     const double aspect = static_cast<double>(std::max(width(), 1)) / std::max(height(), 1);
-    camera_ = render::Camera::preset(preset, render::sceneBounds(scene_), aspect);
+    camera_ = framing_ ? framing_(std::string(render::toString(preset)), aspect)
+                       : render::Camera::preset(preset, render::sceneBounds(scene_), aspect);
     fitPending_ = false;
     update();
 }
@@ -183,6 +184,12 @@ void Viewport::setPreset(render::CameraPreset preset)
 void Viewport::fitToScene()
 {
     const double aspect = static_cast<double>(std::max(width(), 1)) / std::max(height(), 1);
+    if (framing_)
+    {
+        camera_ = framing_(std::string(), aspect);
+        update();
+        return;
+    }
     const render::Bounds bounds = render::sceneBounds(scene_);
     if (bounds.isEmpty())
         return;

@@ -5,6 +5,7 @@
 /// Ctrl+left drag moves the selected object in the horizontal plane through it, Ctrl+Shift+left drag moves it
 /// up and down.
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -55,7 +56,12 @@ public:
     const render::Camera &camera() const { return camera_; }
     void setCamera(const render::Camera &camera);
     void setPreset(render::CameraPreset preset);
+    /// Fits the camera to the scene: the framing function's default view when set, else the current direction.
     void fitToScene();
+    /// How presets and fits frame the scene (PathLab: view::cameraFor, so the view matches `pathlab render`):
+    /// view name ("iso", "top", ..., empty for the scene's default) and aspect to camera.
+    using Framing = std::function<render::Camera(const std::string &view, double aspect)>;
+    void setFraming(Framing framing) { framing_ = std::move(framing); }
     /// Where a Ctrl-drag starts from (the selected object's position); unset disables dragging.
     void setDragAnchor(std::optional<Eigen::Vector3d> anchor) { anchor_ = anchor; }
     /// True when drags are confined to the plane z = 0 (planar scenes): Ctrl+Shift does nothing then.
@@ -109,6 +115,7 @@ private:
     Eigen::Vector3d dragStart_ = Eigen::Vector3d::Zero();  ///< world point under the cursor at press
     Eigen::Vector3d anchorStart_ = Eigen::Vector3d::Zero();
     bool planar_ = false;
+    Framing framing_;
 };
 
 }  // namespace pathlab::gui
