@@ -434,17 +434,31 @@ void MainWindow::refreshView(bool fit)
         }
     }
     if (sel.kind == Selection::Kind::Obstacle && sel.index >= 0 && sel.index < static_cast<int>(document_->scene().obstacles.size()))
-    {
-        const auto &o = document_->scene().obstacles[static_cast<std::size_t>(sel.index)];
-        options.highlightObstacles.push_back(o.name);
-        anchor = o.position;
-    }
+        anchor = document_->scene().obstacles[static_cast<std::size_t>(sel.index)].position;
     if (planning_->showPlannerGraph() && result)
     {
         options.graphVertices = result->graphVertices;
         options.graphEdges = result->graphEdges;
     }
+    // What collides is in options.highlight* until here; the selected obstacle is added below.
+    const std::vector<std::string> collidingLinks = options.highlightLinks;
+    const std::vector<std::string> collidingObstacles = options.highlightObstacles;
+    if (sel.kind == Selection::Kind::Obstacle && anchor)
+        options.highlightObstacles.push_back(document_->scene().obstacles[static_cast<std::size_t>(sel.index)].name);
     render::Scene scene = view::makeRenderScene(*problem, paths, options);
+    // A rim alone is easy to miss on a small link: colliding links turn red and colliding obstacles yellow.
+    auto contains = [](const std::vector<std::string> &names, const std::string &name) {
+        return std::find(names.begin(), names.end(), name) != names.end();
+    };
+    for (render::Primitive &p : scene.primitives)
+    {
+        if (p.ghost)
+            continue;
+        if (contains(collidingObstacles, p.name) && problem->robot().linkIndex(p.name) < 0)
+            p.color = render::rgb(0xffc400);
+        else if (contains(collidingLinks, p.name))
+            p.color = render::rgb(0xe53935);
+    }
     const double markerRadius = 0.012 * std::max(render::sceneBounds(scene).radius(), 0.05);
     if (sel.kind == Selection::Kind::ControlPoint && document_->scene().bezier &&
         sel.index < static_cast<int>(document_->scene().bezier->controlPoints.size()))

@@ -190,6 +190,12 @@ private slots:
             return std::any_of(prims.begin(), prims.end(), [](const auto &p) { return p.name == "sphere1" && p.highlighted; });
         };
         QVERIFY(litObstacle());
+        // The colliding link is drawn red, so it is seen even where the rim is small.
+        const auto &prims = window_->viewport()->renderScene().primitives;
+        const std::string link = doc->checkConfiguration(q).pairs.front().link;
+        QVERIFY(std::any_of(prims.begin(), prims.end(), [&](const auto &p) {
+            return p.name == link && !p.ghost && p.color == render::rgb(0xe53935);
+        }));
         QTest::qWait(50);
         saveShot(window_->grab().toImage(), QStringLiteral("gui-collision.png"));
         // Turn the base: the arm swings away, the feedback turns free and the highlight goes.
