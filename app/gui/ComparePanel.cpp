@@ -7,6 +7,7 @@
 #include <QtCharts/QChartView>
 #include <QtCore/QCoreApplication>
 #include <QtCore/QDir>
+#include <QtCore/QFileInfo>
 #include <QtCore/QProcess>
 #include <QtCore/QSettings>
 #include <QtWidgets/QCheckBox>

@@ -208,8 +208,6 @@ void PropertyPanel::rebuildSliders()
     const auto problem = document_->problem();
     if (!problem)
         return;
-    const bool point = problem->pointRobot();
-    const double scale = lengthScale(document_->scene());
     for (std::size_t j = 0; j < problem->robot().dof(); ++j)
     {
         const core::JointInfo &info = problem->robot().joints()[j];
@@ -233,8 +231,6 @@ void PropertyPanel::rebuildSliders()
         sliderLabels_.push_back(value);
         connect(slider, &QSlider::valueChanged, this, [this]() { commitSliders(); });
         connect(slider, &QSlider::sliderReleased, this, [this]() { ++mergeSession_; });
-        (void)point;
-        (void)scale;
     }
 }
 
@@ -415,9 +411,10 @@ void PropertyPanel::commitObstacle(int field)
         for (const auto &other : scene.obstacles)
             if (other.name == name)
             {
+                // Names are unique in a scene: put the old one back and say why.
                 obstacleName_->setText(QString::fromStdString(o.name));
-                ikStatus_->setText(QString());
-                return;  // names are unique in a scene
+                obstacleName_->setToolTip(tr("'%1' is taken by another obstacle").arg(QString::fromStdString(name)));
+                return;
             }
         o.name = name;
     }

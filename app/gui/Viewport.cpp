@@ -86,8 +86,6 @@ Viewport::Viewport(QWidget *parent) : QOpenGLWidget(parent)
 {
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
-    setToolTip(tr("Left drag: orbit · Middle or Shift+left drag: pan · Wheel: zoom\n"
-                  "Click: select · Ctrl+drag: move the selection (Ctrl+Shift+drag: up/down)"));
 }
 
 Viewport::~Viewport()

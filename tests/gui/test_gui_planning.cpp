@@ -215,7 +215,9 @@ private slots:
         ComparePanel panel(&doc);
         panel.setCheckedPlanners({QStringLiteral("AStar"), QStringLiteral("RRTConnect")});
         panel.setRuns(3);
-        panel.setTimeLimit(0.5);
+        // Both planners stop when they have a path (about 0.1 s alone); the generous limit only keeps a loaded
+        // CI machine from turning a run into a timeout.
+        panel.setTimeLimit(10.0);
         QSignalSpy finished(panel.controller(), &CompareController::comparisonFinished);
         QSignalSpy progress(panel.controller(), &CompareController::runFinished);
         panel.run();

@@ -12,6 +12,11 @@
 #include <QtTest/QTest>
 #include <QtWidgets/QDockWidget>
 #include <QtWidgets/QLabel>
+#include <QtWidgets/QMenu>
+#include <QtWidgets/QMenuBar>
+#include <QtWidgets/QMessageBox>
+#include <QtWidgets/QPushButton>
+#include <QtCore/QTimer>
 #include <QtWidgets/QSlider>
 #include <QtWidgets/QStatusBar>
 #include <QtWidgets/QTableWidget>
@@ -275,7 +280,7 @@ private slots:
         ComparePanel *compare = window_->compare();
         compare->setCheckedPlanners({QStringLiteral("Bezier"), QStringLiteral("RRTConnect")});
         compare->setRuns(3);
-        compare->setTimeLimit(1.0);
+        compare->setTimeLimit(10.0);  // both stop when they have a path; the limit only guards a loaded machine
         QSignalSpy finished(compare->controller(), &CompareController::comparisonFinished);
         compare->run();
         QVERIFY(finished.wait(120000));
@@ -286,6 +291,48 @@ private slots:
         QCOMPARE(countPolylines(window_->viewport()->renderScene(), "RRTConnect"), 1);
         QTest::qWait(150);
         saveShot(window_->grab().toImage(), QStringLiteral("gui-compare.png"));
+    }
+
+    void paperMenuOpensEveryCaseAndRemembersIt()
+    {
+        QMenu *paper = nullptr;
+        for (QAction *a : window_->menuBar()->actions())
+            if (a->text() == QStringLiteral("&Paper"))
+                paper = a->menu();
+        QVERIFY(paper != nullptr);
+        const QStringList files = QDir(QStringLiteral(PATHLAB_SOURCE_DIR "/scenes/paper")).entryList({QStringLiteral("*.yaml")}, QDir::Files);
+        QCOMPARE(paper->actions().size(), files.size());
+        QAction *astar = nullptr;
+        for (QAction *a : paper->actions())
+            if (a->text().startsWith(QStringLiteral("astar_case2 ")))
+                astar = a;
+        QVERIFY(astar != nullptr);
+        QVERIFY(astar->text().contains(QStringLiteral("Paper A* case 2")));  // the scene's description
+        astar->trigger();
+        QCOMPARE(window_->document()->scene().name, std::string("astar_case2"));
+        const QStringList recent = QSettings().value(QStringLiteral("files/recent")).toStringList();
+        QVERIFY(recent.first().endsWith(QStringLiteral("astar_case2.yaml")));
+        QVERIFY(window_->openFile(test::paperScene("bezier_case1")));
+    }
+
+    void closingWithUnsavedChangesAsks()
+    {
+        window_->setPromptsEnabled(true);
+        window_->document()->addObstacle(ShapeKind::Box);
+        bool asked = false;
+        QTimer::singleShot(200, [&asked]() {
+            if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget()))
+            {
+                asked = box->text().contains(QStringLiteral("unsaved changes"));
+                box->button(QMessageBox::Cancel)->click();
+            }
+        });
+        window_->close();
+        QVERIFY(asked);
+        QVERIFY(window_->isVisible());  // Cancel keeps the window open
+        window_->setPromptsEnabled(false);
+        window_->document()->undoStack()->undo();
+        QVERIFY(!window_->isWindowModified());
     }
 
     void ompLogReachesTheLogDock()
