@@ -22,11 +22,15 @@ inline std::filesystem::path testData(const std::string &name)
     return std::filesystem::path(PATHLAB_TEST_DATA_DIR) / name;
 }
 
-/// Settings, recent files and the autosave copy go to QStandardPaths' test locations, cleared first, so a
-/// test never sees (or changes) a user's settings and tests do not see each other's.
+/// Settings, recent files and the autosave copy go to a fresh folder of this process (XDG_CONFIG_HOME,
+/// XDG_DATA_HOME), so a test never sees or changes a user's settings, and test programs running at the same
+/// time (ctest -j, two checkouts) never see each other's.
 inline void isolateSettings()
 {
-    QStandardPaths::setTestModeEnabled(true);
+    static QTemporaryDir home;
+    qputenv("XDG_CONFIG_HOME", (home.path() + QStringLiteral("/config")).toLocal8Bit());
+    qputenv("XDG_DATA_HOME", (home.path() + QStringLiteral("/data")).toLocal8Bit());
+    qputenv("XDG_CACHE_HOME", (home.path() + QStringLiteral("/cache")).toLocal8Bit());
     QApplication::setOrganizationName(QStringLiteral("PathLabTest"));
     QApplication::setApplicationName(QStringLiteral("pathlab-gui-test"));
     QSettings().clear();

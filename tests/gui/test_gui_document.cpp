@@ -193,6 +193,8 @@ private slots:
         doc.addObstacle(ShapeKind::Box);
         doc.writeAutosave();
         QVERIFY(std::filesystem::exists(SceneDocument::autosavePath()));
+        // Inside this test's own folder, not the user's.
+        QVERIFY(QString::fromStdString(SceneDocument::autosavePath().string()).startsWith(qEnvironmentVariable("XDG_DATA_HOME")));
         SceneDocument recovered;
         recovered.recover(SceneDocument::autosavePath(), doc.filePath());
         QVERIFY(recovered.scene() == doc.scene());
