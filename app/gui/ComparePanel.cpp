@@ -351,7 +351,7 @@ void ComparePanel::run()
 {
     if (controller_->isRunning())
         return;
-    const auto problem = document_->problem();
+    const auto problem = document_->currentProblem();
     try
     {
         if (!problem || !document_->problemCurrent())

@@ -96,6 +96,11 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), document_(new Sce
             statusBar()->showMessage(tr("The scene cannot be planned: %1").arg(document_->problemError()));
     });
     connect(document_, &SceneDocument::fileStateChanged, this, &MainWindow::updateTitle);
+    connect(document_, &SceneDocument::problemChanged, this, [this]() {
+        rebuildTree();
+        properties_->refresh();
+        refreshView();
+    });
     connect(document_, &SceneDocument::planResultChanged, this, [this]() { refreshView(); });
     connect(planning_, &PlanningPanel::displayChanged, this, [this]() { refreshView(); });
     connect(compare_, &ComparePanel::bestPathsChanged, this, [this]() { refreshView(); });

@@ -256,7 +256,7 @@ core::PlanRequest PlanningPanel::request() const
 
 void PlanningPanel::plan()
 {
-    const auto problem = document_->problem();
+    const auto problem = document_->currentProblem();
     if (controller_->isRunning())
         return;
     if (!problem || !document_->problemCurrent())

@@ -33,14 +33,14 @@ public:
     {
     }
     void undo() override { document_->setSceneFromCommand(before_); }
-    void redo() override { document_->setSceneFromCommand(after_); }
+    void redo() override { document_->setSceneFromCommand(after_, mergeKey_); }
     int id() const override { return mergeKey_ != 0 ? 1 : -1; }
     bool mergeWith(const QUndoCommand *other) override
     {
         const auto *next = dynamic_cast<const SceneCommand *>(other);
         if (next == nullptr || next->mergeKey_ != mergeKey_)
             return false;
-        after_ = next->after_;
+        after_ = next->after_;  // the stack already applied `next` through its redo()
         return true;
     }
 
@@ -78,6 +78,40 @@ fs::path scenesFolder()
 SceneDocument::SceneDocument(QObject *parent) : QObject(parent)
 {
     connect(&undo_, &QUndoStack::cleanChanged, this, &SceneDocument::fileStateChanged);
+    rebuildTimer_.setSingleShot(true);
+    rebuildTimer_.setInterval(150);
+    connect(&rebuildTimer_, &QTimer::timeout, this, &SceneDocument::rebuildDeferred);
+}
+
+namespace {
+
+// True when @p a and @p b differ at most in start and goal: the same robot, obstacles and settings, so the same
+// collision checker.
+bool sameButEndpoints(const core::Scene &a, const core::Scene &b)
+{
+    core::Scene x = a;
+    x.start = b.start;
+    x.goal = b.goal;
+    return x == b;
+}
+
+}  // namespace
+
+std::shared_ptr<const core::PlanningProblem> SceneDocument::currentProblem()
+{
+    if (rebuildPending_)
+        rebuildDeferred();
+    return problem_;
+}
+
+void SceneDocument::rebuildDeferred()
+{
+    rebuildTimer_.stop();
+    if (!rebuildPending_)
+        return;
+    rebuildPending_ = false;
+    rebuildProblem();
+    emit problemChanged();
 }
 
 SceneDocument::~SceneDocument()
@@ -93,7 +127,7 @@ QString SceneDocument::displayName() const
     return scene_.name.empty() ? QStringLiteral("untitled") : QString::fromStdString(scene_.name);
 }
 
-void SceneDocument::setSceneFromCommand(const core::Scene &scene)
+void SceneDocument::setSceneFromCommand(const core::Scene &scene, int mergeKey)
 {
     scene_ = scene;
     ++revision_;
@@ -102,7 +136,21 @@ void SceneDocument::setSceneFromCommand(const core::Scene &scene)
         planResult_.reset();
         emit planResultChanged();
     }
-    rebuildProblem();
+    if (mergeKey != 0 && problem_ && problemCurrent_ && sameButEndpoints(problem_->scene(), scene_))
+    {
+        // A drag of the start or goal: collision answers need no rebuild; do it when the drag pauses.
+        rebuildPending_ = true;
+        problemCurrent_ = false;
+        rebuildTimer_.start();
+    }
+    else if (mergeKey != 0 && rebuildPending_ && sameButEndpoints(problem_->scene(), scene_))
+        rebuildTimer_.start();
+    else
+    {
+        rebuildPending_ = false;
+        rebuildTimer_.stop();
+        rebuildProblem();
+    }
     emit sceneChanged();
 }
 

@@ -12,6 +12,7 @@
 
 #include <QtCore/QObject>
 #include <QtCore/QString>
+#include <QtCore/QTimer>
 #include <QtGui/QUndoStack>
 
 #include "pathlab/core/Planning.h"
@@ -79,6 +80,10 @@ public:
     unsigned long revision() const { return revision_; }
     /// True when problem() was built from the current scene (not an older one).
     bool problemCurrent() const { return problemCurrent_; }
+    /// problem() brought up to date first: what planning must use. During a slider or mouse drag of the start or
+    /// goal the rebuild (about 70 ms for the 5250, mostly its self-collision matrix) waits until the drag pauses,
+    /// since the obstacles, and so every collision answer, are unchanged.
+    std::shared_ptr<const core::PlanningProblem> currentProblem();
 
     // Files. Each throws core::Error (message naming the file) and leaves the document unchanged on failure.
     /// A Lab-Volt 5250 scene without obstacles, start and goal at the arm's zero pose.
@@ -132,8 +137,8 @@ public:
     /// The autosave copy's side file naming the original file (may be empty).
     static std::filesystem::path autosaveOriginPath();
 
-    /// Called by the undo commands only.
-    void setSceneFromCommand(const core::Scene &scene);
+    /// Called by the undo commands only; @p mergeKey != 0 for a drag, whose endpoint edits may defer the rebuild.
+    void setSceneFromCommand(const core::Scene &scene, int mergeKey = 0);
 
 signals:
     /// The scene's content changed (edit, undo, redo, open, new).
@@ -141,9 +146,12 @@ signals:
     /// The file path or the modified flag changed.
     void fileStateChanged();
     void planResultChanged();
+    /// problem() was rebuilt after a deferred endpoint edit (start/goal status, ghosts).
+    void problemChanged();
 
 private:
     void rebuildProblem();
+    void rebuildDeferred();
     void syncWithSavedFile();
     void replaceDocument(core::Scene scene, std::filesystem::path path);
     std::string uniqueObstacleName(const std::string &stem) const;
@@ -155,6 +163,9 @@ private:
     QString problemError_;
     bool problemCurrent_ = false;
     unsigned long revision_ = 0;
+    int lastMergeKey_ = 0;       ///< merge key of the command being applied (0: a discrete edit)
+    bool rebuildPending_ = false;
+    QTimer rebuildTimer_;
     std::optional<core::PlanResult> planResult_;
 };
 

@@ -101,6 +101,33 @@ private slots:
         QVERIFY(std::holds_alternative<core::JointTarget>(doc.scene().start->value));
     }
 
+    void endpointDragsDeferTheRebuildButNotTheAnswers()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("bezier_case1"));
+        const auto before = doc.problem();
+        std::vector<double> q = doc.endpointJoints(Endpoint::Start);
+        q[0] += 0.2;
+        doc.setEndpointJoints(Endpoint::Start, q, 77);  // a slider drag
+        // The scene and the collision answer follow at once; the problem is rebuilt when the drag pauses.
+        QCOMPARE(doc.endpointJoints(Endpoint::Start), q);
+        QVERIFY(!doc.problemCurrent());
+        QCOMPARE(doc.problem(), before);
+        QSignalSpy rebuilt(&doc, &SceneDocument::problemChanged);
+        QVERIFY(rebuilt.wait(2000));
+        QVERIFY(doc.problemCurrent());
+        QVERIFY(std::abs(doc.problem()->start()[0] - q[0]) < 1e-12);
+        // Planning never sees a stale problem: currentProblem() rebuilds at once.
+        q[0] += 0.1;
+        doc.setEndpointJoints(Endpoint::Start, q, 77);
+        QVERIFY(std::abs(doc.currentProblem()->start()[0] - q[0]) < 1e-12);
+        QVERIFY(doc.problemCurrent());
+        // An obstacle drag rebuilds at once: the collision checker changes.
+        doc.setObstaclePosition(0, Eigen::Vector3d(0.1, 0.1, 0.1), 78);
+        QVERIFY(doc.problemCurrent());
+        QVERIFY((doc.problem()->collision().obstacles()[0].pose.translation() - Eigen::Vector3d(0.1, 0.1, 0.1)).norm() < 1e-12);
+    }
+
     void toolTargetIsSolvedWithIk()
     {
         SceneDocument doc;
