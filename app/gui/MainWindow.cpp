@@ -361,11 +361,23 @@ void MainWindow::rebuildTree()
             treeItem(points, QStringLiteral("P%1").arg(i), Selection::Kind::ControlPoint, static_cast<int>(i));
     }
     tree_->expandAll();
-    // Keep the selection.
+    updatingTree_ = false;
+    syncTreeSelection();
+}
+
+void MainWindow::syncTreeSelection()
+{
+    // Selects the item of selection_ without rebuilding the tree: this also runs inside the tree's own
+    // selection signal, where its items must stay alive.
+    updatingTree_ = true;
     for (QTreeWidgetItemIterator it(tree_); *it; ++it)
-        if ((*it)->data(0, kKindRole).toInt() == static_cast<int>(selection_.kind) &&
-            (*it)->data(0, kIndexRole).toInt() == selection_.index && selection_.kind != Selection::Kind::None)
-            (*it)->setSelected(true);
+    {
+        const bool selected = selection_.kind != Selection::Kind::None &&
+                              (*it)->data(0, kKindRole).toInt() == static_cast<int>(selection_.kind) &&
+                              (*it)->data(0, kIndexRole).toInt() == selection_.index;
+        if ((*it)->isSelected() != selected)
+            (*it)->setSelected(selected);
+    }
     updatingTree_ = false;
 }
 
@@ -387,7 +399,7 @@ void MainWindow::select(const Selection &selection)
     selection_ = properties_->selection();  // the panel drops selections that no longer exist
     duplicateAction_->setEnabled(selection_.kind == Selection::Kind::Obstacle);
     deleteAction_->setEnabled(selection_.kind == Selection::Kind::Obstacle || selection_.kind == Selection::Kind::ControlPoint);
-    rebuildTree();
+    syncTreeSelection();
     refreshView();
 }
 

@@ -59,6 +59,7 @@ private:
     void buildActions();
     void buildDocks();
     void rebuildTree();
+    void syncTreeSelection();
     void updateTitle();
     bool maybeSave();
     bool saveDocument();

@@ -126,6 +126,23 @@ private slots:
         doc->undoStack()->undo();
     }
 
+    void clickingTheTreeSelects()
+    {
+        QTreeWidget *tree = window_->sceneTree();
+        const auto items = tree->findItems(QStringLiteral("obstacle2"), Qt::MatchStartsWith | Qt::MatchRecursive);
+        QCOMPARE(items.size(), 1);
+        QTest::mouseClick(tree->viewport(), Qt::LeftButton, Qt::NoModifier, tree->visualItemRect(items.front()).center());
+        QCOMPARE(window_->selection().kind, Selection::Kind::Obstacle);
+        QCOMPARE(window_->selection().index, 1);
+        const auto goal = tree->findItems(QStringLiteral("Goal"), Qt::MatchStartsWith | Qt::MatchRecursive);
+        QCOMPARE(goal.size(), 1);
+        QTest::mouseClick(tree->viewport(), Qt::LeftButton, Qt::NoModifier, tree->visualItemRect(goal.front()).center());
+        QCOMPARE(window_->selection().kind, Selection::Kind::Goal);
+        QCOMPARE(window_->properties()->jointSliders().size(), std::size_t(5));
+        window_->select({});
+        QVERIFY(tree->selectedItems().isEmpty());
+    }
+
     void clickPicksAnObstacle()
     {
         window_->select({});
