@@ -180,6 +180,28 @@ private slots:
         QVERIFY((doc->scene().obstacles[0].position - before).norm() < 1e-12);
     }
 
+    void ctrlDragMovesTheToolTargetThroughIk()
+    {
+        SceneDocument *doc = window_->document();
+        window_->select({Selection::Kind::Goal});
+        Viewport *view = window_->viewport();
+        const std::vector<double> q0 = doc->endpointJoints(Endpoint::Goal);
+        const Eigen::Vector3d tool0 = doc->problem()->toolPoint(q0.data());
+        const auto pixel = view->camera().project(tool0, view->width(), view->height());
+        QVERIFY(pixel.has_value());
+        const QPoint from(int(pixel->x()), int(pixel->y()));
+        QTest::mousePress(view, Qt::LeftButton, Qt::ControlModifier, from);
+        for (int i = 1; i <= 4; ++i)
+            QTest::mouseMove(view, from + QPoint(-5 * i, 3 * i));
+        QTest::mouseRelease(view, Qt::LeftButton, Qt::ControlModifier, from + QPoint(-20, 12));
+        const std::vector<double> q1 = doc->endpointJoints(Endpoint::Goal);
+        const Eigen::Vector3d tool1 = doc->currentProblem()->toolPoint(q1.data());
+        QVERIFY2((tool1 - tool0).norm() > 1e-3, qPrintable(QString::number((tool1 - tool0).norm())));
+        QVERIFY(std::abs(tool1.z() - tool0.z()) < 1e-4);  // the tool point stayed on its horizontal plane
+        doc->undoStack()->undo();
+        window_->select({});
+    }
+
     void orbitChangesTheCamera()
     {
         Viewport *view = window_->viewport();
