@@ -257,10 +257,23 @@ void SceneDocument::recover(const fs::path &autosaveFile, const fs::path &origin
     text << in.rdbuf();
     const fs::path base = originalFile.empty() ? autosaveFile.parent_path() : originalFile.parent_path();
     core::Scene scene = core::parseScene(text.str(), autosaveFile.string(), base);
-    replaceDocument(core::Scene(), {});
-    path_ = originalFile;
-    // The recovered content is one edit away from the saved file, so it shows as modified until saved.
+    // The recovered content is one undoable edit on top of the saved file (when it still loads), so it shows as
+    // modified until saved and Undo shows what the file holds.
+    core::Scene saved = scene;
+    if (!originalFile.empty())
+    {
+        try
+        {
+            saved = core::loadScene(originalFile);
+        }
+        catch (const std::exception &)
+        {
+        }
+    }
+    replaceDocument(saved, originalFile);
     applyScene(scene, tr("Recover autosave"));
+    if (scene == saved)
+        undo_.resetClean();  // nothing to undo to: still unsaved, since the copy was made from unsaved edits
     emit fileStateChanged();
 }
 

@@ -227,6 +227,10 @@ private slots:
         QVERIFY(recovered.scene() == doc.scene());
         QVERIFY(recovered.isModified());  // not saved yet
         QCOMPARE(recovered.filePath(), doc.filePath());
+        // Undo shows the saved file's content.
+        recovered.undoStack()->undo();
+        QCOMPARE(recovered.scene().obstacles.size(), doc.scene().obstacles.size() - 1);
+        QVERIFY(!recovered.isModified());
         recovered.removeAutosave();
         QVERIFY(!std::filesystem::exists(SceneDocument::autosavePath()));
         // An unmodified document leaves no autosave copy.
