@@ -111,6 +111,7 @@ PlanningPanel::PlanningPanel(SceneDocument *document, QWidget *parent)
     simplify_->setToolTip(tr("Run OMPL's PathSimplifier on the solution"));
     form->addRow(simplify_);
     graph_ = new QCheckBox(tr("Show the planner's graph"), runBox);
+    graph_->setObjectName(QStringLiteral("showGraph"));
     graph_->setToolTip(tr("Draw the planner's tree, roadmap or expanded lattice (OMPL PlannerData) in the view"));
     connect(graph_, &QCheckBox::toggled, this, &PlanningPanel::displayChanged);
     form->addRow(graph_);

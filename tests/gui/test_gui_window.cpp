@@ -11,6 +11,7 @@
 #include <QtTest/QSignalSpy>
 #include <QtTest/QTest>
 #include <QtWidgets/QDockWidget>
+#include <QtWidgets/QCheckBox>
 #include <QtWidgets/QLabel>
 #include <QtWidgets/QMenu>
 #include <QtWidgets/QMenuBar>
@@ -307,6 +308,14 @@ private slots:
         saveShot(shot, QStringLiteral("gui-plan.png"));
         const QRect viewport(window_->viewport()->mapTo(window_, QPoint(0, 0)), window_->viewport()->size());
         QVERIFY(greyVariance(shot, viewport) > kMinViewportVariance);
+        // The planner's graph (A*'s expanded lattice) on demand.
+        auto *graph = planning->findChild<QCheckBox *>(QStringLiteral("showGraph"));
+        QVERIFY(graph != nullptr);
+        QVERIFY(window_->viewport()->renderScene().lineSets.empty());
+        graph->setChecked(true);
+        const auto &lines = window_->viewport()->renderScene().lineSets;
+        QVERIFY(!lines.empty() && !lines.front().edges.empty());
+        graph->setChecked(false);
         // Playing the animation advances the scrubber.
         planning->scrubber()->setValue(0);
         planning->setAnimationPlaying(true);
