@@ -30,6 +30,7 @@
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/PlannerRegistry.h"
+#include "pathlab/core/SceneIO.h"
 
 namespace pathlab::gui {
 
@@ -366,8 +367,10 @@ void ComparePanel::run()
         job.spec.runs = static_cast<unsigned int>(runs_->value());
         job.spec.timeLimit = time_->value();
         job.spec.seed = static_cast<unsigned int>(seed_->value());
-        job.spec.scenes = {document_->filePath().empty() ? document_->scene().name + ".yaml"
-                                                          : document_->filePath().string()};
+        // The scene file when what ran is what it holds; otherwise export writes the scene that ran beside the
+        // results (empty here), so the exported comparison.cfg always names a scene that reproduces the runs.
+        job.spec.scenes = {document_->filePath().empty() || document_->isModified() ? std::string()
+                                                                                     : document_->filePath().string()};
         job.problems = {std::make_shared<core::PlanningProblem>(*problem)};
         job.sceneNames = {document_->scene().name};
         QSettings settings;
@@ -553,12 +556,21 @@ void ComparePanel::exportTo(const fs::path &dir) const
         throw core::Error("export: no comparison to export yet");
     const CompareJob &job = controller_->job();
     fs::create_directories(dir / "runs");
-    core::writeFileAtomically(dir / "comparison.cfg", core::comparisonFileText(job.spec));
+    core::ComparisonSpec spec = job.spec;
+    for (std::size_t i = 0; i < spec.scenes.size() && i < job.problems.size(); ++i)
+        if (spec.scenes[i].empty())
+        {
+            // An unsaved or edited scene: the scene that ran goes beside the results.
+            const fs::path copy = dir / (job.sceneNames[i] + ".yaml");
+            core::saveScene(job.problems[i]->scene(), copy);
+            spec.scenes[i] = copy.string();
+        }
+    core::writeFileAtomically(dir / "comparison.cfg", core::comparisonFileText(spec));
     std::string lines;
     for (const auto &r : records_)
         lines += core::runRecordToJson(r) + "\n";
     core::writeFileAtomically(dir / "runs" / "gui-0.jsonl", lines);
-    core::writeComparisonTables(dir, job.spec, job.problems, job.sceneNames, records_);
+    core::writeComparisonTables(dir, spec, job.problems, job.sceneNames, records_);
     // The plots as `pathlab compare` draws them: the same program on the same results.csv.
     const QString plot = QCoreApplication::applicationDirPath() + QStringLiteral("/pathlab-plot");
     if (QFileInfo::exists(plot))

@@ -24,6 +24,7 @@
 #include "pathlab/core/Comparison.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/PlannerRegistry.h"
+#include "pathlab/core/SceneIO.h"
 
 using namespace pathlab;
 using namespace pathlab::gui;
@@ -254,10 +255,32 @@ private slots:
         const core::ComparisonSpec spec = core::readComparisonFile(out / "comparison.cfg");
         QCOMPARE(spec.runs, 3u);
         QCOMPARE(spec.planners.size(), std::size_t(2));
+        // The scene file is named as it is on disk (unmodified document).
+        QCOMPARE(std::filesystem::path(spec.scenes.front()), test::paperScene("astar_case1"));
         std::ifstream csv(out / "results.csv");
         std::string header;
         std::getline(csv, header);
         QVERIFY(QString::fromStdString(header).contains(QStringLiteral("planner")));
+    }
+
+    void exportOfAnEditedSceneCarriesTheSceneThatRan()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("astar_case1"));
+        doc.addObstacle(ShapeKind::Box);  // not saved
+        ComparePanel panel(&doc);
+        panel.setCheckedPlanners({QStringLiteral("AStar")});
+        panel.setRuns(1);
+        panel.setTimeLimit(10.0);
+        QSignalSpy finished(panel.controller(), &CompareController::comparisonFinished);
+        panel.run();
+        QVERIFY(finished.wait(60000));
+        QTemporaryDir dir;
+        const std::filesystem::path out = dir.path().toStdString();
+        panel.exportTo(out);
+        const core::ComparisonSpec spec = core::readComparisonFile(out / "comparison.cfg");
+        QCOMPARE(std::filesystem::path(spec.scenes.front()), out / "astar_case1.yaml");
+        QVERIFY(core::loadScene(spec.scenes.front()) == doc.scene());
     }
 
     void compareCancelsBetweenRuns()
