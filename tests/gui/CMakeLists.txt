@@ -13,6 +13,9 @@ foreach(source ${GUI_TESTS})
     PATHLAB_TEST_DATA_DIR="${PATHLAB_TEST_DATA_DIR}"
     PATHLAB_GUI_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output")
   pathlab_set_warnings(${stem})
+  # The export test hands the exported folder to the real `pathlab merge`, which must read it as its own.
+  target_compile_definitions(${stem} PRIVATE PATHLAB_CLI="$<TARGET_FILE:pathlab>")
+  add_dependencies(${stem} pathlab)
   string(REPLACE "test_gui_" "gui." name ${stem})
   if(stem MATCHES "window")
     # Needs a display with OpenGL: a fresh Xvfb server per run (-a picks a free display number).

@@ -7,6 +7,7 @@
 
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
+#include <QtCore/QProcess>
 #include <QtTest/QSignalSpy>
 #include <QtTest/QTest>
 #include <QtWidgets/QCheckBox>
@@ -261,6 +262,22 @@ private slots:
         std::string header;
         std::getline(csv, header);
         QVERIFY(QString::fromStdString(header).contains(QStringLiteral("planner")));
+        // `pathlab merge` reads the export as one of its own comparisons and writes the same tables from it.
+        QProcess merge;
+        merge.start(QStringLiteral(PATHLAB_CLI), {QStringLiteral("merge"), QString::fromStdString(out.string()),
+                                                  QStringLiteral("--out"), QString::fromStdString((out / "merged").string()),
+                                                  QStringLiteral("--no-pictures")});
+        QVERIFY(merge.waitForFinished(120000));
+        QVERIFY2(merge.exitCode() == 0, merge.readAllStandardError().constData());
+        auto read = [](const std::filesystem::path &file) {
+            std::ifstream in(file);
+            std::stringstream text;
+            text << in.rdbuf();
+            return text.str();
+        };
+        QCOMPARE(read(out / "merged" / "results.csv"), read(out / "results.csv"));
+        QCOMPARE(read(out / "merged" / "summary.md"), read(out / "summary.md"));
+        QCOMPARE(read(out / "merged" / "astar_case1.log").size() > 0, true);
     }
 
     void exportOfAnEditedSceneCarriesTheSceneThatRan()
