@@ -86,6 +86,7 @@ private slots:
         controller.cancel();
         QVERIFY(finished.wait(5000));
         const double seconds = std::chrono::duration<double>(Clock::now() - cancelled).count();
+        qInfo("cancel to planningFinished: %.3f s", seconds);
         QVERIFY2(seconds < 5.0, qPrintable(QString::number(seconds)));
         QVERIFY(controller.lastOutcome()->result.cancelled);
         QVERIFY(controller.lastOutcome()->result.planningTime < 30.0);
