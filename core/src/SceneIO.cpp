@@ -943,33 +943,47 @@ std::string stemOf(const std::string &sourceName)
 // ---------------------------------------------------------------------------------------------------------
 // Emitting.
 
-/// Shortest decimal (fixed notation for ordinary magnitudes) of the file-unit value that converts back to
+/// Shortest decimal (fixed notation for ordinary magnitudes) of a file-unit value that converts back to
 /// exactly @p si. Tries 1 to 17 significant digits, so `302.5` stays `302.5` although 0.3025 m * 1000 is
-/// 302.49999999999994.
+/// 302.49999999999994. fromSi() and toSi() each round, so the file value d that gave @p si may be a few
+/// doubles away from fromSi(si): the neighbours are tried too. A value computed in SI (a GUI edit) may have
+/// no file value that converts back exactly (x mm reads as x / 1000 m, and not every double is such a
+/// quotient): it is written as the nearest 17-digit value, which reads back within one ulp and is exact from
+/// then on.
 std::string formatNumber(double si, Quantity q, const SceneUnits &units)
 {
     if (si == 0.0)
         return "0";
     const double fileValue = fromSi(si, q, units);
+    std::array<double, 17> candidates{};
+    candidates[0] = fileValue;
+    double below = fileValue, above = fileValue;
+    for (std::size_t k = 1; k + 1 < candidates.size(); k += 2)
+    {
+        below = std::nextafter(below, -std::numeric_limits<double>::infinity());
+        above = std::nextafter(above, std::numeric_limits<double>::infinity());
+        candidates[k] = below;
+        candidates[k + 1] = above;
+    }
     std::string fallback;
     for (int digits = 1; digits <= 17; ++digits)
-    {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%.*e", digits - 1, fileValue);
-        const std::optional<double> rounded = parseDouble(buf);
-        if (!rounded)
-            continue;
-        const double a = std::abs(*rounded);
-        std::array<char, 64> out{};
-        const auto format = (a >= 1e-5 && a < 1e15) ? std::chars_format::fixed : std::chars_format::general;
-        const auto result = std::to_chars(out.data(), out.data() + out.size(), *rounded, format);
-        std::string s(out.data(), result.ptr);
-        if (toSi(*rounded, q, units) == si)
-            return s;
-        if (digits == 17)
-            fallback = s;
-    }
-    // Only for values that no decimal in file units reproduces (built in code, not read from a file).
+        for (const double candidate : candidates)
+        {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "%.*e", digits - 1, candidate);
+            const std::optional<double> rounded = parseDouble(buf);
+            if (!rounded)
+                continue;
+            const double a = std::abs(*rounded);
+            std::array<char, 64> out{};
+            const auto format = (a >= 1e-5 && a < 1e15) ? std::chars_format::fixed : std::chars_format::general;
+            const auto result = std::to_chars(out.data(), out.data() + out.size(), *rounded, format);
+            std::string text(out.data(), result.ptr);
+            if (toSi(*rounded, q, units) == si)
+                return text;
+            if (digits == 17 && fallback.empty())
+                fallback = text;
+        }
     return fallback;
 }
 

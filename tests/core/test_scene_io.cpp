@@ -1,6 +1,8 @@
 // Scene files: parsing, units, round trips, atomic saves, MoveIt import, and one test per bad input.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -917,4 +919,35 @@ TEST(SceneBadInput, HugeFilesAreRefused)
     const fs::path file = dir.path() / "huge.yaml";
     writeFile(file, huge);
     EXPECT_ERROR(loadError(file), file.string() + ": scene file is too large (over 8 MiB); refused");
+}
+
+TEST(SceneIO, ValuesComputedInSiRoundTripToWithinOneUnitInTheLastPlace)
+{
+    // GUI edits compute positions in metres (midpoints, drags). In a file written in mm, x mm reads back as
+    // x / 1000 m, and not every double is such a quotient (doubles near 36 are spaced wider, over 1000, than
+    // doubles near 0.036): those values come back as the nearest one that is, at most one ulp away; a second
+    // round trip is then exact. Values read from a file always come back exactly (RoundTripsEverySceneFile).
+    Scene scene = loadScene(kSource / "scenes/paper/bezier_case1.yaml");
+    ASSERT_FALSE(scene.obstacles.empty());
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-0.6, 0.6), angle(-3.1, 3.1);
+    int inexact = 0;
+    for (int i = 0; i < 500 && !::testing::Test::HasFailure(); ++i)
+    {
+        SceneObstacle &o = scene.obstacles[static_cast<std::size_t>(i) % scene.obstacles.size()];
+        o.position = Eigen::Vector3d(u(rng), u(rng), u(rng));
+        o.rpy = Eigen::Vector3d(angle(rng), angle(rng), angle(rng));
+        const Scene once = parseScene(emitScene(scene), scene.sourceName, scene.baseDir);
+        for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
+            for (int j = 0; j < 3; ++j)
+            {
+                const double a = scene.obstacles[k].position[j], b = once.obstacles[k].position[j];
+                const double ra = scene.obstacles[k].rpy[j], rb = once.obstacles[k].rpy[j];
+                inexact += (a != b) + (ra != rb);
+                EXPECT_LE(std::abs(a - b), std::abs(std::nextafter(a, 2 * a) - a)) << a;
+                EXPECT_LE(std::abs(ra - rb), std::abs(std::nextafter(ra, 2 * ra) - ra)) << ra;
+            }
+        expectRoundTrip(once);
+    }
+    std::cout << inexact << " of 6000 computed values moved by one ulp in the first round trip\n";
 }
