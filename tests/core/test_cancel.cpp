@@ -9,8 +9,8 @@
 //   - cancel part-way: set from another thread 15 ms into solve(), as the GUI's Cancel button does;
 //   - deadline: a 40 ms time limit.
 // When a planner finishes before the stop, there is nothing to measure for that try. On a loaded 2-core CI
-// machine one try can be descheduled; an over-bound try is repeated up to twice and fails only if every try
-// exceeds the bound, so a planner that ignores the condition (it would exceed it every time) still fails.
+// machine one try can be descheduled; an over-bound try is repeated (up to five tries in all) and fails only if every
+// measured try exceeds the bound, so a planner that ignores the condition (it would exceed it every time) still fails.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,7 +38,7 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 constexpr double kBoundSeconds = 0.050;  // the bound
-constexpr int kTries = 3;                // first try plus two repeats for a descheduled outlier
+constexpr int kTries = 5;                // first try plus repeats for a descheduled outlier
 constexpr auto kCancelDelay = std::chrono::milliseconds(15);
 constexpr double kDeadlineSeconds = 0.040;
 
@@ -181,7 +181,11 @@ TEST_P(CancelLatency, EveryPlannerStopsWithin50ms)
             {
                 std::optional<double> latency = tryStop(problem, planner, stop);
                 if (!latency)
-                    break;  // finished before the stop: nothing to measure
+                {
+                    if (tries.empty())
+                        break;  // finished before the stop: nothing to measure
+                    continue;   // a repeat that finished first measures nothing either: try again
+                }
                 tries.push_back(*latency);
                 best = std::min(best.value_or(*latency), *latency);
                 if (*best <= kBoundSeconds)
