@@ -10,6 +10,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "pathlab/core/Problem.h"
+#include "pathlab/core/SceneIO.h"
 
 namespace {
 
@@ -101,8 +102,19 @@ void BM_OmplInterpolateAndDistance(benchmark::State &state)
         si->freeState(s);
 }
 
+// Building a problem from a parsed scene, as the desktop app does after every edit: the URDF, FK, FCL objects
+// and the self-collision matrix, whose 10,000 samples are computed once per robot and process.
+void BM_ProblemFromScene(benchmark::State &state)
+{
+    const pathlab::core::Scene scene =
+        pathlab::core::loadScene(std::string(PATHLAB_SOURCE_DIR) + "/scenes/paper/bezier_case1.yaml");
+    for (auto _ : state)
+        benchmark::DoNotOptimize(PlanningProblem::fromScene(scene));
+}
+
 }  // namespace
 
+BENCHMARK(BM_ProblemFromScene)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ValidityCheck, bezier_case1, std::string("bezier_case1"));
 BENCHMARK_CAPTURE(BM_ValidityCheck, bezier_case2, std::string("bezier_case2"));
 BENCHMARK_CAPTURE(BM_ValidityCheck, bezier_case3, std::string("bezier_case3"));

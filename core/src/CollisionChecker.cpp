@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
+#include <mutex>
+#include <map>
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
@@ -431,30 +434,84 @@ void CollisionChecker::computeSelfCollisionPairs()
         return;
     }
 
-    // Sample configurations uniformly within the limits, with a fixed seed, and count contacts per pair.
-    std::mt19937 rng(settings_.selfCollisionSeed);
+    // Sample configurations uniformly within the limits, with a fixed seed, and count contacts per pair. The
+    // counts depend only on the robot's geometry and these settings, and sampling costs ~50 ms for the 5250,
+    // which a desktop app rebuilding its problem on every edit would pay again and again: they are kept per
+    // process, keyed by everything that enters them.
     const auto &joints = robot_->joints();
-    std::vector<double> q(joints.size());
-    std::vector<int> hits(candidates.size(), 0);
-    selfPairs_ = candidates;
-    ContextLease context = lease();
     const int samples = std::max(1, settings_.selfCollisionSamples);
-    for (int s = 0; s < samples; ++s)
+    std::string key;
+    auto put = [&key](const auto &value) { key.append(reinterpret_cast<const char *>(&value), sizeof value); };
+    put(settings_.padding);
+    put(samples);
+    put(settings_.selfCollisionSeed);
+    for (const Link &link : links)
     {
-        for (std::size_t j = 0; j < joints.size(); ++j)
+        key += link.name;
+        put(link.parent);
+        put(link.joint);
+        put(link.prismatic);
+        for (int i = 0; i < 16; ++i)
+            put(link.jointOrigin.matrix().data()[i]);
+        for (int i = 0; i < 3; ++i)
+            put(link.axis[i]);
+        for (const LinkGeometry &g : link.collision)
         {
-            double lo = joints[j].continuous ? -M_PI : joints[j].lower;
-            double hi = joints[j].continuous ? M_PI : joints[j].upper;
-            q[j] = std::uniform_real_distribution<double>(lo, hi)(rng);
+            put(g.shape.type);
+            for (int i = 0; i < 3; ++i)
+                put(g.shape.size[i]);
+            put(g.shape.radius);
+            put(g.shape.length);
+            for (int i = 0; i < 16; ++i)
+                put(g.origin.matrix().data()[i]);
         }
-        place(*context, q.data());
-        for (std::size_t c = 0; c < candidates.size(); ++c)
+    }
+    for (const JointInfo &j : joints)
+    {
+        put(j.continuous);
+        put(j.lower);
+        put(j.upper);
+    }
+    for (const auto &[a, b] : candidates)
+    {
+        put(a);
+        put(b);
+    }
+    static std::mutex cacheMutex;
+    static std::map<std::string, std::vector<int>> cache;
+    std::vector<int> hits;
+    {
+        std::lock_guard<std::mutex> lock(cacheMutex);
+        if (auto it = cache.find(key); it != cache.end())
+            hits = it->second;
+    }
+    if (hits.empty())
+    {
+        hits.assign(candidates.size(), 0);
+        std::mt19937 rng(settings_.selfCollisionSeed);
+        std::vector<double> q(joints.size());
+        ContextLease context = lease();
+        for (int s = 0; s < samples; ++s)
         {
-            selfPairs_ = {candidates[c]};
-            CollisionQuery query;
-            if (selfCollide(*context, query, nullptr))
-                ++hits[c];
+            for (std::size_t j = 0; j < joints.size(); ++j)
+            {
+                double lo = joints[j].continuous ? -M_PI : joints[j].lower;
+                double hi = joints[j].continuous ? M_PI : joints[j].upper;
+                q[j] = std::uniform_real_distribution<double>(lo, hi)(rng);
+            }
+            place(*context, q.data());
+            for (std::size_t c = 0; c < candidates.size(); ++c)
+            {
+                selfPairs_ = {candidates[c]};
+                CollisionQuery query;
+                if (selfCollide(*context, query, nullptr))
+                    ++hits[c];
+            }
         }
+        std::lock_guard<std::mutex> lock(cacheMutex);
+        if (cache.size() >= 64)  // a handful of robots in practice; bounded all the same
+            cache.clear();
+        cache.emplace(key, hits);
     }
     selfPairs_.clear();
     for (std::size_t c = 0; c < candidates.size(); ++c)
