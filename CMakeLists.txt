@@ -27,6 +27,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/Sanitizers.cmake)
 
 add_subdirectory(plugins)
 add_subdirectory(core)

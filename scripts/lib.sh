@@ -1,5 +1,6 @@
 # Shared by scripts/demo and scripts/test: install missing Debian packages, configure, build.
-# Sourced, not run. Honours BUILD_DIR (default build), PATHLAB_JOBS, PATHLAB_CMAKE_ARGS.
+# Sourced, not run. Honours BUILD_DIR (default build), PATHLAB_JOBS, PATHLAB_CMAKE_ARGS, and for the sanitizer
+# trees (pathlab_sanitize) ASAN_BUILD_DIR (default build-asan) and TSAN_BUILD_DIR (default build-tsan).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -15,6 +16,7 @@ PATHLAB_PACKAGES=(
   libosmesa6-dev python3-glad
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev
   xvfb xauth sqlite3
+  clang clang-tidy libclang-rt-14-dev
 )
 
 pathlab_install_packages() {
@@ -44,4 +46,49 @@ pathlab_build() {
   extra+=(${PATHLAB_CMAKE_ARGS:-})
   cmake -S "$ROOT" -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release "${extra[@]}"
   cmake --build "$BUILD_DIR" -j "$jobs"
+}
+
+# The sanitizer, fuzz and clang-tidy trees (docs/sanitizers.md), run by `PATHLAB_SANITIZE=1 scripts/test`:
+#   ASAN_BUILD_DIR  clang, -fsanitize=address,undefined, libFuzzer harnesses: every test but the `package`
+#                   ones (they build a consumer against the install with the plain compiler), the `fuzz`
+#                   tests (PATHLAB_FUZZ_SECONDS each) and clang-tidy (`tidy`).
+#   TSAN_BUILD_DIR  clang, -fsanitize=thread: only the programs with multi-threaded tests, `ctest -L concurrency`.
+# Both are -O1 -g: fast enough to run the suite, exact enough to read the reports. Prints each tree's ctest
+# summary and returns non-zero when any tree fails.
+pathlab_sanitize() {
+  local jobs="${PATHLAB_JOBS:-$(nproc)}"
+  local asan="${ASAN_BUILD_DIR:-$ROOT/build-asan}" tsan="${TSAN_BUILD_DIR:-$ROOT/build-tsan}"
+  local common=(-G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release
+    "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG" "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG"
+    -DPATHLAB_BUILD_BENCH=OFF -DPATHLAB_WERROR=ON)
+  local supp="$ROOT/tests/sanitizers"
+  local failed=()
+
+  echo "pathlab: ASan+UBSan tree $asan"
+  if cmake -S "$ROOT" -B "$asan" "${common[@]}" -DPATHLAB_SANITIZE=address,undefined -DPATHLAB_FUZZ=ON &&
+    cmake --build "$asan" -j "$jobs"; then
+    (cd "$asan" &&
+      ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1" \
+      LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0" \
+      UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+      ctest --output-on-failure -j "$jobs" -LE package) || failed+=("asan+ubsan/fuzz/tidy")
+  else
+    failed+=("asan+ubsan build")
+  fi
+
+  echo "pathlab: TSan tree $tsan"
+  if cmake -S "$ROOT" -B "$tsan" "${common[@]}" -DPATHLAB_SANITIZE=thread &&
+    cmake --build "$tsan" -j "$jobs" --target pathlab_concurrency_tests; then
+    (cd "$tsan" &&
+      TSAN_OPTIONS="suppressions=$supp/tsan.supp:halt_on_error=1:second_deadlock_stack=1" \
+      ctest --output-on-failure -j "$jobs" -L concurrency) || failed+=("tsan")
+  else
+    failed+=("tsan build")
+  fi
+
+  if ((${#failed[@]} > 0)); then
+    echo "pathlab: sanitizer trees FAILED: ${failed[*]}"
+    return 1
+  fi
+  echo "pathlab: sanitizer trees passed (asan+ubsan with fuzz and tidy, tsan)"
 }

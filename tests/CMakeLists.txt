@@ -9,10 +9,37 @@ function(pathlab_add_gtest source label)
   target_compile_definitions(${stem} PRIVATE
     PATHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PATHLAB_TEST_DATA_DIR="${PATHLAB_TEST_DATA_DIR}"
-    PATHLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    PATHLAB_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    # Tests with time bounds (a planner's reaction to its termination condition, a median solve time) multiply
+    # them by this: sanitizers make code 3-15 times slower, which is not what those tests are about.
+    PATHLAB_TEST_TIME_SCALE=${PATHLAB_TEST_TIME_SCALE})
   pathlab_set_warnings(${stem})
-  gtest_discover_tests(${stem} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # Tests that plan or check collisions from several threads also carry the label `concurrency`: every test of
+  # PATHLAB_CONCURRENCY_PROGRAMS and, elsewhere, the tests whose names match PATHLAB_CONCURRENCY_FILTER. The
+  # ThreadSanitizer tree (docs/sanitizers.md) builds those programs and runs `ctest -L concurrency`.
+  set(filter "${PATHLAB_CONCURRENCY_FILTER}")
+  if(stem IN_LIST PATHLAB_CONCURRENCY_PROGRAMS)
+    set(filter "*")
+  else()
+    gtest_discover_tests(${stem} TEST_FILTER "-${filter}" PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endif()
+  gtest_discover_tests(${stem} TEST_FILTER "${filter}" TEST_LIST pathlab_concurrency_${stem}
+    PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests() cannot pass a list-valued property: a script run after its test list is read
+  # gives those tests both labels.
+  set(script ${CMAKE_CURRENT_BINARY_DIR}/${stem}_concurrency_labels.cmake)
+  file(WRITE ${script} "if(pathlab_concurrency_${stem})\n"
+    "  set_tests_properties(\${pathlab_concurrency_${stem}} PROPERTIES LABELS \"${label};concurrency\")\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
 endfunction()
+
+# GoogleTest filter of the multi-threaded tests in the other programs: name such a test ...Thread...,
+# ...Concurrent... or ...Jobs... and the TSan tree runs it.
+set(PATHLAB_CONCURRENCY_FILTER "*Concurren*:*Thread*:*Jobs*")
+set(PATHLAB_CONCURRENCY_PROGRAMS test_concurrency)
+# The programs holding such tests: what the TSan tree builds (scripts/lib.sh, pathlab_sanitizer_builds).
+set(PATHLAB_CONCURRENCY_TARGETS test_concurrency test_collision test_kinematics test_problem test_compare)
 
 file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
 foreach(t ${CORE_TESTS})
@@ -49,4 +76,31 @@ endforeach()
 add_subdirectory(render)
 if(PATHLAB_BUILD_GUI)
   add_subdirectory(charts)
+endif()
+
+# `cmake --build B --target pathlab_concurrency_tests`: just the programs with multi-threaded tests (the TSan tree).
+add_custom_target(pathlab_concurrency_tests)
+foreach(t ${PATHLAB_CONCURRENCY_TARGETS})
+  if(TARGET ${t})
+    add_dependencies(pathlab_concurrency_tests ${t})
+  endif()
+endforeach()
+if(PATHLAB_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# clang-tidy over core/, plugins/ and app/ with the checked-in .clang-tidy, through this tree's
+# compile_commands.json (label `tidy`). Only in clang trees: GCC's flags in the compile commands are not
+# clang's, so a GCC tree would report flag errors instead of code findings.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  find_program(PATHLAB_RUN_CLANG_TIDY NAMES run-clang-tidy run-clang-tidy-14 DOC "clang-tidy driver (Debian clang-tidy)")
+  find_program(PATHLAB_CLANG_TIDY NAMES clang-tidy clang-tidy-14 DOC "clang-tidy (Debian clang-tidy)")
+  if(PATHLAB_RUN_CLANG_TIDY AND PATHLAB_CLANG_TIDY)
+    add_test(NAME tidy.core_plugins_app
+      COMMAND ${PATHLAB_RUN_CLANG_TIDY} -clang-tidy-binary ${PATHLAB_CLANG_TIDY} -p ${PROJECT_BINARY_DIR}
+              -j 2 -quiet "^${PROJECT_SOURCE_DIR}/(core|plugins|app)/")
+    set_tests_properties(tidy.core_plugins_app PROPERTIES LABELS tidy TIMEOUT 1800)
+  else()
+    message(STATUS "clang-tidy not found: no `tidy` test (install Debian's clang-tidy)")
+  endif()
 endif()

@@ -32,7 +32,14 @@ using K = LabVolt5250Kinematics;
 namespace {
 std::atomic<long> gAllocations{0};
 }
-#if defined(__SANITIZE_ADDRESS__)
+// Sanitizer runtimes replace operator new themselves (GCC says so with __SANITIZE_ADDRESS__, clang with
+// __has_feature): counting through our own replacement would mix their allocator with malloc/free.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define PATHLAB_SANITIZER_ALLOCATOR 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__) || defined(PATHLAB_SANITIZER_ALLOCATOR)
 #define PATHLAB_COUNT_ALLOCATIONS 0
 #else
 #define PATHLAB_COUNT_ALLOCATIONS 1

@@ -409,6 +409,7 @@ public:
       : ob::StateValidityChecker(si), discs_(std::move(discs))
     {
     }
+    using ob::StateValidityChecker::isValid;  // the overload below adds to OMPL's, it does not hide them
 
     static std::vector<Eigen::Vector2d> joints(const double *q)
     {

@@ -759,7 +759,7 @@ TEST(AStar, FiveJointChainsPassTheRecheck)
         planner->setProblemDefinition(p.pdef);
         planner->setup();
         const auto t0 = std::chrono::steady_clock::now();
-        const ob::PlannerStatus status = planner->solve(seconds(5.0));
+        const ob::PlannerStatus status = planner->solve(seconds(5.0 * PATHLAB_TEST_TIME_SCALE));
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << "after " << elapsed << " s";
         const og::PathGeometric &path = solutionPath(p.pdef);
@@ -907,7 +907,7 @@ TEST(AStar, HonoursTheTerminationCondition)
             c.pdef->clearSolutionPaths();
             status = planner->solve(ptc);
         });
-        EXPECT_LT(reaction, 0.01) << "returned " << 1000.0 * reaction << " ms after the condition fired";
+        EXPECT_LT(reaction, 0.01 * PATHLAB_TEST_TIME_SCALE) << "returned " << 1000.0 * reaction << " ms after the condition fired";
         std::cout << "AStar returned " << 1000.0 * reaction << " ms after the termination condition fired\n";
         EXPECT_GT(planner->getExpansionCount(), 1000U);
         if (approximate)
@@ -1161,7 +1161,8 @@ TEST(AStar, GoalTypes)
     PlanarCase open{"open", {}, {0, 0}, {0, 0}};
     PlanarProblem p = makePlanarProblem(open);
     auto solve = [&](const ob::GoalPtr &goal) -> const og::PathGeometric & {
-        SCOPED_TRACE(typeid(*goal).name());
+        const ob::Goal &goalRef = *goal;  // typeid of a plain reference: no side effect to warn about
+        SCOPED_TRACE(typeid(goalRef).name());
         p.pdef = std::make_shared<ob::ProblemDefinition>(p.si);
         p.pdef->addStartState(point(p.si->getStateSpace(), {0.0, 0.0}));
         p.pdef->setGoal(goal);
@@ -1514,7 +1515,7 @@ TEST(WorkspaceAStar, NoPathTimeoutAndParameters)
     const double reaction =
         reactionTime(0.05, [&](const ob::PlannerTerminationCondition &ptc) { status = cube.solve(ptc); });
     EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
-    EXPECT_LT(reaction, 0.01) << "returned " << 1000.0 * reaction << " ms after the condition fired";
+    EXPECT_LT(reaction, 0.01 * PATHLAB_TEST_TIME_SCALE) << "returned " << 1000.0 * reaction << " ms after the condition fired";
 }
 
 }  // namespace

@@ -727,7 +727,7 @@ TEST(BezierPlanner, TerminationConditionIsHonoured)
     const ob::PlannerStatus status = planner.solve(ob::timedPlannerTerminationCondition(0.1));
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
-    EXPECT_LT(elapsed, 0.2);
+    EXPECT_LT(elapsed, 0.2 * PATHLAB_TEST_TIME_SCALE);
     EXPECT_EQ(planner.lastFailure().kind, BezierFailureKind::Timeout);
 }
 
@@ -1087,7 +1087,7 @@ TEST(BezierFiveDof, SolvedWithinAFewTimesRrtConnectsChecks)
         std::cout << p.name << ": median checks Bezier " << median(checks[0]) << ", RRTConnect " << median(checks[1])
                   << "; Bezier median " << median(millis) << " ms\n";
         EXPECT_LE(median(checks[0]), 6.0 * median(checks[1])) << p.name;
-        EXPECT_LT(median(millis), 50.0) << p.name;
+        EXPECT_LT(median(millis), 50.0 * PATHLAB_TEST_TIME_SCALE) << p.name;
     }
 }
 
@@ -1151,7 +1151,7 @@ TEST(BezierPlanner, ReturnsWithinMillisecondsOfTheTermination)
                 3, &worst);
             std::cout << p.name << ", condition at " << 1000.0 * after << " ms: returned " << 1000.0 * reaction
                       << " ms after it fired (worst of 3: " << 1000.0 * worst << " ms)\n";
-            EXPECT_LT(reaction, 0.005) << p.name << ": returned " << 1000.0 * reaction << " ms after the condition fired at "
+            EXPECT_LT(reaction, 0.005 * PATHLAB_TEST_TIME_SCALE) << p.name << ": returned " << 1000.0 * reaction << " ms after the condition fired at "
                                        << 1000.0 * after << " ms";
         }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);

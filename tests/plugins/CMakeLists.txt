@@ -12,8 +12,12 @@ function(pathlab_fixture_plugin target output_name folder)
     # Only the entry point is exported, as a real plugin should do.
     CXX_VISIBILITY_PRESET hidden
     VISIBILITY_INLINES_HIDDEN ON)
-  # Fail at link time, not at dlopen(), if a fixture uses a symbol it does not link.
-  target_link_options(${target} PRIVATE LINKER:--no-undefined)
+  # Fail at link time, not at dlopen(), if a fixture uses a symbol it does not link. Not in sanitizer trees:
+  # clang links the sanitizer runtime into executables only, so a shared library's hooks stay undefined
+  # until it is loaded into one.
+  if(NOT PATHLAB_SANITIZE)
+    target_link_options(${target} PRIVATE LINKER:--no-undefined)
+  endif()
   pathlab_set_warnings(${target})
 endfunction()
 

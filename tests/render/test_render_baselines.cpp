@@ -153,7 +153,11 @@ TEST(RenderBaseline, TreeAndExpandedNodes)
     Lcg random;
     for (int i = 0; i < 150; ++i)
     {
-        const Eigen::Vector3d sample(random.next(), random.next(), 0.0);
+        // Two statements: the order in which a call's arguments are evaluated is unspecified (GCC goes right to
+        // left, clang left to right), and the baseline was drawn with y drawn first.
+        const double y = random.next();
+        const double x = random.next();
+        const Eigen::Vector3d sample(x, y, 0.0);
         std::uint32_t nearest = 0;
         for (std::uint32_t k = 1; k < tree.vertices.size(); ++k)
             if ((tree.vertices[k] - sample).norm() < (tree.vertices[nearest] - sample).norm())

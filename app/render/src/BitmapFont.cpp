@@ -137,7 +137,7 @@ constexpr Glyph parse(std::string_view art)
     Glyph rows{};
     for (int row = 0; row < kGlyphHeight; ++row)
         for (int col = 0; col < kGlyphWidth; ++col)
-            if (art[static_cast<std::size_t>(row * (kGlyphWidth + 1) + col)] == '#')
+            if (art[static_cast<std::size_t>(row) * (kGlyphWidth + 1) + static_cast<std::size_t>(col)] == '#')
                 rows[static_cast<std::size_t>(row)] |= static_cast<std::uint8_t>(1U << (kGlyphWidth - 1 - col));
     return rows;
 }
@@ -181,7 +181,8 @@ std::vector<std::uint8_t> atlas()
             for (int col = 0; col < kGlyphWidth; ++col)
                 if ((kGlyphs[static_cast<std::size_t>(g)][static_cast<std::size_t>(row)] >>
                      (kGlyphWidth - 1 - col)) & 1U)
-                    pixels[static_cast<std::size_t>(row * width + g * kAdvance + col)] = 255;
+                    pixels[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
+                           static_cast<std::size_t>(g) * kAdvance + static_cast<std::size_t>(col)] = 255;
     return pixels;
 }
 
