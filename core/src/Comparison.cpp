@@ -1,6 +1,8 @@
 #include "pathlab/core/Comparison.h"
 
 #include <algorithm>
+#include <charconv>
+#include <limits>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -166,6 +168,15 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
         }
         return 0.0;
     };
+    // Whole numbers in [lo, hi]: a fraction or an out-of-range value is refused, never truncated or wrapped.
+    auto toCount = [&](const std::string &key, const std::string &value, unsigned long lo, unsigned long hi) {
+        unsigned long v = 0;
+        const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+        if (value.empty() || ec != std::errc() || ptr != value.data() + value.size() || v < lo || v > hi)
+            fail(section + "." + key, "expected a whole number from " + std::to_string(lo) + " to " +
+                                          std::to_string(hi) + ", got '" + value + "'");
+        return static_cast<unsigned int>(v);
+    };
     while (std::getline(in, line))
     {
         ++lineNumber;
@@ -219,9 +230,9 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
         else if (key == "mem_limit" || key == "memory_limit")
             spec.memoryLimitMb = toNumber(key, value);
         else if (key == "runs" || key == "run_count")
-            spec.runs = static_cast<unsigned int>(toNumber(key, value));
+            spec.runs = toCount(key, value, 1, kMaxComparisonRuns);
         else if (key == "seed")
-            spec.seed = static_cast<unsigned int>(toNumber(key, value));
+            spec.seed = toCount(key, value, 1, std::numeric_limits<std::uint32_t>::max());
         else if (key == "simplify")
             spec.simplify = value == "1" || value == "true";
         else if (key == "scenes" || key == "scene")
@@ -259,7 +270,15 @@ std::uint32_t runSeed(unsigned int baseSeed, const std::string &scene, const std
 
 std::vector<RunCell> runMatrix(const ComparisonSpec &spec, const std::vector<std::string> &sceneNames)
 {
+    // Checked by division: the product itself may overflow.
+    const std::size_t perScene = spec.planners.size() * std::size_t{spec.runs};
+    if (spec.runs != 0 && !sceneNames.empty() &&
+        (spec.planners.size() > kMaxComparisonCells / spec.runs || perScene > kMaxComparisonCells / sceneNames.size()))
+        throw Error("comparison of " + std::to_string(sceneNames.size()) + " scenes x " +
+                    std::to_string(spec.planners.size()) + " planner configurations x " + std::to_string(spec.runs) +
+                    " runs is more than the " + std::to_string(kMaxComparisonCells) + " runs PathLab does in one comparison");
     std::vector<RunCell> cells;
+    cells.reserve(sceneNames.size() * perScene);
     for (std::size_t s = 0; s < sceneNames.size(); ++s)
         for (std::size_t p = 0; p < spec.planners.size(); ++p)
             for (unsigned int r = 0; r < spec.runs; ++r)

@@ -1,6 +1,7 @@
 #include "pathlab/core/RobotModel.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <string_view>
 
 #include <console_bridge/console.h>
 #include <tinyxml.h>
@@ -277,6 +279,82 @@ LinkGeometry toGeometry(const urdf::GeometrySharedPtr &geometry, const urdf::Pos
     return out;
 }
 
+/// Refuses text TinyXML must not see: too large, or elements nested deeper than kMaxUrdfNesting (TinyXML
+/// recurses once per level and would overflow the stack). Counts `<name ...>` opens and `</name>` closes,
+/// skipping comments, CDATA, declarations and quoted attribute values; TinyXML then checks everything else.
+void checkUrdfText(const std::string &xml, const std::string &source)
+{
+    if (xml.size() > kMaxUrdfBytes)
+        throw Error(formatLocation(source, 0, 0, "",
+                                   "URDF is too large (over " + std::to_string(kMaxUrdfBytes / (1024 * 1024)) +
+                                       " MiB); refused"));
+    int depth = 0;
+    int line = 1;
+    int column = 1;
+    std::size_t i = 0;
+    auto step = [&] {
+        if (xml[i] == '\n')
+        {
+            ++line;
+            column = 1;
+        }
+        else
+            ++column;
+        ++i;
+    };
+    auto skipPast = [&](std::string_view end) {
+        while (i < xml.size() && xml.compare(i, end.size(), end) != 0)
+            step();
+        for (std::size_t k = 0; k < end.size() && i < xml.size(); ++k)
+            step();
+    };
+    while (i < xml.size())
+    {
+        if (xml[i] != '<')
+        {
+            step();
+            continue;
+        }
+        const int openLine = line;
+        const int openColumn = column;
+        if (xml.compare(i, 4, "<!--") == 0)
+            skipPast("-->");
+        else if (xml.compare(i, 9, "<![CDATA[") == 0)
+            skipPast("]]>");
+        else if (xml.compare(i, 2, "<?") == 0)
+            skipPast("?>");
+        else if (xml.compare(i, 2, "<!") == 0 || xml.compare(i, 2, "</") == 0)
+        {
+            const bool close = xml[i + 1] == '/';
+            skipPast(">");
+            if (close && depth > 0)
+                --depth;
+        }
+        else
+        {
+            char quote = 0;
+            char last = 0;
+            step();
+            while (i < xml.size() && (quote != 0 || xml[i] != '>'))
+            {
+                if (quote == 0 && (xml[i] == '"' || xml[i] == '\''))
+                    quote = xml[i];
+                else if (xml[i] == quote)
+                    quote = 0;
+                if (!std::isspace(static_cast<unsigned char>(xml[i])))
+                    last = xml[i];
+                step();
+            }
+            if (i < xml.size())
+                step();
+            if (last != '/' && ++depth > kMaxUrdfNesting)
+                throw Error(formatLocation(source, openLine, openColumn, "",
+                                           "elements nested deeper than " + std::to_string(kMaxUrdfNesting) +
+                                               " levels; refused"));
+        }
+    }
+}
+
 std::string fileErrorText()
 {
     return errno != 0 ? std::string(std::strerror(errno)) : std::string("read error");
@@ -292,6 +370,11 @@ RobotModel RobotModel::loadUrdfFile(const std::filesystem::path &path, const std
         throw Error(formatLocation(source, 0, 0, "", "cannot read URDF file: no such file"));
     if (std::filesystem::is_directory(path, ec))
         throw Error(formatLocation(source, 0, 0, "", "cannot read URDF file: is a directory"));
+    // Checked before reading, so a huge file is not loaded into memory first (loadUrdfString checks again).
+    if (const auto size = std::filesystem::file_size(path, ec); !ec && size > kMaxUrdfBytes)
+        throw Error(formatLocation(source, 0, 0, "",
+                                   "URDF is too large (over " + std::to_string(kMaxUrdfBytes / (1024 * 1024)) +
+                                       " MiB); refused"));
     errno = 0;
     std::ifstream in(path, std::ios::binary);
     if (!in)
@@ -313,6 +396,7 @@ RobotModel RobotModel::loadUrdfString(const std::string &xml, const std::string 
     const std::string &source = sourceName;
 
     // 1. Well-formed XML, with TinyXML's line and column (urdfdom would only print "Error parsing XML").
+    checkUrdfText(xml, source);
     TiXmlDocument document;
     document.Parse(xml.c_str());
     if (document.Error())

@@ -284,7 +284,7 @@ public:
             const YAML::Node key = it->first;
             if (!key.IsScalar())
                 ctx.fail(key.Mark(), field.path, "keys must be plain words, got " + describe(key));
-            const std::string name = key.Scalar();
+            const std::string &name = key.Scalar();
             if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
             {
                 if (!shapeKeys.empty() && it->second.IsMap())
@@ -1550,6 +1550,10 @@ Scene importMoveItScene(const std::filesystem::path &file)
     scene.baseDir = std::filesystem::absolute(file, ec).parent_path().lexically_normal();
     scene.units = SceneUnits{LengthUnit::Metre, AngleUnit::Radian};
     scene.name = in.firstLine();
+    // Names are one line in a scene file (readName); a carriage return inside a MoveIt line would make the
+    // imported scene unsaveable, so it is refused here, where the file can still be named.
+    if (scene.name.find('\r') != std::string::npos)
+        in.fail(1, 0, "name", "the scene name (first line) holds a carriage return");
     if (scene.name.empty())
         scene.name = stemOf(source);
     const bool newFormat = in.usesNewFormat();
@@ -1574,6 +1578,8 @@ Scene importMoveItScene(const std::filesystem::path &file)
         std::string object = trim(marker->text.substr(1) + " " + in.restOfLine());
         if (object.empty())
             in.fail(marker->line, marker->column, "", "object name missing after '*'");
+        if (object.find('\r') != std::string::npos)
+            in.fail(marker->line, marker->column, "", "object name " + quote(object) + " holds a carriage return");
         const std::string field = object;
 
         Eigen::Isometry3d objectPose = Eigen::Isometry3d::Identity();

@@ -1183,6 +1183,7 @@ struct AStar::Impl
                  const ob::PlannerTerminationCondition &ptc)
     {
         std::vector<ob::State *> states;
+        states.reserve(ids.size());
         for (const std::uint32_t id : ids)
             states.push_back(si()->cloneState(nodes[id].state));
         if (anyAngle && planner.settings_.tightenPath)

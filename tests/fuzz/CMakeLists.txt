@@ -41,6 +41,7 @@ foreach(entry ${harnesses})
   pathlab_set_warnings(${target})
   add_test(NAME fuzz.${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:${target}> ${corpus}/${name}
-            ${CMAKE_CURRENT_BINARY_DIR}/work/${name} ${max_len} ${PATHLAB_FUZZ_SECONDS})
+            ${CMAKE_CURRENT_BINARY_DIR}/work/${name} ${max_len} ${PATHLAB_FUZZ_SECONDS}
+            ${CMAKE_CURRENT_SOURCE_DIR}/${name}.dict)
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 7200)
 endforeach()

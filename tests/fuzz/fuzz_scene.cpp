@@ -1,7 +1,7 @@
 // libFuzzer harness: the scene reader (parseScene) and what loading a shared scene does next.
 // For any input: parseScene either throws pathlab::core::Error or returns a scene that emitScene() writes and
 // parseScene() reads back equal (the round trip SceneIO.h promises), whose obstacles become collision objects
-// and which PlanningProblem::fromScene() either builds or refuses with Error.
+// and which, for point robots, PlanningProblem::fromScene() either builds or refuses with Error.
 
 #include <cstdio>
 #include <cstdlib>
@@ -29,7 +29,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             std::abort();
         }
         (void)core::collisionObstacles(scene);
-        (void)core::PlanningProblem::fromScene(scene);
+        // Point robots only: an arm's problem loads its URDF and solves IK (~70 ms a run under ASan), which
+        // would cut the fuzzer's speed a hundredfold; fuzz_urdf covers the robot path.
+        if (scene.pointRobot() != nullptr)
+            (void)core::PlanningProblem::fromScene(scene);
     });
     return 0;
 }

@@ -139,7 +139,7 @@ CompareResult compareImages(const Image &actual, const Image &expected, const Co
             ++result.differingBlocks;
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx)
-                    inBadBlock[static_cast<std::size_t>((y + dy) * w + x + dx)] = 1;
+                    inBadBlock[static_cast<std::size_t>(y + dy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x + dx)] = 1;
         }
     result.share = result.blocks == 0 ? 0.0
                                        : static_cast<double>(result.differingBlocks) / static_cast<double>(result.blocks);
@@ -154,7 +154,7 @@ CompareResult compareImages(const Image &actual, const Image &expected, const Co
             const std::size_t o = expected.offset(x, y);
             const bool beyondTolerance = sign[o] != 0 || sign[o + 1] != 0 || sign[o + 2] != 0 || sign[o + 3] != 0;
             std::array<std::uint8_t, 4> out{};
-            if (inBadBlock[static_cast<std::size_t>(y * w + x)] != 0)
+            if (inBadBlock[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] != 0)
                 out = {255, 40, 40, 255};
             else if (beyondTolerance)
                 out = {255, 170, 0, 255};

@@ -29,6 +29,12 @@ struct PlannerConfig
     std::optional<double> timeLimit;
 };
 
+/// Most runs per configuration a comparison file (or `--runs`) may ask for.
+inline constexpr unsigned int kMaxComparisonRuns = 100000;
+/// Most runs in one comparison (scenes x configurations x runs): about 12 days at 1 s a run. runMatrix()
+/// refuses more, instead of trying to allocate the whole matrix.
+inline constexpr std::size_t kMaxComparisonCells = 1000000;
+
 /// What to compare.
 struct ComparisonSpec
 {
@@ -73,6 +79,7 @@ struct RunCell
 };
 
 /// Every cell, in a fixed order that does not depend on jobs or shards.
+/// @throws Error when the matrix has more than kMaxComparisonCells cells.
 std::vector<RunCell> runMatrix(const ComparisonSpec &spec, const std::vector<std::string> &sceneNames);
 /// The cells of shard @p k (1-based) of @p n: those whose index % n == k - 1.
 std::vector<RunCell> shardCells(const std::vector<RunCell> &cells, unsigned int k, unsigned int n);

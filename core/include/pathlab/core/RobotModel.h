@@ -3,6 +3,7 @@
 /// A serial or tree-shaped robot read from URDF (urdfdom): joints, limits, link geometry and forward
 /// kinematics. Nothing here is specific to the Lab-Volt 5250.
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -10,6 +11,12 @@
 #include <Eigen/Geometry>
 
 namespace pathlab::core {
+
+/// URDF files and strings larger than this are refused before parsing (robots are tens of kilobytes).
+inline constexpr std::size_t kMaxUrdfBytes = 8u * 1024u * 1024u;
+/// Deepest element nesting accepted in a URDF (the format needs 5: robot, link, collision, geometry, box).
+/// TinyXML parses recursively, so deeper input would overflow the stack instead of failing.
+inline constexpr int kMaxUrdfNesting = 64;
 
 /// Primitive shapes of URDF geometry (meshes are refused with a clear error).
 enum class ShapeType
@@ -81,7 +88,7 @@ class RobotModel
 public:
     /// Loads a URDF file. @p toolLink names the link whose origin is the tool point.
     /// @throws Error naming the file (and the link or joint) when the URDF is unreadable, malformed, uses
-    ///         meshes, or lacks @p toolLink.
+    ///         meshes, lacks @p toolLink, is larger than kMaxUrdfBytes or nests deeper than kMaxUrdfNesting.
     static RobotModel loadUrdfFile(const std::filesystem::path &path, const std::string &toolLink);
 
     /// Loads URDF text; @p sourceName is used in error messages.
