@@ -153,16 +153,18 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
     auto fail = [&](const std::string &field, const std::string &what) {
         throw Error(formatLocation(file.string(), lineNumber, 0, field, what));
     };
-    auto toNumber = [&](const std::string &key, const std::string &value) {
+    auto toNumber = [&](const std::string &key, const std::string &value, double max) {
         try
         {
             std::size_t used = 0;
             double v = std::stod(value, &used);
             if (used != value.size() || !std::isfinite(v) || v <= 0)
                 throw std::invalid_argument(value);
+            if (v > max)
+                fail(section + "." + key, "'" + value + "' is too large (at most " + formatNumber(max) + ")");
             return v;
         }
-        catch (const std::exception &)
+        catch (const std::logic_error &)  // std::stod's invalid_argument and out_of_range
         {
             fail(section + "." + key, "expected a positive number, got '" + value + "'");
         }
@@ -215,7 +217,7 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
                 else if (peq == std::string::npos || peq == 0)
                     fail("planner." + key, "expected NAME=VALUE parameters, got '" + word + "'");
                 else if (word.substr(0, peq) == "time_limit")
-                    c.timeLimit = toNumber("planner." + key + ".time_limit", word.substr(peq + 1));
+                    c.timeLimit = toNumber(key + ".time_limit", word.substr(peq + 1), kMaxComparisonTimeLimit);
                 else
                     c.params.emplace_back(word.substr(0, peq), word.substr(peq + 1));
                 first = false;
@@ -226,9 +228,9 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
             spec.planners.push_back(c);
         }
         else if (key == "time_limit" || key == "time")
-            spec.timeLimit = toNumber(key, value);
+            spec.timeLimit = toNumber(key, value, kMaxComparisonTimeLimit);
         else if (key == "mem_limit" || key == "memory_limit")
-            spec.memoryLimitMb = toNumber(key, value);
+            spec.memoryLimitMb = toNumber(key, value, std::numeric_limits<double>::max());
         else if (key == "runs" || key == "run_count")
             spec.runs = toCount(key, value, 1, kMaxComparisonRuns);
         else if (key == "seed")
@@ -728,7 +730,8 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
         if (!has(scene))
             return;
         const bool arm = scene.rfind("bezier", 0) == 0 || scene.find("_arm") != std::string::npos;
-        const Quartiles length = median(scene, label, arm ? "joint path length" : "joint path length");
+        // One metric for both: a point robot's joint space is its position, so its joint path length is in m.
+        const Quartiles length = median(scene, label, "joint path length");
         std::ostringstream l;
         if (length.count)
             l << std::fixed << std::setprecision(3) << length.median << (arm ? " rad" : " m");

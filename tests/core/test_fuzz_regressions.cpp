@@ -106,6 +106,26 @@ TEST_F(FuzzRegressions, ComparisonSeedMustFitThirtyTwoBits)
         << message;
 }
 
+// Found reading the reader for its harness: time limits went on to OMPL unbounded, where 1e300 s overflows the
+// conversion to integer clock ticks. Capped at kMaxComparisonTimeLimit, like a scene's time_limit.
+TEST_F(FuzzRegressions, ComparisonTimeLimitsAreBounded)
+{
+    const fs::path file = write("time.cfg", "[benchmark]\ntime_limit = 1e300\n");
+    const std::string message = errorOf([&] { readComparisonFile(file); });
+    EXPECT_NE(message.find("time.cfg:2: benchmark.time_limit: '1e300' is too large (at most 1000000)"),
+              std::string::npos)
+        << message;
+    const fs::path planner = write("planner.cfg", "[planner]\nA = RRTConnect time_limit=2e6\n");
+    const std::string plannerMessage = errorOf([&] { readComparisonFile(planner); });
+    EXPECT_NE(plannerMessage.find("planner.cfg:2: planner.A.time_limit: '2e6' is too large"),
+              std::string::npos)
+        << plannerMessage;
+    const fs::path huge = write("huge.cfg", "[benchmark]\ntime_limit = 1e400\n");
+    const std::string hugeMessage = errorOf([&] { readComparisonFile(huge); });
+    EXPECT_NE(hugeMessage.find("expected a positive number, got '1e400'"), std::string::npos) << hugeMessage;
+    EXPECT_EQ(readComparisonFile(write("ok.cfg", "[benchmark]\ntime_limit = 1e6\n")).timeLimit, 1e6);
+}
+
 // The comparison harness ran out of memory: 2 scenes x 1 planner x 3e9 runs made runMatrix() allocate every
 // cell. Now the matrix size is checked first (runs alone is capped by the reader, the product here).
 TEST_F(FuzzRegressions, RunMatrixRefusesMoreThanAMillionRuns)

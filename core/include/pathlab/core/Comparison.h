@@ -29,6 +29,9 @@ struct PlannerConfig
     std::optional<double> timeLimit;
 };
 
+/// Longest time limit per run (s) a comparison file accepts: 11.6 days. OMPL turns time limits into integer
+/// clock ticks, which a larger double would overflow.
+inline constexpr double kMaxComparisonTimeLimit = 1.0e6;
 /// Most runs per configuration a comparison file (or `--runs`) may ask for.
 inline constexpr unsigned int kMaxComparisonRuns = 100000;
 /// Most runs in one comparison (scenes x configurations x runs): about 12 days at 1 s a run. runMatrix()
