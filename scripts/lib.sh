@@ -62,6 +62,9 @@ pathlab_sanitize() {
     "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG" "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG"
     -DPATHLAB_BUILD_BENCH=OFF -DPATHLAB_WERROR=ON)
   local supp="$ROOT/tests/sanitizers"
+  # Too slow under ASan for CI (60-120 s of exact A* over ten 5-joint chains, against a time limit): it runs
+  # in the normal tree; by hand in this one with `ctest -R FiveJointChains`.
+  local slow='^AStar\.FiveJointChainsPassTheRecheck$'
   local failed=()
 
   echo "pathlab: ASan+UBSan tree $asan"
@@ -71,7 +74,7 @@ pathlab_sanitize() {
       ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1" \
       LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0" \
       UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-      ctest --output-on-failure -j "$jobs" -LE package) || failed+=("asan+ubsan/fuzz/tidy")
+      ctest --output-on-failure -j "$jobs" -LE package -E "$slow") || failed+=("asan+ubsan/fuzz/tidy")
   else
     failed+=("asan+ubsan build")
   fi
