@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <charconv>
-#include <limits>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -272,15 +272,15 @@ std::uint32_t runSeed(unsigned int baseSeed, const std::string &scene, const std
 
 std::vector<RunCell> runMatrix(const ComparisonSpec &spec, const std::vector<std::string> &sceneNames)
 {
-    // Checked by division: the product itself may overflow.
-    const std::size_t perScene = spec.planners.size() * std::size_t{spec.runs};
+    // Checked by division, so the product is formed only once it cannot overflow.
     if (spec.runs != 0 && !sceneNames.empty() &&
-        (spec.planners.size() > kMaxComparisonCells / spec.runs || perScene > kMaxComparisonCells / sceneNames.size()))
+        (spec.planners.size() > kMaxComparisonCells / spec.runs ||
+         spec.planners.size() * spec.runs > kMaxComparisonCells / sceneNames.size()))
         throw Error("comparison of " + std::to_string(sceneNames.size()) + " scenes x " +
                     std::to_string(spec.planners.size()) + " planner configurations x " + std::to_string(spec.runs) +
                     " runs is more than the " + std::to_string(kMaxComparisonCells) + " runs PathLab does in one comparison");
     std::vector<RunCell> cells;
-    cells.reserve(sceneNames.size() * perScene);
+    cells.reserve(sceneNames.size() * spec.planners.size() * spec.runs);
     for (std::size_t s = 0; s < sceneNames.size(); ++s)
         for (std::size_t p = 0; p < spec.planners.size(); ++p)
             for (unsigned int r = 0; r < spec.runs; ++r)
