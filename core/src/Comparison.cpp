@@ -2,9 +2,11 @@
 #include "pathlab/core/SceneIO.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -163,45 +165,31 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
     auto fail = [&](const std::string &field, const std::string &what) {
         throw Error(formatLocation(file.string(), lineNumber, 0, field, what));
     };
-    auto toNumber = [&](const std::string &key, const std::string &value) {
+    auto toNumber = [&](const std::string &key, const std::string &value, double max) {
         try
         {
             std::size_t used = 0;
             double v = std::stod(value, &used);
             if (used != value.size() || !std::isfinite(v) || v <= 0)
                 throw std::invalid_argument(value);
+            if (v > max)
+                fail(section + "." + key, "'" + value + "' is too large (at most " + formatNumber(max) + ")");
             return v;
         }
-        catch (const std::exception &)
+        catch (const std::logic_error &)  // std::stod's invalid_argument and out_of_range
         {
             fail(section + "." + key, "expected a positive number, got '" + value + "'");
         }
         return 0.0;
     };
-    // Whole numbers in [lo, hi]: "runs = 2.5" or "runs = 99999999999" is an error, not 2 or a wrapped value.
-    auto toInteger = [&](const std::string &key, const std::string &value, unsigned long long lo,
-                         unsigned long long hi) {
-        std::size_t used = 0;
-        unsigned long long v = 0;
-        try
-        {
-            v = std::stoull(value, &used);
-        }
-        catch (const std::exception &)
-        {
-            used = 0;
-        }
-        if (used == 0 || used != value.size() || value[0] == '-' || v < lo || v > hi)
+    // Whole numbers in [lo, hi]: a fraction or an out-of-range value is refused, never truncated or wrapped.
+    auto toCount = [&](const std::string &key, const std::string &value, unsigned long lo, unsigned long hi) {
+        unsigned long v = 0;
+        const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+        if (value.empty() || ec != std::errc() || ptr != value.data() + value.size() || v < lo || v > hi)
             fail(section + "." + key, "expected a whole number from " + std::to_string(lo) + " to " +
                                           std::to_string(hi) + ", got '" + value + "'");
-        return v;
-    };
-    auto toSeconds = [&](const std::string &key, const std::string &value) {
-        const double v = toNumber(key, value);
-        if (v > kMaxComparisonTimeLimit)
-            fail(section + "." + key, "time limit over " + std::to_string(static_cast<int>(kMaxComparisonTimeLimit)) +
-                                          " s per run, got '" + value + "'");
-        return v;
+        return static_cast<unsigned int>(v);
     };
     while (std::getline(in, line))
     {
@@ -241,7 +229,7 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
                 else if (peq == std::string::npos || peq == 0)
                     fail("planner." + key, "expected NAME=VALUE parameters, got '" + word + "'");
                 else if (word.substr(0, peq) == "time_limit")
-                    c.timeLimit = toSeconds("planner." + key + ".time_limit", word.substr(peq + 1));
+                    c.timeLimit = toNumber(key + ".time_limit", word.substr(peq + 1), kMaxComparisonTimeLimit);
                 else
                     c.params.emplace_back(word.substr(0, peq), word.substr(peq + 1));
                 first = false;
@@ -252,13 +240,13 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
             spec.planners.push_back(c);
         }
         else if (key == "time_limit" || key == "time")
-            spec.timeLimit = toSeconds(key, value);
+            spec.timeLimit = toNumber(key, value, kMaxComparisonTimeLimit);
         else if (key == "mem_limit" || key == "memory_limit")
-            spec.memoryLimitMb = toNumber(key, value);
+            spec.memoryLimitMb = toNumber(key, value, std::numeric_limits<double>::max());
         else if (key == "runs" || key == "run_count")
-            spec.runs = static_cast<unsigned int>(toInteger(key, value, 1, kMaxComparisonRuns));
+            spec.runs = toCount(key, value, 1, kMaxComparisonRuns);
         else if (key == "seed")
-            spec.seed = static_cast<unsigned int>(toInteger(key, value, 1, 4294967295ull));
+            spec.seed = toCount(key, value, 1, std::numeric_limits<std::uint32_t>::max());
         else if (key == "simplify")
         {
             if (value != "0" && value != "1" && value != "true" && value != "false")
@@ -300,7 +288,15 @@ std::uint32_t runSeed(unsigned int baseSeed, const std::string &scene, const std
 
 std::vector<RunCell> runMatrix(const ComparisonSpec &spec, const std::vector<std::string> &sceneNames)
 {
+    // Checked by division, so the product is formed only once it cannot overflow.
+    if (spec.runs != 0 && !sceneNames.empty() &&
+        (spec.planners.size() > kMaxComparisonCells / spec.runs ||
+         spec.planners.size() * spec.runs > kMaxComparisonCells / sceneNames.size()))
+        throw Error("comparison of " + std::to_string(sceneNames.size()) + " scenes x " +
+                    std::to_string(spec.planners.size()) + " planner configurations x " + std::to_string(spec.runs) +
+                    " runs is more than the " + std::to_string(kMaxComparisonCells) + " runs PathLab does in one comparison");
     std::vector<RunCell> cells;
+    cells.reserve(sceneNames.size() * spec.planners.size() * spec.runs);
     for (std::size_t s = 0; s < sceneNames.size(); ++s)
         for (std::size_t p = 0; p < spec.planners.size(); ++p)
             for (unsigned int r = 0; r < spec.runs; ++r)
@@ -763,7 +759,8 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
         if (!has(scene))
             return;
         const bool arm = scene.rfind("bezier", 0) == 0 || scene.find("_arm") != std::string::npos;
-        const Quartiles length = median(scene, label, arm ? "joint path length" : "joint path length");
+        // One metric for both: a point robot's joint space is its position, so its joint path length is in m.
+        const Quartiles length = median(scene, label, "joint path length");
         std::ostringstream l;
         if (length.count)
             l << std::fixed << std::setprecision(3) << length.median << (arm ? " rad" : " m");
