@@ -37,7 +37,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr double kBoundSeconds = 0.050;  // the bound
+constexpr double kBoundSeconds = 0.050 * PATHLAB_TEST_TIME_SCALE;  // the bound (x10 in sanitizer trees)
 constexpr int kTries = 5;                // first try plus repeats for a descheduled outlier
 constexpr auto kCancelDelay = std::chrono::milliseconds(15);
 constexpr double kDeadlineSeconds = 0.040;

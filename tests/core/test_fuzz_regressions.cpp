@@ -145,9 +145,13 @@ TEST_F(FuzzRegressions, RunMatrixRefusesMoreThanAMillionRuns)
 // wrote and the reader refused ("must be one line"): an import that could never be opened again once saved.
 TEST_F(FuzzRegressions, MoveItNameWithACarriageReturnIsRefused)
 {
+    // The fuzzer's input also holds a NUL byte, which the file reader now refuses first (not a text file).
     const fs::path saved = kRegressions / "moveit" / "name-with-carriage-return.scene";
-    const std::string message = errorOf([&] { importMoveItScene(saved); });
-    EXPECT_NE(message.find(saved.string() + ":1: name: the scene name (first line) holds a carriage return"),
+    const std::string savedMessage = errorOf([&] { importMoveItScene(saved); });
+    EXPECT_NE(savedMessage.find(saved.string() + ": not a text file"), std::string::npos) << savedMessage;
+    const fs::path named = write("named.scene", "sc\rene\n* box\n1\nbox\n1 1 1\n0 0 0\n0 0 0 1\n0 0 0 0\n.\n");
+    const std::string message = errorOf([&] { importMoveItScene(named); });
+    EXPECT_NE(message.find(named.string() + ":1: name: the scene name (first line) holds a carriage return"),
               std::string::npos)
         << message;
     const fs::path object = write("object.scene", "s\n* box\r1\n1\nbox\n1 1 1\n0 0 0\n0 0 0 1\n0 0 0 0\n.\n");
@@ -193,7 +197,8 @@ TEST_F(FuzzRegressions, HugeUrdfIsRefusedBeforeParsing)
     EXPECT_NE(message.find("huge.urdf: URDF is too large (over 8 MiB); refused"), std::string::npos) << message;
     const fs::path file = write("huge.urdf", xml);
     const std::string fileMessage = errorOf([&] { RobotModel::loadUrdfFile(file, "tcp"); });
-    EXPECT_NE(fileMessage.find("URDF is too large (over 8 MiB); refused"), std::string::npos) << fileMessage;
+    EXPECT_NE(fileMessage.find("huge.urdf: URDF file is too large (over 8 MiB); refused"), std::string::npos)
+        << fileMessage;
 }
 
 // Every saved input: the reader either accepts it or throws Error with a message (what the harnesses check).
