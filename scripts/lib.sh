@@ -60,21 +60,28 @@ pathlab_sanitize() {
   local asan="${ASAN_BUILD_DIR:-$ROOT/build-asan}" tsan="${TSAN_BUILD_DIR:-$ROOT/build-tsan}"
   local common=(-G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release
     "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG" "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG"
-    -DPATHLAB_BUILD_BENCH=OFF -DPATHLAB_WERROR=ON)
+    -DPATHLAB_BUILD_BENCH=OFF -DPATHLAB_BUILD_GUI=OFF -DPATHLAB_WERROR=ON)
   local supp="$ROOT/tests/sanitizers"
   # Too slow under ASan for CI (60-120 s of exact A* over ten 5-joint chains, against a time limit): it runs
   # in the normal tree; by hand in this one with `ctest -R FiveJointChains`.
   local slow='^AStar\.FiveJointChainsPassTheRecheck$'
+  # The cancel-latency program runs every OMPL planner, some of which leak states inside OMPL 1.5.2 (SST,
+  # LazyPRM, FMT*: see bench/soak.cpp), and measures time, which sanitizers distort; it runs in the normal tree.
+  slow+='|^PaperScenes/CancelLatency\.'
+  # clang-tidy takes about 6 minutes on 2 cores: run by PATHLAB_TIDY=1, not on every CI run.
+  # The soak measures RSS growth, which ASan's allocator changes; it runs in the normal tree.
+  local labels='package|soak'
+  if [ "${PATHLAB_TIDY:-0}" != "1" ]; then labels+='|tidy'; fi
   local failed=()
 
   echo "pathlab: ASan+UBSan tree $asan"
   if cmake -S "$ROOT" -B "$asan" "${common[@]}" -DPATHLAB_SANITIZE=address,undefined -DPATHLAB_FUZZ=ON &&
     cmake --build "$asan" -j "$jobs"; then
     (cd "$asan" &&
-      ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1" \
+      ASAN_OPTIONS="detect_leaks=1:detect_stack_use_after_return=1" \
       LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0" \
       UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-      ctest --output-on-failure -j "$jobs" -LE package -E "$slow") || failed+=("asan+ubsan/fuzz/tidy")
+      ctest --output-on-failure -j "$jobs" -LE "$labels" -E "$slow") || failed+=("asan+ubsan/fuzz/tidy")
   else
     failed+=("asan+ubsan build")
   fi

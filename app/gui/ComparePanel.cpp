@@ -434,6 +434,7 @@ void ComparePanel::fillStatistics()
     stats_->setRowCount(0);
     const auto &planners = controller_->job().spec.planners;
     std::vector<std::string> labels;
+    labels.reserve(planners.size());
     for (const auto &p : planners)
         labels.push_back(p.label);
     const std::vector<charts::Rgba> colours = charts::plannerColors(labels);

@@ -144,7 +144,9 @@ void SceneDocument::setSceneFromCommand(const core::Scene &scene, int mergeKey)
         rebuildTimer_.start();
     }
     else if (mergeKey != 0 && rebuildPending_ && sameButEndpoints(problem_->scene(), scene_))
+    {
         rebuildTimer_.start();
+    }
     else
     {
         rebuildPending_ = false;
@@ -169,7 +171,7 @@ void SceneDocument::rebuildProblem()
     }
 }
 
-void SceneDocument::replaceDocument(core::Scene scene, fs::path path)
+void SceneDocument::replaceDocument(const core::Scene &scene, fs::path path)
 {
     undo_.clear();
     path_ = std::move(path);
@@ -288,7 +290,7 @@ std::string SceneDocument::uniqueObstacleName(const std::string &stem) const
 {
     for (int n = 1;; ++n)
     {
-        const std::string name = stem + std::to_string(n);
+        std::string name = stem + std::to_string(n);
         if (std::none_of(scene_.obstacles.begin(), scene_.obstacles.end(),
                          [&](const core::SceneObstacle &o) { return o.name == name; }))
             return name;

@@ -153,7 +153,7 @@ private:
     void rebuildProblem();
     void rebuildDeferred();
     void syncWithSavedFile();
-    void replaceDocument(core::Scene scene, std::filesystem::path path);
+    void replaceDocument(const core::Scene &scene, std::filesystem::path path);
     std::string uniqueObstacleName(const std::string &stem) const;
 
     core::Scene scene_;

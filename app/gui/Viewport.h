@@ -63,7 +63,7 @@ public:
     using Framing = std::function<render::Camera(const std::string &view, double aspect)>;
     void setFraming(Framing framing) { framing_ = std::move(framing); }
     /// Where a Ctrl-drag starts from (the selected object's position); unset disables dragging.
-    void setDragAnchor(std::optional<Eigen::Vector3d> anchor) { anchor_ = anchor; }
+    void setDragAnchor(const std::optional<Eigen::Vector3d> &anchor) { anchor_ = anchor; }
     /// True when drags are confined to the plane z = 0 (planar scenes): Ctrl+Shift does nothing then.
     void setPlanar(bool planar) { planar_ = planar; }
     /// Why GL could not be used (empty when fine).
