@@ -222,16 +222,12 @@ bool SweptSphereMotionValidator::sweepFree(const ompl::base::State *s1, const om
     return validity_->checker().capsuleFree(centre(s1), centre(s2), radius_);
 }
 
+// OMPL's valid_/invalid_ motion counters are plain integers, which threads sharing one validator would race
+// on (TSan: the eight-thread test); PathLab counts checks in FclStateValidityChecker, atomically, instead.
 bool SweptSphereMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
 {
     // OMPL's contract: s1 is valid; s2 and everything between must be checked.
-    if (motionChecksStopped() || !si_->isValid(s2) || !sweepFree(s1, s2))
-    {
-        ++invalid_;
-        return false;
-    }
-    ++valid_;
-    return true;
+    return !motionChecksStopped() && si_->isValid(s2) && sweepFree(s1, s2);
 }
 
 bool SweptSphereMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
@@ -242,13 +238,11 @@ bool SweptSphereMotionValidator::checkMotion(const ompl::base::State *s1, const 
         if (lastValid.first != nullptr)
             si_->copyState(lastValid.first, s1);
         lastValid.second = 0.0;
-        ++invalid_;
         return false;
     }
     if (si_->satisfiesBounds(s2) && sweepFree(s1, s2))
     {
-        ++valid_;
-        return true;
+            return true;
     }
     // The bounds are a box and s1 is inside it, so only obstacles end the free part: bisect for its end.
     ompl::base::State *probe = si_->allocState();
@@ -263,7 +257,6 @@ bool SweptSphereMotionValidator::checkMotion(const ompl::base::State *s1, const 
         si_->getStateSpace()->interpolate(s1, s2, lo, lastValid.first);
     lastValid.second = lo;
     si_->freeState(probe);
-    ++invalid_;
     return false;
 }
 
