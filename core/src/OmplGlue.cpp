@@ -241,9 +241,7 @@ bool SweptSphereMotionValidator::checkMotion(const ompl::base::State *s1, const 
         return false;
     }
     if (si_->satisfiesBounds(s2) && sweepFree(s1, s2))
-    {
-            return true;
-    }
+        return true;
     // The bounds are a box and s1 is inside it, so only obstacles end the free part: bisect for its end.
     ompl::base::State *probe = si_->allocState();
     double lo = 0.0, hi = 1.0;
