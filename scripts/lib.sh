@@ -100,5 +100,5 @@ pathlab_sanitize() {
     echo "pathlab: sanitizer trees FAILED: ${failed[*]}"
     return 1
   fi
-  echo "pathlab: sanitizer trees passed (asan+ubsan with fuzz and tidy, tsan)"
+  echo "pathlab: sanitizer trees passed (asan+ubsan with fuzz$( [ "${PATHLAB_TIDY:-0}" = "1" ] && echo " and tidy" ), tsan)"
 }
