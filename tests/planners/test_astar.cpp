@@ -911,7 +911,9 @@ TEST(AStar, HonoursTheTerminationCondition)
         planner->setProblemDefinition(c.pdef);
         planner->setup();
         ob::PlannerStatus status;
-        const double reaction = reactionTime(0.05, [&](const ob::PlannerTerminationCondition &ptc) {
+        // The deadline scales with the build: an ASan tree on a loaded 2-core machine expanded only 559 nodes in
+        // 50 ms, and the expansion count below is what shows the search really ran before it was stopped.
+        const double reaction = reactionTime(0.05 * PATHLAB_TEST_TIME_SCALE, [&](const ob::PlannerTerminationCondition &ptc) {
             c.pdef->clearSolutionPaths();
             status = planner->solve(ptc);
         });
