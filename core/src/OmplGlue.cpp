@@ -226,8 +226,9 @@ bool SweptSphereMotionValidator::sweepFree(const ompl::base::State *s1, const om
 // on (TSan: the eight-thread test); PathLab counts checks in FclStateValidityChecker, atomically, instead.
 bool SweptSphereMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
 {
-    // OMPL's contract: s1 is valid; s2 and everything between must be checked.
-    return !motionChecksStopped() && si_->isValid(s2) && sweepFree(s1, s2);
+    // OMPL's contract: s1 is valid; s2 and everything between must be checked. The swept capsule contains the
+    // sphere at s2, so the sweep checks s2's collisions too and only its bounds are left (one check, not two).
+    return !motionChecksStopped() && si_->satisfiesBounds(s2) && sweepFree(s1, s2);
 }
 
 bool SweptSphereMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,

@@ -345,6 +345,9 @@ struct AStar::Impl
     struct Node
     {
         ob::State *state{nullptr};  // nullptr: invalid lattice node (kept to remember the check)
+        // Lazy edges leave a new lattice node unchecked: the motion check from its parent when it is expanded
+        // checks it too (a motion includes its end state), so a node that is never expanded costs no check.
+        bool unchecked{false};
         std::uint64_t key{0};
         double g{kInf};
         double h{0.0};
@@ -817,7 +820,13 @@ struct AStar::Impl
             setValue(scratch, i, coordinate(i, k[i]));
         Node n;
         n.key = key;
-        if (si()->isValid(scratch))
+        if (lazy)
+        {
+            n.state = copyOf(scratch);
+            n.unchecked = true;
+            evaluate(n);
+        }
+        else if (si()->isValid(scratch))
         {
             n.state = copyOf(scratch);
             evaluate(n);
@@ -923,11 +932,27 @@ struct AStar::Impl
     bool verifyOrRepair(std::uint32_t id)
     {
         {
-            const Node &n = nodes[id];
+            Node &n = nodes[id];
             if (motionValid(nodes[n.parent].state, n.state))
             {
-                nodes[id].verified = true;
+                n.verified = true;
+                n.unchecked = false;
                 return true;
+            }
+            if (n.unchecked)
+            {
+                n.unchecked = false;
+                if (!si()->isValid(n.state))
+                {
+                    // An invalid node: no predecessor can reach it. Its state goes back to the pool.
+                    spareStates.push_back(n.state);
+                    n.state = nullptr;
+                    n.g = kInf;
+                    n.parent = kNoNode;
+                    n.via = kNoNode;
+                    n.verified = true;
+                    return false;
+                }
             }
         }
         std::vector<std::uint32_t> preds;
@@ -1082,7 +1107,8 @@ struct AStar::Impl
                     // pass a discrete validator, whose samples fall elsewhere on it.
                     auto validAt = [&](double t, bool denseToo) {
                         si()->getStateSpace()->interpolate(b, target, t, probe);
-                        return si()->isValid(probe) && si()->checkMotion(a, probe) && si()->checkMotion(probe, c) &&
+                        // checkMotion() checks its end state, so probe needs no isValid() of its own.
+                        return si()->checkMotion(a, probe) && si()->checkMotion(probe, c) &&
                                (!denseToo || (dense.interiorValid(a, probe) && dense.interiorValid(probe, c)));
                     };
                     // The termination condition is polled at every probe (an arm's probe checks two long legs):

@@ -273,6 +273,17 @@ goal: {position: [0.9, 0.5]}
     ompl::base::ScopedState<> c(si);
     c[0] = 0.5, c[1] = 0.95;
     EXPECT_TRUE(si->checkMotion(a.get(), c.get()));
+    // One check per motion: the sweep covers its end state, so no separate isValid() is spent on it. A motion
+    // that ends inside the foil, or outside the bounds, still fails.
+    p.validityChecker()->resetCheckCount();
+    EXPECT_TRUE(si->checkMotion(a.get(), c.get()));
+    EXPECT_EQ(p.validityChecker()->checkCount(), 1u);
+    ompl::base::ScopedState<> inFoil(si), outside(si);
+    inFoil[0] = 0.5, inFoil[1] = 0.5;
+    outside[0] = 0.3, outside[1] = 1.01;
+    EXPECT_FALSE(si->isValid(inFoil.get()));
+    EXPECT_FALSE(si->checkMotion(a.get(), inFoil.get()));
+    EXPECT_FALSE(si->checkMotion(a.get(), outside.get()));
     PlanRequest request;
     request.planner = "AStar";
     PlanResult r = plan(p, request);

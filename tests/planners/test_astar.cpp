@@ -530,6 +530,54 @@ TEST(PaperCases, LazyEdgesAnyAngleStaysValid)
     }
 }
 
+/// Counts isValid() calls, answering as the paper's walls do.
+class CountingWallChecker : public WallValidityChecker
+{
+public:
+    using WallValidityChecker::WallValidityChecker;
+    bool isValid(const ob::State *s) const override
+    {
+        ++calls;
+        return WallValidityChecker::isValid(s);
+    }
+    mutable std::size_t calls = 0;
+};
+
+TEST(PaperCases, LazyEdgesCheckOnlyTheNodesTheSearchReaches)
+{
+    // With lazy edges a node's validity is left to the motion check from its parent when it is popped (a
+    // motion includes its end state): a node that is created but never popped costs no check, and a popped
+    // one costs a state check of its own only when that motion fails. Eager edges check every node created.
+    for (const PlanarCase &c : paperCases())
+        for (const bool lazy : {true, false})
+        {
+            PlanarProblem p = makePlanarProblem(c);  // WallMotionValidator: isValid(s2) plus the exact sweep
+            auto checker = std::make_shared<CountingWallChecker>(p.si.get(), p.rects);
+            p.si->setStateValidityChecker(checker);
+            auto planner = std::make_shared<AStar>(p.si);
+            planner->setResolution(1.0);
+            planner->setLazyEdges(lazy);
+            planner->setCheckSubsteps(1);  // no dense samples between the validator's: every check is counted above
+            planner->setProblemDefinition(p.pdef);
+            planner->setup();
+            const auto *motions = p.si->getMotionValidator().get();
+            const std::size_t motionsBefore = motions->getValidMotionCount() + motions->getInvalidMotionCount();
+            const std::size_t failedBefore = motions->getInvalidMotionCount();
+            checker->calls = 0;
+            ASSERT_EQ(planner->solve(seconds(10.0)), ob::PlannerStatus::EXACT_SOLUTION) << c.name;
+            const std::size_t motionChecks =
+                motions->getValidMotionCount() + motions->getInvalidMotionCount() - motionsBefore;
+            const std::size_t failedMotions = motions->getInvalidMotionCount() - failedBefore;
+            ASSERT_GE(checker->calls, motionChecks);
+            const std::size_t stateChecks = checker->calls - motionChecks;  // isValid() outside checkMotion()
+            if (lazy)
+                EXPECT_LE(stateChecks, failedMotions + 2) << c.name << ": " << planner->getExpansionCount()
+                                                          << " expansions";
+            else
+                EXPECT_GT(stateChecks, planner->getExpansionCount()) << c.name;  // every node created: more
+        }
+}
+
 /// The states of a path, for recheckPath().
 std::vector<const ob::State *> statesOf(const og::PathGeometric &path)
 {
