@@ -55,7 +55,10 @@ Outcome run(const PlanningProblem &p, const std::string &planner, unsigned int s
     PlanRequest request;
     request.planner = planner;
     request.seed = seed;
-    request.timeLimit = 30.0;  // every planner here finishes on a solution long before: no timing in the result
+    // Every planner here finishes on a solution long before, so no timing is in the result. AStar's path
+    // tightening stops at the deadline, though: with eight AStar threads on the arm, an ASan tree on a loaded
+    // 2-core machine got near 30 s and returned less tightened paths, hence the sanitizer scale.
+    request.timeLimit = 30.0 * PATHLAB_TEST_TIME_SCALE;
     PlanResult r = plan(p, request);
     return {r.status, r.jointPath, r.recheckValid};
 }
