@@ -312,17 +312,21 @@ bool CollisionChecker::capsuleFree(const Eigen::Vector3d &from, const Eigen::Vec
     const double r = radius + settings_.padding;
     const Eigen::Vector3d axis = to - from;
     const double length = axis.norm();
-    std::shared_ptr<fcl::CollisionGeometryd> shape;
+    // The shapes live on the stack, lent to FCL through non-owning shared_ptrs (aliasing constructor): this
+    // runs once per motion check of a point robot, and a heap allocation per check was measurable.
+    fcl::Capsuled capsule(r, length);
+    fcl::Sphered sphere(r);
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = 0.5 * (from + to);
+    std::shared_ptr<fcl::CollisionGeometryd> shape;
     if (length > 0.0)
     {
         // FCL's capsule lies along its local z axis, centred on the origin.
-        shape = std::make_shared<fcl::Capsuled>(r, length);
+        shape = std::shared_ptr<fcl::CollisionGeometryd>(std::shared_ptr<void>(), &capsule);
         pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length).toRotationMatrix();
     }
     else
-        shape = std::make_shared<fcl::Sphered>(r);
+        shape = std::shared_ptr<fcl::CollisionGeometryd>(std::shared_ptr<void>(), &sphere);
     fcl::CollisionObjectd object(shape, pose);
     object.computeAABB();
     CollideData data;
