@@ -473,7 +473,10 @@ public:
             range_ = 0.2 * si_->getMaximumExtent();  // what ompl::tools::SelfConfig picks for RRT-Connect
         realVector_ = ss->getType() == ob::STATE_SPACE_REAL_VECTOR;
         const ob::MotionValidator *validator = si_->getMotionValidator().get();
-        discreteValidator_ = validator && typeid(*validator) == typeid(ob::DiscreteMotionValidator);
+        // OMPL's, or a subclass of it (PathLab's adds a cancel check): a subclass of DiscreteMotionValidator is
+        // taken to check a one-step motion by its end state, as OMPL's does. An exact-type test missed
+        // PathLab's, and Bezier then checked every probed node twice on the arm (18 % of its checks).
+        discreteValidator_ = dynamic_cast<const ob::DiscreteMotionValidator *>(validator) != nullptr;
         dimension_ = si_->getStateDimension();
         fineRadius_ = std::max(0.0, settings_.fineRadius) * segment_;
     }
@@ -1925,7 +1928,7 @@ private:
     mutable StateList witnessStates_{si_};
     mutable std::size_t witnessCount_ = 0;
     bool realVector_ = false;
-    bool discreteValidator_ = false;  // the space's motion validator is exactly OMPL's DiscreteMotionValidator
+    bool discreteValidator_ = false;  // the space's motion validator is OMPL's DiscreteMotionValidator or derived
     unsigned int dimension_ = 0;
     double segment_ = 0.0;
     double fineSpacing_ = 0.0;

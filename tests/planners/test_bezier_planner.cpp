@@ -13,6 +13,7 @@
 
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -1028,6 +1029,44 @@ FiveDofProblem wallWithWindow()
 }
 
 }  // namespace
+
+/// A host's own DiscreteMotionValidator, as PathLab's (which adds a cancel check) is.
+class DerivedMotionValidator : public ob::DiscreteMotionValidator
+{
+public:
+    using ob::DiscreteMotionValidator::DiscreteMotionValidator;
+};
+
+TEST(BezierFiveDof, ADerivedDiscreteValidatorCostsNoExtraChecks)
+{
+    // The straight curve in free space: every node is checked once, whether the motion validator is OMPL's
+    // DiscreteMotionValidator or derived from it. Bezier once tested the exact type, and on PathLab's arm
+    // checked the nodes its probe had checked a second time.
+    const Eigen::VectorXd lo = Eigen::VectorXd::Constant(5, -1.0), hi = Eigen::VectorXd::Constant(5, 1.0);
+    Eigen::VectorXd start(5), goal(5);
+    start << -0.8, -0.6, -0.4, -0.2, 0.0;
+    goal << 0.8, 0.6, 0.4, 0.2, 0.1;
+    std::size_t checks[2] = {0, 0};
+    for (const bool derived : {false, true})
+    {
+        FiveDofProblem p = makeFiveDof("free", lo, hi, [](const double *) { return true; }, start, goal, 0.005);
+        if (derived)
+        {
+            p.si->setMotionValidator(std::make_shared<DerivedMotionValidator>(p.si.get()));
+            p.si->setup();
+        }
+        Bezier planner(p.si);
+        planner.setProblemDefinition(p.pdef);
+        p.checker->count_ = 0;
+        ASSERT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::EXACT_SOLUTION);
+        checks[derived ? 1 : 0] = p.checker->count_;
+        const og::PathGeometric path = solutionOf(p);
+        // + 1: OMPL's PlannerInputStates checks the goal once more when it hands it over.
+        EXPECT_LE(p.checker->count_, path.getStateCount() + planner.lastStats().fineChecks + 1)
+            << (derived ? "derived" : "OMPL's") << " validator";
+    }
+    EXPECT_EQ(checks[0], checks[1]);
+}
 
 TEST(BezierFiveDof, SolvedWithinAFewTimesRrtConnectsChecks)
 {

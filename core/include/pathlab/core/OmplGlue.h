@@ -114,12 +114,12 @@ public:
 };
 
 /// Exact motion checking for a point robot (one sphere on prismatic joints, so a straight joint-space motion
-/// is a straight tool-point motion): the end state is checked with isValid() (bounds, collision), and the
-/// motion with one swept-sphere test, CollisionChecker::capsuleFree(), instead of states sampled every
-/// resolution step. Exact, so no obstacle is stepped over, and one check per motion however long: Theta*-style
-/// line-of-sight checks and path shortening cost the same for long and short motions. Each motion counts as
-/// two checks in the validity checker's count (end state, sweep). Like StoppableMotionValidator, it rejects
-/// every motion once the thread's StopChecksScope condition holds. PlanningProblem installs it for point robots.
+/// is a straight tool-point motion): the end state's bounds are tested, and the motion with one swept-sphere
+/// test, CollisionChecker::capsuleFree(), whose capsule contains the end state's sphere, instead of states
+/// sampled every resolution step. Exact, so no obstacle is stepped over, and one check per motion however
+/// long: Theta*-style line-of-sight checks and path shortening cost the same for long and short motions. Each
+/// motion counts as one check in the validity checker's count. Like StoppableMotionValidator, it rejects every
+/// motion once the thread's StopChecksScope condition holds. PlanningProblem installs it for point robots.
 class SweptSphereMotionValidator : public ompl::base::MotionValidator
 {
 public:
