@@ -14,7 +14,6 @@
 #include <sstream>
 #include <utility>
 
-#include <typeinfo>
 
 #include <Eigen/Cholesky>
 #include <ompl/base/DiscreteMotionValidator.h>
