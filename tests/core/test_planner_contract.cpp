@@ -46,7 +46,8 @@ using Clock = std::chrono::steady_clock;
 constexpr std::uint_fast32_t kSeed = 20240611;
 /// The bound: a 0.1 s termination condition must make solve() return within 0.2 s.
 constexpr double kPtcSeconds = 0.1;
-constexpr double kReturnBoundSeconds = 0.2;
+// Scaled in sanitizer trees (PATHLAB_TEST_TIME_SCALE), as every time bound in the tests is.
+constexpr double kReturnBoundSeconds = 0.2 * PATHLAB_TEST_TIME_SCALE;
 /// Generous time for problems a planner is expected to solve.
 constexpr double kSolveSeconds = 5.0;
 
@@ -415,7 +416,7 @@ TEST_P(PlannerContract, SolveClearSolve)
     ob::PlannerStatus status = p.planner->solve(ob::plannerAlwaysTerminatingCondition());
     double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     expectConsistent(p, status);
-    EXPECT_LT(seconds, kPtcSeconds) << "solve() with an always-true condition took " << seconds << " s";
+    EXPECT_LT(seconds, kPtcSeconds * PATHLAB_TEST_TIME_SCALE) << "solve() with an always-true condition took " << seconds << " s";
     p.planner->clear();
     p.planner->clear();
     p.pdef->clearSolutionPaths();
@@ -564,7 +565,7 @@ TEST_P(PlannerContract, StopsAtTheFirstSolutionUnlessOptimizing)
         if (mustSolveObstacleProblems() || t.status)
         {
             EXPECT_TRUE(isStatus(t.status, ob::PlannerStatus::EXACT_SOLUTION)) << statusName(t.status);
-            EXPECT_LT(t.seconds, 1.0) << "any path meets the objective, yet solve() took " << t.seconds << " s";
+            EXPECT_LT(t.seconds, 1.0 * PATHLAB_TEST_TIME_SCALE) << "any path meets the objective, yet solve() took " << t.seconds << " s";
         }
     }
     if (!optimizing)
@@ -577,7 +578,7 @@ TEST_P(PlannerContract, StopsAtTheFirstSolutionUnlessOptimizing)
         if (mustSolveObstacleProblems() || t.status)
         {
             EXPECT_TRUE(isStatus(t.status, ob::PlannerStatus::EXACT_SOLUTION)) << statusName(t.status);
-            EXPECT_LT(t.seconds, 1.0) << "specs_.optimizingPaths is false, yet solve() used " << t.seconds
+            EXPECT_LT(t.seconds, 1.0 * PATHLAB_TEST_TIME_SCALE) << "specs_.optimizingPaths is false, yet solve() used " << t.seconds
                                       << " s of 2 s";
         }
     }

@@ -1000,7 +1000,7 @@ TEST(AStar, ReturnsPromptlyWhenOnlyStartAndGoalAreValid)
     planner->setup();
     const auto t0 = std::chrono::steady_clock::now();
     const ob::PlannerStatus status = planner->solve(seconds(0.1));
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.2);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.2 * PATHLAB_TEST_TIME_SCALE);
     EXPECT_EQ(status, ob::PlannerStatus::ABORT);
     EXPECT_EQ(planner->getLastOutcome(), AStarOutcome::NoPathAtResolution);
 }
