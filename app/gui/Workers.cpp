@@ -7,45 +7,18 @@
 
 namespace pathlab::gui {
 
-PlanController::PlanController(QObject *parent) : QObject(parent) {}
-
-PlanController::~PlanController()
+void WorkerController::launch(std::function<void()> work, const QString &name)
 {
-    cancel();
-    wait(-1);
-}
-
-void PlanController::start(std::shared_ptr<const core::PlanningProblem> problem, core::PlanRequest request)
-{
-    if (thread_ != nullptr || !problem)
+    if (thread_ != nullptr)
         return;
     cancel_ = false;
-    request.cancel = &cancel_;
-    pending_ = {};
-    thread_ = QThread::create([this, problem = std::move(problem), request]() {
-        try
-        {
-            pending_.result = core::plan(*problem, request);
-            if (!pending_.result.jointPath.empty())
-                pending_.metrics = core::computePlanMetrics(*problem, pending_.result);
-        }
-        catch (const std::exception &e)
-        {
-            pending_.error = e.what();
-        }
-    });
-    thread_->setObjectName(QStringLiteral("pathlab-plan"));
+    thread_ = QThread::create(std::move(work));
+    thread_->setObjectName(name);
     connect(thread_, &QThread::finished, this, [this, g = generation_]() { onThreadFinished(g); });
-    emit planningStarted();
     thread_->start();
 }
 
-void PlanController::cancel()
-{
-    cancel_ = true;
-}
-
-bool PlanController::wait(int ms)
+bool WorkerController::wait(int ms)
 {
     if (thread_ == nullptr)
         return true;
@@ -55,7 +28,7 @@ bool PlanController::wait(int ms)
     return done;
 }
 
-void PlanController::onThreadFinished(unsigned generation)
+void WorkerController::onThreadFinished(unsigned generation)
 {
     if (thread_ == nullptr || generation != generation_)
         return;  // wait() already handled this worker
@@ -63,11 +36,47 @@ void PlanController::onThreadFinished(unsigned generation)
     delete thread_;
     thread_ = nullptr;
     ++generation_;
+    workFinished();
+}
+
+PlanController::PlanController(QObject *parent) : WorkerController(parent) {}
+
+PlanController::~PlanController()
+{
+    cancel();
+    wait(-1);
+}
+
+void PlanController::start(std::shared_ptr<const core::PlanningProblem> problem, core::PlanRequest request)
+{
+    if (isRunning() || !problem)
+        return;
+    request.cancel = &cancelFlag();
+    pending_ = {};
+    launch(
+        [this, problem = std::move(problem), request]() {
+            try
+            {
+                pending_.result = core::plan(*problem, request);
+                if (!pending_.result.jointPath.empty())
+                    pending_.metrics = core::computePlanMetrics(*problem, pending_.result);
+            }
+            catch (const std::exception &e)
+            {
+                pending_.error = e.what();
+            }
+        },
+        QStringLiteral("pathlab-plan"));
+    emit planningStarted();  // after launch(): slots see isRunning(); finished() is queued, so it comes later
+}
+
+void PlanController::workFinished()
+{
     last_ = std::move(pending_);
     emit planningFinished();
 }
 
-CompareController::CompareController(QObject *parent) : QObject(parent) {}
+CompareController::CompareController(QObject *parent) : WorkerController(parent) {}
 
 CompareController::~CompareController()
 {
@@ -77,7 +86,7 @@ CompareController::~CompareController()
 
 void CompareController::start(CompareJob job)
 {
-    if (thread_ != nullptr)
+    if (isRunning())
         return;
     if (job.problems.empty() || job.spec.planners.empty() || job.spec.runs == 0)
         throw core::Error("compare: choose at least one planner and one run");
@@ -97,14 +106,13 @@ void CompareController::start(CompareJob job)
         records_.clear();
         error_.clear();
     }
-    cancel_ = false;
     cancelled_ = false;
     const int total = static_cast<int>(cells_.size());
-    thread_ = QThread::create([this, total]() {
+    launch([this, total]() {
         int done = 0;
         for (const core::RunCell &cell : cells_)
         {
-            if (cancel_)
+            if (cancelFlag())
                 break;
             try
             {
@@ -129,26 +137,8 @@ void CompareController::start(CompareJob job)
                 break;
             }
         }
-    });
-    thread_->setObjectName(QStringLiteral("pathlab-compare"));
-    connect(thread_, &QThread::finished, this, [this, g = generation_]() { onThreadFinished(g); });
+    }, QStringLiteral("pathlab-compare"));
     emit comparisonStarted(total);
-    thread_->start();
-}
-
-void CompareController::cancel()
-{
-    cancel_ = true;
-}
-
-bool CompareController::wait(int ms)
-{
-    if (thread_ == nullptr)
-        return true;
-    const bool done = ms < 0 ? thread_->wait() : thread_->wait(ms);
-    if (done)
-        onThreadFinished(generation_);
-    return done;
 }
 
 std::vector<core::RunRecord> CompareController::records() const
@@ -157,15 +147,9 @@ std::vector<core::RunRecord> CompareController::records() const
     return records_;
 }
 
-void CompareController::onThreadFinished(unsigned generation)
+void CompareController::workFinished()
 {
-    if (thread_ == nullptr || generation != generation_)
-        return;
-    thread_->wait();
-    delete thread_;
-    thread_ = nullptr;
-    ++generation_;
-    cancelled_ = cancel_;
+    cancelled_ = cancelFlag();
     std::string error;
     {
         std::lock_guard lock(mutex_);

@@ -5,6 +5,7 @@
 /// Cancel sets the std::atomic<bool> that core's termination condition polls.
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -30,21 +31,47 @@ struct PlanOutcome
     std::string error;                         ///< core's message when plan() threw (bad parameter, ...)
 };
 
+/// What both controllers share: one worker QThread at a time, a cancel flag its work polls, wait(), and the
+/// hand-over of the finished thread on the GUI thread (exactly once, whether wait() or the queued finished()
+/// signal gets there first).
+class WorkerController : public QObject
+{
+    Q_OBJECT
+
+public:
+    bool isRunning() const { return thread_ != nullptr; }
+    /// Asks the running work to stop (through the termination condition, or between runs).
+    void cancel() { cancel_ = true; }
+    /// Blocks until the worker is done (tests, shutdown); true when it finished within @p ms (< 0: no limit).
+    bool wait(int ms);
+
+protected:
+    explicit WorkerController(QObject *parent) : QObject(parent) {}
+    /// Clears the cancel flag and runs @p work in a new thread named @p name. Ignored while one runs.
+    void launch(std::function<void()> work, const QString &name);
+    /// The flag the work polls; core's PlanRequest::cancel may point at it.
+    std::atomic<bool> &cancelFlag() { return cancel_; }
+    /// On the GUI thread, once the worker thread has ended and is gone.
+    virtual void workFinished() = 0;
+
+private:
+    void onThreadFinished(unsigned generation);
+    QThread *thread_ = nullptr;
+    unsigned generation_ = 0;  ///< the worker a queued finished() belongs to (wait() may have handled it)
+    std::atomic<bool> cancel_{false};
+};
+
 /// Runs core::plan() in a worker thread.
-class PlanController : public QObject
+class PlanController : public WorkerController
 {
     Q_OBJECT
 public:
     explicit PlanController(QObject *parent = nullptr);
     ~PlanController() override;
 
-    bool isRunning() const { return thread_ != nullptr; }
     /// Starts planning; ignored while a plan runs. The problem is shared, so the document may change meanwhile.
     void start(std::shared_ptr<const core::PlanningProblem> problem, core::PlanRequest request);
-    /// Asks the running plan to stop; planningFinished() follows with PlanResult::cancelled.
-    void cancel();
-    /// Blocks until the worker is done (tests, shutdown); true when it finished within @p ms.
-    bool wait(int ms);
+    // cancel(): planningFinished() follows with PlanResult::cancelled.
     const std::optional<PlanOutcome> &lastOutcome() const { return last_; }
 
 signals:
@@ -53,11 +80,8 @@ signals:
     void planningFinished();
 
 private:
-    void onThreadFinished(unsigned generation);
+    void workFinished() override;
 
-    QThread *thread_ = nullptr;
-    unsigned generation_ = 0;  ///< the worker a queued finished() belongs to (wait() may have handled it)
-    std::atomic<bool> cancel_{false};
     PlanOutcome pending_;  ///< written by the worker, read after it finished
     std::optional<PlanOutcome> last_;
 };
@@ -72,18 +96,15 @@ struct CompareJob
 
 /// Runs the cells of a comparison one after another (core::runCell) in a worker thread, checking Cancel
 /// between runs; each run is bounded by its time limit.
-class CompareController : public QObject
+class CompareController : public WorkerController
 {
     Q_OBJECT
 public:
     explicit CompareController(QObject *parent = nullptr);
     ~CompareController() override;
 
-    bool isRunning() const { return thread_ != nullptr; }
     /// @throws core::Error for an unknown planner or parameter (checked before any run, as `pathlab compare` does).
     void start(CompareJob job);
-    void cancel();
-    bool wait(int ms);
     bool wasCancelled() const { return cancelled_; }
     const CompareJob &job() const { return job_; }
     /// Finished runs so far (a copy; safe while running).
@@ -98,11 +119,8 @@ signals:
     void comparisonFailed(const QString &message);
 
 private:
-    void onThreadFinished(unsigned generation);
+    void workFinished() override;
 
-    QThread *thread_ = nullptr;
-    unsigned generation_ = 0;  ///< the worker a queued finished() belongs to (wait() may have handled it)
-    std::atomic<bool> cancel_{false};
     bool cancelled_ = false;
     CompareJob job_;
     std::vector<core::RunCell> cells_;
