@@ -123,6 +123,23 @@ bool motionChecksStopped()
     return tlsStop != nullptr && (*tlsStop)();
 }
 
+namespace {
+
+/// When the thread's StopChecksScope condition holds, a motion with lastValid fails at its first state.
+/// @return true when stopped (and @p lastValid then says so).
+bool stoppedAtStart(const ompl::base::SpaceInformation &si, const ompl::base::State *s1,
+                    std::pair<ompl::base::State *, double> &lastValid)
+{
+    if (!motionChecksStopped())
+        return false;
+    if (lastValid.first != nullptr)
+        si.copyState(lastValid.first, s1);
+    lastValid.second = 0.0;
+    return true;
+}
+
+}  // namespace
+
 bool StoppableMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
 {
     return !motionChecksStopped() && ompl::base::DiscreteMotionValidator::checkMotion(s1, s2);
@@ -131,14 +148,7 @@ bool StoppableMotionValidator::checkMotion(const ompl::base::State *s1, const om
 bool StoppableMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                                            std::pair<ompl::base::State *, double> &lastValid) const
 {
-    if (motionChecksStopped())
-    {
-        if (lastValid.first != nullptr)
-            si_->copyState(lastValid.first, s1);
-        lastValid.second = 0.0;
-        return false;
-    }
-    return ompl::base::DiscreteMotionValidator::checkMotion(s1, s2, lastValid);
+    return !stoppedAtStart(*si_, s1, lastValid) && ompl::base::DiscreteMotionValidator::checkMotion(s1, s2, lastValid);
 }
 
 void useSeededSamplers(ompl::base::StateSpace &space)
@@ -234,13 +244,8 @@ bool SweptSphereMotionValidator::checkMotion(const ompl::base::State *s1, const 
 bool SweptSphereMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                                              std::pair<ompl::base::State *, double> &lastValid) const
 {
-    if (motionChecksStopped())
-    {
-        if (lastValid.first != nullptr)
-            si_->copyState(lastValid.first, s1);
-        lastValid.second = 0.0;
+    if (stoppedAtStart(*si_, s1, lastValid))
         return false;
-    }
     if (si_->satisfiesBounds(s2) && sweepFree(s1, s2))
         return true;
     // The bounds are a box and s1 is inside it, so only obstacles end the free part: bisect for its end.
