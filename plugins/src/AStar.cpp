@@ -43,6 +43,12 @@ constexpr double kIndexSlack = 1e-9;
 // the paper's 100-unit cases; with a discrete validator later sweeps gain ~1e-6 each, at 700 checks apiece).
 constexpr unsigned kTightenRounds = 32;
 constexpr unsigned kTightenBisections = 14;
+// Tightening may spend at most this many times the search's own checking work (counted in the space's
+// resolution steps), and at least kTightenFloorSteps. On the 5250 one pass of it cost five times the search
+// (50 k checks, 130 ms, for a path 1.7 % shorter); on the planar cases it stays well within the budget. A
+// count, not a clock, so the result stays the same for a given problem.
+constexpr double kTightenBudget = 1.0;
+constexpr std::size_t kTightenFloorSteps = 4096;
 constexpr double kTightenStop = 1e-5;
 // A tightening move backs off checkMotion()'s boundary by kTightenBackoff, then 3, 9, ... times that many margins
 // (dense check spacings) until the dense check passes there and one margin further, at most kTightenBackoffs times
@@ -397,6 +403,7 @@ struct AStar::Impl
     std::unordered_map<std::uint32_t, std::vector<std::uint64_t>> cornersOf;     // start/goal node -> keys
     ob::State *scratch{nullptr};
     std::vector<ob::State *> spareStates;  // allocated by the space, reused by later searches
+    mutable std::size_t searchSteps = 0;   // the search's motion-checking work, for tighten()'s budget
     std::vector<std::int64_t> idx;
     std::vector<std::int64_t> nidx;
 
@@ -776,6 +783,7 @@ struct AStar::Impl
         startCorners.clear();
         cornersOf.clear();
         solutionNode = kNoNode;
+        searchSteps = 0;
     }
 
     /// A state for a node: recycled from earlier searches when possible.
@@ -853,7 +861,15 @@ struct AStar::Impl
     /// The search's motion check: checkMotion(), and in the dense search the check_substeps samples too.
     bool motionValid(const ob::State *a, const ob::State *b) const
     {
+        searchSteps += motionSteps(a, b, denseEdges);
         return denseEdges ? dense.valid(a, b) : si()->checkMotion(a, b);
+    }
+
+    /// The checking work of a motion, in the space's resolution steps (times check_substeps when dense).
+    std::size_t motionSteps(const ob::State *a, const ob::State *b, bool denseToo) const
+    {
+        const std::size_t steps = std::max(1U, si()->getStateSpace()->validSegmentCount(a, b));
+        return denseToo ? steps * std::max(1U, dense.substeps()) : steps;
     }
 
     /// Tries to improve @p to through @p from (and, any-angle, through from's parent).
@@ -1054,6 +1070,14 @@ struct AStar::Impl
         const double margin = dense.spacing();
         double before = length();
         bool stopped = false;
+        // The work budget (kTightenBudget); running out stops tightening as the termination condition does.
+        const auto budget = std::max(kTightenFloorSteps,
+                                     static_cast<std::size_t>(kTightenBudget * static_cast<double>(searchSteps)));
+        std::size_t spent = 0;
+        auto charge = [&](const ob::State *x, const ob::State *y, bool denseToo) {
+            spent += motionSteps(x, y, denseToo);
+            return spent <= budget;
+        };
         // A vertex whose neighbourhood (itself and both neighbours) did not change in the last sweep would be
         // processed exactly as then, to the same result: it is skipped.
         std::vector<std::uint8_t> changed(states.size(), 1);
@@ -1076,6 +1100,11 @@ struct AStar::Impl
                 const ob::State *a = states[i - 1];
                 ob::State *b = states[i];
                 const ob::State *c = states[i + 1];
+                if (!charge(a, c, true))
+                {
+                    stopped = true;
+                    break;
+                }
                 if (dense.valid(a, c))
                 {
                     si()->freeState(b);
@@ -1107,6 +1136,11 @@ struct AStar::Impl
                     // pass a discrete validator, whose samples fall elsewhere on it.
                     auto validAt = [&](double t, bool denseToo) {
                         si()->getStateSpace()->interpolate(b, target, t, probe);
+                        if (!charge(a, probe, denseToo) || !charge(probe, c, denseToo))
+                        {
+                            stopped = true;
+                            return false;
+                        }
                         // checkMotion() checks its end state, so probe needs no isValid() of its own.
                         return si()->checkMotion(a, probe) && si()->checkMotion(probe, c) &&
                                (!denseToo || (dense.interiorValid(a, probe) && dense.interiorValid(probe, c)));
@@ -1117,7 +1151,7 @@ struct AStar::Impl
                     {
                         const double mid = 0.5 * (lo + hi);
                         (validAt(mid, false) ? lo : hi) = mid;
-                        stopped = ptc;
+                        stopped = stopped || ptc;
                     }
                     const double reach = si()->distance(b, target);
                     if (stopped)
@@ -1133,7 +1167,7 @@ struct AStar::Impl
                     for (unsigned k = 0; k < kTightenBackoffs && !stopped; ++k, back *= 3.0)
                     {
                         const double t = lo - back / reach;
-                        if (!(t > 0.0) || (stopped = ptc))
+                        if (!(t > 0.0) || (stopped = stopped || ptc))
                             break;
                         if (validAt(t + margin / reach, true) && validAt(t, true))
                         {

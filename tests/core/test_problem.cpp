@@ -240,6 +240,28 @@ TEST(Problem, ComparisonPlannersHaveNoProgressPropertiesForBenchmarkToSample)
     }
 }
 
+TEST(Problem, AStarPathTighteningOnTheArmIsBoundedByTheSearchsWork)
+{
+    // Tightening AStar's any-angle path on the 5250 once cost five times the search for a path 1.7 % shorter
+    // (60 k checks against 10 k). Its work is now bounded by the search's own: it still shortens the path.
+    const PlanningProblem p = PlanningProblem::load(paper("bezier_case1"));
+    PlanResult with, without;
+    for (const bool tighten : {true, false})
+    {
+        PlanRequest request;
+        request.planner = "AStar";
+        request.timeLimit = 60.0;
+        request.params = {{"tighten_path", tighten ? "1" : "0"}};
+        (tighten ? with : without) = plan(p, request);
+    }
+    ASSERT_TRUE(with.solved) << with.status;
+    ASSERT_TRUE(without.solved) << without.status;
+    EXPECT_TRUE(with.recheckValid) << with.recheckMessage;
+    EXPECT_LE(with.length, without.length + 1e-12);
+    EXPECT_LE(with.collisionChecks, 3 * without.collisionChecks)
+        << with.collisionChecks << " checks with tightening, " << without.collisionChecks << " without";
+}
+
 TEST(Problem, PointRobotMotionsAreCheckedExactlyBySweptSpheres)
 {
     // A wall 0.2 mm thick across a 1 m square: thinner than the motion resolution (0.25% of the diagonal,

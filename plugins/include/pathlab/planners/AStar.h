@@ -152,6 +152,9 @@ struct AStarSettings
     /// [tighten_path] With any_angle: after the search, slide each path vertex toward the straight line between
     /// its neighbours as far as checked motions allow. Lattice paths bend only at lattice nodes, which sit up to
     /// a step away from the obstacle corners the true shortest path wraps; this pulls the bends onto them.
+    /// Its checking work is bounded by the search's own (counted in resolution steps, so the result does not
+    /// depend on the machine): where checks are dear, as for an arm's long legs, it stops early with a valid,
+    /// partly tightened path.
     bool tightenPath{true};
     /// [check_substeps] Every segment of the returned path (and every tightening move) is checked, besides
     /// checkMotion(), at points this many times denser than the space's longest valid segment. A discrete motion
