@@ -13,6 +13,7 @@
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBB.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
@@ -193,11 +194,35 @@ struct CollideData
     std::function<int(int)> elementLink;
 };
 
+/// The object's oriented bounding box in the world: its geometry's local AABB, carried by its pose.
+fcl::OBBd worldObb(const fcl::CollisionObjectd &o)
+{
+    const fcl::AABBd &local = o.collisionGeometry()->aabb_local;
+    fcl::OBBd box;
+    box.axis = o.getRotation();
+    box.To = o.getTransform() * local.center();
+    box.extent = 0.5 * (local.max_ - local.min_);
+    return box;
+}
+
+/// FCL's OBB test before its narrow phase: the broad phase pairs objects by world AABBs, which are loose for
+/// rotated links and walls, and a disjoint OBB pair cannot touch. Box–cylinder and capsule–box pairs go to
+/// GJK (libccd), which costs many times the OBB test. Spheres are tested directly: FCL's sphere tests are as
+/// cheap as the OBB test and a sphere's OBB is looser than the sphere.
+bool mayTouch(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b)
+{
+    if (a.getNodeType() == fcl::GEOM_SPHERE || b.getNodeType() == fcl::GEOM_SPHERE)
+        return true;
+    return worldObb(a).overlap(worldObb(b));
+}
+
 bool collideCallback(fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *raw)
 {
     auto *data = static_cast<CollideData *>(raw);
     if (data->hit && !data->allContacts)
         return true;
+    if (!mayTouch(*a, *b))
+        return false;
     fcl::CollisionRequestd request;
     fcl::CollisionResultd result;
     if (fcl::collide(a, b, request, result) == 0)
@@ -266,7 +291,7 @@ bool CollisionChecker::selfCollide(Context &context, const CollisionQuery &query
             {
                 const fcl::CollisionObjectd &oa = *context.objects[ea];
                 const fcl::CollisionObjectd &ob = *context.objects[eb];
-                if (!oa.getAABB().overlap(ob.getAABB()))
+                if (!oa.getAABB().overlap(ob.getAABB()) || !mayTouch(oa, ob))
                     continue;
                 fcl::CollisionResultd result;
                 if (fcl::collide(&oa, &ob, request, result) > 0)

@@ -6,6 +6,11 @@
 #include <random>
 #include <thread>
 
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+
 #include "pathlab/core/CollisionChecker.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/RobotModel.h"
@@ -291,4 +296,92 @@ TEST(Collision, CapsuleSweepAgreesWithDenseSamplingOfTheSphere)
     }
     EXPECT_GT(colliding, 40);  // the test exercises both outcomes
     EXPECT_LT(colliding, 360);
+}
+
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometryd> fclShape(const Shape &shape)
+{
+    switch (shape.type)
+    {
+        case ShapeType::Box: return std::make_shared<fcl::Boxd>(shape.size);
+        case ShapeType::Sphere: return std::make_shared<fcl::Sphered>(shape.radius);
+        case ShapeType::Cylinder: return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+        default: return nullptr;
+    }
+}
+
+}  // namespace
+
+TEST(Collision, AgreesWithPairwiseFclOnRotatedObstacles)
+{
+    // The checker's answer (broad phase, its OBB test, narrow phase) against plain fcl::collide() of every
+    // collision element of the 5250 with every obstacle, in 3,000 random configurations among walls and posts
+    // turned at odd angles, where world AABBs are loose and near misses are many.
+    auto robot = std::make_shared<RobotModel>(
+        RobotModel::loadUrdfFile(PATHLAB_SOURCE_DIR "/scenes/robots/labvolt5250/labvolt5250.urdf", "tcp"));
+    std::vector<Obstacle> obstacles;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int i = 0; i < 6; ++i)
+    {
+        Obstacle o;
+        o.name = "o" + std::to_string(i);
+        if (i % 2 == 0)
+        {
+            o.shape.type = ShapeType::Box;
+            o.shape.size = {0.2 + 0.2 * unit(rng), 0.008 + 0.02 * unit(rng), 0.1 + 0.3 * unit(rng)};
+        }
+        else
+        {
+            o.shape.type = ShapeType::Cylinder;
+            o.shape.radius = 0.01 + 0.03 * unit(rng);
+            o.shape.length = 0.2 + 0.3 * unit(rng);
+        }
+        const double r = 0.3 + 0.3 * unit(rng), a = 2.0 * M_PI * unit(rng);
+        o.pose.translation() = Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.15 + 0.35 * unit(rng));
+        o.pose.linear() = (Eigen::AngleAxisd(2.0 * M_PI * unit(rng), Eigen::Vector3d::UnitZ()) *
+                           Eigen::AngleAxisd(M_PI * unit(rng), Eigen::Vector3d::UnitX()))
+                              .toRotationMatrix();
+        obstacles.push_back(o);
+    }
+    CollisionSettings settings;
+    settings.selfCollision = false;  // the obstacles are the point here
+    CollisionChecker checker(robot, obstacles, settings);
+
+    std::vector<fcl::CollisionObjectd> obstacleObjects;
+    for (const Obstacle &o : obstacles)
+        obstacleObjects.emplace_back(fclShape(o.shape), o.pose.linear(), o.pose.translation());
+    const auto &joints = robot->joints();
+    std::vector<Eigen::Isometry3d> poses(robot->links().size());
+    std::vector<double> q(joints.size());
+    int hits = 0, misses = 0;
+    for (int sample = 0; sample < 3000; ++sample)
+    {
+        for (std::size_t j = 0; j < joints.size(); ++j)
+            q[j] = joints[j].lower + (joints[j].upper - joints[j].lower) * unit(rng);
+        robot->linkPoses(q.data(), poses.data());
+        bool expected = false;
+        for (std::size_t l = 0; l < robot->links().size() && !expected; ++l)
+            for (const LinkGeometry &g : robot->links()[l].collision)
+            {
+                auto shape = fclShape(g.shape);
+                ASSERT_TRUE(shape) << "the 5250's collision model is boxes, spheres and cylinders";
+                const Eigen::Isometry3d pose = poses[l] * g.origin;
+                const fcl::CollisionObjectd link(shape, pose.linear(), pose.translation());
+                for (const auto &o : obstacleObjects)
+                {
+                    fcl::CollisionRequestd request;
+                    fcl::CollisionResultd result;
+                    if (fcl::collide(&link, &o, request, result) > 0)
+                        expected = true;
+                }
+                if (expected)
+                    break;
+            }
+        ASSERT_EQ(checker.inCollision(q.data()), expected) << "configuration " << sample;
+        (expected ? hits : misses) += 1;
+    }
+    EXPECT_GT(hits, 300);
+    EXPECT_GT(misses, 300);
 }
