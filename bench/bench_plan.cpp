@@ -98,6 +98,35 @@ void BM_Plan(benchmark::State &state, const std::string &scene, const std::strin
     }
 }
 
+/// As `pathlab compare` runs a cell: a new planner every run, configured and set up, then one solve. The
+/// time is the solve's alone (what OMPL's Benchmark reports); set-up is timed apart.
+void BM_PlanFresh(benchmark::State &state, const std::string &scene, const std::string &plannerName)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const PlanningProblem &p = problem(scene);
+    std::vector<double> solveSeconds, setupSeconds;
+    for (auto _ : state)
+    {
+        const auto t0 = std::chrono::steady_clock::now();
+        ompl::geometric::SimpleSetupPtr setup = p.makeSetup();
+        ob::PlannerPtr planner = PlannerRegistry::global().allocate(plannerName, p.spaceInformation());
+        pathlab::core::configurePlanner(p, *planner);
+        setup->setPlanner(planner);
+        setup->setup();
+        const auto t1 = std::chrono::steady_clock::now();
+        benchmark::DoNotOptimize(setup->solve(ob::timedPlannerTerminationCondition(1.0)));
+        const auto t2 = std::chrono::steady_clock::now();
+        setupSeconds.push_back(std::chrono::duration<double>(t1 - t0).count());
+        solveSeconds.push_back(std::chrono::duration<double>(t2 - t1).count());
+    }
+    auto median = [](std::vector<double> v) {
+        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+        return v[v.size() / 2];
+    };
+    state.counters["median_ms"] = 1e3 * median(solveSeconds);
+    state.counters["setup_ms"] = 1e3 * median(setupSeconds);
+}
+
 void registerAll()
 {
     const char *scenes[] = {"astar_case1",     "astar_case2",     "astar_case3",  "bezier_case1",
@@ -107,6 +136,11 @@ void registerAll()
         for (const char *planner : {"AStar", "Bezier", "RRTConnect"})
             benchmark::RegisterBenchmark((std::string(scene) + "/" + planner).c_str(), BM_Plan, std::string(scene),
                                          std::string(planner))
+                ->Unit(benchmark::kMillisecond);
+    for (const char *scene : scenes)
+        for (const char *planner : {"Bezier", "RRTConnect"})
+            benchmark::RegisterBenchmark((std::string("fresh/") + scene + "/" + planner).c_str(), BM_PlanFresh,
+                                         std::string(scene), std::string(planner))
                 ->Unit(benchmark::kMillisecond);
 }
 
