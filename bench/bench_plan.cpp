@@ -138,7 +138,7 @@ void registerAll()
                                          std::string(planner))
                 ->Unit(benchmark::kMillisecond);
     for (const char *scene : scenes)
-        for (const char *planner : {"Bezier", "RRTConnect"})
+        for (const char *planner : {"AStar", "Bezier", "RRTConnect"})
             benchmark::RegisterBenchmark((std::string("fresh/") + scene + "/" + planner).c_str(), BM_PlanFresh,
                                          std::string(scene), std::string(planner))
                 ->Unit(benchmark::kMillisecond);
