@@ -144,7 +144,9 @@ struct AStarSettings
     double heuristicWeight{1.0};
     /// [lazy_edges] Check a lattice edge only when its end node is expanded (lazy A*), not when the node is
     /// reached. Saves motion checks when most edges are never used (2–5 times faster on the 5-DOF paper scenes,
-    /// where an edge is 30 checks; no slower in the plane); the path costs the same on the lattice.
+    /// where an edge is 30 checks; no slower in the plane); the path costs the same on the lattice. The nodes
+    /// themselves are then checked by that motion check too (a motion includes its end state): a node that is
+    /// created but never expanded costs nothing.
     bool lazyEdges{true};
     /// [any_angle] Theta*-style parent shortcuts through checked motions (lazy Theta*), so paths are not bound
     /// to lattice directions. Off gives the lattice-optimal path.
