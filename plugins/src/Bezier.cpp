@@ -2131,6 +2131,8 @@ void Bezier::resetResults()
     stats_ = BezierStats{};
     dataPolygon_.clear();
     dataNodes_.clear();
+    dataNodesBuilt_ = false;
+    dataNodeReals_.clear();
     dataNodeValid_.clear();
 }
 
@@ -2199,8 +2201,8 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             const std::size_t count = states.size();
             auto path = std::make_shared<og::PathGeometric>(si_);
             path->getStates() = states.release();  // the path owns and frees them
-            dataNodes_ = *path;
-            dataNodeValid_.assign(count, 1);
+            for (const ob::State *s : path->getStates())
+                keepNode(s, true);
             if (!lastCurveInWorkspace_)
                 for (const Eigen::VectorXd &q : curve.controlPointList())
                 {
@@ -2262,14 +2264,10 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             engine.trace(curve, &base, start, TraceMode::Full, true, t);
             // A failing curve stays in the planner data, failing nodes tagged, so a GUI can show where it fails.
             auto keepFailingCurve = [&] {
-                dataNodes_.append(start);
-                dataNodeValid_.push_back(1);
+                keepNode(start, true);
                 for (std::size_t i = 0; i < t.states.size(); ++i)
                     if (t.mapping[i] != NodeMap::Unreachable)
-                    {
-                        dataNodes_.append(t.states[i]);
-                        dataNodeValid_.push_back(t.valid[i]);
-                    }
+                        keepNode(t.states[i], t.valid[i] != 0);
                 if (!useWorkspace())
                     for (const auto &q : points)
                     {
@@ -2519,8 +2517,8 @@ ob::PlannerStatus Bezier::smoothPath(const og::PathGeometric &input, og::PathGeo
         output = og::PathGeometric(si_);
         for (std::size_t i = 0; i < states.size(); ++i)
             output.append(states[i]);
-        dataNodes_ = output;
-        dataNodeValid_.assign(states.size(), 1);
+        for (const ob::State *s : output.getStates())
+            keepNode(s, true);
         for (const ob::State *s : waypoints)
             dataPolygon_.append(s);
         stats_.method = BezierMethod::Smoothing;
@@ -2537,9 +2535,44 @@ ob::PlannerStatus Bezier::smoothPath(const og::PathGeometric &input, og::PathGeo
     }
 }
 
+void Bezier::keepNode(const ob::State *state, bool valid)
+{
+    const ob::StateSpace &space = *si_->getStateSpace();
+    if (space.getType() == ob::STATE_SPACE_REAL_VECTOR)
+    {
+        const double *v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+        dataNodeWidth_ = space.getDimension();
+        dataNodeReals_.insert(dataNodeReals_.end(), v, v + dataNodeWidth_);
+    }
+    else
+    {
+        space.copyToReals(scratchReals_, state);
+        dataNodeWidth_ = scratchReals_.size();
+        dataNodeReals_.insert(dataNodeReals_.end(), scratchReals_.begin(), scratchReals_.end());
+    }
+    dataNodeValid_.push_back(valid ? 1 : 0);
+    dataNodesBuilt_ = false;
+}
+
 void Bezier::getPlannerData(ob::PlannerData &data) const
 {
     Planner::getPlannerData(data);
+    if (!dataNodesBuilt_)
+    {
+        // PlannerData keeps pointers to these states: they live in dataNodes_ until the next solve or clear().
+        dataNodes_.clear();
+        ob::State *scratch = si_->allocState();
+        std::vector<double> reals(dataNodeWidth_);
+        for (std::size_t i = 0; i < dataNodeValid_.size(); ++i)
+        {
+            std::copy_n(dataNodeReals_.begin() + static_cast<std::ptrdiff_t>(i * dataNodeWidth_), dataNodeWidth_,
+                        reals.begin());
+            si_->getStateSpace()->copyFromReals(scratch, reals);
+            dataNodes_.append(scratch);  // appends a copy
+        }
+        si_->freeState(scratch);
+        dataNodesBuilt_ = true;
+    }
     for (std::size_t i = 0; i < dataPolygon_.getStateCount(); ++i)
     {
         const ob::PlannerDataVertex v(dataPolygon_.getState(static_cast<unsigned int>(i)), kControlPointTag);

@@ -744,6 +744,25 @@ TEST(BezierPlanner, SolveClearSolveAndPlannerData)
     EXPECT_GT(data.numEdges(), 1u);
     EXPECT_EQ(data.numStartVertices(), 1u);
     EXPECT_EQ(data.numGoalVertices(), 1u);
+    {
+        // The curve's nodes are the returned path's states, in order, from its start to its goal (asked twice:
+        // the planner builds them once and keeps them for PlannerData's pointers).
+        const og::PathGeometric path = solutionOf(p);
+        ob::PlannerData again(p.si);
+        planner.getPlannerData(again);
+        for (const ob::PlannerData *d : {&data, &again})
+        {
+            std::vector<const ob::State *> nodes;
+            for (unsigned int v = 0; v < d->numVertices(); ++v)
+                if (d->getVertex(v).getTag() != Bezier::kControlPointTag)
+                    nodes.push_back(d->getVertex(v).getState());
+            ASSERT_EQ(nodes.size(), path.getStateCount());
+            for (std::size_t i = 0; i < nodes.size(); ++i)
+                EXPECT_EQ(p.si->distance(nodes[i], path.getState(static_cast<unsigned int>(i))), 0.0) << "node " << i;
+            EXPECT_EQ(d->getStartVertex(0).getState(), nodes.front());
+            EXPECT_EQ(d->getGoalVertex(0).getState(), nodes.back());
+        }
+    }
     planner.clear();
     ob::PlannerData empty(p.si);
     planner.getPlannerData(empty);

@@ -389,7 +389,15 @@ private:
     BezierStats stats_;
     // Planner data of the last run: the control polygon (or waypoints) and the curve's nodes.
     ompl::geometric::PathGeometric dataPolygon_;
-    ompl::geometric::PathGeometric dataNodes_;
+    // The nodes are kept as coordinates (StateSpace::copyToReals) and made into states by the first
+    // getPlannerData() after a solve: a copy of every node as an OMPL state cost two allocations per node
+    // on every solve, a measurable share of a millisecond solve, for data most callers never ask for.
+    void keepNode(const ompl::base::State *state, bool valid);
+    std::vector<double> dataNodeReals_;
+    std::vector<double> scratchReals_;
+    std::size_t dataNodeWidth_ = 0;  ///< reals per node
+    mutable ompl::geometric::PathGeometric dataNodes_;
+    mutable bool dataNodesBuilt_ = false;
     std::vector<char> dataNodeValid_;
     std::unique_ptr<StateCache> stateCache_;
 };
