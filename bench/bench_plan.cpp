@@ -21,6 +21,7 @@
 #include "pathlab/planners/AStar.h"
 #include "pathlab/planners/Bezier.h"
 #include "pathlab/core/PlannerRegistry.h"
+#include "PaperProblems.h"
 #include "pathlab/core/Problem.h"
 
 namespace {
@@ -29,20 +30,11 @@ namespace ob = ompl::base;
 using pathlab::core::PlannerRegistry;
 using pathlab::core::PlanningProblem;
 
-const PlanningProblem &problem(const std::string &scene)
-{
-    static std::map<std::string, std::unique_ptr<PlanningProblem>> cache;
-    auto &slot = cache[scene];
-    if (!slot)
-        slot = std::make_unique<PlanningProblem>(
-            PlanningProblem::load(std::string(PATHLAB_SOURCE_DIR) + "/scenes/paper/" + scene + ".yaml"));
-    return *slot;
-}
 
 void BM_Plan(benchmark::State &state, const std::string &scene, const std::string &plannerName)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const PlanningProblem &p = problem(scene);
+    const PlanningProblem &p = pathlab::bench::paperProblem(scene);
     ompl::geometric::SimpleSetupPtr setup = p.makeSetup();
     ob::PlannerPtr planner = PlannerRegistry::global().allocate(plannerName, p.spaceInformation());
     pathlab::core::configurePlanner(p, *planner);
@@ -103,7 +95,7 @@ void BM_Plan(benchmark::State &state, const std::string &scene, const std::strin
 void BM_PlanFresh(benchmark::State &state, const std::string &scene, const std::string &plannerName)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const PlanningProblem &p = problem(scene);
+    const PlanningProblem &p = pathlab::bench::paperProblem(scene);
     std::vector<double> solveSeconds, setupSeconds;
     for (auto _ : state)
     {

@@ -9,6 +9,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "PaperProblems.h"
 #include "pathlab/core/Problem.h"
 #include "pathlab/core/SceneIO.h"
 
@@ -16,15 +17,6 @@ namespace {
 
 using pathlab::core::PlanningProblem;
 
-const PlanningProblem &problem(const std::string &scene)
-{
-    static std::map<std::string, std::unique_ptr<PlanningProblem>> cache;
-    auto &slot = cache[scene];
-    if (!slot)
-        slot = std::make_unique<PlanningProblem>(
-            PlanningProblem::load(std::string(PATHLAB_SOURCE_DIR) + "/scenes/paper/" + scene + ".yaml"));
-    return *slot;
-}
 
 // 1,024 uniformly sampled configurations, cycled through so caches see a realistic mix.
 std::vector<ompl::base::State *> samples(const ompl::base::SpaceInformationPtr &si)
@@ -42,7 +34,7 @@ std::vector<ompl::base::State *> samples(const ompl::base::SpaceInformationPtr &
 
 void BM_ValidityCheck(benchmark::State &state, const std::string &scene)
 {
-    const PlanningProblem &p = problem(scene);
+    const PlanningProblem &p = pathlab::bench::paperProblem(scene);
     const auto &si = p.spaceInformation();
     auto states = samples(si);
     std::size_t i = 0, valid = 0;
@@ -58,7 +50,7 @@ void BM_ValidityCheck(benchmark::State &state, const std::string &scene)
 
 void BM_Clearance(benchmark::State &state, const std::string &scene)
 {
-    const PlanningProblem &p = problem(scene);
+    const PlanningProblem &p = pathlab::bench::paperProblem(scene);
     const auto &si = p.spaceInformation();
     auto states = samples(si);
     std::size_t i = 0;
@@ -74,7 +66,7 @@ void BM_Clearance(benchmark::State &state, const std::string &scene)
 // OMPL's own per-state work on the same 5-D space, for scale.
 void BM_OmplSampleUniform(benchmark::State &state)
 {
-    const auto &si = problem("bezier_case1").spaceInformation();
+    const auto &si = pathlab::bench::paperProblem("bezier_case1").spaceInformation();
     auto sampler = si->allocStateSampler();
     ompl::base::State *s = si->allocState();
     for (auto _ : state)
@@ -87,7 +79,7 @@ void BM_OmplSampleUniform(benchmark::State &state)
 
 void BM_OmplInterpolateAndDistance(benchmark::State &state)
 {
-    const auto &si = problem("bezier_case1").spaceInformation();
+    const auto &si = pathlab::bench::paperProblem("bezier_case1").spaceInformation();
     auto states = samples(si);
     ompl::base::State *out = si->allocState();
     std::size_t i = 0;
