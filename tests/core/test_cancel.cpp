@@ -31,6 +31,8 @@
 #include "pathlab/core/Planning.h"
 #include "pathlab/core/Problem.h"
 
+#include "../support/PaperScenes.h"
+
 using namespace pathlab::core;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -125,15 +127,7 @@ std::optional<double> tryStop(const PlanningProblem &problem, const std::string 
     return std::chrono::duration<double>(solveEnd - stopAt).count();
 }
 
-std::vector<fs::path> paperScenes()
-{
-    std::vector<fs::path> out;
-    for (const auto &entry : fs::directory_iterator(fs::path(PATHLAB_SOURCE_DIR) / "scenes/paper"))
-        if (entry.path().extension() == ".yaml")
-            out.push_back(entry.path());
-    std::sort(out.begin(), out.end());
-    return out;
-}
+using pathlab::test::paperScenes;
 
 /// Worst accepted latency per planner over every scene and stop, printed at the end of the program.
 std::map<std::string, double> &worst()
@@ -163,7 +157,7 @@ class CancelLatency : public ::testing::TestWithParam<std::string>
 
 TEST_P(CancelLatency, EveryPlannerStopsWithin50ms)
 {
-    const fs::path file = fs::path(PATHLAB_SOURCE_DIR) / "scenes/paper" / (GetParam() + ".yaml");
+    const fs::path file = pathlab::test::paperScene(GetParam());
     const PlanningProblem problem = PlanningProblem::load(file);
     ASSERT_TRUE(problem.usable());
     const std::vector<std::string> planners = PlannerRegistry::global().names();

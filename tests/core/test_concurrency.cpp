@@ -19,6 +19,8 @@
 #include "pathlab/core/Planning.h"
 #include "pathlab/core/Problem.h"
 
+#include "../support/PaperScenes.h"
+
 using namespace pathlab::core;
 namespace fs = std::filesystem;
 
@@ -33,7 +35,7 @@ const PlanningProblem &problem(const std::string &name)
     std::lock_guard<std::mutex> lock(mutex);
     auto it = cache.find(name);
     if (it == cache.end())
-        it = cache.emplace(name, PlanningProblem::load(fs::path(PATHLAB_SOURCE_DIR) / "scenes/paper" / (name + ".yaml")))
+        it = cache.emplace(name, PlanningProblem::load(pathlab::test::paperScene(name)))
                  .first;
     return it->second;
 }

@@ -18,6 +18,8 @@
 #include "pathlab/core/Problem.h"
 #include "pathlab/core/SceneIO.h"
 
+#include "../support/PaperScenes.h"
+
 using namespace pathlab::core;
 namespace fs = std::filesystem;
 
@@ -25,18 +27,10 @@ namespace {
 
 fs::path paper(const std::string &name)
 {
-    return fs::path(PATHLAB_SOURCE_DIR) / "scenes/paper" / (name + ".yaml");
+    return pathlab::test::paperScene(name);
 }
 
-std::vector<fs::path> paperScenes()
-{
-    std::vector<fs::path> out;
-    for (const auto &entry : fs::directory_iterator(fs::path(PATHLAB_SOURCE_DIR) / "scenes/paper"))
-        if (entry.path().extension() == ".yaml")
-            out.push_back(entry.path());
-    std::sort(out.begin(), out.end());
-    return out;
-}
+using pathlab::test::paperScenes;
 
 }  // namespace
 
