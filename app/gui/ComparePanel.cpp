@@ -26,6 +26,7 @@
 #include <QtWidgets/QTableWidget>
 #include <QtWidgets/QVBoxLayout>
 
+#include "pathlab/charts/ChartMetrics.h"
 #include "pathlab/charts/Charts.h"
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Error.h"
@@ -44,27 +45,6 @@ enum ConfigColumn
     kCfgPlanner,
     kCfgParams,
     kCfgTime
-};
-
-// The metrics the chart can show: run property, menu title, axis label, unit, log scale, whether unsolved runs
-// count (planning time counts every run, path metrics only solved ones, as pathlab-plot does).
-struct ChartMetric
-{
-    const char *property;
-    const char *title;
-    const char *axis;
-    const char *unit;
-    bool logScale;
-    bool allRuns;
-};
-
-const ChartMetric kChartMetrics[] = {
-    {"time", "Planning time", "Time", "s", true, true},
-    {"joint path length", "Path length (joint space)", "Length", "rad", false, false},
-    {"tool path length", "Tool path length", "Tool path", "mm", false, false},
-    {"resampled smoothness", "Smoothness (lower is smoother)", "Smoothness", "", true, false},
-    {"min clearance", "Minimum clearance", "Clearance", "mm", false, false},
-    {"traversal time", "Traversal time", "Traversal", "s", false, false},
 };
 
 // Large numbers in full ("1881", not "1.88e+03"), small ones to @p digits significant digits.
@@ -189,8 +169,8 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     metric_ = new QComboBox(chartPane);
     metric_->setObjectName(QStringLiteral("chartMetric"));
     metric_->addItem(tr("Success rate"));
-    for (const ChartMetric &m : kChartMetrics)
-        metric_->addItem(tr(m.title));
+    for (const charts::ChartMetric &m : charts::kChartMetrics)
+        metric_->addItem(tr(m.menu));
     metric_->setCurrentIndex(1);
     showBest_ = new QCheckBox(tr("Best paths in the view"), chartPane);
     showBest_->setToolTip(tr("Overlay each planner's best (shortest solved) path in the 3D view, in its colour"));
@@ -506,10 +486,10 @@ void ComparePanel::updateChart()
     }
     else
     {
-        const ChartMetric &m = kChartMetrics[metric_->currentIndex() - 1];
+        const charts::ChartMetric &m = charts::kChartMetrics[static_cast<std::size_t>(metric_->currentIndex() - 1)];
         charts::BoxPlotSpec spec;
         spec.title = std::string(m.title) + ": " + document_->scene().name;
-        spec.valueLabel = m.axis;
+        spec.valueLabel = m.shortAxis;
         spec.unit = m.unit;
         spec.logScale = m.logScale;
         for (const auto &p : planners)

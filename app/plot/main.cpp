@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "pathlab/charts/ChartMetrics.h"
 #include "pathlab/charts/Charts.h"
 #include "pathlab/charts/Export.h"
 #include "pathlab/charts/Palette.h"
@@ -44,25 +45,6 @@ std::vector<std::string> splitCsv(const std::string &line)
     }
     return fields;
 }
-
-struct Metric
-{
-    const char *column;
-    const char *title;
-    const char *label;
-    const char *unit;
-    bool logScale;
-    const char *file;
-};
-
-const Metric kMetrics[] = {
-    {"time_s", "Planning time", "Planning time", "s", true, "planning_time"},
-    {"joint_path_length_rad", "Path length (joint space)", "Path length", "rad", false, "path_length"},
-    {"tool_path_length_mm", "Tool path length", "Tool path length", "mm", false, "tool_path_length"},
-    {"resampled_smoothness", "Smoothness (OMPL, resampled; lower is smoother)", "Smoothness", "", true, "smoothness"},
-    {"min_clearance_mm", "Minimum clearance", "Clearance", "mm", false, "clearance"},
-    {"traversal_time_s", "Traversal time under the joint limits", "Traversal time", "s", false, "traversal_time"},
-};
 
 }  // namespace
 
@@ -122,13 +104,13 @@ int main(int argc, char **argv)
     {
         for (const std::string &scene : scenes)
         {
-            for (const Metric &m : kMetrics)
+            for (const pathlab::charts::ChartMetric &m : pathlab::charts::kChartMetrics)
             {
                 if (!column.count(m.column))
                     continue;
                 pathlab::charts::BoxPlotSpec spec;
                 spec.title = std::string(m.title) + ": " + scene;
-                spec.valueLabel = m.label;
+                spec.valueLabel = m.axis;
                 spec.unit = m.unit;
                 spec.logScale = m.logScale;
                 for (const std::string &planner : planners[scene])
@@ -138,10 +120,9 @@ int main(int argc, char **argv)
                     samples.color = pathlab::charts::plannerColor(planner);
                     for (const auto &f : rows[{scene, planner}])
                     {
-                        // Planning time counts every run; path metrics only the solved ones.
                         const bool solved = f[column["solved"]] == "1";
                         const std::string &v = f[column[m.column]];
-                        if ((solved || std::string(m.column) == "time_s") && !v.empty())
+                        if ((solved || m.allRuns) && !v.empty())
                             samples.values.push_back(std::stod(v));
                     }
                     spec.series.push_back(samples);
