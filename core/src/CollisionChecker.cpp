@@ -50,6 +50,49 @@ struct ObjectTag
     int index = -1;  // element index (robot) or obstacle index
 };
 
+/// Every FCL object PathLab makes. FCL's computeAABB() bounds a rotated object by the cube around its local
+/// box's bounding sphere: for the 5250's upper arm (45 x 8 x 7.5 cm) that cube is 46 cm wide, and for a wall
+/// turned 68 degrees it spans the whole table, so the broad phase handed near misses to the OBB test and the
+/// narrow phase on most checks. Here the world AABB is the tight box around the rotated local box, and the
+/// world OBB (FCL's own OBBd) is computed once per placement instead of once per pair tested.
+class PlacedObject : public fcl::CollisionObjectd
+{
+public:
+    using fcl::CollisionObjectd::CollisionObjectd;
+
+    /// Sets the pose, the tight world AABB, and forgets the OBB.
+    void place(const Eigen::Isometry3d &pose)
+    {
+        setTransform(pose);
+        const fcl::AABBd &local = collisionGeometry()->aabb_local;
+        const Eigen::Vector3d half = 0.5 * (local.max_ - local.min_);
+        const Eigen::Vector3d centre = pose * local.center();
+        // A sphere's local box is the same in every orientation.
+        const Eigen::Vector3d reach = getNodeType() == fcl::GEOM_SPHERE ? half : Eigen::Vector3d(pose.linear().cwiseAbs() * half);
+        aabb.min_ = centre - reach;
+        aabb.max_ = centre + reach;
+        obbValid_ = false;
+    }
+
+    /// The geometry's local AABB carried by the pose: an OBB that contains the object.
+    const fcl::OBBd &worldObb() const
+    {
+        if (!obbValid_)
+        {
+            const fcl::AABBd &local = collisionGeometry()->aabb_local;
+            obb_.axis = getRotation();
+            obb_.To = getTransform() * local.center();
+            obb_.extent = 0.5 * (local.max_ - local.min_);
+            obbValid_ = true;
+        }
+        return obb_;
+    }
+
+private:
+    mutable fcl::OBBd obb_;
+    mutable bool obbValid_ = false;
+};
+
 }  // namespace
 
 struct CollisionChecker::Element
@@ -63,7 +106,7 @@ struct CollisionChecker::Element
 struct CollisionChecker::Fcl
 {
     std::vector<ObjectTag> tags;
-    std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+    std::vector<std::unique_ptr<PlacedObject>> objects;
     fcl::DynamicAABBTreeCollisionManagerd manager;
 };
 
@@ -71,7 +114,7 @@ struct CollisionChecker::Fcl
 struct CollisionChecker::Context
 {
     std::vector<Eigen::Isometry3d> linkPoses;
-    std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+    std::vector<std::unique_ptr<PlacedObject>> objects;
 };
 
 // Returns the context to the pool when the query ends.
@@ -132,9 +175,8 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, std:
     for (std::size_t i = 0; i < obstacles_.size(); ++i)
     {
         fcl_->tags[i] = {false, static_cast<int>(i)};
-        auto object = std::make_unique<fcl::CollisionObjectd>(makeGeometry(obstacles_[i].shape, 0.0),
-                                                              obstacles_[i].pose);
-        object->computeAABB();
+        auto object = std::make_unique<PlacedObject>(makeGeometry(obstacles_[i].shape, 0.0));
+        object->place(obstacles_[i].pose);
         object->setUserData(&fcl_->tags[i]);
         fcl_->manager.registerObject(object.get());
         fcl_->objects.push_back(std::move(object));
@@ -162,7 +204,7 @@ CollisionChecker::ContextLease CollisionChecker::lease() const
     context->linkPoses.resize(robot_->links().size());
     for (const Element &e : elements_)
     {
-        auto object = std::make_unique<fcl::CollisionObjectd>(e.geometry);
+        auto object = std::make_unique<PlacedObject>(e.geometry);
         object->setUserData(const_cast<ObjectTag *>(&e.tag));
         context->objects.push_back(std::move(object));
     }
@@ -175,9 +217,7 @@ void CollisionChecker::place(Context &context, const double *q) const
     for (std::size_t i = 0; i < elements_.size(); ++i)
     {
         const Element &e = elements_[i];
-        fcl::CollisionObjectd &object = *context.objects[i];
-        object.setTransform(context.linkPoses[e.link] * e.origin);
-        object.computeAABB();  // FCL keeps the old AABB until asked
+        context.objects[i]->place(context.linkPoses[e.link] * e.origin);
     }
 }
 
@@ -194,26 +234,16 @@ struct CollideData
     std::function<int(int)> elementLink;
 };
 
-/// The object's oriented bounding box in the world: its geometry's local AABB, carried by its pose.
-fcl::OBBd worldObb(const fcl::CollisionObjectd &o)
-{
-    const fcl::AABBd &local = o.collisionGeometry()->aabb_local;
-    fcl::OBBd box;
-    box.axis = o.getRotation();
-    box.To = o.getTransform() * local.center();
-    box.extent = 0.5 * (local.max_ - local.min_);
-    return box;
-}
-
-/// FCL's OBB test before its narrow phase: the broad phase pairs objects by world AABBs, which are loose for
-/// rotated links and walls, and a disjoint OBB pair cannot touch. Box–cylinder and capsule–box pairs go to
-/// GJK (libccd), which costs many times the OBB test. Spheres are tested directly: FCL's sphere tests are as
-/// cheap as the OBB test and a sphere's OBB is looser than the sphere.
+/// FCL's OBB test before its narrow phase: the broad phase pairs objects by world AABBs, which are looser than
+/// OBBs for rotated links and walls, and a disjoint OBB pair cannot touch. Box–cylinder and capsule–box pairs
+/// go to GJK (libccd), which costs many times the OBB test. Spheres are tested directly: FCL's sphere tests
+/// are as cheap as the OBB test and a sphere's OBB is looser than the sphere. Every object here is a
+/// PlacedObject (robot elements, obstacles, capsuleFree()'s query).
 bool mayTouch(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b)
 {
     if (a.getNodeType() == fcl::GEOM_SPHERE || b.getNodeType() == fcl::GEOM_SPHERE)
         return true;
-    return worldObb(a).overlap(worldObb(b));
+    return static_cast<const PlacedObject &>(a).worldObb().overlap(static_cast<const PlacedObject &>(b).worldObb());
 }
 
 bool collideCallback(fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *raw)
@@ -352,8 +382,8 @@ bool CollisionChecker::capsuleFree(const Eigen::Vector3d &from, const Eigen::Vec
     }
     else
         shape = std::shared_ptr<fcl::CollisionGeometryd>(std::shared_ptr<void>(), &sphere);
-    fcl::CollisionObjectd object(shape, pose);
-    object.computeAABB();
+    PlacedObject object(shape);
+    object.place(pose);
     CollideData data;
     fcl_->manager.collide(&object, &data, collideCallback);
     return !data.hit;
