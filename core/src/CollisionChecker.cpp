@@ -74,6 +74,14 @@ public:
         obbValid_ = false;
     }
 
+    /// World AABB overlap, inline (FCL's getAABB() and AABB::overlap() are out-of-line calls into libfcl, and
+    /// the self-collision loop asks this for every link pair on every check).
+    bool aabbOverlaps(const PlacedObject &other) const
+    {
+        return (aabb.min_.array() <= other.aabb.max_.array()).all() &&
+               (other.aabb.min_.array() <= aabb.max_.array()).all();
+    }
+
     /// The geometry's local AABB carried by the pose: an OBB that contains the object.
     const fcl::OBBd &worldObb() const
     {
@@ -319,9 +327,9 @@ bool CollisionChecker::selfCollide(Context &context, const CollisionQuery &query
         {
             for (int eb : linkElements_[lb])
             {
-                const fcl::CollisionObjectd &oa = *context.objects[ea];
-                const fcl::CollisionObjectd &ob = *context.objects[eb];
-                if (!oa.getAABB().overlap(ob.getAABB()) || !mayTouch(oa, ob))
+                const PlacedObject &oa = *context.objects[ea];
+                const PlacedObject &ob = *context.objects[eb];
+                if (!oa.aabbOverlaps(ob) || !mayTouch(oa, ob))
                     continue;
                 fcl::CollisionResultd result;
                 if (fcl::collide(&oa, &ob, request, result) > 0)

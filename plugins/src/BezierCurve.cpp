@@ -503,7 +503,7 @@ bool BezierChordStepper::next(double &lambda, Eigen::Ref<Eigen::VectorXd> point)
         step_ *= std::max(0.25, kAim * maxChord_ / length);
     }
     lastLength_ = next >= to_ ? 0.0 : length;  // a step cut short by the end says nothing about the speed
-    p0_ = pn_;
+    p0_.swap(pn_);  // the new node becomes the next step's start; pn_ is overwritten before it is read
     lambda_ = next;
     if (lambda_ >= to_)
     {
@@ -511,7 +511,7 @@ bool BezierChordStepper::next(double &lambda, Eigen::Ref<Eigen::VectorXd> point)
         done_ = true;
     }
     lambda = lambda_;
-    point = pn_;
+    point = p0_;
     return true;
 }
 
