@@ -475,36 +475,56 @@ bool BezierChordStepper::next(double &lambda, Eigen::Ref<Eigen::VectorXd> point)
         done_ = true;
         return true;
     }
-    // Aim just under the chord: every node costs the caller a check, so steps close to maxChord matter more
-    // than the curve evaluations a rejected step costs. The first step is predicted from the speed, the next
-    // ones from the last step's two-leg length (a secant, no derivative needed).
-    constexpr double kAim = 0.97;
-    if (!(lastLength_ > 0.0))
+    if (!pending_)
     {
-        hodograph_.evaluate(lambda_, velocity_);
-        const double speed = velocity_.norm();
-        step_ = speed > 0.0 ? kAim * maxChord_ / speed : std::max(step_, 1e-6);
+        // One step spans two legs P(a) → P((a+b)/2) → P(b). When both legs are at most maxChord, the midpoint is
+        // a node too, so each node costs one curve evaluation and the three-point test still sees every step;
+        // when the whole step is, only b is. Each leg aims just under the chord: every node costs the caller a
+        // check, so steps close to maxChord matter more than the evaluations a rejected step costs. The first
+        // step is predicted from the speed, the next ones from the last step's longer leg (a secant, no
+        // derivative needed).
+        constexpr double kAim = 0.97;
+        if (!(lastLength_ > 0.0))
+        {
+            hodograph_.evaluate(lambda_, velocity_);
+            const double speed = velocity_.norm();
+            step_ = speed > 0.0 ? 2.0 * kAim * maxChord_ / speed : std::max(step_, 1e-6);
+        }
+        else
+            step_ *= std::min(2.0, std::max(0.5, kAim * maxChord_ / lastLength_));
+        step_ = std::min(std::min(maxStep_, step_), to_ - lambda_);
+        double next = lambda_ + step_;
+        double first = 0.0, second = 0.0;
+        for (int attempt = 0; attempt < 60; ++attempt)
+        {
+            next = lambda_ + step_;
+            if (to_ - next < 1e-12 * (to_ - from_))
+                next = to_;
+            curve_.evaluate(0.5 * (lambda_ + next), pm_);
+            curve_.evaluate(next, pn_);
+            first = (pm_ - p0_).norm();
+            second = (pn_ - pm_).norm();
+            if (std::max(first, second) <= maxChord_)
+                break;
+            step_ *= std::max(0.25, kAim * maxChord_ / std::max(first, second));
+        }
+        // A step cut short by the end says nothing about the speed.
+        lastLength_ = next >= to_ ? 0.0 : std::max(first, second);
+        pendingLambda_ = next;
+        if (first + second > maxChord_)
+        {
+            // The midpoint is the node now; the step's end comes with the next call.
+            pending_ = true;
+            p0_.swap(pm_);
+            lambda_ = 0.5 * (lambda_ + next);
+            lambda = lambda_;
+            point = p0_;
+            return true;
+        }
     }
-    else
-        step_ *= std::min(2.0, std::max(0.5, kAim * maxChord_ / lastLength_));
-    step_ = std::min(std::min(maxStep_, step_), to_ - lambda_);
-    double next = lambda_ + step_;
-    double length = 0.0;
-    for (int attempt = 0; attempt < 60; ++attempt)
-    {
-        next = lambda_ + step_;
-        if (to_ - next < 1e-12 * (to_ - from_))
-            next = to_;
-        curve_.evaluate(0.5 * (lambda_ + next), pm_);
-        curve_.evaluate(next, pn_);
-        length = (pm_ - p0_).norm() + (pn_ - pm_).norm();
-        if (length <= maxChord_)
-            break;
-        step_ *= std::max(0.25, kAim * maxChord_ / length);
-    }
-    lastLength_ = next >= to_ ? 0.0 : length;  // a step cut short by the end says nothing about the speed
-    p0_.swap(pn_);  // the new node becomes the next step's start; pn_ is overwritten before it is read
-    lambda_ = next;
+    pending_ = false;
+    p0_.swap(pn_);  // the step's end becomes the next step's start; pn_ is overwritten before it is read
+    lambda_ = pendingLambda_;
     if (lambda_ >= to_)
     {
         lambda_ = to_;

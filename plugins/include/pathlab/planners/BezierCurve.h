@@ -121,9 +121,10 @@ public:
     /// @p count parameters uniform in arc length, 0 and 1 included (@p count ≥ 2).
     std::vector<double> arcLengthParameters(std::size_t count) const;
 
-    /// Increasing parameters from @p from to @p to (both included) such that, between consecutive
-    /// parameters a < b, the two-leg polyline P(a) → P((a+b)/2) → P(b) is at most @p maxChord long (so the
-    /// chord is too, and the curve cannot loop away between nodes unnoticed).
+    /// Increasing parameters from @p from to @p to (both included), consecutive nodes at most @p maxChord apart.
+    /// Nodes come in steps a → b checked through their midpoint: either b follows a and the two-leg polyline
+    /// P(a) → P((a+b)/2) → P(b) is at most @p maxChord long, or the midpoint is a node between them and each
+    /// leg is. So the curve cannot loop away between nodes unnoticed (BezierChordStepper).
     std::vector<double> chordParameters(double maxChord, double from = 0.0, double to = 1.0) const;
 
     /// P at each of @p parameters.
@@ -133,9 +134,10 @@ private:
     Eigen::MatrixXd points_;  // d × (n+1)
 };
 
-/// Walks a curve from λ = from to λ = to in steps whose two-leg polyline P(a) → P((a+b)/2) → P(b) is at most
-/// maxChord long (see BezierCurve::chordParameters()), one step at a time, so a caller that stops early pays
-/// only for the steps it took. Keeps a reference to the curve.
+/// Walks a curve from λ = from to λ = to node by node (see BezierCurve::chordParameters()), so a caller that
+/// stops early pays only for the nodes it took. Each step a → b is tested with its two-leg polyline
+/// P(a) → P((a+b)/2) → P(b): when both legs are at most maxChord the midpoint is a node as well (one curve
+/// evaluation per node), when the whole polyline is, only b is. Keeps a reference to the curve.
 class PATHLAB_PLANNERS_EXPORT BezierChordStepper
 {
 public:
@@ -154,8 +156,10 @@ private:
     BezierCurve hodograph_;
     double maxChord_;
     double from_, to_, lambda_, maxStep_, step_;
-    double lastLength_ = 0.0;  // two-leg length of the last step (0: predict the next one from the speed)
+    double lastLength_ = 0.0;     // longer leg of the last step (0: predict the next one from the speed)
+    double pendingLambda_ = 0.0;  // the last step's end, when its midpoint was returned first
     Eigen::VectorXd p0_, pm_, pn_, velocity_;
+    bool pending_ = false;
     bool done_ = false;
 };
 
