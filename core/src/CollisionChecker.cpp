@@ -163,7 +163,31 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, std:
         throw Error("CollisionChecker: no robot model");
     if (!(settings_.padding >= 0.0) || !std::isfinite(settings_.padding))
         throw Error("collision padding must be a finite length >= 0, got " + std::to_string(settings_.padding));
+    buildGeometry();
+    if (settings_.selfCollision)
+        computeSelfCollisionPairs();
+}
 
+CollisionChecker::CollisionChecker(const CollisionChecker &base, double extraPadding)
+  : robot_(base.robot_), obstacles_(base.obstacles_), settings_(base.settings_), fcl_(std::make_unique<Fcl>())
+{
+    settings_.padding += extraPadding;
+    buildGeometry();
+    // The base checker's pairs, not a new matrix: sampling with the padding would call more pairs "always in
+    // contact" and drop them, and an inflated checker that skips a pair vouches for nothing about it.
+    selfPairs_ = base.selfPairs_;
+    disabledPairs_ = base.disabledPairs_;
+}
+
+std::shared_ptr<const CollisionChecker> CollisionChecker::inflated(double extra) const
+{
+    if (!(extra >= 0.0) || !std::isfinite(extra))
+        throw Error("collision inflation must be a finite length >= 0, got " + std::to_string(extra));
+    return std::shared_ptr<const CollisionChecker>(new CollisionChecker(*this, extra));
+}
+
+void CollisionChecker::buildGeometry()
+{
     const auto &links = robot_->links();
     linkElements_.resize(links.size());
     for (std::size_t l = 0; l < links.size(); ++l)
@@ -190,9 +214,39 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, std:
         fcl_->objects.push_back(std::move(object));
     }
     fcl_->manager.setup();
+}
 
-    if (settings_.selfCollision)
-        computeSelfCollisionPairs();
+double CollisionChecker::motionBound() const
+{
+    // A point p of link K moves, per unit of joint j, by |axis_j x (p - o_j)| <= |p - o_j| (revolute) or by 1
+    // (prismatic), whatever the configuration, so over a straight joint motion d it moves at most
+    // sum_j r_j |d_j| <= |r| |d|, with r_j an upper bound on |p - o_j| over the subtree of joint j. The bound on
+    // |p - o_j| adds up, link by link from j down to K, the joint offsets (plus the travel of prismatic joints
+    // between), then the element's offset in K and the radius of its (padded) primitive.
+    const auto &links = robot_->links();
+    const auto &joints = robot_->joints();
+    std::vector<double> reachFromJoint(joints.size(), 0.0);
+    for (const Element &e : elements_)
+    {
+        const fcl::AABBd &box = e.geometry->aabb_local;
+        double reach = e.origin.translation().norm() + 0.5 * (box.max_ - box.min_).norm();
+        for (int l = e.link; l >= 0; l = links[static_cast<std::size_t>(l)].parent)
+        {
+            const Link &link = links[static_cast<std::size_t>(l)];
+            if (link.joint >= 0)
+            {
+                const auto j = static_cast<std::size_t>(link.joint);
+                reachFromJoint[j] = std::max(reachFromJoint[j], link.prismatic ? 1.0 : reach);
+                if (link.prismatic)
+                    reach += std::max(std::abs(joints[j].lower), std::abs(joints[j].upper));
+            }
+            reach += link.jointOrigin.translation().norm();
+        }
+    }
+    double sum = 0.0;
+    for (double r : reachFromJoint)
+        sum += r * r;
+    return std::sqrt(sum);
 }
 
 CollisionChecker::~CollisionChecker() = default;

@@ -194,6 +194,30 @@ bool FclStateValidityChecker::isValid(const ompl::base::State *state) const
     return !checker_->inCollision(state->as<ompl::base::RealVectorStateSpace::StateType>()->values);
 }
 
+void FclStateValidityChecker::enableCertification(double radius)
+{
+    if (!(radius > 0.0) || !std::isfinite(radius))
+    {
+        grown_.reset();
+        certifiedRadius_ = 0.0;
+        certificationPadding_ = 0.0;
+        return;
+    }
+    certificationPadding_ = radius * checker_->motionBound();
+    grown_ = checker_->inflated(certificationPadding_);
+    certifiedRadius_ = radius;
+}
+
+bool FclStateValidityChecker::certify(const ompl::base::State *state) const
+{
+    if (!grown_)
+        return false;
+    checks_.fetch_add(1, std::memory_order_relaxed);
+    if (!si_->satisfiesBounds(state))
+        return false;
+    return !grown_->inCollision(state->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+}
+
 double FclStateValidityChecker::clearance(const ompl::base::State *state) const
 {
     return checker_->clearance(state->as<ompl::base::RealVectorStateSpace::StateType>()->values);

@@ -260,7 +260,11 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
         p.si_->setMotionValidator(std::make_shared<SweptSphereMotionValidator>(
             p.si_, p.validity_, point->radius > 0.0 ? point->radius : 1e-9));
     else
+    {
         p.si_->setMotionValidator(std::make_shared<StoppableMotionValidator>(p.si_.get()));
+        // Half a motion step: certified nodes one step apart vouch for the whole step between them.
+        p.validity_->enableCertification(0.5 * p.motionFraction_ * space->getMaximumExtent());
+    }
     p.si_->setup();
 
     // Endpoints.

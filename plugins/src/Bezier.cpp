@@ -1,4 +1,5 @@
 #include "pathlab/planners/Bezier.h"
+#include "pathlab/planners/ValidityCertifier.h"
 
 #include <algorithm>
 #include <chrono>
@@ -27,6 +28,7 @@
 namespace pathlab::planners {
 
 CollisionDescriber::~CollisionDescriber() = default;
+ValidityCertifier::~ValidityCertifier() = default;
 
 const char *toString(BezierFailureKind kind)
 {
@@ -344,6 +346,7 @@ struct Trace
     std::vector<char> valid;
     std::vector<char> fine;    // the step into the node has had its fine checks
     std::vector<char> probed;  // a probe pass checked the node's validity
+    std::vector<char> certified;  // the validity checker vouched for the node's neighbourhood (ValidityCertifier)
     std::vector<BezierCurveIssue> issues;
     std::vector<std::pair<std::size_t, std::size_t>> issueNodes;  // first and last node of each issue
     bool complete = false;
@@ -365,6 +368,7 @@ struct Trace
         valid.clear();
         fine.clear();
         probed.clear();
+        certified.clear();
         issues.clear();
         issueNodes.clear();
         complete = false;
@@ -467,6 +471,9 @@ public:
         fineSpacing_ = segment_ / std::max(1u, settings_.checkSubsteps);
         probe_ = scratch_.push();
         describer_ = dynamic_cast<const CollisionDescriber *>(si_->getStateValidityChecker().get());
+        certifier_ = dynamic_cast<const ValidityCertifier *>(si_->getStateValidityChecker().get());
+        if (!settings_.certify || !certifier_ || !(certifier_->certifiedRadius() > 0.0))
+            certifier_ = nullptr;
         range_ = settings_.range;
         if (!(range_ > 0.0))
             range_ = 0.2 * si_->getMaximumExtent();  // what ompl::tools::SelfConfig picks for RRT-Connect
@@ -513,15 +520,34 @@ public:
         return si_->isValid(state);
     }
 
+    /// valid() for a node of a traced curve. With a certifier (and fine checks on, the only use of it) the
+    /// certifier is asked first: a certified node is valid and so is its neighbourhood (@p certified set), so
+    /// the steps between certified nodes need no fine checks. Otherwise the node itself is checked.
+    bool validNode(const ob::State *state, char &certified) const
+    {
+        certified = 0;
+        if (certifier_ && fineChecksOn())
+        {
+            ++stats_.checks;
+            if (certifier_->certify(state))
+            {
+                certified = 1;
+                return true;
+            }
+        }
+        return valid(state);
+    }
+
     /// checkMotion(a, b); then, when @p fine and check_substeps > 1, the interior points (fineInterior()).
-    Step checkStep(const ob::State *a, const ob::State *b, bool fine) const
+    /// With @p certified, b is a curve node: see validNode().
+    Step checkStep(const ob::State *a, const ob::State *b, bool fine, char *certified = nullptr) const
     {
         const unsigned int steps = si_->getStateSpace()->validSegmentCount(a, b);
         if (discreteValidator_ && steps <= 1)
         {
             // What DiscreteMotionValidator::checkMotion() does for one step (it checks b alone), without the
             // queue it allocates on every call: curves are traced one step at a time.
-            if (!valid(b))
+            if (!(certified ? validNode(b, *certified) : valid(b)))
                 return Step::Invalid;
         }
         else
@@ -670,6 +696,9 @@ public:
             return kNone;
         everywhere = everywhere || settings_.fineChecks >= 2 || witnessCount_ >= kMaxWitnesses;
         t.fine.resize(t.states.size(), 0);
+        t.certified.resize(t.states.size(), 0);
+        if (certifier_ && settings_.fineChecks < 2)
+            return certifiedFineVerify(start, t);
         const ob::State *prev = start;
         const ob::State *anchor = nullptr;  // states within `slack` of it are farther than fine_radius from
         double slack = -1.0;                // every witness (triangle inequality)
@@ -702,6 +731,41 @@ public:
                     t.fine[i] = 1;
                 }
             }
+            prev = s;
+        }
+        return kNone;
+    }
+
+    /// fineVerify() with a certifier: every step is either certified (both ends certified, at most twice the
+    /// certified radius long: every state on it lies within the radius of one end) or fine-checked. So the
+    /// trace passes a re-check at any finer resolution where it is certified, and at check_substeps times the
+    /// space's resolution elsewhere, whatever obstacles the solve ran into (witnesses are not needed).
+    std::size_t certifiedFineVerify(const ob::State *start, Trace &t) const
+    {
+        ++stats_.checks;
+        bool prevCertified = certifier_->certify(start);
+        const double reach = 2.0 * certifier_->certifiedRadius();
+        const ob::State *prev = start;
+        for (std::size_t i = 0; i < t.states.size(); ++i)
+        {
+            const ob::State *s = t.states[i];
+            const bool certifiedStep = prevCertified && t.certified[i] && si_->distance(prev, s) <= reach;
+            if (!t.fine[i] && !certifiedStep)
+            {
+                if (ptc_)
+                {
+                    t.timedOut = true;
+                    t.complete = false;
+                    return i;
+                }
+                if (!fineInterior(prev, s))
+                {
+                    t.failAt(i);
+                    return i;
+                }
+                t.fine[i] = 1;
+            }
+            prevCertified = t.certified[i] != 0;
             prev = s;
         }
         return kNone;
@@ -849,7 +913,8 @@ public:
                                si_->getStateSpace()->validSegmentCount(prev, s) <= 1;
             if (!known)
             {
-                const Step step = !si_->satisfiesBounds(s) ? Step::Invalid : checkStep(prev, s, false);
+                const Step step =
+                    !si_->satisfiesBounds(s) ? Step::Invalid : checkStep(prev, s, false, &t.certified[i]);
                 if (step != Step::Ok || t.mapping[i] == NodeMap::Jump)
                 {
                     const BezierFailureKind kind = t.mapping[i] == NodeMap::Jump && step == Step::Ok
@@ -1722,6 +1787,7 @@ private:
             out_.valid.push_back(1);
             out_.fine.push_back(fine_ ? 1 : 0);
             out_.probed.push_back(0);
+            out_.certified.push_back(0);
             if (stride_ > 1 && mapping == NodeMap::Ok && ++skipped_ < stride_)
             {
                 pending_ = true;  // not checked in this pass
@@ -1758,12 +1824,12 @@ private:
                 kind = BezierFailureKind::OutOfBounds;
             else if (stride_ > 1)
             {
-                if (!engine_.valid(s))
+                if (!engine_.validNode(s, out_.certified[i]))
                     kind = BezierFailureKind::Collision;
             }
             else if (prevValid_)
             {
-                const Step step = engine_.checkStep(prev_, s, fine_);
+                const Step step = engine_.checkStep(prev_, s, fine_, &out_.certified[i]);
                 if (step == Step::Rejected)
                     kind = BezierFailureKind::InvalidMotion;
                 else if (step == Step::Invalid)
@@ -1771,7 +1837,7 @@ private:
                 else if (mapping == NodeMap::Jump)
                     kind = BezierFailureKind::BranchJump;
             }
-            else if (!engine_.valid(s))
+            else if (!engine_.validNode(s, out_.certified[i]))
                 kind = BezierFailureKind::Collision;
 
             if (kind == BezierFailureKind::None)
@@ -1906,6 +1972,7 @@ private:
     const ob::PlannerTerminationCondition &ptc_;
     BezierStats &stats_;
     const CollisionDescriber *describer_ = nullptr;
+    const ValidityCertifier *certifier_ = nullptr;  // null unless usable and the certify parameter is on
     StateCache *cache_ = nullptr;
     // Scratch (an Engine serves one thread): a probe state, a point, the bisection queue of lineValid().
     StateList scratch_{si_};
@@ -2029,6 +2096,7 @@ Bezier::Bezier(const ob::SpaceInformationPtr &si) : ob::Planner(si, "Bezier"), d
                                "1:1:32");
     declareParam<unsigned int>("fine_checks", this, &Bezier::setFineChecks, &Bezier::getFineChecks, "0:1:2");
     declareParam<double>("fine_radius", this, &Bezier::setFineRadius, &Bezier::getFineRadius, "0.:1.:1000.");
+    declareParam<bool>("certify", this, &Bezier::setCertify, &Bezier::getCertify, "0,1");
     declareParam<bool>("lazy_search", this, &Bezier::setLazySearch, &Bezier::getLazySearch, "0,1");
     declareParam<double>("endpoint_tolerance", this, &Bezier::setEndpointTolerance, &Bezier::getEndpointTolerance,
                          "0.:0.000001:1.");
@@ -2063,6 +2131,7 @@ void Bezier::setSettings(const BezierSettings &settings)
     setLazySearch(settings.lazySearch);
     setFineChecks(settings.fineChecks);
     setFineRadius(settings.fineRadius);
+    setCertify(settings.certify);
 }
 
 void Bezier::setNodes(unsigned int nodes)

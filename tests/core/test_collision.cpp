@@ -2,7 +2,9 @@
 // computable by hand, plus the Lab-Volt 5250 model for self-collision and thread safety.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <thread>
 
@@ -313,15 +315,18 @@ std::shared_ptr<fcl::CollisionGeometryd> fclShape(const Shape &shape)
 
 }  // namespace
 
-TEST(Collision, AgreesWithPairwiseFclOnRotatedObstacles)
+namespace {
+
+std::shared_ptr<const RobotModel> labVolt5250()
 {
-    // The checker's answer (broad phase, its OBB test, narrow phase) against plain fcl::collide() of every
-    // collision element of the 5250 with every obstacle, in 3,000 random configurations among walls and posts
-    // turned at odd angles, where world AABBs are loose and near misses are many.
-    auto robot = std::make_shared<RobotModel>(
+    return std::make_shared<RobotModel>(
         RobotModel::loadUrdfFile(PATHLAB_SOURCE_DIR "/scenes/robots/labvolt5250/labvolt5250.urdf", "tcp"));
+}
+
+/// Six walls and posts around the 5250, turned at odd angles.
+std::vector<Obstacle> turnedWallsAndPosts(std::mt19937 &rng)
+{
     std::vector<Obstacle> obstacles;
-    std::mt19937 rng(7);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     for (int i = 0; i < 6; ++i)
     {
@@ -345,6 +350,20 @@ TEST(Collision, AgreesWithPairwiseFclOnRotatedObstacles)
                               .toRotationMatrix();
         obstacles.push_back(o);
     }
+    return obstacles;
+}
+
+}  // namespace
+
+TEST(Collision, AgreesWithPairwiseFclOnRotatedObstacles)
+{
+    // The checker's answer (broad phase, its OBB test, narrow phase) against plain fcl::collide() of every
+    // collision element of the 5250 with every obstacle, in 3,000 random configurations among walls and posts
+    // turned at odd angles, where world AABBs are loose and near misses are many.
+    auto robot = labVolt5250();
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const std::vector<Obstacle> obstacles = turnedWallsAndPosts(rng);
     CollisionSettings settings;
     settings.selfCollision = false;  // the obstacles are the point here
     CollisionChecker checker(robot, obstacles, settings);
@@ -384,4 +403,177 @@ TEST(Collision, AgreesWithPairwiseFclOnRotatedObstacles)
     }
     EXPECT_GT(hits, 300);
     EXPECT_GT(misses, 300);
+}
+
+namespace {
+
+/// World positions of the corners of every collision element's local box at @p q.
+std::vector<Eigen::Vector3d> elementCorners(const RobotModel &robot, const std::vector<double> &q)
+{
+    std::vector<Eigen::Isometry3d> poses(robot.links().size());
+    robot.linkPoses(q.data(), poses.data());
+    std::vector<Eigen::Vector3d> corners;
+    for (std::size_t l = 0; l < robot.links().size(); ++l)
+        for (const LinkGeometry &g : robot.links()[l].collision)
+        {
+            const Shape &s = g.shape;
+            const Eigen::Vector3d half = s.type == ShapeType::Box      ? Eigen::Vector3d(0.5 * s.size)
+                                         : s.type == ShapeType::Sphere ? Eigen::Vector3d::Constant(s.radius)
+                                                                       : Eigen::Vector3d(s.radius, s.radius, 0.5 * s.length);
+            for (int c = 0; c < 8; ++c)
+            {
+                const Eigen::Vector3d corner((c & 1) ? half.x() : -half.x(), (c & 2) ? half.y() : -half.y(),
+                                             (c & 4) ? half.z() : -half.z());
+                corners.push_back(poses[l] * g.origin * corner);
+            }
+        }
+    return corners;
+}
+
+/// Farthest any element corner moves from @p q to @p r.
+double largestDisplacement(const RobotModel &robot, const std::vector<double> &q, const std::vector<double> &r)
+{
+    const std::vector<Eigen::Vector3d> a = elementCorners(robot, q), b = elementCorners(robot, r);
+    double largest = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        largest = std::max(largest, (b[i] - a[i]).norm());
+    return largest;
+}
+
+double jointDistance(const std::vector<double> &q, const std::vector<double> &r)
+{
+    double d2 = 0.0;
+    for (std::size_t j = 0; j < q.size(); ++j)
+        d2 += (r[j] - q[j]) * (r[j] - q[j]);
+    return std::sqrt(d2);
+}
+
+}  // namespace
+
+TEST(Collision, MotionBoundOfTheStickArmByHand)
+{
+    // Lever arms: the far end of link3's box (0.25 + half its diagonal) from j3, plus 0.5 m per joint inward:
+    // r = (1.5025, 1.0025, 0.5025) with 0.5025 = 0.25 + |(0.25, 0.025, 0.025)|.
+    const double tip = 0.25 + std::sqrt(0.25 * 0.25 + 2 * 0.025 * 0.025);
+    const double expected = std::sqrt(std::pow(tip + 1.0, 2) + std::pow(tip + 0.5, 2) + tip * tip);
+    CollisionChecker checker(stickArm(), {});
+    EXPECT_NEAR(checker.motionBound(), expected, 1e-12);
+    // Stretched out and turning every joint the same way in proportion to its lever arm, the tip corners move
+    // almost that fast: the bound is tight for this arm.
+    const std::vector<double> q{0.0, 0.0, 0.0};
+    const double h = 1e-6;
+    const std::vector<double> r{h * (tip + 1.0) / expected, h * (tip + 0.5) / expected, h * tip / expected};
+    const double speed = largestDisplacement(checker.robot(), q, r) / h;
+    EXPECT_LE(speed, checker.motionBound());
+    EXPECT_GT(speed, 0.99 * checker.motionBound());
+}
+
+TEST(Collision, MotionBoundHoldsForTheLabVolt5250)
+{
+    // 5,000 random straight motions of 0.01 to 0.3 rad: no element corner moves farther than motionBound()
+    // times the motion's length. The bound is loose but within a small factor of the worst motion found.
+    auto robot = labVolt5250();
+    CollisionChecker checker(robot, {});
+    const double bound = checker.motionBound();
+    const auto &joints = robot->joints();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    double worst = 0.0;
+    for (int sample = 0; sample < 5000; ++sample)
+    {
+        std::vector<double> q(joints.size()), r(joints.size()), u(joints.size());
+        for (std::size_t j = 0; j < joints.size(); ++j)
+        {
+            q[j] = joints[j].lower + (joints[j].upper - joints[j].lower) * unit(rng);
+            u[j] = normal(rng);
+        }
+        const double length = 0.01 + 0.29 * unit(rng), norm = jointDistance(u, std::vector<double>(u.size(), 0.0));
+        for (std::size_t j = 0; j < joints.size(); ++j)
+            r[j] = q[j] + length * u[j] / norm;
+        const double ratio = largestDisplacement(*robot, q, r) / jointDistance(q, r);
+        ASSERT_LE(ratio, bound) << "motion " << sample;
+        worst = std::max(worst, ratio);
+    }
+    EXPECT_GT(worst, bound / 3.0) << "bound " << bound << " m/rad, worst motion " << worst << " m/rad";
+    std::cout << "motion bound " << bound << " m/rad; the worst of 5,000 random motions " << worst << " m/rad\n";
+}
+
+namespace {
+
+/// Samples configurations of the 5250 among turned obstacles; where @p certifier finds the robot free, checks
+/// that @p checker finds it free at random configurations up to @p radius away (a fifth of them exactly that
+/// far). @return violations; @p certified and @p near count certified configurations and free ones that are not.
+int certificationViolations(const CollisionChecker &checker, const CollisionChecker &certifier, double radius,
+                            int &certified, int &near)
+{
+    const auto &joints = checker.robot().joints();
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    int violations = 0;
+    certified = near = 0;
+    std::vector<double> q(joints.size()), r(joints.size()), u(joints.size());
+    for (int sample = 0; sample < 1500; ++sample)
+    {
+        for (std::size_t j = 0; j < joints.size(); ++j)
+            q[j] = joints[j].lower + (joints[j].upper - joints[j].lower) * unit(rng);
+        if (certifier.inCollision(q.data()))
+        {
+            near += checker.inCollision(q.data()) ? 0 : 1;
+            continue;
+        }
+        ++certified;
+        for (int k = 0; k < 20; ++k)
+        {
+            double norm = 0.0;
+            for (double &x : u)
+            {
+                x = normal(rng);
+                norm += x * x;
+            }
+            norm = std::sqrt(norm);
+            const double length = radius * (k % 5 == 0 ? 1.0 : std::pow(unit(rng), 0.2));
+            for (std::size_t j = 0; j < joints.size(); ++j)
+                r[j] = std::clamp(q[j] + length * u[j] / norm, joints[j].lower, joints[j].upper);
+            violations += checker.inCollision(r.data()) ? 1 : 0;
+        }
+    }
+    return violations;
+}
+
+}  // namespace
+
+TEST(Collision, InflatedCheckerVouchesForEveryConfigurationWithinItsRadius)
+{
+    // The robot grown by motionBound() * radius is free at q => the robot is free within radius of q, for the
+    // obstacles and for itself (same self-collision pairs). 1,500 configurations, 20 neighbours each.
+    std::mt19937 rng(7);
+    auto checker = std::make_shared<CollisionChecker>(labVolt5250(), turnedWallsAndPosts(rng));
+    const double radius = 0.03;  // rad: coarse enough that many neighbours come close to contact
+    auto grown = checker->inflated(radius * checker->motionBound());
+    EXPECT_EQ(grown->selfCheckedPairs(), checker->selfCheckedPairs());
+    int certified = 0, near = 0;
+    EXPECT_EQ(certificationViolations(*checker, *grown, radius, certified, near), 0);
+    EXPECT_GT(certified, 300);
+    EXPECT_GT(near, 100);
+    std::cout << certified << " of 1,500 configurations certified, " << near << " free but not certified\n";
+    // The test can fail: a certifier grown too little (a tenth) vouches for neighbours in contact.
+    auto tooSmall = checker->inflated(0.1 * radius * checker->motionBound());
+    EXPECT_GT(certificationViolations(*checker, *tooSmall, radius, certified, near), 0);
+}
+
+TEST(Collision, InflationMustBeAFiniteLength)
+{
+    CollisionChecker checker(stickArm(), {});
+    try
+    {
+        checker.inflated(-0.001);
+        FAIL() << "a negative inflation was accepted";
+    }
+    catch (const Error &e)
+    {
+        EXPECT_STREQ(e.what(), "collision inflation must be a finite length >= 0, got -0.001000");
+    }
+    EXPECT_THROW(checker.inflated(std::nan("")), Error);
 }

@@ -1,7 +1,10 @@
 // Scene -> OMPL problem: endpoints, bounds, resolution, validity and a planned path re-checked independently.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <iostream>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -309,4 +312,51 @@ goal: {position: [0.9, 0.5]}
     for (const auto &q : r.jointPath)
         highest = std::max(highest, q[1]);
     EXPECT_GT(highest, 0.9 + 0.001);  // it went round the end of the foil
+}
+
+TEST(Problem, BezierPathsOnTheArmScenesPassTheTenfoldRecheck)
+{
+    // Bezier fine-checks every step of its path that the validity checker cannot certify at both ends
+    // (ValidityCertifier: the 5250 grown by motionBound() times half a motion step is free there), so no path
+    // grazes an obstacle between the samples of its checks. Before, fine checks went only to steps near
+    // obstacles that some check had run into, and 8 of 1,200 plans (seeds 1 to 200 on each arm scene) failed
+    // PathLab's re-check at 10x the resolution, among them the (scene, seed) pairs listed below.
+    // PATHLAB_TEST_BEZIER_CERTIFY=0 runs this test with that rule (certify=0) to see them fail.
+    const int runs = std::max(4, static_cast<int>(std::lround(40.0 / PATHLAB_TEST_TIME_SCALE)));
+    const std::vector<std::pair<std::string, unsigned int>> failedBefore{
+        {"bezier_case1", 64},     {"bezier_case1", 117},    {"bezier_case2", 91},     {"bezier_case2", 95},
+        {"bezier_case3", 186},    {"astar_case1_arm", 107}, {"astar_case1_arm", 128}, {"astar_case2_arm", 110}};
+    const char *certify = std::getenv("PATHLAB_TEST_BEZIER_CERTIFY");
+    int failures = 0, total = 0;
+    for (const char *scene : {"bezier_case1", "bezier_case2", "bezier_case3", "astar_case1_arm", "astar_case2_arm",
+                              "astar_case3_arm"})
+    {
+        const PlanningProblem problem = PlanningProblem::load(pathlab::test::paperScene(scene));
+        EXPECT_DOUBLE_EQ(problem.validityChecker()->certifiedRadius(), 0.5 * problem.motionStep()) << scene;
+        EXPECT_NEAR(problem.validityChecker()->certificationPadding(),
+                    problem.collision().motionBound() * 0.5 * problem.motionStep(), 1e-12);
+        std::vector<unsigned int> seeds;
+        for (int seed = 1; seed <= runs; ++seed)
+            seeds.push_back(static_cast<unsigned int>(seed));
+        for (const auto &[name, seed] : failedBefore)
+            if (name == scene)
+                seeds.push_back(seed);
+        for (const unsigned int seed : seeds)
+        {
+            PlanRequest request;
+            request.planner = "Bezier";
+            request.seed = seed;
+            request.timeLimit = 10.0;
+            if (certify)
+                request.params = {{"certify", certify}};
+            const PlanResult result = plan(problem, request);
+            ASSERT_TRUE(result.solved) << scene << " seed " << seed;
+            ++total;
+            failures += result.recheckValid ? 0 : 1;
+            EXPECT_TRUE(result.recheckValid) << scene << " seed " << seed << ": " << result.recheckMessage;
+        }
+    }
+    std::cout << failures << " of " << total << " paths failed the re-check\n";
+    // A point robot's motions are checked exactly (swept spheres): nothing to certify.
+    EXPECT_EQ(PlanningProblem::load(pathlab::test::paperScene("astar_case1")).validityChecker()->certifiedRadius(), 0.0);
 }

@@ -25,6 +25,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "pathlab/planners/Bezier.h"
+#include "pathlab/planners/ValidityCertifier.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -87,6 +88,14 @@ public:
                 return false;
         return true;
     }
+    const std::vector<Sphere> &spheres() const
+    {
+        return spheres_;
+    }
+    const std::vector<Box> &boxes() const
+    {
+        return boxes_;
+    }
     std::string describeCollision(const ob::State *state) const override
     {
         const Eigen::VectorXd p = valuesOf(state, dim_);
@@ -100,10 +109,45 @@ public:
         return names;
     }
 
-private:
+protected:
     std::vector<Sphere> spheres_;
     std::vector<Box> boxes_;
     unsigned int dim_;
+};
+
+/// SceneChecker that certifies exactly: a state is certified when every obstacle is at least the radius away
+/// (distance to a sphere's surface, to a box). With @p never it certifies nothing (radius still > 0).
+class CertifyingSceneChecker : public SceneChecker, public pathlab::planners::ValidityCertifier
+{
+public:
+    CertifyingSceneChecker(const ob::SpaceInformationPtr &si, std::vector<Sphere> spheres, std::vector<Box> boxes,
+                           double radius, bool never = false)
+      : SceneChecker(si, std::move(spheres), std::move(boxes)), radius_(radius), never_(never)
+    {
+    }
+    double certifiedRadius() const override
+    {
+        return radius_;
+    }
+    bool certify(const ob::State *state) const override
+    {
+        ++calls;
+        if (never_)
+            return false;
+        const Eigen::VectorXd p = valuesOf(state, dim_);
+        for (const auto &s : spheres_)
+            if ((p - s.center).norm() - s.radius < radius_)
+                return false;
+        for (const auto &b : boxes_)
+            if ((b.low - p).cwiseMax(p - b.high).cwiseMax(0.0).norm() < radius_)
+                return false;
+        return true;
+    }
+    mutable std::size_t calls = 0;
+
+private:
+    double radius_;
+    bool never_;
 };
 
 struct Problem
@@ -411,6 +455,70 @@ TEST(BezierPlanner, RandomClutteredScenesGiveValidPaths)
     }
     std::cout << "single curve: " << single << ", piecewise: " << piecewise
               << "; with check_substeps = 1, paths failing the 10x re-check: " << coarseGrazing << "/100\n";
+}
+
+TEST(BezierPlanner, CertifiedNodesLeaveFineChecksToTheStepsNearContacts)
+{
+    // The 100 random scenes again, with a validity checker that is also a ValidityCertifier (exact balls of
+    // half the space's longest valid segment). Every step of a returned path is then either certified at both
+    // ends, so free along its whole length, or fine-checked: the paths pass a 10x re-check, and fine checks go
+    // to the few steps near contacts. A checker that certifies nothing gets fine checks on every step.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    std::size_t fineCertified = 0, fineNever = 0, statesCertified = 0;
+    for (unsigned int seed = 0; seed < 100; ++seed)
+    {
+        for (const bool never : {false, true})
+        {
+            Problem p = randomScene(seed);
+            const auto *plain = dynamic_cast<const SceneChecker *>(p.si->getStateValidityChecker().get());
+            ASSERT_NE(plain, nullptr);
+            auto certifying = std::make_shared<CertifyingSceneChecker>(
+                p.si, plain->spheres(), plain->boxes(), 0.5 * p.si->getStateSpace()->getLongestValidSegmentLength(),
+                never);
+            p.si->setStateValidityChecker(certifying);
+            Bezier planner(p.si);
+            planner.setProblemDefinition(p.pdef);
+            planner.setup();
+            ASSERT_EQ(solveFor(planner, 2.0), ob::PlannerStatus::EXACT_SOLUTION) << "scene " << seed;
+            const og::PathGeometric path = solutionOf(p);
+            EXPECT_TRUE(recheck(p, path)) << "scene " << seed << (never ? " (nothing certified)" : "");
+            EXPECT_GT(certifying->calls, 0u);
+            const std::size_t fine = planner.lastStats().fineChecks;
+            if (never)
+            {
+                // Every step of the path has had its interior points at check_substeps times the resolution
+                // checked (and other curves' steps may have had theirs).
+                const double spacing = p.si->getStateSpace()->getLongestValidSegmentLength() /
+                                       static_cast<double>(planner.getCheckSubsteps());
+                std::size_t interior = 0;
+                for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+                    interior += static_cast<std::size_t>(
+                                    std::ceil(p.si->distance(path.getState(i), path.getState(i + 1)) / spacing)) -
+                                1;
+                EXPECT_GE(fine, interior) << "scene " << seed;
+                fineNever += fine;
+            }
+            else
+            {
+                fineCertified += fine;
+                statesCertified += path.getStateCount();
+            }
+        }
+    }
+    std::cout << "fine checks: " << fineCertified << " with certificates (" << statesCertified
+              << " path states), " << fineNever << " without\n";
+    EXPECT_LT(fineCertified * 4, fineNever);
+
+    // certify=0: the certifier is never asked.
+    Problem p = randomScene(3);
+    const auto *plain = dynamic_cast<const SceneChecker *>(p.si->getStateValidityChecker().get());
+    auto certifying = std::make_shared<CertifyingSceneChecker>(p.si, plain->spheres(), plain->boxes(), 0.001);
+    p.si->setStateValidityChecker(certifying);
+    Bezier planner(p.si);
+    planner.params().setParam("certify", "0");
+    planner.setProblemDefinition(p.pdef);
+    ASSERT_EQ(solveFor(planner, 2.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(certifying->calls, 0u);
 }
 
 TEST(BezierPlanner, FreeSpaceIsTheStraightCurve)

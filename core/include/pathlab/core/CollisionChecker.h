@@ -116,6 +116,19 @@ public:
     /// is the sphere itself. Points in metres.
     bool capsuleFree(const Eigen::Vector3d &from, const Eigen::Vector3d &to, double radius) const;
 
+    /// An upper bound, in metres per unit of joint-space (Euclidean) distance, on how far any point of the
+    /// robot's collision geometry moves over a straight joint motion, whatever the configuration: a motion of
+    /// length d moves no point farther than motionBound() * d. From the kinematic chain's offsets and the
+    /// primitives' sizes, so it is loose (about twice the true figure for the 5250) but always holds.
+    double motionBound() const;
+
+    /// A checker for the same robot and obstacles with every robot primitive grown by @p extra metres, and the
+    /// same self-collision pairs (not a matrix sampled again with the larger robot). If it finds the robot free
+    /// at q, this checker finds it free at every configuration within extra / motionBound() of q: no point
+    /// moves farther than extra, so no primitive reaches an obstacle, and two links, which approach each other
+    /// by at most 2 * extra, were more than 2 * extra apart.
+    std::shared_ptr<const CollisionChecker> inflated(double extra) const;
+
     /// Link pairs excluded from self-collision, and why.
     const std::vector<DisabledPair> &disabledPairs() const { return disabledPairs_; }
     /// Link pairs that are checked (indices into robot().links()).
@@ -126,6 +139,8 @@ private:
     struct Context;
     struct ContextLease;
 
+    CollisionChecker(const CollisionChecker &base, double extraPadding);  // inflated()
+    void buildGeometry();
     ContextLease lease() const;
     void place(Context &context, const double *q) const;
     bool selfCollide(Context &context, const CollisionQuery &query, CollisionReport *report) const;

@@ -15,6 +15,7 @@
 
 #include "pathlab/core/CollisionChecker.h"
 #include "pathlab/planners/Bezier.h"
+#include "pathlab/planners/ValidityCertifier.h"
 
 namespace pathlab::core {
 
@@ -24,12 +25,25 @@ std::shared_ptr<ompl::base::RealVectorStateSpace> makeJointStateSpace(const Robo
 
 /// State validity through CollisionChecker: a state is valid when it is within bounds and collision-free.
 /// clearance() is FCL's distance to the nearest obstacle. Counts the checks it performs (for metrics).
-/// As a planners::CollisionDescriber it names what an invalid state hits, so planners can report it.
-class FclStateValidityChecker : public ompl::base::StateValidityChecker, public planners::CollisionDescriber
+/// As a planners::CollisionDescriber it names what an invalid state hits, so planners can report it. As a
+/// planners::ValidityCertifier, once enableCertification() was called, it vouches for every state within a
+/// radius of a state where the robot grown by motionBound() times that radius is free.
+class FclStateValidityChecker : public ompl::base::StateValidityChecker,
+                                public planners::CollisionDescriber,
+                                public planners::ValidityCertifier
 {
 public:
     FclStateValidityChecker(const ompl::base::SpaceInformationPtr &si,
                             std::shared_ptr<const CollisionChecker> checker);
+
+    /// Makes certify() vouch for joint-space balls of @p radius (0 turns it off): builds the checker's
+    /// inflated(radius * motionBound()) twin.
+    void enableCertification(double radius);
+    double certifiedRadius() const override { return certifiedRadius_; }
+    /// Within bounds and free with the grown robot. Counts as a check.
+    bool certify(const ompl::base::State *state) const override;
+    /// How far the grown robot's primitives reach beyond the robot's (m); 0 when certification is off.
+    double certificationPadding() const { return certificationPadding_; }
 
     bool isValid(const ompl::base::State *state) const override;
     double clearance(const ompl::base::State *state) const override;
@@ -44,6 +58,9 @@ public:
 
 private:
     std::shared_ptr<const CollisionChecker> checker_;
+    std::shared_ptr<const CollisionChecker> grown_;  // for certify()
+    double certifiedRadius_ = 0.0;
+    double certificationPadding_ = 0.0;
     mutable std::atomic<std::uint64_t> checks_{0};
 };
 

@@ -115,12 +115,20 @@ struct BezierSettings
     /// shallow cuts; 1 relies on checkMotion() only.
     unsigned int checkSubsteps = 10;
     /// [fine_checks] Where check_substeps applies in the planning mode and smoothPath(): 0 nowhere;
-    /// 1 (default) on the straight start–goal curve when it is free, and near obstacles elsewhere: on every
-    /// segment within fine_radius of an obstacle some check of this solve ran into (a colliding curve node or
-    /// run, a blocked shortcut or detour leg), which is where shaping, shortcuts and corner repairs leave the
-    /// path grazing; 2 on every segment (paths then pass a check_substeps-times finer re-check by
-    /// construction, at about check_substeps times the cost). The paper's mode checks every segment.
+    /// 1 (default) on every segment the validity checker cannot certify when it is a ValidityCertifier (see
+    /// certify), and otherwise on the straight start–goal curve when it is free, and near obstacles elsewhere:
+    /// on every segment within fine_radius of an obstacle some check of this solve ran into (a colliding curve
+    /// node or run, a blocked shortcut or detour leg), which is where shaping, shortcuts and corner repairs
+    /// leave the path grazing, though not always: a grazed obstacle no check ran into goes unseen; 2 on every
+    /// segment (paths then pass a check_substeps-times finer re-check by construction, at about check_substeps
+    /// times the cost). The paper's mode checks every segment.
     unsigned int fineChecks = 1;
+    /// [certify] When the validity checker is also a ValidityCertifier, curve nodes are certified (the
+    /// checker vouches for every state within its radius), and with fine_checks 1 the fine checks go to the
+    /// segments with an uncertified end: a returned path then passes a re-check at any finer resolution
+    /// where certified, and at check_substeps times the space's resolution elsewhere. Costs a check per
+    /// uncertified node (the node's own) and the fine checks near contacts; off: the witness rule above.
+    bool certify = true;
     /// [fine_radius] How far from such an obstacle segments get fine checks, in units of the space's longest
     /// valid segment, for thin obstacles (the straight curve crossed one in at most 12 such steps); scaled by
     /// (12 / steps)² for thicker ones, whose boundaries are smooth on the scale of one step and rarely cut
@@ -345,6 +353,14 @@ public:
     unsigned int getFineChecks() const
     {
         return settings_.fineChecks;
+    }
+    void setCertify(bool certify)
+    {
+        settings_.certify = certify;
+    }
+    bool getCertify() const
+    {
+        return settings_.certify;
     }
     void setFineRadius(double radius);
     double getFineRadius() const

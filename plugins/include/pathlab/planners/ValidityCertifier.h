@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// Optional interface of a StateValidityChecker that vouches for a neighbourhood of a state, not only the state.
+
+#include <ompl/base/State.h>
+
+#include "pathlab/planners/Export.h"
+
+namespace pathlab::planners {
+
+/**
+   A StateValidityChecker that also derives from this class can prove states near a checked one valid.
+   certify(s) true means: every state within certifiedRadius() of s (in the state space's distance) that
+   satisfies the space's bounds is valid. So a straight motion between two certified states at most
+   2 * certifiedRadius() apart is valid along its whole length, not only at the states a discrete motion check
+   samples; a planner needs to sample finely only where certify() says no. That is how the Bezier planner
+   returns paths that pass a re-check at any finer resolution without sampling every segment finely
+   (fine_checks). PathLab's FCL checker implements it with the robot grown by the farthest any of its points
+   can move within the radius; any program may.
+*/
+class PATHLAB_PLANNERS_EXPORT ValidityCertifier
+{
+public:
+    virtual ~ValidityCertifier();
+
+    /// The radius certify() vouches for, in the state space's distance; 0 when it vouches for nothing.
+    virtual double certifiedRadius() const = 0;
+
+    /// True when every state within certifiedRadius() of @p state that satisfies the bounds is valid (and
+    /// @p state itself is). False when that cannot be shown, which says nothing about @p state itself.
+    /// Counts as one validity check.
+    virtual bool certify(const ompl::base::State *state) const = 0;
+};
+
+}  // namespace pathlab::planners
