@@ -4,10 +4,12 @@
 //
 //   build/bin/bench_plan --benchmark_min_time=0.5
 //   build/bin/bench_plan --benchmark_filter='astar_case1/'
+//   build/bin/bench_plan --param=Bezier.certify=0     (a planner parameter, for A/B runs; repeatable)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <string>
@@ -27,6 +29,20 @@
 namespace {
 
 namespace ob = ompl::base;
+
+/// --param=PLANNER.NAME=VALUE options, by planner.
+std::map<std::string, std::vector<std::pair<std::string, std::string>>> &plannerParams()
+{
+    static std::map<std::string, std::vector<std::pair<std::string, std::string>>> params;
+    return params;
+}
+
+void configure(const pathlab::core::PlanningProblem &p, ob::Planner &planner, const std::string &name)
+{
+    pathlab::core::configurePlanner(p, planner);
+    if (auto it = plannerParams().find(name); it != plannerParams().end())
+        pathlab::core::applyPlannerParams(planner, it->second);
+}
 using pathlab::core::PlannerRegistry;
 using pathlab::core::PlanningProblem;
 
@@ -37,7 +53,7 @@ void BM_Plan(benchmark::State &state, const std::string &scene, const std::strin
     const PlanningProblem &p = pathlab::bench::paperProblem(scene);
     ompl::geometric::SimpleSetupPtr setup = p.makeSetup();
     ob::PlannerPtr planner = PlannerRegistry::global().allocate(plannerName, p.spaceInformation());
-    pathlab::core::configurePlanner(p, *planner);
+    configure(p, *planner, plannerName);
     setup->setPlanner(planner);
     setup->setup();
     std::size_t solved = 0;
@@ -102,7 +118,7 @@ void BM_PlanFresh(benchmark::State &state, const std::string &scene, const std::
         const auto t0 = std::chrono::steady_clock::now();
         ompl::geometric::SimpleSetupPtr setup = p.makeSetup();
         ob::PlannerPtr planner = PlannerRegistry::global().allocate(plannerName, p.spaceInformation());
-        pathlab::core::configurePlanner(p, *planner);
+        configure(p, *planner, plannerName);
         setup->setPlanner(planner);
         setup->setup();
         const auto t1 = std::chrono::steady_clock::now();
@@ -140,6 +156,27 @@ void registerAll()
 
 int main(int argc, char **argv)
 {
+    // Our options first; the rest goes to Google Benchmark.
+    int kept = 1;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string arg = argv[i];
+        const std::string prefix = "--param=";
+        if (arg.rfind(prefix, 0) != 0)
+        {
+            argv[kept++] = argv[i];
+            continue;
+        }
+        const std::string spec = arg.substr(prefix.size());
+        const std::size_t dot = spec.find('.'), eq = spec.find('=');
+        if (dot == std::string::npos || eq == std::string::npos || eq < dot)
+        {
+            std::fprintf(stderr, "bench_plan: %s: expected --param=PLANNER.NAME=VALUE\n", arg.c_str());
+            return 1;
+        }
+        plannerParams()[spec.substr(0, dot)].emplace_back(spec.substr(dot + 1, eq - dot - 1), spec.substr(eq + 1));
+    }
+    argc = kept;
     registerAll();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv))

@@ -1,5 +1,7 @@
 // Cost of one full state validity check of the 5250 (bounds, robot-obstacle broadphase + narrowphase,
-// self-collision) in each paper scene, beside OMPL's own per-state costs on the same space.
+// self-collision) in each paper scene, beside OMPL's own per-state costs on the same space; and along a
+// Bezier path, where states pass close to obstacles, the check beside the certificate (the robot grown by
+// motionBound() times half a motion step, FclStateValidityChecker::certify()).
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -10,6 +12,8 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "PaperProblems.h"
+#include "pathlab/core/OmplGlue.h"
+#include "pathlab/core/Planning.h"
 #include "pathlab/core/Problem.h"
 #include "pathlab/core/SceneIO.h"
 
@@ -21,7 +25,12 @@ using pathlab::core::PlanningProblem;
 // 1,024 uniformly sampled configurations, cycled through so caches see a realistic mix.
 std::vector<ompl::base::State *> samples(const ompl::base::SpaceInformationPtr &si)
 {
-    ompl::RNG::setSeed(42);
+    // OMPL takes a seed only before its first random number (it logs an error after that).
+    static const bool seeded = [] {
+        ompl::RNG::setSeed(42);
+        return true;
+    }();
+    (void)seeded;
     auto sampler = si->allocStateSampler();
     std::vector<ompl::base::State *> states(1024);
     for (auto &s : states)
@@ -59,6 +68,43 @@ void BM_Clearance(benchmark::State &state, const std::string &scene)
         benchmark::DoNotOptimize(p.validityChecker()->clearance(states[i]));
         i = (i + 1) & 1023;
     }
+    for (auto *s : states)
+        si->freeState(s);
+}
+
+/// The states of a Bezier path (seed 1) through @p scene, cycled through: isValid(), or certify().
+void BM_CheckAlongBezierPath(benchmark::State &state, const std::string &scene, bool certify)
+{
+    const PlanningProblem &p = pathlab::bench::paperProblem(scene);
+    const auto &si = p.spaceInformation();
+    pathlab::core::PlanRequest request;
+    request.planner = "Bezier";
+    request.seed = 1;
+    const pathlab::core::PlanResult result = pathlab::core::plan(p, request);
+    std::vector<ompl::base::State *> states;
+    for (const std::vector<double> &q : result.jointPath)
+    {
+        ompl::base::State *s = si->allocState();
+        for (std::size_t j = 0; j < q.size(); ++j)
+            s->as<ompl::base::RealVectorStateSpace::StateType>()->values[j] = q[j];
+        states.push_back(s);
+    }
+    if (states.empty())
+    {
+        state.SkipWithError("no path");
+        return;
+    }
+    std::size_t i = 0, yes = 0;
+    for (auto _ : state)
+    {
+        yes += (certify ? p.validityChecker()->certify(states[i]) == pathlab::planners::ValidityCertifier::Certainty::Certified
+                        : si->isValid(states[i]))
+                   ? 1
+                   : 0;
+        i = (i + 1) % states.size();
+    }
+    state.counters[certify ? "certified_fraction" : "valid_fraction"] =
+        static_cast<double>(yes) / static_cast<double>(state.iterations());
     for (auto *s : states)
         si->freeState(s);
 }
@@ -115,6 +161,10 @@ BENCHMARK_CAPTURE(BM_ValidityCheck, astar_case2_arm, std::string("astar_case2_ar
 BENCHMARK_CAPTURE(BM_ValidityCheck, astar_case3_arm, std::string("astar_case3_arm"));
 BENCHMARK_CAPTURE(BM_ValidityCheck, astar_case1_point, std::string("astar_case1"));
 BENCHMARK_CAPTURE(BM_Clearance, bezier_case1, std::string("bezier_case1"));
+BENCHMARK_CAPTURE(BM_CheckAlongBezierPath, bezier_case3_isValid, std::string("bezier_case3"), false);
+BENCHMARK_CAPTURE(BM_CheckAlongBezierPath, bezier_case3_certify, std::string("bezier_case3"), true);
+BENCHMARK_CAPTURE(BM_CheckAlongBezierPath, astar_case3_arm_isValid, std::string("astar_case3_arm"), false);
+BENCHMARK_CAPTURE(BM_CheckAlongBezierPath, astar_case3_arm_certify, std::string("astar_case3_arm"), true);
 BENCHMARK(BM_OmplSampleUniform);
 BENCHMARK(BM_OmplInterpolateAndDistance);
 BENCHMARK_MAIN();

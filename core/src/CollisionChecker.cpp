@@ -123,6 +123,9 @@ struct CollisionChecker::Context
 {
     std::vector<Eigen::Isometry3d> linkPoses;
     std::vector<std::unique_ptr<PlacedObject>> objects;
+    // An inflated checker's certify(): the primitives at their base size, placed only when needed.
+    std::vector<std::unique_ptr<PlacedObject>> baseObjects;
+    bool basePlaced = false;
 };
 
 // Returns the context to the pool when the query ends.
@@ -168,25 +171,28 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, std:
         computeSelfCollisionPairs();
 }
 
-CollisionChecker::CollisionChecker(const CollisionChecker &base, double extraPadding)
+CollisionChecker::CollisionChecker(const CollisionChecker &base, const std::vector<double> &extraPadding)
   : robot_(base.robot_), obstacles_(base.obstacles_), settings_(base.settings_), fcl_(std::make_unique<Fcl>())
 {
-    settings_.padding += extraPadding;
-    buildGeometry();
+    buildGeometry(&extraPadding);
     // The base checker's pairs, not a new matrix: sampling with the padding would call more pairs "always in
     // contact" and drop them, and an inflated checker that skips a pair vouches for nothing about it.
     selfPairs_ = base.selfPairs_;
     disabledPairs_ = base.disabledPairs_;
+    baseElements_ = base.elements_;  // same robot, same order: element i is the same primitive in both
 }
 
-std::shared_ptr<const CollisionChecker> CollisionChecker::inflated(double extra) const
+std::shared_ptr<const CollisionChecker> CollisionChecker::grownForMotion(double radius) const
 {
-    if (!(extra >= 0.0) || !std::isfinite(extra))
-        throw Error("collision inflation must be a finite length >= 0, got " + std::to_string(extra));
+    if (!(radius >= 0.0) || !std::isfinite(radius))
+        throw Error("motion radius must be a finite number >= 0, got " + std::to_string(radius));
+    std::vector<double> extra = elementMotionBounds();
+    for (double &e : extra)
+        e *= radius;
     return std::shared_ptr<const CollisionChecker>(new CollisionChecker(*this, extra));
 }
 
-void CollisionChecker::buildGeometry()
+void CollisionChecker::buildGeometry(const std::vector<double> *extraPadding)
 {
     const auto &links = robot_->links();
     linkElements_.resize(links.size());
@@ -196,7 +202,7 @@ void CollisionChecker::buildGeometry()
             Element e;
             e.link = static_cast<int>(l);
             e.origin = g.origin;
-            e.geometry = makeGeometry(g.shape, settings_.padding);
+            e.geometry = makeGeometry(g.shape, settings_.padding + (extraPadding ? (*extraPadding)[elements_.size()] : 0.0));
             e.tag = {true, static_cast<int>(elements_.size())};
             linkElements_[l].push_back(static_cast<int>(elements_.size()));
             elements_.push_back(std::move(e));
@@ -216,37 +222,46 @@ void CollisionChecker::buildGeometry()
     fcl_->manager.setup();
 }
 
-double CollisionChecker::motionBound() const
+std::vector<double> CollisionChecker::elementMotionBounds() const
 {
     // A point p of link K moves, per unit of joint j, by |axis_j x (p - o_j)| <= |p - o_j| (revolute) or by 1
     // (prismatic), whatever the configuration, so over a straight joint motion d it moves at most
-    // sum_j r_j |d_j| <= |r| |d|, with r_j an upper bound on |p - o_j| over the subtree of joint j. The bound on
+    // sum_j r_j |d_j| <= |r| |d|, over the joints j above K, with r_j an upper bound on |p - o_j|. The bound on
     // |p - o_j| adds up, link by link from j down to K, the joint offsets (plus the travel of prismatic joints
     // between), then the element's offset in K and the radius of its (padded) primitive.
     const auto &links = robot_->links();
     const auto &joints = robot_->joints();
-    std::vector<double> reachFromJoint(joints.size(), 0.0);
+    std::vector<double> bounds;
+    bounds.reserve(elements_.size());
     for (const Element &e : elements_)
     {
         const fcl::AABBd &box = e.geometry->aabb_local;
         double reach = e.origin.translation().norm() + 0.5 * (box.max_ - box.min_).norm();
+        double sum = 0.0;
         for (int l = e.link; l >= 0; l = links[static_cast<std::size_t>(l)].parent)
         {
             const Link &link = links[static_cast<std::size_t>(l)];
             if (link.joint >= 0)
             {
                 const auto j = static_cast<std::size_t>(link.joint);
-                reachFromJoint[j] = std::max(reachFromJoint[j], link.prismatic ? 1.0 : reach);
+                const double lever = link.prismatic ? 1.0 : reach;
+                sum += lever * lever;
                 if (link.prismatic)
                     reach += std::max(std::abs(joints[j].lower), std::abs(joints[j].upper));
             }
             reach += link.jointOrigin.translation().norm();
         }
+        bounds.push_back(std::sqrt(sum));
     }
-    double sum = 0.0;
-    for (double r : reachFromJoint)
-        sum += r * r;
-    return std::sqrt(sum);
+    return bounds;
+}
+
+double CollisionChecker::motionBound() const
+{
+    double largest = 0.0;
+    for (double b : elementMotionBounds())
+        largest = std::max(largest, b);
+    return largest;
 }
 
 CollisionChecker::~CollisionChecker() = default;
@@ -270,6 +285,8 @@ CollisionChecker::ContextLease CollisionChecker::lease() const
         object->setUserData(const_cast<ObjectTag *>(&e.tag));
         context->objects.push_back(std::move(object));
     }
+    for (const Element &e : baseElements_)
+        context->baseObjects.push_back(std::make_unique<PlacedObject>(e.geometry));
     return {this, std::move(context)};
 }
 
@@ -281,6 +298,7 @@ void CollisionChecker::place(Context &context, const double *q) const
         const Element &e = elements_[i];
         context.objects[i]->place(context.linkPoses[e.link] * e.origin);
     }
+    context.basePlaced = false;
 }
 
 namespace {
@@ -408,6 +426,78 @@ bool CollisionChecker::selfCollide(Context &context, const CollisionQuery &query
         }
     }
     return hit;
+}
+
+namespace {
+
+bool touches(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b)
+{
+    if (!mayTouch(a, b))
+        return false;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    return fcl::collide(&a, &b, request, result) > 0;
+}
+
+struct CertifyData
+{
+    std::function<const PlacedObject &(int)> baseObject;  // element index -> the primitive at base size
+    bool uncertified = false;  // a grown primitive touches something
+    bool colliding = false;    // and at base size it does too
+};
+
+bool certifyCallback(fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *raw)
+{
+    auto *data = static_cast<CertifyData *>(raw);
+    if (!touches(*a, *b))
+        return false;
+    data->uncertified = true;
+    const auto *ta = static_cast<const ObjectTag *>(a->getUserData());
+    const fcl::CollisionObjectd &robot = data->baseObject(ta->robot ? ta->index : static_cast<const ObjectTag *>(b->getUserData())->index);
+    const fcl::CollisionObjectd &obstacle = ta->robot ? *b : *a;
+    data->colliding = touches(robot, obstacle);
+    return data->colliding;
+}
+
+}  // namespace
+
+CollisionChecker::Certification CollisionChecker::certify(const double *q) const
+{
+    if (baseElements_.empty() && !elements_.empty())
+        return inCollision(q) ? Certification::Colliding : Certification::Certified;
+    ContextLease lease_ = lease();
+    Context &context = *lease_;
+    place(context, q);
+    CertifyData data;
+    data.baseObject = [&](int element) -> const PlacedObject & {
+        if (!context.basePlaced)
+        {
+            for (std::size_t i = 0; i < baseElements_.size(); ++i)
+                context.baseObjects[i]->place(context.linkPoses[baseElements_[i].link] * baseElements_[i].origin);
+            context.basePlaced = true;
+        }
+        return *context.baseObjects[static_cast<std::size_t>(element)];
+    };
+    for (auto &object : context.objects)
+    {
+        fcl_->manager.collide(object.get(), &data, certifyCallback);
+        if (data.colliding)
+            return Certification::Colliding;
+    }
+    if (settings_.selfCollision)
+        for (const auto &[la, lb] : selfPairs_)
+            for (int ea : linkElements_[la])
+                for (int eb : linkElements_[lb])
+                {
+                    const PlacedObject &oa = *context.objects[ea];
+                    const PlacedObject &ob = *context.objects[eb];
+                    if (!oa.aabbOverlaps(ob) || !touches(oa, ob))
+                        continue;
+                    data.uncertified = true;
+                    if (touches(data.baseObject(ea), data.baseObject(eb)))
+                        return Certification::Colliding;
+                }
+    return data.uncertified ? Certification::Free : Certification::Certified;
 }
 
 bool CollisionChecker::inCollision(const double *q) const

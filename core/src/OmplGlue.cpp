@@ -204,18 +204,24 @@ void FclStateValidityChecker::enableCertification(double radius)
         return;
     }
     certificationPadding_ = radius * checker_->motionBound();
-    grown_ = checker_->inflated(certificationPadding_);
+    grown_ = checker_->grownForMotion(radius);
     certifiedRadius_ = radius;
 }
 
-bool FclStateValidityChecker::certify(const ompl::base::State *state) const
+FclStateValidityChecker::Certainty FclStateValidityChecker::certify(const ompl::base::State *state) const
 {
     if (!grown_)
-        return false;
+        return isValid(state) ? Certainty::Valid : Certainty::Invalid;
     checks_.fetch_add(1, std::memory_order_relaxed);
     if (!si_->satisfiesBounds(state))
-        return false;
-    return !grown_->inCollision(state->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+        return Certainty::Invalid;
+    switch (grown_->certify(state->as<ompl::base::RealVectorStateSpace::StateType>()->values))
+    {
+        case CollisionChecker::Certification::Colliding: return Certainty::Invalid;
+        case CollisionChecker::Certification::Free: return Certainty::Valid;
+        case CollisionChecker::Certification::Certified: return Certainty::Certified;
+    }
+    return Certainty::Invalid;
 }
 
 double FclStateValidityChecker::clearance(const ompl::base::State *state) const

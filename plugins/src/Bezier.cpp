@@ -521,21 +521,17 @@ public:
     }
 
     /// valid() for a node of a traced curve. With a certifier (and fine checks on, the only use of it) the
-    /// certifier is asked first: a certified node is valid and so is its neighbourhood (@p certified set), so
-    /// the steps between certified nodes need no fine checks. Otherwise the node itself is checked.
+    /// certifier checks it instead, in the same one check: a certified node is valid and so is its
+    /// neighbourhood (@p certified set), so the steps between certified nodes need no fine checks.
     bool validNode(const ob::State *state, char &certified) const
     {
         certified = 0;
-        if (certifier_ && fineChecksOn())
-        {
-            ++stats_.checks;
-            if (certifier_->certify(state))
-            {
-                certified = 1;
-                return true;
-            }
-        }
-        return valid(state);
+        if (!certifier_ || !fineChecksOn())
+            return valid(state);
+        ++stats_.checks;
+        const ValidityCertifier::Certainty c = certifier_->certify(state);
+        certified = c == ValidityCertifier::Certainty::Certified ? 1 : 0;
+        return c != ValidityCertifier::Certainty::Invalid;
     }
 
     /// checkMotion(a, b); then, when @p fine and check_substeps > 1, the interior points (fineInterior()).
@@ -743,7 +739,7 @@ public:
     std::size_t certifiedFineVerify(const ob::State *start, Trace &t) const
     {
         ++stats_.checks;
-        bool prevCertified = certifier_->certify(start);
+        bool prevCertified = certifier_->certify(start) == ValidityCertifier::Certainty::Certified;
         const double reach = 2.0 * certifier_->certifiedRadius();
         const ob::State *prev = start;
         for (std::size_t i = 0; i < t.states.size(); ++i)

@@ -430,14 +430,21 @@ std::vector<Eigen::Vector3d> elementCorners(const RobotModel &robot, const std::
     return corners;
 }
 
-/// Farthest any element corner moves from @p q to @p r.
-double largestDisplacement(const RobotModel &robot, const std::vector<double> &q, const std::vector<double> &r)
+/// Farthest any corner of each element moves from @p q to @p r.
+std::vector<double> elementDisplacements(const RobotModel &robot, const std::vector<double> &q,
+                                         const std::vector<double> &r)
 {
     const std::vector<Eigen::Vector3d> a = elementCorners(robot, q), b = elementCorners(robot, r);
-    double largest = 0.0;
+    std::vector<double> largest(a.size() / 8, 0.0);
     for (std::size_t i = 0; i < a.size(); ++i)
-        largest = std::max(largest, (b[i] - a[i]).norm());
+        largest[i / 8] = std::max(largest[i / 8], (b[i] - a[i]).norm());
     return largest;
+}
+
+double largestDisplacement(const RobotModel &robot, const std::vector<double> &q, const std::vector<double> &r)
+{
+    const std::vector<double> d = elementDisplacements(robot, q, r);
+    return *std::max_element(d.begin(), d.end());
 }
 
 double jointDistance(const std::vector<double> &q, const std::vector<double> &r)
@@ -458,6 +465,13 @@ TEST(Collision, MotionBoundOfTheStickArmByHand)
     const double expected = std::sqrt(std::pow(tip + 1.0, 2) + std::pow(tip + 0.5, 2) + tip * tip);
     CollisionChecker checker(stickArm(), {});
     EXPECT_NEAR(checker.motionBound(), expected, 1e-12);
+    // Per primitive: the base box does not move; link1's box turns with j1 alone.
+    const std::vector<double> perElement = checker.elementMotionBounds();
+    ASSERT_EQ(perElement.size(), 4u);
+    EXPECT_EQ(perElement[0], 0.0);
+    EXPECT_NEAR(perElement[1], tip, 1e-12);
+    EXPECT_NEAR(perElement[2], std::hypot(tip + 0.5, tip), 1e-12);
+    EXPECT_NEAR(perElement[3], expected, 1e-12);
     // Stretched out and turning every joint the same way in proportion to its lever arm, the tip corners move
     // almost that fast: the bound is tight for this arm.
     const std::vector<double> q{0.0, 0.0, 0.0};
@@ -470,11 +484,13 @@ TEST(Collision, MotionBoundOfTheStickArmByHand)
 
 TEST(Collision, MotionBoundHoldsForTheLabVolt5250)
 {
-    // 5,000 random straight motions of 0.01 to 0.3 rad: no element corner moves farther than motionBound()
-    // times the motion's length. The bound is loose but within a small factor of the worst motion found.
+    // 5,000 random straight motions of 0.01 to 0.3 rad: no corner of a primitive moves farther than the
+    // primitive's motion bound times the motion's length. The bound is loose but within a small factor of the
+    // worst motion found.
     auto robot = labVolt5250();
     CollisionChecker checker(robot, {});
     const double bound = checker.motionBound();
+    const std::vector<double> perElement = checker.elementMotionBounds();
     const auto &joints = robot->joints();
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -491,9 +507,14 @@ TEST(Collision, MotionBoundHoldsForTheLabVolt5250)
         const double length = 0.01 + 0.29 * unit(rng), norm = jointDistance(u, std::vector<double>(u.size(), 0.0));
         for (std::size_t j = 0; j < joints.size(); ++j)
             r[j] = q[j] + length * u[j] / norm;
-        const double ratio = largestDisplacement(*robot, q, r) / jointDistance(q, r);
-        ASSERT_LE(ratio, bound) << "motion " << sample;
-        worst = std::max(worst, ratio);
+        const std::vector<double> moved = elementDisplacements(*robot, q, r);
+        ASSERT_EQ(moved.size(), perElement.size());
+        for (std::size_t e = 0; e < moved.size(); ++e)
+        {
+            const double ratio = moved[e] / jointDistance(q, r);
+            ASSERT_LE(ratio, perElement[e] + 1e-12) << "motion " << sample << ", primitive " << e;
+            worst = std::max(worst, ratio);
+        }
     }
     EXPECT_GT(worst, bound / 3.0) << "bound " << bound << " m/rad, worst motion " << worst << " m/rad";
     std::cout << "motion bound " << bound << " m/rad; the worst of 5,000 random motions " << worst << " m/rad\n";
@@ -546,34 +567,58 @@ int certificationViolations(const CollisionChecker &checker, const CollisionChec
 
 TEST(Collision, InflatedCheckerVouchesForEveryConfigurationWithinItsRadius)
 {
-    // The robot grown by motionBound() * radius is free at q => the robot is free within radius of q, for the
-    // obstacles and for itself (same self-collision pairs). 1,500 configurations, 20 neighbours each.
+    // The robot grown for a motion radius (each primitive by radius times its motion bound) is free at q => the
+    // robot is free within radius of q, for the obstacles and for itself (same self-collision pairs). 1,500
+    // configurations, 20 neighbours each.
     std::mt19937 rng(7);
     auto checker = std::make_shared<CollisionChecker>(labVolt5250(), turnedWallsAndPosts(rng));
-    const double radius = 0.03;  // rad: coarse enough that many neighbours come close to contact
-    auto grown = checker->inflated(radius * checker->motionBound());
+    const double radius = 0.04;  // rad: coarse enough that many neighbours come close to contact
+    auto grown = checker->grownForMotion(radius);
     EXPECT_EQ(grown->selfCheckedPairs(), checker->selfCheckedPairs());
     int certified = 0, near = 0;
     EXPECT_EQ(certificationViolations(*checker, *grown, radius, certified, near), 0);
     EXPECT_GT(certified, 300);
     EXPECT_GT(near, 100);
     std::cout << certified << " of 1,500 configurations certified, " << near << " free but not certified\n";
+    // certify() answers both questions in one pass, as the two checks would.
+    std::mt19937 rngQ(3);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const auto &joints = checker->robot().joints();
+    int counts[3] = {0, 0, 0};
+    for (int sample = 0; sample < 3000; ++sample)
+    {
+        std::vector<double> q(joints.size());
+        for (std::size_t j = 0; j < joints.size(); ++j)
+            q[j] = joints[j].lower + (joints[j].upper - joints[j].lower) * unit(rngQ);
+        const CollisionChecker::Certification c = grown->certify(q.data());
+        ASSERT_EQ(c == CollisionChecker::Certification::Colliding, checker->inCollision(q.data())) << sample;
+        ASSERT_EQ(c == CollisionChecker::Certification::Certified, !grown->inCollision(q.data())) << sample;
+        ++counts[static_cast<int>(c)];
+    }
+    EXPECT_GT(counts[0], 100);
+    EXPECT_GT(counts[1], 100);
+    EXPECT_GT(counts[2], 100);
+    // A checker that was not grown certifies what is free.
+    std::vector<double> q(joints.size(), 0.0);
+    EXPECT_EQ(checker->certify(q.data()), checker->inCollision(q.data()) ? CollisionChecker::Certification::Colliding
+                                                                         : CollisionChecker::Certification::Certified);
+
     // The test can fail: a certifier grown too little (a tenth) vouches for neighbours in contact.
-    auto tooSmall = checker->inflated(0.1 * radius * checker->motionBound());
+    auto tooSmall = checker->grownForMotion(0.1 * radius);
     EXPECT_GT(certificationViolations(*checker, *tooSmall, radius, certified, near), 0);
 }
 
-TEST(Collision, InflationMustBeAFiniteLength)
+TEST(Collision, GrowthRadiusMustBeAFiniteNumber)
 {
     CollisionChecker checker(stickArm(), {});
     try
     {
-        checker.inflated(-0.001);
-        FAIL() << "a negative inflation was accepted";
+        checker.grownForMotion(-0.001);
+        FAIL() << "a negative radius was accepted";
     }
     catch (const Error &e)
     {
-        EXPECT_STREQ(e.what(), "collision inflation must be a finite length >= 0, got -0.001000");
+        EXPECT_STREQ(e.what(), "motion radius must be a finite number >= 0, got -0.001000");
     }
-    EXPECT_THROW(checker.inflated(std::nan("")), Error);
+    EXPECT_THROW(checker.grownForMotion(std::nan("")), Error);
 }

@@ -129,19 +129,21 @@ public:
     {
         return radius_;
     }
-    bool certify(const ob::State *state) const override
+    Certainty certify(const ob::State *state) const override
     {
         ++calls;
+        if (!isValid(state))
+            return Certainty::Invalid;
         if (never_)
-            return false;
+            return Certainty::Valid;
         const Eigen::VectorXd p = valuesOf(state, dim_);
         for (const auto &s : spheres_)
             if ((p - s.center).norm() - s.radius < radius_)
-                return false;
+                return Certainty::Valid;
         for (const auto &b : boxes_)
             if ((b.low - p).cwiseMax(p - b.high).cwiseMax(0.0).norm() < radius_)
-                return false;
-        return true;
+                return Certainty::Valid;
+        return Certainty::Certified;
     }
     mutable std::size_t calls = 0;
 

@@ -116,18 +116,33 @@ public:
     /// is the sphere itself. Points in metres.
     bool capsuleFree(const Eigen::Vector3d &from, const Eigen::Vector3d &to, double radius) const;
 
-    /// An upper bound, in metres per unit of joint-space (Euclidean) distance, on how far any point of the
-    /// robot's collision geometry moves over a straight joint motion, whatever the configuration: a motion of
-    /// length d moves no point farther than motionBound() * d. From the kinematic chain's offsets and the
-    /// primitives' sizes, so it is loose (about twice the true figure for the 5250) but always holds.
+    /// Per robot primitive (in URDF order), an upper bound, in metres per unit of joint-space (Euclidean)
+    /// distance, on how far any of its points moves over a straight joint motion, whatever the configuration:
+    /// a motion of length d moves no point of primitive i farther than elementMotionBounds()[i] * d. From the
+    /// kinematic chain's offsets and the primitives' sizes, so it is loose (the 5250's gripper: 1.4 m/rad,
+    /// against 0.85 for the worst of 5,000 random motions) but always holds. A primitive on the root link: 0.
+    std::vector<double> elementMotionBounds() const;
+    /// The largest of elementMotionBounds(): no point of the robot moves farther than motionBound() * d.
     double motionBound() const;
 
-    /// A checker for the same robot and obstacles with every robot primitive grown by @p extra metres, and the
-    /// same self-collision pairs (not a matrix sampled again with the larger robot). If it finds the robot free
-    /// at q, this checker finds it free at every configuration within extra / motionBound() of q: no point
-    /// moves farther than extra, so no primitive reaches an obstacle, and two links, which approach each other
-    /// by at most 2 * extra, were more than 2 * extra apart.
-    std::shared_ptr<const CollisionChecker> inflated(double extra) const;
+    /// A checker for the same robot and obstacles with every robot primitive i grown by
+    /// @p radius * elementMotionBounds()[i], and the same self-collision pairs (not a matrix sampled again with
+    /// the larger robot). If it finds the robot free at q, this checker finds it free at every configuration
+    /// within @p radius of q: no primitive moves farther than it was grown, so none reaches an obstacle, and
+    /// two primitives approach each other by at most the sum of their growths.
+    std::shared_ptr<const CollisionChecker> grownForMotion(double radius) const;
+
+    /// What certify() finds.
+    enum class Certification
+    {
+        Colliding,  ///< the robot at the base checker's size is in collision
+        Free,       ///< it is free, but the grown robot touches something
+        Certified   ///< the grown robot is free: so is the robot within the radius it was grown for
+    };
+    /// On a checker made by grownForMotion(): the grown robot's check, and where it touches something, the base
+    /// robot's check of just those pairs, in one pass (one forward kinematics; the base primitives are placed
+    /// only when needed). On any other checker: Colliding or Certified by inCollision().
+    Certification certify(const double *q) const;
 
     /// Link pairs excluded from self-collision, and why.
     const std::vector<DisabledPair> &disabledPairs() const { return disabledPairs_; }
@@ -139,8 +154,8 @@ private:
     struct Context;
     struct ContextLease;
 
-    CollisionChecker(const CollisionChecker &base, double extraPadding);  // inflated()
-    void buildGeometry();
+    CollisionChecker(const CollisionChecker &base, const std::vector<double> &extraPadding);  // grownForMotion()
+    void buildGeometry(const std::vector<double> *extraPadding = nullptr);
     ContextLease lease() const;
     void place(Context &context, const double *q) const;
     bool selfCollide(Context &context, const CollisionQuery &query, CollisionReport *report) const;
@@ -153,6 +168,7 @@ private:
     struct Fcl;
     std::unique_ptr<Fcl> fcl_;  ///< obstacle objects and their broadphase manager (read-only after build)
     std::vector<Element> elements_;                 ///< robot collision primitives
+    std::vector<Element> baseElements_;             ///< grownForMotion(): the base checker's primitives
     std::vector<std::vector<int>> linkElements_;    ///< per link, indices into elements_
     std::vector<std::pair<int, int>> selfPairs_;
     std::vector<DisabledPair> disabledPairs_;

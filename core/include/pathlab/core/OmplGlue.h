@@ -27,7 +27,8 @@ std::shared_ptr<ompl::base::RealVectorStateSpace> makeJointStateSpace(const Robo
 /// clearance() is FCL's distance to the nearest obstacle. Counts the checks it performs (for metrics).
 /// As a planners::CollisionDescriber it names what an invalid state hits, so planners can report it. As a
 /// planners::ValidityCertifier, once enableCertification() was called, it vouches for every state within a
-/// radius of a state where the robot grown by motionBound() times that radius is free.
+/// radius of a state where the robot, each primitive grown by the farthest it can move within that radius
+/// (CollisionChecker::grownForMotion()), is free.
 class FclStateValidityChecker : public ompl::base::StateValidityChecker,
                                 public planners::CollisionDescriber,
                                 public planners::ValidityCertifier
@@ -37,12 +38,13 @@ public:
                             std::shared_ptr<const CollisionChecker> checker);
 
     /// Makes certify() vouch for joint-space balls of @p radius (0 turns it off): builds the checker's
-    /// inflated(radius * motionBound()) twin.
+    /// grownForMotion(radius) twin.
     void enableCertification(double radius);
     double certifiedRadius() const override { return certifiedRadius_; }
-    /// Within bounds and free with the grown robot. Counts as a check.
-    bool certify(const ompl::base::State *state) const override;
-    /// How far the grown robot's primitives reach beyond the robot's (m); 0 when certification is off.
+    /// Invalid (out of bounds or colliding), Valid, or Certified (free with the grown robot), through
+    /// CollisionChecker::certify(). Counts as a check.
+    Certainty certify(const ompl::base::State *state) const override;
+    /// The most any grown primitive reaches beyond the robot's (m): radius * motionBound(); 0 when off.
     double certificationPadding() const { return certificationPadding_; }
 
     bool isValid(const ompl::base::State *state) const override;

@@ -21,15 +21,22 @@ namespace pathlab::planners {
 class PATHLAB_PLANNERS_EXPORT ValidityCertifier
 {
 public:
+    /// What certify() finds about a state.
+    enum class Certainty
+    {
+        Invalid,   ///< the state is invalid (what isValid() would say)
+        Valid,     ///< the state is valid; its neighbourhood may not be
+        Certified  ///< every state within certifiedRadius() that satisfies the bounds is valid, this one too
+    };
+
     virtual ~ValidityCertifier();
 
     /// The radius certify() vouches for, in the state space's distance; 0 when it vouches for nothing.
     virtual double certifiedRadius() const = 0;
 
-    /// True when every state within certifiedRadius() of @p state that satisfies the bounds is valid (and
-    /// @p state itself is). False when that cannot be shown, which says nothing about @p state itself.
-    /// Counts as one validity check.
-    virtual bool certify(const ompl::base::State *state) const = 0;
+    /// Checks @p state and, where it can, its neighbourhood, in one go: a planner that calls this instead of
+    /// isValid() learns both for about the price of one check. Counts as one validity check.
+    virtual Certainty certify(const ompl::base::State *state) const = 0;
 };
 
 }  // namespace pathlab::planners
