@@ -449,14 +449,26 @@ struct CertifyData
 bool certifyCallback(fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *raw)
 {
     auto *data = static_cast<CertifyData *>(raw);
-    if (!touches(*a, *b))
+    if (!mayTouch(*a, *b))
         return false;
-    data->uncertified = true;
+    // The base primitive first: in a colliding state (most of a blocked curve's probes) one narrow phase
+    // settles it; only a free one needs the grown primitive's.
     const auto *ta = static_cast<const ObjectTag *>(a->getUserData());
-    const fcl::CollisionObjectd &robot = data->baseObject(ta->robot ? ta->index : static_cast<const ObjectTag *>(b->getUserData())->index);
+    const fcl::CollisionObjectd &robot =
+        data->baseObject(ta->robot ? ta->index : static_cast<const ObjectTag *>(b->getUserData())->index);
     const fcl::CollisionObjectd &obstacle = ta->robot ? *b : *a;
-    data->colliding = touches(robot, obstacle);
-    return data->colliding;
+    if (touches(robot, obstacle))
+    {
+        data->colliding = true;
+        return true;
+    }
+    if (!data->uncertified)
+    {
+        fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        data->uncertified = fcl::collide(a, b, request, result) > 0;
+    }
+    return false;
 }
 
 }  // namespace
@@ -491,11 +503,16 @@ CollisionChecker::Certification CollisionChecker::certify(const double *q) const
                 {
                     const PlacedObject &oa = *context.objects[ea];
                     const PlacedObject &ob = *context.objects[eb];
-                    if (!oa.aabbOverlaps(ob) || !touches(oa, ob))
+                    if (!oa.aabbOverlaps(ob) || !mayTouch(oa, ob))
                         continue;
-                    data.uncertified = true;
                     if (touches(data.baseObject(ea), data.baseObject(eb)))
                         return Certification::Colliding;
+                    if (!data.uncertified)
+                    {
+                        fcl::CollisionRequestd request;
+                        fcl::CollisionResultd result;
+                        data.uncertified = fcl::collide(&oa, &ob, request, result) > 0;
+                    }
                 }
     return data.uncertified ? Certification::Free : Certification::Certified;
 }
