@@ -388,43 +388,50 @@ bool distanceCallback(fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *
 
 }  // namespace
 
+namespace {
+
+/// Calls visit(link pair index, element a, element b) for the primitives of the checked link pairs whose AABBs
+/// and OBBs overlap, until visit returns true. @return whether it did.
+template <typename Visit>
+bool forEachCloseSelfPair(const std::vector<std::pair<int, int>> &pairs, const std::vector<std::vector<int>> &linkElements,
+                          const std::vector<std::unique_ptr<PlacedObject>> &objects, Visit &&visit)
+{
+    for (std::size_t p = 0; p < pairs.size(); ++p)
+        for (int ea : linkElements[static_cast<std::size_t>(pairs[p].first)])
+            for (int eb : linkElements[static_cast<std::size_t>(pairs[p].second)])
+            {
+                const PlacedObject &oa = *objects[static_cast<std::size_t>(ea)];
+                const PlacedObject &ob = *objects[static_cast<std::size_t>(eb)];
+                if (oa.aabbOverlaps(ob) && mayTouch(oa, ob) && visit(p, ea, eb))
+                    return true;
+            }
+    return false;
+}
+
+}  // namespace
+
 bool CollisionChecker::selfCollide(Context &context, const CollisionQuery &query, CollisionReport *report) const
 {
     bool hit = false;
+    std::size_t lastHit = selfPairs_.size();  // a link pair is reported once, whichever primitives touch
     fcl::CollisionRequestd request;
-    for (const auto &[la, lb] : selfPairs_)
-    {
-        bool pairHit = false;
-        for (int ea : linkElements_[la])
+    forEachCloseSelfPair(selfPairs_, linkElements_, context.objects, [&](std::size_t p, int ea, int eb) {
+        if (p == lastHit)
+            return false;
+        fcl::CollisionResultd result;
+        if (fcl::collide(context.objects[static_cast<std::size_t>(ea)].get(),
+                         context.objects[static_cast<std::size_t>(eb)].get(), request, result) == 0)
+            return false;
+        hit = true;
+        lastHit = p;
+        if (report)
         {
-            for (int eb : linkElements_[lb])
-            {
-                const PlacedObject &oa = *context.objects[ea];
-                const PlacedObject &ob = *context.objects[eb];
-                if (!oa.aabbOverlaps(ob) || !mayTouch(oa, ob))
-                    continue;
-                fcl::CollisionResultd result;
-                if (fcl::collide(&oa, &ob, request, result) > 0)
-                {
-                    pairHit = true;
-                    break;
-                }
-            }
-            if (pairHit)
-                break;
+            report->collision = true;
+            report->pairs.push_back({robot_->links()[static_cast<std::size_t>(selfPairs_[p].first)].name,
+                                     robot_->links()[static_cast<std::size_t>(selfPairs_[p].second)].name, true});
         }
-        if (pairHit)
-        {
-            hit = true;
-            if (report)
-            {
-                report->collision = true;
-                report->pairs.push_back({robot_->links()[la].name, robot_->links()[lb].name, true});
-            }
-            if (!query.allContacts)
-                return true;
-        }
-    }
+        return !query.allContacts;
+    });
     return hit;
 }
 
@@ -496,24 +503,20 @@ CollisionChecker::Certification CollisionChecker::certify(const double *q) const
         if (data.colliding)
             return Certification::Colliding;
     }
-    if (settings_.selfCollision)
-        for (const auto &[la, lb] : selfPairs_)
-            for (int ea : linkElements_[la])
-                for (int eb : linkElements_[lb])
-                {
-                    const PlacedObject &oa = *context.objects[ea];
-                    const PlacedObject &ob = *context.objects[eb];
-                    if (!oa.aabbOverlaps(ob) || !mayTouch(oa, ob))
-                        continue;
-                    if (touches(data.baseObject(ea), data.baseObject(eb)))
-                        return Certification::Colliding;
-                    if (!data.uncertified)
-                    {
-                        fcl::CollisionRequestd request;
-                        fcl::CollisionResultd result;
-                        data.uncertified = fcl::collide(&oa, &ob, request, result) > 0;
-                    }
-                }
+    if (settings_.selfCollision &&
+        forEachCloseSelfPair(selfPairs_, linkElements_, context.objects, [&](std::size_t, int ea, int eb) {
+            if (touches(data.baseObject(ea), data.baseObject(eb)))
+                return true;
+            if (!data.uncertified)
+            {
+                fcl::CollisionRequestd request;
+                fcl::CollisionResultd result;
+                data.uncertified = fcl::collide(context.objects[static_cast<std::size_t>(ea)].get(),
+                                                context.objects[static_cast<std::size_t>(eb)].get(), request, result) > 0;
+            }
+            return false;
+        }))
+        return Certification::Colliding;
     return data.uncertified ? Certification::Free : Certification::Certified;
 }
 

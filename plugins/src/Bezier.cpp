@@ -684,8 +684,12 @@ public:
     }
 
     /// Fine checks (fineInterior()) of the steps of @p t (a complete, valid trace from @p start) where
-    /// fine_checks asks for them: every step, or the steps ending within fine_radius of a witness. Steps
-    /// already fine-checked are skipped. Returns the first failing node (marked in the trace), or kNone.
+    /// fine_checks asks for them. With a certifier: every step not certified at both ends (a certified step, at
+    /// most twice the certified radius long, has every state within the radius of one end), so the trace
+    /// passes a re-check at any finer resolution where it is certified and at check_substeps times the
+    /// space's resolution elsewhere, whatever obstacles the solve ran into. Without: every step, or the steps
+    /// ending within fine_radius of a witness. Steps already fine-checked are skipped. Returns the first failing
+    /// node (marked in the trace), or kNone.
     std::size_t fineVerify(const ob::State *start, Trace &t, bool everywhere = false) const
     {
         if (!fineChecksOn())
@@ -693,8 +697,14 @@ public:
         everywhere = everywhere || settings_.fineChecks >= 2 || witnessCount_ >= kMaxWitnesses;
         t.fine.resize(t.states.size(), 0);
         t.certified.resize(t.states.size(), 0);
-        if (certifier_ && settings_.fineChecks < 2)
-            return certifiedFineVerify(start, t);
+        const bool byCertificate = certifier_ && settings_.fineChecks < 2;
+        bool prevCertified = false;
+        if (byCertificate)
+        {
+            ++stats_.checks;
+            prevCertified = certifier_->certify(start) == ValidityCertifier::Certainty::Certified;
+        }
+        const double reach = byCertificate ? 2.0 * certifier_->certifiedRadius() : 0.0;
         const ob::State *prev = start;
         const ob::State *anchor = nullptr;  // states within `slack` of it are farther than fine_radius from
         double slack = -1.0;                // every witness (triangle inequality)
@@ -704,7 +714,9 @@ public:
             if (!t.fine[i])
             {
                 bool need = everywhere;
-                if (!need && witnessCount_ > 0 && !(anchor && si_->distance(anchor, s) < slack))
+                if (byCertificate)
+                    need = !(prevCertified && t.certified[i] && si_->distance(prev, s) <= reach);
+                else if (!need && witnessCount_ > 0 && !(anchor && si_->distance(anchor, s) < slack))
                 {
                     const double d = witnessDistance(s);
                     need = d <= fineRadius_ * thinScale_;
@@ -726,40 +738,6 @@ public:
                     }
                     t.fine[i] = 1;
                 }
-            }
-            prev = s;
-        }
-        return kNone;
-    }
-
-    /// fineVerify() with a certifier: every step is either certified (both ends certified, at most twice the
-    /// certified radius long: every state on it lies within the radius of one end) or fine-checked. So the
-    /// trace passes a re-check at any finer resolution where it is certified, and at check_substeps times the
-    /// space's resolution elsewhere, whatever obstacles the solve ran into (witnesses are not needed).
-    std::size_t certifiedFineVerify(const ob::State *start, Trace &t) const
-    {
-        ++stats_.checks;
-        bool prevCertified = certifier_->certify(start) == ValidityCertifier::Certainty::Certified;
-        const double reach = 2.0 * certifier_->certifiedRadius();
-        const ob::State *prev = start;
-        for (std::size_t i = 0; i < t.states.size(); ++i)
-        {
-            const ob::State *s = t.states[i];
-            const bool certifiedStep = prevCertified && t.certified[i] && si_->distance(prev, s) <= reach;
-            if (!t.fine[i] && !certifiedStep)
-            {
-                if (ptc_)
-                {
-                    t.timedOut = true;
-                    t.complete = false;
-                    return i;
-                }
-                if (!fineInterior(prev, s))
-                {
-                    t.failAt(i);
-                    return i;
-                }
-                t.fine[i] = 1;
             }
             prevCertified = t.certified[i] != 0;
             prev = s;
