@@ -216,7 +216,7 @@ int main(int argc, char **argv)
                 if ((!run.solved || !run.recheck) && firstFailure.empty())
                     firstFailure = run.message;
                 if (verbose)
-                    std::printf("  run %d: %s cpu %.4f wall %.4f length %.4f %s\n", r, run.solved ? "solved" : "failed",
+                    std::printf("  run %d: %s cpu %.6f wall %.6f length %.4f %s\n", r, run.solved ? "solved" : "failed",
                                 run.cpu, run.wall, run.length, run.message.c_str());
             }
             std::printf("%-18s %-15s %3d/%-2d %3d/%-3d %10.4f %10.4f %10.4f %9.0f %10.0f%s%s\n",

@@ -194,18 +194,31 @@ bool FclStateValidityChecker::isValid(const ompl::base::State *state) const
     return !checker_->inCollision(state->as<ompl::base::RealVectorStateSpace::StateType>()->values);
 }
 
-void FclStateValidityChecker::enableCertification(double radius)
+void FclStateValidityChecker::enableCertification(double radius, double coarseRadius)
 {
-    if (!(radius > 0.0) || !std::isfinite(radius))
+    grown_.reset();
+    grownCoarse_.reset();
+    certifiedRadius_ = coarseRadius_ = certificationPadding_ = 0.0;
+    if (radius > 0.0 && std::isfinite(radius))
     {
-        grown_.reset();
-        certifiedRadius_ = 0.0;
-        certificationPadding_ = 0.0;
-        return;
+        certificationPadding_ = radius * checker_->motionBound();
+        grown_ = checker_->grownForMotion(radius);
+        certifiedRadius_ = radius;
     }
-    certificationPadding_ = radius * checker_->motionBound();
-    grown_ = checker_->grownForMotion(radius);
-    certifiedRadius_ = radius;
+    if (coarseRadius > 0.0 && std::isfinite(coarseRadius))
+    {
+        grownCoarse_ = checker_->grownForMotion(coarseRadius);
+        coarseRadius_ = coarseRadius;
+    }
+}
+
+bool FclStateValidityChecker::certifyCoarse(const ompl::base::State *state) const
+{
+    if (!grownCoarse_)
+        return false;
+    checks_.fetch_add(1, std::memory_order_relaxed);
+    return si_->satisfiesBounds(state) &&
+           !grownCoarse_->inCollision(state->as<ompl::base::RealVectorStateSpace::StateType>()->values);
 }
 
 FclStateValidityChecker::Certainty FclStateValidityChecker::certify(const ompl::base::State *state) const

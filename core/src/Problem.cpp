@@ -262,8 +262,11 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
     else
     {
         p.si_->setMotionValidator(std::make_shared<StoppableMotionValidator>(p.si_.get()));
-        // Half a motion step: certified nodes one step apart vouch for the whole step between them.
-        p.validity_->enableCertification(0.5 * p.motionFraction_ * space->getMaximumExtent());
+        // Half a motion step: certified nodes one step apart vouch for the whole step between them. Coarse: two
+        // steps, so coarse-certified nodes four steps apart vouch for the stretch between (on the arm scenes
+        // 96-98 % of Bezier path states are coarse-certified, 83-89 % at four steps).
+        const double step = p.motionFraction_ * space->getMaximumExtent();
+        p.validity_->enableCertification(0.5 * step, 2.0 * step);
     }
     p.si_->setup();
 

@@ -870,17 +870,25 @@ public:
     /// Finishes a probe pass that found nothing (trace() with stride > 1): checks the steps between the nodes
     /// it checked, in order, as a stride-1 trace would (same nodes, checkStep() from each node to the next).
     /// With DiscreteMotionValidator, a one-step motion to a node the probe checked is not checked again.
-    /// A failing step turns the trace into one failing there.
+    /// A failing step turns the trace into one failing there. With coarse certificates (a ValidityCertifier
+    /// with a coarseRadius(), and a DiscreteMotionValidator, whose checks they subsume) the nodes go in
+    /// stretches: when the polyline from the last anchor through a stretch is at most twice the coarse radius
+    /// long and both of its ends are coarse-certified, every state on it lies in one of their balls, so the
+    /// stretch is valid, fine checks included, without a check of its own.
     void completeProbe(const ob::State *start, Trace &t) const
     {
+        const std::size_t n = t.states.size();
+        t.fine.resize(n, 0);
+        t.certified.resize(n, 0);
         const ob::State *prev = start;
-        for (std::size_t i = 0; i < t.states.size(); ++i)
-        {
-            if ((i & 7) == 7 && ptc_)
+        std::size_t checked = 0;
+        // One node as a stride-1 trace checks it; false when the trace now fails there (or timed out).
+        auto checkNode = [&](std::size_t i) {
+            if ((++checked & 7) == 0 && ptc_)
             {
                 t.timedOut = true;
                 t.complete = false;
-                return;
+                return false;
             }
             const ob::State *s = t.states[i];
             const bool known = t.probed[i] && discreteValidator_ &&
@@ -899,10 +907,85 @@ public:
                         addWitness(s);
                     t.failAt(i);
                     t.issues.back().kind = kind;
-                    return;
+                    return false;
                 }
             }
             prev = s;
+            return true;
+        };
+        const double coarse = certifier_ && fineChecksOn() && discreteValidator_ ? certifier_->coarseRadius() : 0.0;
+        const auto stretch = static_cast<std::size_t>(coarse > 0.0 ? 2.0 * coarse / jointStep_ : 0.0);
+        if (stretch < 2)
+        {
+            for (std::size_t i = 0; i < n; ++i)
+                if (!checkNode(i))
+                    return;
+            return;
+        }
+        auto coarseCertified = [&](const ob::State *s) {
+            ++stats_.checks;
+            return certifier_->certifyCoarse(s);
+        };
+        // In clutter, where coarse balls rarely fit, a failed attempt is followed by 1, 2, 4 or 8 stretches
+        // checked node by node without trying, so trying costs at most about one check per few stretches.
+        bool anchorKnown = false, anchorCertified = false;  // about `prev`, the last node passed
+        unsigned int backoff = 0, pause = 0;
+        for (std::size_t i = 0; i < n;)
+        {
+            const std::size_t j = std::min(i + stretch, n) - 1;
+            bool endCertified = false, endKnown = false;
+            if (pause > 0)
+            {
+                --pause;
+                for (std::size_t k = i; k <= j; ++k)
+                    if (!checkNode(k))
+                        return;
+                anchorKnown = false;
+                i = j + 1;
+                continue;
+            }
+            if (!anchorKnown)
+            {
+                anchorCertified = coarseCertified(prev);
+                anchorKnown = true;
+            }
+            if (anchorCertified)
+            {
+                // Workspace curves: a branch jump or an unreachable node is never skipped.
+                double length = 0.0;
+                const ob::State *a = prev;
+                for (std::size_t k = i; k <= j && length <= 2.0 * coarse; ++k)
+                {
+                    length += t.mapping[k] == NodeMap::Ok ? si_->distance(a, t.states[k]) : kInf;
+                    a = t.states[k];
+                }
+                if (length <= 2.0 * coarse && si_->satisfiesBounds(t.states[j]))
+                {
+                    endCertified = coarseCertified(t.states[j]);
+                    endKnown = true;
+                }
+            }
+            if (anchorCertified && endCertified)
+            {
+                for (std::size_t k = i; k <= j; ++k)
+                {
+                    t.valid[k] = 1;
+                    t.fine[k] = 1;  // the steps are valid all along: no fine checks either
+                }
+                t.certified[j] = 1;  // its coarse ball holds its fine one
+                prev = t.states[j];
+                backoff = 0;
+            }
+            else
+            {
+                for (std::size_t k = i; k <= j; ++k)
+                    if (!checkNode(k))
+                        return;
+                pause = backoff = std::min(8u, std::max(1u, 2 * backoff));
+            }
+            anchorKnown = endKnown;
+            anchorCertified = endCertified;
+            i = j + 1;
         }
     }
 

@@ -333,6 +333,7 @@ TEST(Problem, BezierPathsOnTheArmScenesPassTheTenfoldRecheck)
     {
         const PlanningProblem problem = PlanningProblem::load(pathlab::test::paperScene(scene));
         EXPECT_DOUBLE_EQ(problem.validityChecker()->certifiedRadius(), 0.5 * problem.motionStep()) << scene;
+        EXPECT_DOUBLE_EQ(problem.validityChecker()->coarseRadius(), 2.0 * problem.motionStep()) << scene;
         EXPECT_NEAR(problem.validityChecker()->certificationPadding(),
                     problem.collision().motionBound() * 0.5 * problem.motionStep(), 1e-12);
         std::vector<unsigned int> seeds;

@@ -121,34 +121,48 @@ class CertifyingSceneChecker : public SceneChecker, public pathlab::planners::Va
 {
 public:
     CertifyingSceneChecker(const ob::SpaceInformationPtr &si, std::vector<Sphere> spheres, std::vector<Box> boxes,
-                           double radius, bool never = false)
-      : SceneChecker(si, std::move(spheres), std::move(boxes)), radius_(radius), never_(never)
+                           double radius, bool never = false, double coarseRadius = 0.0)
+      : SceneChecker(si, std::move(spheres), std::move(boxes)), radius_(radius), coarse_(coarseRadius), never_(never)
     {
     }
     double certifiedRadius() const override
     {
         return radius_;
     }
+    double coarseRadius() const override
+    {
+        return coarse_;
+    }
+    bool certifyCoarse(const ob::State *state) const override
+    {
+        ++coarseCalls;
+        return !never_ && clear(state, coarse_);
+    }
+    /// Every obstacle at least @p r away.
+    bool clear(const ob::State *state, double r) const
+    {
+        const Eigen::VectorXd p = valuesOf(state, dim_);
+        for (const auto &s : spheres_)
+            if ((p - s.center).norm() - s.radius < r)
+                return false;
+        for (const auto &b : boxes_)
+            if ((b.low - p).cwiseMax(p - b.high).cwiseMax(0.0).norm() < r)
+                return false;
+        return true;
+    }
     Certainty certify(const ob::State *state) const override
     {
         ++calls;
         if (!isValid(state))
             return Certainty::Invalid;
-        if (never_)
-            return Certainty::Valid;
-        const Eigen::VectorXd p = valuesOf(state, dim_);
-        for (const auto &s : spheres_)
-            if ((p - s.center).norm() - s.radius < radius_)
-                return Certainty::Valid;
-        for (const auto &b : boxes_)
-            if ((b.low - p).cwiseMax(p - b.high).cwiseMax(0.0).norm() < radius_)
-                return Certainty::Valid;
-        return Certainty::Certified;
+        return !never_ && clear(state, radius_) ? Certainty::Certified : Certainty::Valid;
     }
     mutable std::size_t calls = 0;
+    mutable std::size_t coarseCalls = 0;
 
 private:
     double radius_;
+    double coarse_;
     bool never_;
 };
 
@@ -521,6 +535,62 @@ TEST(BezierPlanner, CertifiedNodesLeaveFineChecksToTheStepsNearContacts)
     planner.setProblemDefinition(p.pdef);
     ASSERT_EQ(solveFor(planner, 2.0), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(certifying->calls, 0u);
+}
+
+TEST(BezierPlanner, CoarseCertificatesSkipWholeStretches)
+{
+    // With a coarse radius of two segments as well, stretches of four nodes between coarse-certified ends
+    // need no checks; every path still passes the 10x re-check. Each pair of runs draws the same random numbers
+    // (OMPL reseeded before each planner, hence no log: OMPL reports re-seeding after start as an error).
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    std::size_t checksFine = 0, checksCoarse = 0, coarseCalls = 0;
+    for (unsigned int seed = 0; seed < 100; ++seed)
+        for (const bool coarse : {false, true})
+        {
+            ompl::RNG::setSeed(5000 + seed);
+            Problem p = randomScene(seed);
+            const auto *plain = dynamic_cast<const SceneChecker *>(p.si->getStateValidityChecker().get());
+            ASSERT_NE(plain, nullptr);
+            const double segment = p.si->getStateSpace()->getLongestValidSegmentLength();
+            auto certifying = std::make_shared<CertifyingSceneChecker>(p.si, plain->spheres(), plain->boxes(),
+                                                                       0.5 * segment, false, coarse ? 2.0 * segment : 0.0);
+            p.si->setStateValidityChecker(certifying);
+            Bezier planner(p.si);
+            planner.setProblemDefinition(p.pdef);
+            ASSERT_EQ(solveFor(planner, 2.0), ob::PlannerStatus::EXACT_SOLUTION) << "scene " << seed;
+            EXPECT_TRUE(recheck(p, solutionOf(p))) << "scene " << seed << (coarse ? " (coarse)" : "");
+            (coarse ? checksCoarse : checksFine) += planner.lastStats().checks;
+            if (coarse)
+                coarseCalls += certifying->coarseCalls;
+            else
+                EXPECT_EQ(certifying->coarseCalls, 0u);
+        }
+    std::cout << "cluttered scenes, checks: " << checksFine << " with fine certificates, " << checksCoarse
+              << " with coarse ones too (" << coarseCalls << " coarse)\n";
+    EXPECT_GT(coarseCalls, 0u);
+    // In clutter, where coarse balls rarely fit, trying them costs little.
+    EXPECT_LT(checksCoarse, checksFine + checksFine / 50);
+
+    // In open space they save most checks: one obstacle in the way, a sphere in the unit square.
+    std::size_t open[2] = {0, 0};
+    for (const bool coarse : {false, true})
+    {
+        ompl::RNG::setSeed(77);
+        Problem p = makeProblem(2, 0.0, 1.0, {{Eigen::Vector2d(0.5, 0.5), 0.15, "ball"}}, {}, Eigen::Vector2d(0.05, 0.45),
+                                Eigen::Vector2d(0.95, 0.55));
+        const double segment = p.si->getStateSpace()->getLongestValidSegmentLength();
+        p.si->setStateValidityChecker(std::make_shared<CertifyingSceneChecker>(
+            p.si, std::vector<Sphere>{{Eigen::Vector2d(0.5, 0.5), 0.15, "ball"}}, std::vector<Box>{}, 0.5 * segment,
+            false, coarse ? 2.0 * segment : 0.0));
+        Bezier planner(p.si);
+        planner.setProblemDefinition(p.pdef);
+        ASSERT_EQ(solveFor(planner, 2.0), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_TRUE(recheck(p, solutionOf(p)));
+        open[coarse ? 1 : 0] = planner.lastStats().checks;
+    }
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    std::cout << "one obstacle, checks: " << open[0] << " with fine certificates, " << open[1] << " with coarse ones\n";
+    EXPECT_LT(open[1] * 3, open[0] * 2);  // a third fewer at least
 }
 
 TEST(BezierPlanner, FreeSpaceIsTheStraightCurve)

@@ -37,10 +37,13 @@ public:
     FclStateValidityChecker(const ompl::base::SpaceInformationPtr &si,
                             std::shared_ptr<const CollisionChecker> checker);
 
-    /// Makes certify() vouch for joint-space balls of @p radius (0 turns it off): builds the checker's
-    /// grownForMotion(radius) twin.
-    void enableCertification(double radius);
+    /// Makes certify() vouch for joint-space balls of @p radius and certifyCoarse() for balls of
+    /// @p coarseRadius (0 turns either off): builds the checker's grownForMotion() twins.
+    void enableCertification(double radius, double coarseRadius = 0.0);
     double certifiedRadius() const override { return certifiedRadius_; }
+    double coarseRadius() const override { return coarseRadius_; }
+    /// Within bounds and free with the robot grown for coarseRadius(). Counts as a check.
+    bool certifyCoarse(const ompl::base::State *state) const override;
     /// Invalid (out of bounds or colliding), Valid, or Certified (free with the grown robot), through
     /// CollisionChecker::certify(). Counts as a check.
     Certainty certify(const ompl::base::State *state) const override;
@@ -60,8 +63,10 @@ public:
 
 private:
     std::shared_ptr<const CollisionChecker> checker_;
-    std::shared_ptr<const CollisionChecker> grown_;  // for certify()
+    std::shared_ptr<const CollisionChecker> grown_;        // for certify()
+    std::shared_ptr<const CollisionChecker> grownCoarse_;  // for certifyCoarse()
     double certifiedRadius_ = 0.0;
+    double coarseRadius_ = 0.0;
     double certificationPadding_ = 0.0;
     mutable std::atomic<std::uint64_t> checks_{0};
 };

@@ -37,6 +37,21 @@ public:
     /// Checks @p state and, where it can, its neighbourhood, in one go: a planner that calls this instead of
     /// isValid() learns both for about the price of one check. Counts as one validity check.
     virtual Certainty certify(const ompl::base::State *state) const = 0;
+
+    /// A larger radius that certifyCoarse() vouches for; 0 (the default) when there is none. It lets a planner
+    /// skip whole stretches of a path: a polyline at most twice this long between two coarse-certified states
+    /// lies in their two balls, so every state on it is valid without a check of its own.
+    virtual double coarseRadius() const
+    {
+        return 0.0;
+    }
+
+    /// True when every state within coarseRadius() of @p state that satisfies the bounds is valid; false when
+    /// that cannot be shown (which says nothing about @p state). Counts as one validity check.
+    virtual bool certifyCoarse(const ompl::base::State * /*state*/) const
+    {
+        return false;
+    }
 };
 
 }  // namespace pathlab::planners
