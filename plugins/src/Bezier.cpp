@@ -1597,7 +1597,11 @@ public:
                 if (!c.trace)
                 {
                     c.trace = newTrace();
-                    trace(segment, nullptr, segmentStart, TraceMode::FirstFailure, false, *c.trace);
+                    // Probed first, as shaped curves are: a blocked piece is found in a few checks, and a free
+                    // one is completed in stretches where coarse certificates allow.
+                    trace(segment, nullptr, segmentStart, TraceMode::FirstFailure, false, *c.trace, probeStride_);
+                    if (c.trace->ok())
+                        completeProbe(segmentStart, *c.trace);
                     if (c.trace->timedOut)
                         return false;
                 }
