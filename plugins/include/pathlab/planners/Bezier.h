@@ -126,8 +126,10 @@ struct BezierSettings
     /// [certify] When the validity checker is also a ValidityCertifier, curve nodes are certified (the
     /// checker vouches for every state within its radius), and with fine_checks 1 the fine checks go to the
     /// segments with an uncertified end: a returned path then passes a re-check at any finer resolution
-    /// where certified, and at check_substeps times the space's resolution elsewhere. Costs a check per
-    /// uncertified node (the node's own) and the fine checks near contacts; off: the witness rule above.
+    /// where certified, and at check_substeps times the space's resolution elsewhere. Costs nothing extra
+    /// away from contacts (a certification is one check) and the fine checks near them; off: the witness rule
+    /// above. With a coarseRadius() as well, a probed curve is completed in stretches: nodes between two
+    /// coarse-certified nodes at most twice that radius apart along the curve are not checked at all.
     bool certify = true;
     /// [fine_radius] How far from such an obstacle segments get fine checks, in units of the space's longest
     /// valid segment, for thin obstacles (the straight curve crossed one in at most 12 such steps); scaled by
