@@ -862,7 +862,7 @@ struct AStar::Impl
     bool motionValid(const ob::State *a, const ob::State *b) const
     {
         searchSteps += motionSteps(a, b, denseEdges);
-        return denseEdges ? dense.valid(a, b) : si()->checkMotion(a, b);
+        return dense.motion(a, b, denseEdges);
     }
 
     /// The checking work of a motion, in the space's resolution steps (times check_substeps when dense).
@@ -1142,8 +1142,7 @@ struct AStar::Impl
                             return false;
                         }
                         // checkMotion() checks its end state, so probe needs no isValid() of its own.
-                        return si()->checkMotion(a, probe) && si()->checkMotion(probe, c) &&
-                               (!denseToo || (dense.interiorValid(a, probe) && dense.interiorValid(probe, c)));
+                        return dense.motion(a, probe, denseToo) && dense.motion(probe, c, denseToo);
                     };
                     // The termination condition is polled at every probe (an arm's probe checks two long legs):
                     // b changes only when a move has passed, so stopping anywhere leaves a valid path.

@@ -23,7 +23,10 @@
 #include <limits>
 #include <vector>
 
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
+
+#include "pathlab/planners/ValidityCertifier.h"
 
 namespace pathlab::planners::search {
 
@@ -366,7 +369,11 @@ private:
 /// (a Theta* shortcut, a tightened bend, a lattice diagonal) can pass it and still be found in collision by a
 /// re-check at a finer step; PathLab re-checks every path at L / 10 exactly this way (same n, same fractions,
 /// same interpolation), so with substeps 10 a path that passes here passes there. substeps 1 is checkMotion()
-/// alone. Not thread-safe (one probe state); the owner calls release() before the space information goes.
+/// alone. When the validity checker is a ValidityCertifier with a coarseRadius() and the motion validator a
+/// DiscreteMotionValidator, a motion is first tried with coarse certificates at points at most twice that
+/// radius apart: if every one is certified, every state on the motion is valid, which is what checkMotion()
+/// and the dense samples would find, for a fraction of the checks. The answers are the same either way.
+/// Not thread-safe (one probe state); the owner calls release() before the space information goes.
 class DenseMotionCheck
 {
 public:
@@ -389,6 +396,15 @@ public:
         spacing_ = si->getStateSpace()->getLongestValidSegmentLength() / static_cast<double>(substeps_);
         if (probe_ == nullptr)
             probe_ = si->allocState();
+        certifier_ = dynamic_cast<const ValidityCertifier *>(si->getStateValidityChecker().get());
+        coarse_ = certifier_ != nullptr ? certifier_->coarseRadius() : 0.0;
+        if (!(coarse_ > 0.0) ||
+            dynamic_cast<const ompl::base::DiscreteMotionValidator *>(si->getMotionValidator().get()) == nullptr)
+        {
+            certifier_ = nullptr;
+            coarse_ = 0.0;
+        }
+        backoff_ = pause_ = 0;
     }
 
     void release()
@@ -430,14 +446,55 @@ public:
     /// checkMotion(a, b), then the dense interior samples.
     bool valid(const ompl::base::State *a, const ompl::base::State *b) const
     {
-        return si_->checkMotion(a, b) && interiorValid(a, b);
+        return motion(a, b, true);
+    }
+
+    /// checkMotion(a, b), and when @p dense the dense interior samples, unless coarse certificates show the
+    /// whole motion valid first.
+    bool motion(const ompl::base::State *a, const ompl::base::State *b, bool dense) const
+    {
+        return certified(a, b) || (si_->checkMotion(a, b) && (!dense || interiorValid(a, b)));
     }
 
 private:
+    /// Every state from a to b valid by coarse certificates. Where they fail (clutter) the next 1, 2, 4 or 8
+    /// motions skip the attempt, so it costs little where it rarely succeeds.
+    bool certified(const ompl::base::State *a, const ompl::base::State *b) const
+    {
+        if (certifier_ == nullptr)
+            return false;
+        if (pause_ > 0)
+        {
+            --pause_;
+            return false;
+        }
+        const double n = std::max(1.0, std::ceil(si_->distance(a, b) / (2.0 * coarse_)));
+        if (!(n < 1.0e6))
+            return false;
+        const auto count = static_cast<unsigned int>(n);
+        for (unsigned int k = 0; k <= count; ++k)
+        {
+            const ompl::base::State *p = k == 0 ? a : k == count ? b : probe_;
+            if (p == probe_)
+                si_->getStateSpace()->interpolate(a, b, static_cast<double>(k) / n, probe_);
+            if (!certifier_->certifyCoarse(p))
+            {
+                pause_ = backoff_ = std::min(8U, std::max(1U, 2 * backoff_));
+                return false;
+            }
+        }
+        backoff_ = 0;
+        return true;
+    }
+
     const ompl::base::SpaceInformation *si_{nullptr};
     ompl::base::State *probe_{nullptr};
     unsigned int substeps_{1};
     double spacing_{1.0};
+    const ValidityCertifier *certifier_{nullptr};
+    double coarse_{0.0};
+    mutable unsigned int backoff_{0};
+    mutable unsigned int pause_{0};
 };
 
 }  // namespace pathlab::planners::search

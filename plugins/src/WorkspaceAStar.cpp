@@ -239,7 +239,7 @@ struct WorkspaceAStar::Impl
 
     bool motionValid(const ob::State *a, const ob::State *b) const
     {
-        return denseEdges ? dense.valid(a, b) : si()->checkMotion(a, b);
+        return dense.motion(a, b, denseEdges);
     }
 
     /// IK of grid node @p to's point seeded with @p parent's configuration into scratch, the seed drawn toward

@@ -361,3 +361,32 @@ TEST(Problem, BezierPathsOnTheArmScenesPassTheTenfoldRecheck)
     // A point robot's motions are checked exactly (swept spheres): nothing to certify.
     EXPECT_EQ(PlanningProblem::load(pathlab::test::paperScene("astar_case1")).validityChecker()->certifiedRadius(), 0.0);
 }
+
+TEST(Problem, CoarseCertificatesChangeNoLatticePath)
+{
+    // AStar and WorkspaceAStar try coarse certificates before a motion check (DenseMotionCheck): a certified
+    // motion is one checkMotion() and the dense samples would pass too, so the paths are the very same, found
+    // with fewer checks where the arm moves in the open (WorkspaceAStar's short grid moves).
+    for (const char *planner : {"AStar", "WorkspaceAStar"})
+    {
+        PlanResult results[2];
+        for (const bool certified : {true, false})
+        {
+            const PlanningProblem problem = PlanningProblem::load(pathlab::test::paperScene("bezier_case1"));
+            if (!certified)
+                problem.validityChecker()->enableCertification(0.0, 0.0);
+            PlanRequest request;
+            request.planner = planner;
+            request.timeLimit = 30.0;
+            results[certified ? 0 : 1] = plan(problem, request);
+            ASSERT_TRUE(results[certified ? 0 : 1].solved) << planner;
+        }
+        EXPECT_EQ(results[0].jointPath, results[1].jointPath) << planner;
+        std::cout << planner << ": " << results[0].collisionChecks << " checks with coarse certificates, "
+                  << results[1].collisionChecks << " without\n";
+        if (std::string(planner) == "WorkspaceAStar")
+        {
+            EXPECT_LT(results[0].collisionChecks * 10, results[1].collisionChecks * 9);
+        }
+    }
+}
