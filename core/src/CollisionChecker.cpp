@@ -484,8 +484,8 @@ CollisionChecker::Certification CollisionChecker::certify(const double *q) const
 {
     if (baseElements_.empty() && !elements_.empty())
         return inCollision(q) ? Certification::Colliding : Certification::Certified;
-    ContextLease lease_ = lease();
-    Context &context = *lease_;
+    ContextLease leased = lease();
+    Context &context = *leased;
     place(context, q);
     CertifyData data;
     data.baseObject = [&](int element) -> const PlacedObject & {
