@@ -369,10 +369,13 @@ private:
 /// (a Theta* shortcut, a tightened bend, a lattice diagonal) can pass it and still be found in collision by a
 /// re-check at a finer step; PathLab re-checks every path at L / 10 exactly this way (same n, same fractions,
 /// same interpolation), so with substeps 10 a path that passes here passes there. substeps 1 is checkMotion()
-/// alone. When the validity checker is a ValidityCertifier with a coarseRadius() and the motion validator a
-/// DiscreteMotionValidator, a motion is first tried with coarse certificates at points at most twice that
-/// radius apart: if every one is certified, every state on the motion is valid, which is what checkMotion()
-/// and the dense samples would find, for a fraction of the checks. The answers are the same either way.
+/// alone. When the validity checker is a ValidityCertifier and the motion validator a DiscreteMotionValidator
+/// (whose samples certificates subsume):
+/// - with a coarseRadius(), a motion is first tried with coarse certificates at points at most twice that
+///   radius apart: if every one is certified, every state on the motion is valid;
+/// - with a certifiedRadius() of at least half a step, the dense check certifies checkMotion()'s states instead
+///   of checking them, and samples densely only the steps without a certificate at both ends.
+/// Either way the answer is what checkMotion() and the dense samples would give, for a fraction of the checks.
 /// Not thread-safe (one probe state); the owner calls release() before the space information goes.
 class DenseMotionCheck
 {
@@ -397,13 +400,16 @@ public:
         if (probe_ == nullptr)
             probe_ = si->allocState();
         certifier_ = dynamic_cast<const ValidityCertifier *>(si->getStateValidityChecker().get());
-        coarse_ = certifier_ != nullptr ? certifier_->coarseRadius() : 0.0;
-        if (!(coarse_ > 0.0) ||
-            dynamic_cast<const ompl::base::DiscreteMotionValidator *>(si->getMotionValidator().get()) == nullptr)
-        {
+        if (dynamic_cast<const ompl::base::DiscreteMotionValidator *>(si->getMotionValidator().get()) == nullptr)
             certifier_ = nullptr;
+        fine_ = certifier_ != nullptr ? certifier_->certifiedRadius() : 0.0;
+        coarse_ = certifier_ != nullptr ? certifier_->coarseRadius() : 0.0;
+        if (!(fine_ > 0.0) || !std::isfinite(fine_))
+            fine_ = 0.0;
+        if (!(coarse_ > 0.0) || !std::isfinite(coarse_))
             coarse_ = 0.0;
-        }
+        if (fine_ == 0.0 && coarse_ == 0.0)
+            certifier_ = nullptr;
         backoff_ = pause_ = 0;
     }
 
@@ -450,18 +456,61 @@ public:
     }
 
     /// checkMotion(a, b), and when @p dense the dense interior samples, unless coarse certificates show the
-    /// whole motion valid first.
+    /// whole motion valid first; the dense check by certificates where the validity checker gives them.
     bool motion(const ompl::base::State *a, const ompl::base::State *b, bool dense) const
     {
-        return certified(a, b) || (si_->checkMotion(a, b) && (!dense || interiorValid(a, b)));
+        if (certified(a, b))
+            return true;
+        if (dense && fine_ > 0.0 && substeps_ > 1)
+            return denseByCertificates(a, b);
+        return si_->checkMotion(a, b) && (!dense || interiorValid(a, b));
     }
 
 private:
+    /// checkMotion(a, b) and the dense interior samples, with the same answer, through certify(): each of
+    /// checkMotion()'s states (a too) is certified instead of checked, and a step whose two ends are certified
+    /// is valid all along (it is at most twice the radius long), so only the dense samples of the other steps
+    /// are checked. Every sample of the plain check is then either checked or inside a certified ball: the
+    /// answer is the same, for about one check per step instead of substeps in the open.
+    bool denseByCertificates(const ompl::base::State *a, const ompl::base::State *b) const
+    {
+        const double d = si_->distance(a, b);
+        const unsigned int steps = std::max(1U, si_->getStateSpace()->validSegmentCount(a, b));
+        const double n = std::ceil(d / spacing_);
+        if (!(d <= 2.0 * fine_ * static_cast<double>(steps)) || !(n < 4.0e9))
+            return si_->checkMotion(a, b) && interiorValid(a, b);  // steps too long for the balls (or not finite)
+        const auto count = static_cast<std::uint64_t>(n);
+        bool previous = certifier_->certify(a) == ValidityCertifier::Certainty::Certified;
+        for (unsigned int k = 1; k <= steps; ++k)
+        {
+            si_->getStateSpace()->interpolate(a, b, static_cast<double>(k) / static_cast<double>(steps), probe_);
+            const ValidityCertifier::Certainty end = certifier_->certify(probe_);
+            if (end == ValidityCertifier::Certainty::Invalid)
+                return false;
+            const bool certifiedEnd = end == ValidityCertifier::Certainty::Certified;
+            if (!(previous && certifiedEnd))
+            {
+                // The dense samples j/count in this step: (k-1)/steps < j/count <= k/steps, b excluded.
+                const std::uint64_t first = (k - 1) * count / steps + 1;
+                const std::uint64_t last = std::min(count - 1, k * count / steps);
+                for (std::uint64_t j = first; j <= last; ++j)
+                {
+                    si_->getStateSpace()->interpolate(a, b, static_cast<double>(j) / static_cast<double>(count),
+                                                      probe_);
+                    if (!si_->isValid(probe_))
+                        return false;
+                }
+            }
+            previous = certifiedEnd;
+        }
+        return true;
+    }
+
     /// Every state from a to b valid by coarse certificates. Where they fail (clutter) the next 1, 2, 4 or 8
     /// motions skip the attempt, so it costs little where it rarely succeeds.
     bool certified(const ompl::base::State *a, const ompl::base::State *b) const
     {
-        if (certifier_ == nullptr)
+        if (coarse_ == 0.0)
             return false;
         if (pause_ > 0)
         {
@@ -492,6 +541,7 @@ private:
     unsigned int substeps_{1};
     double spacing_{1.0};
     const ValidityCertifier *certifier_{nullptr};
+    double fine_{0.0};  // the certifier's certifiedRadius(), 0 when it has none
     double coarse_{0.0};
     mutable unsigned int backoff_{0};
     mutable unsigned int pause_{0};

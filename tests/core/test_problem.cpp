@@ -362,31 +362,32 @@ TEST(Problem, BezierPathsOnTheArmScenesPassTheTenfoldRecheck)
     EXPECT_EQ(PlanningProblem::load(pathlab::test::paperScene("astar_case1")).validityChecker()->certifiedRadius(), 0.0);
 }
 
-TEST(Problem, CoarseCertificatesChangeNoLatticePath)
+TEST(Problem, CertificatesChangeNoLatticePath)
 {
-    // AStar and WorkspaceAStar try coarse certificates before a motion check (DenseMotionCheck): a certified
-    // motion is one checkMotion() and the dense samples would pass too, so the paths are the very same, found
-    // with fewer checks where the arm moves in the open (WorkspaceAStar's short grid moves).
-    for (const char *planner : {"AStar", "WorkspaceAStar"})
-    {
-        PlanResult results[2];
-        for (const bool certified : {true, false})
+    // AStar and WorkspaceAStar check motions through DenseMotionCheck. With certificates it tries coarse ones
+    // first (a certified motion is one that checkMotion() and the dense samples would pass too), and its dense
+    // check certifies checkMotion()'s states and samples densely only the steps without a certificate at both
+    // ends. Either way the answers are those of the plain check, so the paths are the very same, found with
+    // fewer checks: AStar's dense checks (the path and its tightening) and WorkspaceAStar's short grid moves.
+    for (const char *scene : {"bezier_case1", "astar_case1_arm"})
+        for (const char *planner : {"AStar", "WorkspaceAStar"})
         {
-            const PlanningProblem problem = PlanningProblem::load(pathlab::test::paperScene("bezier_case1"));
-            if (!certified)
-                problem.validityChecker()->enableCertification(0.0, 0.0);
-            PlanRequest request;
-            request.planner = planner;
-            request.timeLimit = 30.0;
-            results[certified ? 0 : 1] = plan(problem, request);
-            ASSERT_TRUE(results[certified ? 0 : 1].solved) << planner;
+            PlanResult results[2];
+            for (const bool certified : {true, false})
+            {
+                const PlanningProblem problem = PlanningProblem::load(pathlab::test::paperScene(scene));
+                if (!certified)
+                    problem.validityChecker()->enableCertification(0.0, 0.0);
+                PlanRequest request;
+                request.planner = planner;
+                request.timeLimit = 30.0;
+                results[certified ? 0 : 1] = plan(problem, request);
+                ASSERT_TRUE(results[certified ? 0 : 1].solved) << planner << " on " << scene;
+            }
+            EXPECT_EQ(results[0].jointPath, results[1].jointPath) << planner << " on " << scene;
+            EXPECT_TRUE(results[0].recheckValid) << planner << " on " << scene;
+            std::cout << planner << " on " << scene << ": " << results[0].collisionChecks
+                      << " checks with certificates, " << results[1].collisionChecks << " without\n";
+            EXPECT_LT(results[0].collisionChecks * 4, results[1].collisionChecks * 3) << planner << " on " << scene;
         }
-        EXPECT_EQ(results[0].jointPath, results[1].jointPath) << planner;
-        std::cout << planner << ": " << results[0].collisionChecks << " checks with coarse certificates, "
-                  << results[1].collisionChecks << " without\n";
-        if (std::string(planner) == "WorkspaceAStar")
-        {
-            EXPECT_LT(results[0].collisionChecks * 10, results[1].collisionChecks * 9);
-        }
-    }
 }

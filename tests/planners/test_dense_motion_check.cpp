@@ -1,0 +1,225 @@
+// DenseMotionCheck (plugins/src/LatticeSearch.h, private): the motion check AStar and WorkspaceAStar put their
+// paths through. With a ValidityCertifier it certifies checkMotion()'s states instead of checking them and
+// samples densely only the steps without a certificate at both ends; its answers must be exactly those of the
+// plain check (checkMotion() and the dense samples), which this test computes on its own, sample by sample.
+
+#include <cmath>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "LatticeSearch.h"
+#include "pathlab/planners/ValidityCertifier.h"
+
+namespace ob = ompl::base;
+using pathlab::planners::ValidityCertifier;
+using pathlab::planners::search::DenseMotionCheck;
+
+namespace {
+
+struct Disc
+{
+    double x, y, r;
+};
+
+/// Discs in the plane, with exact certificates: a point is certified when every disc is at least the radius
+/// away. Counts every isValid(), certify() and certifyCoarse() call.
+class DiscChecker : public ob::StateValidityChecker, public ValidityCertifier
+{
+public:
+    DiscChecker(const ob::SpaceInformationPtr &si, std::vector<Disc> discs, double radius, double coarse)
+      : ob::StateValidityChecker(si), discs_(std::move(discs)), radius_(radius), coarse_(coarse)
+    {
+    }
+
+    bool isValid(const ob::State *s) const override
+    {
+        ++calls;
+        return si_->satisfiesBounds(s) && clearance(s) > 0.0;
+    }
+    double clearance(const ob::State *s) const override
+    {
+        const double *v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+        double c = std::numeric_limits<double>::infinity();
+        for (const Disc &d : discs_)
+            c = std::min(c, std::hypot(v[0] - d.x, v[1] - d.y) - d.r);
+        return c;
+    }
+    double certifiedRadius() const override
+    {
+        return radius_;
+    }
+    Certainty certify(const ob::State *s) const override
+    {
+        ++calls;
+        if (!si_->satisfiesBounds(s) || !(clearance(s) > 0.0))
+            return Certainty::Invalid;
+        return clearance(s) > radius_ ? Certainty::Certified : Certainty::Valid;
+    }
+    double coarseRadius() const override
+    {
+        return coarse_;
+    }
+    bool certifyCoarse(const ob::State *s) const override
+    {
+        ++calls;
+        return coarse_ > 0.0 && si_->satisfiesBounds(s) && clearance(s) > coarse_;
+    }
+
+    mutable std::size_t calls = 0;
+
+private:
+    std::vector<Disc> discs_;
+    double radius_;
+    double coarse_;
+};
+
+struct Plane
+{
+    ob::SpaceInformationPtr si;
+    std::shared_ptr<DiscChecker> checker;
+};
+
+Plane makePlane(double certifiedFraction, double coarseFraction)
+{
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 10.0);
+    Plane p;
+    p.si = std::make_shared<ob::SpaceInformation>(space);
+    // Steps of 0.57 past discs a quarter to half that wide: the step samples miss many a disc the dense ones hit.
+    p.si->setStateValidityCheckingResolution(0.04);
+    const double step = 0.04 * space->getMaximumExtent();
+    std::vector<Disc> discs;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> at(1.0, 9.0);
+    for (int i = 0; i < 12; ++i)
+        discs.push_back({at(rng), at(rng), 0.07 + 0.02 * i});
+    p.checker = std::make_shared<DiscChecker>(p.si, discs, certifiedFraction * step, coarseFraction * step);
+    p.si->setStateValidityChecker(p.checker);
+    p.si->setup();
+    return p;
+}
+
+/// The plain check, written out: checkMotion()'s states b and a + (b - a)·k/steps, then the dense interior
+/// states a + (b - a)·j/n, n = ⌈|ab| / (step / substeps)⌉.
+bool plainDense(const ob::SpaceInformation &si, const ob::State *a, const ob::State *b, unsigned int substeps,
+                bool &onlyDense)
+{
+    onlyDense = false;
+    const unsigned int steps = std::max(1U, si.getStateSpace()->validSegmentCount(a, b));
+    ob::State *probe = si.allocState();
+    bool valid = si.getStateValidityChecker()->isValid(b);
+    for (unsigned int k = 1; valid && k < steps; ++k)
+    {
+        si.getStateSpace()->interpolate(a, b, static_cast<double>(k) / static_cast<double>(steps), probe);
+        valid = si.getStateValidityChecker()->isValid(probe);
+    }
+    if (valid)
+    {
+        const double spacing = si.getStateSpace()->getLongestValidSegmentLength() / substeps;
+        const auto n = static_cast<unsigned int>(std::ceil(si.distance(a, b) / spacing));
+        for (unsigned int j = 1; valid && j < n; ++j)
+        {
+            si.getStateSpace()->interpolate(a, b, static_cast<double>(j) / static_cast<double>(n), probe);
+            valid = si.getStateValidityChecker()->isValid(probe);
+        }
+        onlyDense = !valid;
+    }
+    si.freeState(probe);
+    return valid;
+}
+
+struct Tally
+{
+    int motions = 0, valid = 0, onlyDense = 0, disagreements = 0;
+    std::size_t certifiedCalls = 0, plainCalls = 0;
+};
+
+Tally compare(const Plane &p, unsigned int substeps, int motions, double maxLength)
+{
+    DenseMotionCheck dense;
+    dense.reset(p.si.get(), substeps);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> at(0.0, 10.0);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    ob::State *a = p.si->allocState();
+    ob::State *b = p.si->allocState();
+    Tally t;
+    while (t.motions < motions)
+    {
+        auto *va = a->as<ob::RealVectorStateSpace::StateType>()->values;
+        auto *vb = b->as<ob::RealVectorStateSpace::StateType>()->values;
+        va[0] = at(rng);
+        va[1] = at(rng);
+        const double length = maxLength * std::abs(unit(rng));
+        const double angle = M_PI * unit(rng);
+        vb[0] = va[0] + length * std::cos(angle);
+        vb[1] = va[1] + length * std::sin(angle);
+        if (!p.checker->isValid(a) || !p.si->satisfiesBounds(b))
+            continue;
+        ++t.motions;
+        p.checker->calls = 0;
+        bool onlyDense = false;
+        const bool expected = plainDense(*p.si, a, b, substeps, onlyDense);
+        t.plainCalls += p.checker->calls;
+        p.checker->calls = 0;
+        const bool got = dense.valid(a, b);
+        t.certifiedCalls += p.checker->calls;
+        t.valid += expected ? 1 : 0;
+        t.onlyDense += onlyDense ? 1 : 0;
+        if (got != expected)
+        {
+            ++t.disagreements;
+            ADD_FAILURE() << "motion (" << va[0] << ", " << va[1] << ") -> (" << vb[0] << ", " << vb[1]
+                          << "): dense check says " << got << ", the samples say " << expected;
+        }
+    }
+    dense.release();
+    p.si->freeState(a);
+    p.si->freeState(b);
+    return t;
+}
+
+}  // namespace
+
+TEST(DenseMotionCheck, CertificatesGiveThePlainChecksAnswersForFewerChecks)
+{
+    // 4,000 random motions up to 3 units long (up to 6 steps) among 12 discs: the check with certificates at
+    // half a step (and coarse ones at two steps) answers exactly as checkMotion() plus the samples at a tenth
+    // of a step, including the motions only the dense samples find in collision.
+    const Plane plane = makePlane(0.5, 2.0);
+    const Tally t = compare(plane, 10, 4000, 3.0);
+    std::cout << t.motions << " motions, " << t.valid << " valid, " << t.onlyDense
+              << " invalid only at the dense samples; checks: " << t.certifiedCalls << " with certificates, "
+              << t.plainCalls << " plain\n";
+    EXPECT_EQ(t.disagreements, 0);
+    EXPECT_GT(t.valid, 1000);
+    EXPECT_GT(t.onlyDense, 20) << "too few grazing motions for the test to tell a wrong dense check";
+    EXPECT_LT(t.certifiedCalls * 3, t.plainCalls);
+}
+
+TEST(DenseMotionCheck, WithoutCoarseCertificatesTheFineOnesStillDecide)
+{
+    // certify() alone (no coarse radius): every step is certified or sampled; the same answers.
+    const Plane plane = makePlane(0.5, 0.0);
+    const Tally t = compare(plane, 10, 2000, 3.0);
+    EXPECT_EQ(t.disagreements, 0);
+    EXPECT_GT(t.onlyDense, 10);
+    EXPECT_LT(t.certifiedCalls * 2, t.plainCalls);
+}
+
+TEST(DenseMotionCheck, BallsTooSmallForAStepFallBackToThePlainCheck)
+{
+    // Certificates at a quarter of a step cannot vouch for a step between two of them: the check samples
+    // everything, as without certificates, and still agrees.
+    const Plane plane = makePlane(0.25, 0.0);
+    const Tally t = compare(plane, 10, 1000, 3.0);
+    EXPECT_EQ(t.disagreements, 0);
+    EXPECT_GE(t.certifiedCalls, t.plainCalls * 9 / 10);
+}
