@@ -221,6 +221,22 @@ bool FclStateValidityChecker::certifyCoarse(const ompl::base::State *state) cons
            !grownCoarse_->inCollision(state->as<ompl::base::RealVectorStateSpace::StateType>()->values);
 }
 
+FclStateValidityChecker::Certainty FclStateValidityChecker::certifyCoarseOrCheck(const ompl::base::State *state) const
+{
+    if (!grownCoarse_)
+        return isValid(state) ? Certainty::Valid : Certainty::Invalid;
+    checks_.fetch_add(1, std::memory_order_relaxed);
+    if (!si_->satisfiesBounds(state))
+        return Certainty::Invalid;
+    switch (grownCoarse_->certify(state->as<ompl::base::RealVectorStateSpace::StateType>()->values))
+    {
+        case CollisionChecker::Certification::Colliding: return Certainty::Invalid;
+        case CollisionChecker::Certification::Free: return Certainty::Valid;
+        case CollisionChecker::Certification::Certified: return Certainty::Certified;
+    }
+    return Certainty::Invalid;
+}
+
 FclStateValidityChecker::Certainty FclStateValidityChecker::certify(const ompl::base::State *state) const
 {
     if (!grown_)

@@ -371,8 +371,10 @@ private:
 /// same interpolation), so with substeps 10 a path that passes here passes there. substeps 1 is checkMotion()
 /// alone. When the validity checker is a ValidityCertifier and the motion validator a DiscreteMotionValidator
 /// (whose samples certificates subsume):
-/// - with a coarseRadius(), a motion is first tried with coarse certificates at points at most twice that
-///   radius apart: if every one is certified, every state on the motion is valid;
+/// - with a coarseRadius(), a motion without dense samples probes checkMotion()'s samples, and a probe certified
+///   coarse vouches for the samples within that radius (motionByCoarseProbes());
+/// - with a coarseRadius(), a dense motion is first tried with coarse certificates at points at most twice
+///   that radius apart: if every one is certified, every state on the motion is valid;
 /// - with a certifiedRadius() of at least half a step, the dense check certifies checkMotion()'s states instead
 ///   of checking them, and samples densely only the steps without a certificate at both ends.
 /// Either way the answer is what checkMotion() and the dense samples would give, for a fraction of the checks.
@@ -459,14 +461,60 @@ public:
     /// whole motion valid first; the dense check by certificates where the validity checker gives them.
     bool motion(const ompl::base::State *a, const ompl::base::State *b, bool dense) const
     {
+        if (!dense || substeps_ <= 1)
+            return coarse_ > 0.0 ? motionByCoarseProbes(a, b) : si_->checkMotion(a, b);
         if (certified(a, b))
             return true;
-        if (dense && fine_ > 0.0 && substeps_ > 1)
+        if (fine_ > 0.0)
             return denseByCertificates(a, b);
-        return si_->checkMotion(a, b) && (!dense || interiorValid(a, b));
+        return si_->checkMotion(a, b) && interiorValid(a, b);
     }
 
 private:
+    /// checkMotion(a, b)'s answer through coarse probes. Its samples k/n (k = 1..n, n the valid segment count)
+    /// are probed b first and then in bisection order, as DiscreteMotionValidator does, so a collision mid-way
+    /// is found early. A probe certified coarse covers every sample within coarseRadius() of it; a valid one
+    /// covers itself. Every sample is checked or covered, so the answer is checkMotion()'s. A probe is a plain
+    /// isValid(), which costs less (the 5250's grown check costs ~1.4 plain ones), where a certificate would
+    /// cover nothing more (a single sample left) or rarely holds: between two probes that were valid but not
+    /// certified, where the robot is near something.
+    bool motionByCoarseProbes(const ompl::base::State *a, const ompl::base::State *b) const
+    {
+        const unsigned int n = std::max(1U, si_->getStateSpace()->validSegmentCount(a, b));
+        const double spacing = si_->distance(a, b) / static_cast<double>(n);
+        const double reachSamples = spacing > 0.0 ? std::floor(coarse_ / spacing) : static_cast<double>(n);
+        if (!(reachSamples >= 1.0))
+            return si_->checkMotion(a, b);  // a coarse ball would cover no other sample
+        const auto reach = static_cast<unsigned int>(std::min(reachSamples, static_cast<double>(n)));
+        intervals_.clear();
+        intervals_.push_back({1U, n, true, true});
+        for (std::size_t head = 0; head < intervals_.size(); ++head)
+        {
+            const ProbeInterval iv = intervals_[head];
+            const unsigned int k = head == 0 ? iv.hi : iv.lo + (iv.hi - iv.lo) / 2;
+            const ompl::base::State *p = b;
+            if (k != n)
+            {
+                si_->getStateSpace()->interpolate(a, b, static_cast<double>(k) / static_cast<double>(n), probe_);
+                p = probe_;
+            }
+            ValidityCertifier::Certainty c = ValidityCertifier::Certainty::Valid;
+            if (iv.hi > iv.lo && (iv.leftCertified || iv.rightCertified))
+                c = certifier_->certifyCoarseOrCheck(p);
+            else if (!si_->isValid(p))
+                c = ValidityCertifier::Certainty::Invalid;
+            if (c == ValidityCertifier::Certainty::Invalid)
+                return false;
+            const bool certifiedProbe = c == ValidityCertifier::Certainty::Certified;
+            const unsigned int cover = certifiedProbe ? reach : 0U;
+            if (k > iv.lo + cover)
+                intervals_.push_back({iv.lo, k - cover - 1, iv.leftCertified, certifiedProbe});
+            if (k + cover < iv.hi)
+                intervals_.push_back({k + cover + 1, iv.hi, certifiedProbe, iv.rightCertified});
+        }
+        return true;
+    }
+
     /// checkMotion(a, b) and the dense interior samples, with the same answer, through certify(): each of
     /// checkMotion()'s states (a too) is certified instead of checked, and a step whose two ends are certified
     /// is valid all along (it is at most twice the radius long), so only the dense samples of the other steps
@@ -545,6 +593,12 @@ private:
     double coarse_{0.0};
     mutable unsigned int backoff_{0};
     mutable unsigned int pause_{0};
+    struct ProbeInterval
+    {
+        unsigned int lo, hi;
+        bool leftCertified, rightCertified;  // the probes just outside it were certified (a counts as certified)
+    };
+    mutable std::vector<ProbeInterval> intervals_;  // motionByCoarseProbes()' queue
 };
 
 }  // namespace pathlab::planners::search

@@ -1,7 +1,8 @@
 // DenseMotionCheck (plugins/src/LatticeSearch.h, private): the motion check AStar and WorkspaceAStar put their
 // paths through. With a ValidityCertifier it certifies checkMotion()'s states instead of checking them and
-// samples densely only the steps without a certificate at both ends; its answers must be exactly those of the
-// plain check (checkMotion() and the dense samples), which this test computes on its own, sample by sample.
+// samples densely only the steps without a certificate at both ends, and without dense samples it lets coarse
+// certificates vouch for the samples near them; its answers must be exactly those of the plain check
+// (checkMotion() and the dense samples), which this test computes on its own, sample by sample.
 
 #include <cmath>
 #include <memory>
@@ -71,8 +72,19 @@ public:
         ++calls;
         return coarse_ > 0.0 && si_->satisfiesBounds(s) && clearance(s) > coarse_;
     }
+    /// One call, as PathLab's checker answers in one pass; or, with onePass off, the interface's default.
+    Certainty certifyCoarseOrCheck(const ob::State *s) const override
+    {
+        if (!onePass)
+            return ValidityCertifier::certifyCoarseOrCheck(s);
+        ++calls;
+        if (!si_->satisfiesBounds(s) || !(clearance(s) > 0.0))
+            return Certainty::Invalid;
+        return coarse_ > 0.0 && clearance(s) > coarse_ ? Certainty::Certified : Certainty::Valid;
+    }
 
     mutable std::size_t calls = 0;
+    bool onePass = true;
 
 private:
     std::vector<Disc> discs_;
@@ -106,12 +118,13 @@ Plane makePlane(double certifiedFraction, double coarseFraction)
     return p;
 }
 
-/// The plain check, written out: checkMotion()'s states b and a + (b - a)·k/steps, then the dense interior
-/// states a + (b - a)·j/n, n = ⌈|ab| / (step / substeps)⌉.
+/// The plain check, written out: checkMotion()'s states b and a + (b - a)·k/steps, then (substeps > 1) the
+/// dense interior states a + (b - a)·j/n, n = ⌈|ab| / (step / substeps)⌉. @p onlyDense: valid at checkMotion()'s
+/// states, invalid at a dense one; @p onlyInterior: valid at b, invalid at one of checkMotion()'s other states.
 bool plainDense(const ob::SpaceInformation &si, const ob::State *a, const ob::State *b, unsigned int substeps,
-                bool &onlyDense)
+                bool &onlyDense, bool &onlyInterior)
 {
-    onlyDense = false;
+    onlyDense = onlyInterior = false;
     const unsigned int steps = std::max(1U, si.getStateSpace()->validSegmentCount(a, b));
     ob::State *probe = si.allocState();
     bool valid = si.getStateValidityChecker()->isValid(b);
@@ -119,8 +132,9 @@ bool plainDense(const ob::SpaceInformation &si, const ob::State *a, const ob::St
     {
         si.getStateSpace()->interpolate(a, b, static_cast<double>(k) / static_cast<double>(steps), probe);
         valid = si.getStateValidityChecker()->isValid(probe);
+        onlyInterior = !valid;
     }
-    if (valid)
+    if (valid && substeps > 1)
     {
         const double spacing = si.getStateSpace()->getLongestValidSegmentLength() / substeps;
         const auto n = static_cast<unsigned int>(std::ceil(si.distance(a, b) / spacing));
@@ -137,11 +151,13 @@ bool plainDense(const ob::SpaceInformation &si, const ob::State *a, const ob::St
 
 struct Tally
 {
-    int motions = 0, valid = 0, onlyDense = 0, disagreements = 0;
+    int motions = 0, valid = 0, onlyDense = 0, onlyInterior = 0, disagreements = 0;
     std::size_t certifiedCalls = 0, plainCalls = 0;
 };
 
-Tally compare(const Plane &p, unsigned int substeps, int motions, double maxLength)
+/// Random motions checked by DenseMotionCheck::motion(a, b, denseSamples) and by the plain check, which asks
+/// for the dense samples only with denseSamples.
+Tally compare(const Plane &p, unsigned int substeps, int motions, double maxLength, bool denseSamples = true)
 {
     DenseMotionCheck dense;
     dense.reset(p.si.get(), substeps);
@@ -166,13 +182,15 @@ Tally compare(const Plane &p, unsigned int substeps, int motions, double maxLeng
         ++t.motions;
         p.checker->calls = 0;
         bool onlyDense = false;
-        const bool expected = plainDense(*p.si, a, b, substeps, onlyDense);
+        bool onlyInterior = false;
+        const bool expected = plainDense(*p.si, a, b, denseSamples ? substeps : 1U, onlyDense, onlyInterior);
         t.plainCalls += p.checker->calls;
         p.checker->calls = 0;
-        const bool got = dense.valid(a, b);
+        const bool got = dense.motion(a, b, denseSamples);
         t.certifiedCalls += p.checker->calls;
         t.valid += expected ? 1 : 0;
         t.onlyDense += onlyDense ? 1 : 0;
+        t.onlyInterior += onlyInterior ? 1 : 0;
         if (got != expected)
         {
             ++t.disagreements;
@@ -222,4 +240,32 @@ TEST(DenseMotionCheck, BallsTooSmallForAStepFallBackToThePlainCheck)
     const Tally t = compare(plane, 10, 1000, 3.0);
     EXPECT_EQ(t.disagreements, 0);
     EXPECT_GE(t.certifiedCalls, t.plainCalls * 9 / 10);
+}
+
+TEST(DenseMotionCheck, CoarseProbesGiveCheckMotionsAnswerForFewerChecks)
+{
+    // Without dense samples the check is checkMotion()'s, probed through coarse certificates (two steps): 4,000
+    // random motions up to 8 units long (up to 15 steps) get exactly checkMotion()'s answers, including the
+    // motions that fail only at an interior sample a coarse ball next to it must not cover.
+    const Plane plane = makePlane(0.5, 2.0);
+    const Tally t = compare(plane, 10, 4000, 8.0, false);
+    std::cout << t.motions << " motions, " << t.valid << " valid, " << t.onlyInterior
+              << " invalid only inside; checks: " << t.certifiedCalls << " by coarse probes, " << t.plainCalls
+              << " plain\n";
+    EXPECT_EQ(t.disagreements, 0);
+    EXPECT_GT(t.valid, 1000);
+    EXPECT_GT(t.onlyInterior, 100) << "too few motions failing inside for the test to tell a wrong cover";
+    EXPECT_LT(t.certifiedCalls * 10, t.plainCalls * 7);
+}
+
+TEST(DenseMotionCheck, CoarseProbesThroughTheInterfacesDefaultAgreeToo)
+{
+    // A certifier that implements certifyCoarse() but not certifyCoarseOrCheck() gets the interface's default
+    // (certifyCoarse(), then certify()): the same answers, at up to two checks per probe.
+    const Plane plane = makePlane(0.5, 2.0);
+    plane.checker->onePass = false;
+    const Tally t = compare(plane, 10, 2000, 8.0, false);
+    EXPECT_EQ(t.disagreements, 0);
+    EXPECT_GT(t.onlyInterior, 50);
+    EXPECT_LT(t.certifiedCalls, t.plainCalls);
 }

@@ -44,6 +44,8 @@ public:
     double coarseRadius() const override { return coarseRadius_; }
     /// Within bounds and free with the robot grown for coarseRadius(). Counts as a check.
     bool certifyCoarse(const ompl::base::State *state) const override;
+    /// The coarse twin's certify(): the grown check, and the robot's own check of just the pairs it touches.
+    Certainty certifyCoarseOrCheck(const ompl::base::State *state) const override;
     /// Invalid (out of bounds or colliding), Valid, or Certified (free with the grown robot), through
     /// CollisionChecker::certify(). Counts as a check.
     Certainty certify(const ompl::base::State *state) const override;

@@ -52,6 +52,18 @@ public:
     {
         return false;
     }
+
+    /// certifyCoarse() and, where it fails, the state's own validity, in one answer: Certified when every state
+    /// within coarseRadius() is valid, else Valid or Invalid as isValid() would say. A motion check can then
+    /// skip the stretches that coarse balls cover and check every other sample itself, at about one check per
+    /// probe. The default asks certifyCoarse() and then certify() (two checks where the first fails); PathLab's
+    /// checker answers in one pass.
+    virtual Certainty certifyCoarseOrCheck(const ompl::base::State *state) const
+    {
+        if (certifyCoarse(state))
+            return Certainty::Certified;
+        return certify(state) == Certainty::Invalid ? Certainty::Invalid : Certainty::Valid;
+    }
 };
 
 }  // namespace pathlab::planners
