@@ -7,6 +7,22 @@ foreach(source ${BENCH_SOURCES})
   target_compile_definitions(${stem} PRIVATE PATHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 
+if(PATHLAB_BUILD_TESTS)
+  # bench_astar_arm's bad input: a message naming the file or option and a non-zero exit, not std::terminate.
+  add_test(NAME bench.astar_arm_missing_scene COMMAND bench_astar_arm --runs 1 no_such_scene.yaml)
+  set_tests_properties(bench.astar_arm_missing_scene PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "bench_astar_arm: no_such_scene.yaml: cannot open scene file: no such file"
+    FAIL_REGULAR_EXPRESSION "terminate called")
+  add_test(NAME bench.astar_arm_missing_scene_exit COMMAND bench_astar_arm --runs 1 no_such_scene.yaml)
+  set_tests_properties(bench.astar_arm_missing_scene_exit PROPERTIES LABELS cli WILL_FAIL TRUE)
+  add_test(NAME bench.astar_arm_bad_number COMMAND bench_astar_arm --runs 5x)
+  set_tests_properties(bench.astar_arm_bad_number PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "--runs wants a number of at least 1, got '5x'")
+  add_test(NAME bench.astar_arm_unknown_option COMMAND bench_astar_arm --bogus)
+  set_tests_properties(bench.astar_arm_unknown_option PROPERTIES LABELS cli
+    PASS_REGULAR_EXPRESSION "unknown option '--bogus'")
+endif()
+
 # Soak: many plans in one process, RSS at start, after warm-up and at the end (issue 6). Not a Google
 # Benchmark program; `soak --plans 10000` by hand, a short version as the CTest test below.
 add_executable(soak soak.cpp)

@@ -16,8 +16,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -128,9 +130,26 @@ std::vector<std::string> split(const std::string &text, char sep)
     }
 }
 
-}  // namespace
 
-int main(int argc, char **argv)
+constexpr const char *kUsage =
+    "usage: bench_astar_arm [--runs N] [--time S] [--planners AStar,WorkspaceAStar,RRTConnect]\n"
+    "                       [--param PLANNER.NAME=VALUE]... [--recheck N] [--verbose] [scene.yaml ...]\n";
+
+/// The whole of @p text as a number, or exit 2 naming the option: atoi() would take "5x" as 5 and "x" as 0.
+double numberOf(const std::string &option, const std::string &text, double least)
+{
+    char *end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || v < least)
+    {
+        std::fprintf(stderr, "bench_astar_arm: %s wants a number of at least %g, got '%s'\n", option.c_str(), least,
+                     text.c_str());
+        std::exit(2);
+    }
+    return v;
+}
+
+int run(int argc, char **argv)
 {
     int runs = 5;
     int recheck = 10;
@@ -150,12 +169,17 @@ int main(int argc, char **argv)
             }
             return argv[++i];
         };
+        if (a == "--help" || a == "-h")
+        {
+            std::printf("%s", kUsage);
+            return 0;
+        }
         if (a == "--runs")
-            runs = std::max(1, std::atoi(next().c_str()));
+            runs = static_cast<int>(numberOf(a, next(), 1.0));
         else if (a == "--recheck")
-            recheck = std::max(1, std::atoi(next().c_str()));
+            recheck = static_cast<int>(numberOf(a, next(), 1.0));
         else if (a == "--time")
-            timeLimit = std::atof(next().c_str());
+            timeLimit = numberOf(a, next(), 0.0);
         else if (a == "--planners")
             planners = split(next(), ',');
         else if (a == "--param")
@@ -172,6 +196,11 @@ int main(int argc, char **argv)
         }
         else if (a == "--verbose")
             verbose = true;
+        else if (a.size() > 1 && a[0] == '-')
+        {
+            std::fprintf(stderr, "bench_astar_arm: unknown option '%s'\n%s", a.c_str(), kUsage);
+            return 2;
+        }
         else
             scenes.emplace_back(a);
     }
@@ -227,4 +256,21 @@ int main(int argc, char **argv)
         }
     }
     return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    // A scene that does not load, or a planner or parameter PathLab does not know, ends the run with its
+    // message (file, line, field), not with std::terminate.
+    try
+    {
+        return run(argc, argv);
+    }
+    catch (const std::exception &e)
+    {
+        std::fprintf(stderr, "bench_astar_arm: %s\n", e.what());
+        return 1;
+    }
 }
