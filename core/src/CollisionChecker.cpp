@@ -539,25 +539,37 @@ bool CollisionChecker::capsuleFree(const Eigen::Vector3d &from, const Eigen::Vec
     const double r = radius + settings_.padding;
     const Eigen::Vector3d axis = to - from;
     const double length = axis.norm();
-    // The shapes live on the stack, lent to FCL through non-owning shared_ptrs (aliasing constructor): this
-    // runs once per motion check of a point robot, and a heap allocation per check was measurable.
-    fcl::Capsuled capsule(r, length);
-    fcl::Sphered sphere(r);
+    // One capsule and one sphere per thread, resized and placed for each query: this runs once per motion check
+    // of a point robot, and building an fcl::CollisionObject per check (its constructor computes the AABBs)
+    // was a tenth of AStar's time on the planar cases.
+    struct SweepShapes
+    {
+        std::shared_ptr<fcl::Capsuled> capsule = std::make_shared<fcl::Capsuled>(1.0, 1.0);
+        std::shared_ptr<fcl::Sphered> sphere = std::make_shared<fcl::Sphered>(1.0);
+        PlacedObject capsuleObject{capsule};
+        PlacedObject sphereObject{sphere};
+    };
+    thread_local SweepShapes shapes;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = 0.5 * (from + to);
-    std::shared_ptr<fcl::CollisionGeometryd> shape;
+    PlacedObject *query = &shapes.sphereObject;
     if (length > 0.0)
     {
         // FCL's capsule lies along its local z axis, centred on the origin.
-        shape = std::shared_ptr<fcl::CollisionGeometryd>(std::shared_ptr<void>(), &capsule);
+        shapes.capsule->radius = r;
+        shapes.capsule->lz = length;
+        shapes.capsule->computeLocalAABB();
         pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length).toRotationMatrix();
+        query = &shapes.capsuleObject;
     }
     else
-        shape = std::shared_ptr<fcl::CollisionGeometryd>(std::shared_ptr<void>(), &sphere);
-    PlacedObject object(shape);
-    object.place(pose);
+    {
+        shapes.sphere->radius = r;
+        shapes.sphere->computeLocalAABB();
+    }
+    query->place(pose);
     CollideData data;
-    fcl_->manager.collide(&object, &data, collideCallback);
+    fcl_->manager.collide(query, &data, collideCallback);
     return !data.hit;
 }
 

@@ -281,8 +281,8 @@ SweptSphereMotionValidator::SweptSphereMotionValidator(const ompl::base::SpaceIn
 
 Eigen::Vector3d SweptSphereMotionValidator::centre(const ompl::base::State *state) const
 {
-    return validity_->checker().robot().toolPose(state->as<ompl::base::RealVectorStateSpace::StateType>()->values)
-        .translation();
+    return validity_->checker().robot().toolPosition(
+        state->as<ompl::base::RealVectorStateSpace::StateType>()->values);
 }
 
 bool SweptSphereMotionValidator::sweepFree(const ompl::base::State *s1, const ompl::base::State *s2) const

@@ -68,7 +68,7 @@ public:
     unsigned int workspaceDimension() const override { return 3; }
     Eigen::Vector3d forward(const ob::State *state) const override
     {
-        return robot_->toolPose(state->as<ob::RealVectorStateSpace::StateType>()->values).translation();
+        return robot_->toolPosition(state->as<ob::RealVectorStateSpace::StateType>()->values);
     }
     bool inverse(const Eigen::Vector3d &point, const ob::State *seed, ob::State *result) const override
     {
@@ -368,7 +368,7 @@ og::SimpleSetupPtr PlanningProblem::makeSetup() const
 
 Eigen::Vector3d PlanningProblem::toolPoint(const double *q) const
 {
-    return robot_->toolPose(q).translation();
+    return robot_->toolPosition(q);
 }
 
 double PlanningProblem::motionStep() const

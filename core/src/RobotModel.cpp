@@ -617,6 +617,9 @@ void RobotModel::buildKinematics()
         setFixed(step, folded);
         toolSteps_.push_back(step);
     }
+    toolTranslatesOnly_ = std::all_of(toolSteps_.begin(), toolSteps_.end(), [](const FkStep &step) {
+        return step.pureTranslation && (step.motion == Motion::Fixed || step.motion == Motion::Translate);
+    });
 }
 
 inline void RobotModel::applyStep(const FkStep &step, const double *q, Eigen::Matrix3d &r, Eigen::Vector3d &t)
@@ -699,6 +702,20 @@ Eigen::Isometry3d RobotModel::toolPose(const double *q) const
     pose.translation() = t;
     pose.makeAffine();
     return pose;
+}
+
+Eigen::Vector3d RobotModel::toolPosition(const double *q) const
+{
+    if (!toolTranslatesOnly_)
+        return toolPose(q).translation();
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    for (const FkStep &step : toolSteps_)
+    {
+        t += step.translation;
+        if (step.motion == Motion::Translate)
+            t += step.axis * q[step.joint];
+    }
+    return t;
 }
 
 bool RobotModel::withinLimits(const double *q, double tolerance) const

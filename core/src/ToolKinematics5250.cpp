@@ -37,7 +37,7 @@ LabVolt5250ToolKinematics::LabVolt5250ToolKinematics(std::shared_ptr<const Robot
 
 Eigen::Vector3d LabVolt5250ToolKinematics::forward(const ompl::base::State *state) const
 {
-    return model_->toolPose(valuesOf(state)).translation();
+    return model_->toolPosition(valuesOf(state));
 }
 
 bool LabVolt5250ToolKinematics::inverse(const Eigen::Vector3d &point, const ompl::base::State *seed,

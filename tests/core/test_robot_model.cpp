@@ -415,7 +415,51 @@ TEST(RobotModel5250, FastForwardKinematicsMatchesNaiveChain)
             ASSERT_TRUE(poses[i].matrix().isApprox(naivePose(m, q, static_cast<int>(i)).matrix(), 1e-12))
                 << m.links()[i].name;
         ASSERT_TRUE(m.toolPose(q).matrix().isApprox(poses[static_cast<std::size_t>(m.toolLink())].matrix(), 1e-12));
+        ASSERT_EQ(m.toolPosition(q.data()), m.toolPose(q).translation());
     }
+}
+
+// toolPosition() skips the rotations when the tool chain only translates (point robots). A chain of prismatic
+// joints with offsets gets the same bits as toolPose(); one whose fixed origin rotates must not take that path
+// (the second axis would then point elsewhere), and still agrees with the naive chain.
+TEST(RobotModel, ToolPositionOfTranslatingChains)
+{
+    const auto chain = [](const char *rpy) {
+        return minimalUrdf(std::string(R"(
+  <link name="root"/><link name="x"/><link name="xy"/><link name="tip"/>
+  <joint name="slide_x" type="prismatic">
+    <parent link="root"/><child link="x"/>
+    <origin xyz="0.1 0.2 0.3" rpy="0 0 0"/><axis xyz="1 0 0"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/>
+  </joint>
+  <joint name="slide_y" type="prismatic">
+    <parent link="x"/><child link="xy"/>
+    <origin xyz="0.03 -0.04 0.05" rpy=")") + rpy + R"("/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" velocity="1" effort="1"/>
+  </joint>
+  <joint name="tool" type="fixed">
+    <parent link="xy"/><child link="tip"/>
+    <origin xyz="0.007 0.008 -0.009"/>
+  </joint>
+)");
+    };
+    const RobotModel straight = RobotModel::loadUrdfString(chain("0 0 0"), "tip", "straight.urdf");
+    const RobotModel turned = RobotModel::loadUrdfString(chain("0 0 0.7"), "tip", "turned.urdf");
+    std::mt19937 rng(5);
+    for (int k = 0; k < 500; ++k)
+    {
+        for (const RobotModel *m : {&straight, &turned})
+        {
+            const Eigen::VectorXd q = randomInLimits(*m, rng);
+            ASSERT_EQ(m->toolPosition(q.data()), m->toolPose(q).translation()) << m->name();
+            ASSERT_TRUE(m->toolPosition(q.data()).isApprox(naivePose(*m, q, m->toolLink()).translation(), 1e-12))
+                << m->name();
+        }
+    }
+    const double q[2] = {0.5, 0.25};
+    EXPECT_TRUE(straight.toolPosition(q).isApprox(Eigen::Vector3d(0.1 + 0.03 + 0.007 + 0.5, 0.2 - 0.04 + 0.008 + 0.25,
+                                                                  0.3 + 0.05 - 0.009),
+                                                  1e-15));
 }
 
 TEST(RobotModel5250, WithinLimits)

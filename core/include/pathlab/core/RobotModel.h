@@ -116,6 +116,9 @@ public:
     /// Pose of the tool link in the root frame.
     Eigen::Isometry3d toolPose(const double *q) const;
     Eigen::Isometry3d toolPose(const Eigen::VectorXd &q) const { return toolPose(q.data()); }
+    /// Position of the tool link in the root frame: toolPose(q).translation(), without the rotations when the
+    /// tool chain only translates (a point robot's prismatic joints: one add per joint).
+    Eigen::Vector3d toolPosition(const double *q) const;
 
     /// True when every joint value is within its limits (continuous joints always are), with tolerance.
     bool withinLimits(const double *q, double tolerance = 1e-9) const;
@@ -158,6 +161,9 @@ private:
     int toolLink_ = -1;
     std::vector<FkStep> linkSteps_;  ///< one per link, parallel to links_
     std::vector<FkStep> toolSteps_;  ///< tool chain with fixed joints folded into the next step
+    /// Every tool step is a pure translation, fixed or prismatic: the rotations stay the identity, and
+    /// toolPosition() adds the translations in toolPose()'s order (the same result to the last bit).
+    bool toolTranslatesOnly_ = false;
 };
 
 }  // namespace pathlab::core
