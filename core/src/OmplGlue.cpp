@@ -223,28 +223,23 @@ bool FclStateValidityChecker::certifyCoarse(const ompl::base::State *state) cons
 
 FclStateValidityChecker::Certainty FclStateValidityChecker::certifyCoarseOrCheck(const ompl::base::State *state) const
 {
-    if (!grownCoarse_)
-        return isValid(state) ? Certainty::Valid : Certainty::Invalid;
-    checks_.fetch_add(1, std::memory_order_relaxed);
-    if (!si_->satisfiesBounds(state))
-        return Certainty::Invalid;
-    switch (grownCoarse_->certify(state->as<ompl::base::RealVectorStateSpace::StateType>()->values))
-    {
-        case CollisionChecker::Certification::Colliding: return Certainty::Invalid;
-        case CollisionChecker::Certification::Free: return Certainty::Valid;
-        case CollisionChecker::Certification::Certified: return Certainty::Certified;
-    }
-    return Certainty::Invalid;
+    return certifyWith(grownCoarse_.get(), state);
 }
 
 FclStateValidityChecker::Certainty FclStateValidityChecker::certify(const ompl::base::State *state) const
 {
-    if (!grown_)
+    return certifyWith(grown_.get(), state);
+}
+
+FclStateValidityChecker::Certainty FclStateValidityChecker::certifyWith(const CollisionChecker *grown,
+                                                                       const ompl::base::State *state) const
+{
+    if (grown == nullptr)
         return isValid(state) ? Certainty::Valid : Certainty::Invalid;
     checks_.fetch_add(1, std::memory_order_relaxed);
     if (!si_->satisfiesBounds(state))
         return Certainty::Invalid;
-    switch (grown_->certify(state->as<ompl::base::RealVectorStateSpace::StateType>()->values))
+    switch (grown->certify(state->as<ompl::base::RealVectorStateSpace::StateType>()->values))
     {
         case CollisionChecker::Certification::Colliding: return Certainty::Invalid;
         case CollisionChecker::Certification::Free: return Certainty::Valid;

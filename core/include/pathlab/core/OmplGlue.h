@@ -64,9 +64,12 @@ public:
     void countCheck() const { checks_.fetch_add(1, std::memory_order_relaxed); }
 
 private:
+    /// certify() and certifyCoarseOrCheck(): @p grown's one-pass certify(), or isValid() without a twin.
+    Certainty certifyWith(const CollisionChecker *grown, const ompl::base::State *state) const;
+
     std::shared_ptr<const CollisionChecker> checker_;
     std::shared_ptr<const CollisionChecker> grown_;        // for certify()
-    std::shared_ptr<const CollisionChecker> grownCoarse_;  // for certifyCoarse()
+    std::shared_ptr<const CollisionChecker> grownCoarse_;  // for certifyCoarse() and certifyCoarseOrCheck()
     double certifiedRadius_ = 0.0;
     double coarseRadius_ = 0.0;
     double certificationPadding_ = 0.0;
