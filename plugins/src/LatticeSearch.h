@@ -457,8 +457,9 @@ public:
         return motion(a, b, true);
     }
 
-    /// checkMotion(a, b), and when @p dense the dense interior samples, unless coarse certificates show the
-    /// whole motion valid first; the dense check by certificates where the validity checker gives them.
+    /// checkMotion(a, b), and when @p dense the dense interior samples. Without them, through coarse probes
+    /// where the validity checker gives coarse certificates; with them, unless coarse certificates show the
+    /// whole motion valid first, by certificates where the validity checker gives them.
     bool motion(const ompl::base::State *a, const ompl::base::State *b, bool dense) const
     {
         if (!dense || substeps_ <= 1)
@@ -482,7 +483,10 @@ private:
     {
         const unsigned int n = std::max(1U, si_->getStateSpace()->validSegmentCount(a, b));
         const double spacing = si_->distance(a, b) / static_cast<double>(n);
-        const double reachSamples = spacing > 0.0 ? std::floor(coarse_ / spacing) : static_cast<double>(n);
+        // Samples within the radius on either side; the margin keeps one exactly on the ball's rim out of it
+        // whatever the interpolation's rounding.
+        const double reachSamples =
+            spacing > 0.0 ? std::floor(coarse_ / spacing * (1.0 - 1e-9)) : static_cast<double>(n);
         if (!(reachSamples >= 1.0))
             return si_->checkMotion(a, b);  // a coarse ball would cover no other sample
         const auto reach = static_cast<unsigned int>(std::min(reachSamples, static_cast<double>(n)));
