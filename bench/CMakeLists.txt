@@ -30,9 +30,10 @@ target_link_libraries(soak PRIVATE pathlab::core)
 target_compile_definitions(soak PRIVATE PATHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pathlab_set_warnings(soak)
 if(PATHLAB_BUILD_TESTS)
-  # 390 plans, 10 ms each: every planner on every scene at least once before the measurement starts. SST and
-  # LazyPRM(star) are left out: OMPL 1.5.2 leaks a state per rejected sample in them (see soak.cpp).
-  add_test(NAME soak.rss_flat COMMAND soak --plans 780 --warmup 390 --time 0.01 --skip SST,LazyPRM,LazyPRMstar
-                                   --max-growth-mib 1)
+  # 390 plans, 10 ms each: every planner on every scene at least once before the measurement starts. SST,
+  # LazyPRM(star) and SORRTstar are left out: OMPL 1.5.2 leaks states in them (see soak.cpp).
+  add_test(NAME soak.rss_flat COMMAND soak --plans 780 --warmup 390 --time 0.01
+                                   --skip SST,LazyPRM,LazyPRMstar,SORRTstar --max-growth-mib 1
+                                   --max-heap-growth-mib 0.25)
   set_tests_properties(soak.rss_flat PROPERTIES LABELS soak TIMEOUT 300)
 endif()

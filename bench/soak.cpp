@@ -4,12 +4,17 @@
 // warm-up and stay flat afterwards.
 //
 //   soak [--plans N] [--warmup W] [--time S] [--planner NAME] [--skip A,B,...] [--max-growth-mib M]
+//        [--max-heap-growth-mib H]
 // --skip leaves planners out: OMPL 1.5.2's SST (SST::monteCarloProp) and LazyPRM/LazyPRMstar (LazyPRM::solve)
 // leak a state per rejected sample (valgrind --leak-check=full: "definitely lost", allocated by
-// RealVectorStateSpace::allocState inside those functions), about 30 KiB and 8 KiB per 5 ms plan; with them
-// in, RSS grows for a reason outside PathLab.
-// With --max-growth-mib it exits 1 when RSS at the end exceeds RSS after warm-up by more than M MiB (the
-// CTest test `soak.rss_flat` runs a short version; the 10,000-plan soak runs by hand).
+// RealVectorStateSpace::allocState inside those functions), about 30 KiB and 8 KiB per 5 ms plan, and
+// SORRTstar's OrderedInfSampler::createBatch leaks the states of its batches (about 6 KiB per 2 ms plan); with
+// them in, RSS grows for a reason outside PathLab. RSS is read after malloc_trim(), beside the heap's bytes in
+// use (mallinfo2), so freed pages of a plan's peak do not read as growth.
+// With --max-growth-mib it exits 1 when RSS at the end exceeds RSS after warm-up by more than M MiB, and with
+// --max-heap-growth-mib when the heap's bytes in use grew by more than H MiB: the finer gauge, without RSS's
+// page granularity (SST left in grows it by 0.6 MiB in the CTest run). The CTest test `soak.rss_flat` runs a
+// short version; the 10,000-plan soak runs by hand.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +22,8 @@
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include <malloc.h>
 
 #include <ompl/util/Console.h>
 
@@ -28,10 +35,33 @@
 using namespace pathlab::core;
 namespace fs = std::filesystem;
 
+namespace {
+
+/// RSS once the allocator has handed its free pages back (malloc_trim), and the heap's bytes in use. Without the
+/// trim, a time-limited plan that happens to build a larger tree than any warm-up plan (more likely on a loaded
+/// machine) leaves freed pages resident, and that peak would read as growth; a leak stays resident either way.
+struct Measured
+{
+    MemoryUsage usage;
+    double heapInUseMiB = 0.0;
+};
+
+Measured measure()
+{
+    malloc_trim(0);
+    Measured m;
+    m.usage = currentMemoryUsage();
+    const struct mallinfo2 info = mallinfo2();
+    m.heapInUseMiB = static_cast<double>(info.uordblks + info.hblkhd) / (1024.0 * 1024.0);
+    return m;
+}
+
+}  // namespace
+
 int main(int argc, char **argv)
 {
     long plans = 10000, warmup = 500;
-    double time = 0.01, maxGrowth = -1.0;
+    double time = 0.01, maxGrowth = -1.0, maxHeapGrowth = -1.0;
     std::string only;  // --planner NAME: one planner only (to find which one grows)
     std::vector<std::string> skip;
     for (int i = 1; i < argc; i += 2)
@@ -40,7 +70,7 @@ int main(int argc, char **argv)
         if (a == "--help" || a == "-h")
         {
             std::printf("usage: soak [--plans N] [--warmup W] [--time S] [--planner NAME] [--skip A,B,...] "
-                        "[--max-growth-mib M]\n");
+                        "[--max-growth-mib M] [--max-heap-growth-mib H]\n");
             return 0;
         }
         if (i + 1 >= argc)
@@ -69,6 +99,8 @@ int main(int argc, char **argv)
             only = argv[i + 1];
         else if (a == "--max-growth-mib")
             maxGrowth = std::atof(argv[i + 1]);
+        else if (a == "--max-heap-growth-mib")
+            maxHeapGrowth = std::atof(argv[i + 1]);
         else
         {
             std::fprintf(stderr, "soak: unknown option %s\n", argv[i]);
@@ -76,7 +108,7 @@ int main(int argc, char **argv)
         }
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    const MemoryUsage start = currentMemoryUsage();
+    const Measured start = measure();
     std::vector<PlanningProblem> problems;
     for (const auto &e : fs::directory_iterator(fs::path(PATHLAB_SOURCE_DIR) / "scenes/paper"))
         if (e.path().extension() == ".yaml")
@@ -88,8 +120,9 @@ int main(int argc, char **argv)
             planners.push_back(name);
     std::printf("soak: %zu scenes, %zu planners, %ld plans (%ld warm-up), %.3f s limit each\n", problems.size(),
                 planners.size(), plans, warmup, time);
-    std::printf("soak: start          VmRSS %8.1f MiB  VmHWM %8.1f MiB\n", start.rssMiB, start.peakRssMiB);
-    MemoryUsage afterWarmup{};
+    std::printf("soak: start          VmRSS %8.1f MiB  VmHWM %8.1f MiB  heap in use %8.1f MiB\n", start.usage.rssMiB,
+                start.usage.peakRssMiB, start.heapInUseMiB);
+    Measured afterWarmup{};
     long solved = 0, done = 0;
     for (long i = 0; done < plans; ++i)
     {
@@ -105,26 +138,36 @@ int main(int argc, char **argv)
         ++done;
         if (done == warmup)
         {
-            afterWarmup = currentMemoryUsage();
-            std::printf("soak: after warm-up  VmRSS %8.1f MiB  VmHWM %8.1f MiB  (%ld plans)\n", afterWarmup.rssMiB,
-                        afterWarmup.peakRssMiB, done);
+            afterWarmup = measure();
+            std::printf("soak: after warm-up  VmRSS %8.1f MiB  VmHWM %8.1f MiB  heap in use %8.1f MiB  (%ld plans)\n",
+                        afterWarmup.usage.rssMiB, afterWarmup.usage.peakRssMiB, afterWarmup.heapInUseMiB, done);
         }
         if (done % 1000 == 0)
         {
-            const MemoryUsage m = currentMemoryUsage();
-            std::printf("soak: %6ld plans    VmRSS %8.1f MiB  VmHWM %8.1f MiB\n", done, m.rssMiB, m.peakRssMiB);
+            const Measured m = measure();
+            std::printf("soak: %6ld plans    VmRSS %8.1f MiB  VmHWM %8.1f MiB  heap in use %8.1f MiB\n", done,
+                        m.usage.rssMiB, m.usage.peakRssMiB, m.heapInUseMiB);
             std::fflush(stdout);
         }
     }
-    const MemoryUsage end = currentMemoryUsage();
-    std::printf("soak: end            VmRSS %8.1f MiB  VmHWM %8.1f MiB  (%ld plans, %ld solved)\n", end.rssMiB,
-                end.peakRssMiB, done, solved);
-    const double growth = end.rssMiB - afterWarmup.rssMiB;
-    std::printf("soak: growth after warm-up %.1f MiB\n", growth);
+    const Measured end = measure();
+    std::printf("soak: end            VmRSS %8.1f MiB  VmHWM %8.1f MiB  heap in use %8.1f MiB  (%ld plans, %ld solved)\n",
+                end.usage.rssMiB, end.usage.peakRssMiB, end.heapInUseMiB, done, solved);
+    const double growth = end.usage.rssMiB - afterWarmup.usage.rssMiB;
+    std::printf("soak: growth after warm-up %.1f MiB (heap in use %+.2f MiB)\n", growth,
+                end.heapInUseMiB - afterWarmup.heapInUseMiB);
+    int status = 0;
     if (maxGrowth >= 0.0 && growth > maxGrowth)
     {
         std::printf("soak: FAILED: RSS grew %.1f MiB after warm-up (bound %.1f MiB)\n", growth, maxGrowth);
-        return 1;
+        status = 1;
     }
-    return 0;
+    const double heapGrowth = end.heapInUseMiB - afterWarmup.heapInUseMiB;
+    if (maxHeapGrowth >= 0.0 && heapGrowth > maxHeapGrowth)
+    {
+        std::printf("soak: FAILED: the heap's bytes in use grew %.2f MiB after warm-up (bound %.2f MiB)\n",
+                    heapGrowth, maxHeapGrowth);
+        status = 1;
+    }
+    return status;
 }
