@@ -491,8 +491,9 @@ CollisionChecker::Certification CollisionChecker::certify(const double *q) const
     data.baseObject = [&](int element) -> const PlacedObject & {
         if (!context.basePlaced)
         {
+            // A grown primitive has its base primitive's origin (buildGeometry()), so it has its pose too.
             for (std::size_t i = 0; i < baseElements_.size(); ++i)
-                context.baseObjects[i]->place(context.linkPoses[baseElements_[i].link] * baseElements_[i].origin);
+                context.baseObjects[i]->place(context.objects[i]->getTransform());
             context.basePlaced = true;
         }
         return *context.baseObjects[static_cast<std::size_t>(element)];
