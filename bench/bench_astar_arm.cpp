@@ -28,6 +28,8 @@
 
 #include <time.h>
 
+#include <CLI/CLI.hpp>
+
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -40,6 +42,8 @@
 #include "pathlab/core/Problem.h"
 #include "pathlab/planners/AStar.h"
 #include "pathlab/planners/WorkspaceAStar.h"
+
+#include "BenchCli.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -116,38 +120,7 @@ Run runOnce(const core::PlanningProblem &problem, const std::string &plannerName
     return r;
 }
 
-std::vector<std::string> split(const std::string &text, char sep)
-{
-    std::vector<std::string> out;
-    std::size_t begin = 0;
-    for (;;)
-    {
-        const std::size_t end = text.find(sep, begin);
-        out.push_back(text.substr(begin, end - begin));
-        if (end == std::string::npos)
-            return out;
-        begin = end + 1;
-    }
-}
-
-
-constexpr const char *kUsage =
-    "usage: bench_astar_arm [--runs N] [--time S] [--planners AStar,WorkspaceAStar,RRTConnect]\n"
-    "                       [--param PLANNER.NAME=VALUE]... [--recheck N] [--verbose] [scene.yaml ...]\n";
-
-/// The whole of @p text as a number, or exit 2 naming the option: atoi() would take "5x" as 5 and "x" as 0.
-double numberOf(const std::string &option, const std::string &text, double least)
-{
-    char *end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || v < least)
-    {
-        std::fprintf(stderr, "bench_astar_arm: %s wants a number of at least %g, got '%s'\n", option.c_str(), least,
-                     text.c_str());
-        std::exit(2);
-    }
-    return v;
-}
+using pathlab::bench::numberIn;
 
 int run(int argc, char **argv)
 {
@@ -156,53 +129,40 @@ int run(int argc, char **argv)
     double timeLimit = 5.0;
     bool verbose = false;
     std::vector<std::string> planners{"AStar", "WorkspaceAStar", "RRTConnect"};
+    std::vector<std::string> paramTexts;
     std::map<std::string, std::vector<std::pair<std::string, std::string>>> params;
     std::vector<std::filesystem::path> scenes;
-    for (int i = 1; i < argc; ++i)
+    CLI::App app{"AStar, WorkspaceAStar and OMPL's planners on PathLab's scenes, with an independent re-check"};
+    app.add_option("--runs", runs, "Plans per scene and planner")->capture_default_str()->check(numberIn(1, 1e6));
+    app.add_option("--time", timeLimit, "Time limit per plan in seconds")
+        ->capture_default_str()
+        ->check(numberIn(1e-6, 3600));
+    app.add_option("--planners", planners, "Planners to run")
+        ->delimiter(',')
+        ->allow_extra_args(false)
+        ->capture_default_str();
+    app.add_option("--param", paramTexts, "A planner parameter PLANNER.NAME=VALUE (repeatable)")
+        ->allow_extra_args(false);
+    app.add_option("--recheck", recheck, "Re-check paths at this many times PathLab's motion resolution")
+        ->capture_default_str()
+        ->check(numberIn(1, 1000));
+    app.add_flag("--verbose", verbose, "Print every run and OMPL's informational messages");
+    app.add_option("scenes", scenes, "Scene files (default: scenes/paper/*.yaml)");
+    try
     {
-        const std::string a = argv[i];
-        auto next = [&]() -> std::string {
-            if (i + 1 >= argc)
-            {
-                std::fprintf(stderr, "%s needs a value\n", a.c_str());
-                std::exit(2);
-            }
-            return argv[++i];
-        };
-        if (a == "--help" || a == "-h")
+        app.parse(argc, argv);
+        for (const std::string &p : paramTexts)
         {
-            std::printf("%s", kUsage);
-            return 0;
-        }
-        if (a == "--runs")
-            runs = static_cast<int>(numberOf(a, next(), 1.0));
-        else if (a == "--recheck")
-            recheck = static_cast<int>(numberOf(a, next(), 1.0));
-        else if (a == "--time")
-            timeLimit = numberOf(a, next(), 0.0);
-        else if (a == "--planners")
-            planners = split(next(), ',');
-        else if (a == "--param")
-        {
-            const std::string p = next();
             const std::size_t dot = p.find('.');
             const std::size_t eq = p.find('=');
             if (dot == std::string::npos || eq == std::string::npos || eq < dot)
-            {
-                std::fprintf(stderr, "--param wants PLANNER.NAME=VALUE, got '%s'\n", p.c_str());
-                return 2;
-            }
+                throw CLI::ValidationError("--param", "wants PLANNER.NAME=VALUE, got '" + p + "'");
             params[p.substr(0, dot)].emplace_back(p.substr(dot + 1, eq - dot - 1), p.substr(eq + 1));
         }
-        else if (a == "--verbose")
-            verbose = true;
-        else if (a.size() > 1 && a[0] == '-')
-        {
-            std::fprintf(stderr, "bench_astar_arm: unknown option '%s'\n%s", a.c_str(), kUsage);
-            return 2;
-        }
-        else
-            scenes.emplace_back(a);
+    }
+    catch (const CLI::ParseError &e)
+    {
+        return app.exit(e);
     }
     if (scenes.empty())
     {

@@ -25,6 +25,8 @@
 
 #include <malloc.h>
 
+#include <CLI/CLI.hpp>
+
 #include <ompl/util/Console.h>
 
 #include "pathlab/core/Metrics.h"
@@ -32,7 +34,10 @@
 #include "pathlab/core/Planning.h"
 #include "pathlab/core/Problem.h"
 
+#include "BenchCli.h"
+
 using namespace pathlab::core;
+using pathlab::bench::numberIn;
 namespace fs = std::filesystem;
 
 namespace {
@@ -56,6 +61,9 @@ Measured measure()
     return m;
 }
 
+int soak(long plans, long warmup, double time, const std::string &only, const std::vector<std::string> &skip,
+         double maxGrowth, double maxHeapGrowth);
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -64,49 +72,56 @@ int main(int argc, char **argv)
     double time = 0.01, maxGrowth = -1.0, maxHeapGrowth = -1.0;
     std::string only;  // --planner NAME: one planner only (to find which one grows)
     std::vector<std::string> skip;
-    for (int i = 1; i < argc; i += 2)
+    CLI::App app{"soak: many plans in one process, resident memory at start, after warm-up and at the end"};
+    app.add_option("--plans", plans, "Plans to run")->capture_default_str()->check(numberIn(1, 1e8));
+    app.add_option("--warmup", warmup, "Plans before the after-warm-up measurement (fewer than --plans)")
+        ->capture_default_str()
+        ->check(numberIn(0, 1e8));
+    app.add_option("--time", time, "Time limit per plan in seconds")
+        ->capture_default_str()
+        ->check(numberIn(1e-6, 3600));
+    app.add_option("--planner", only, "One planner only (to find which one grows)");
+    app.add_option("--skip", skip, "Planners to leave out")->delimiter(',')->allow_extra_args(false);
+    app.add_option("--max-growth-mib", maxGrowth, "Exit 1 when RSS grows more than this after warm-up")
+        ->check(numberIn(0, 1e6));
+    app.add_option("--max-heap-growth-mib", maxHeapGrowth,
+                   "Exit 1 when the heap's bytes in use grow more than this after warm-up")
+        ->check(numberIn(0, 1e6));
+    try
     {
-        const std::string a = argv[i];
-        if (a == "--help" || a == "-h")
-        {
-            std::printf("usage: soak [--plans N] [--warmup W] [--time S] [--planner NAME] [--skip A,B,...] "
-                        "[--max-growth-mib M] [--max-heap-growth-mib H]\n");
-            return 0;
-        }
-        if (i + 1 >= argc)
-        {
-            std::fprintf(stderr, "soak: %s needs a value\n", argv[i]);
-            return 2;
-        }
-        if (a == "--skip")
-        {
-            std::string list = argv[i + 1];
-            for (std::size_t at = 0; at <= list.size();)
-            {
-                const std::size_t comma = std::min(list.find(',', at), list.size());
-                if (comma > at)
-                    skip.push_back(list.substr(at, comma - at));
-                at = comma + 1;
-            }
-        }
-        else if (a == "--plans")
-            plans = std::atol(argv[i + 1]);
-        else if (a == "--warmup")
-            warmup = std::atol(argv[i + 1]);
-        else if (a == "--time")
-            time = std::atof(argv[i + 1]);
-        else if (a == "--planner")
-            only = argv[i + 1];
-        else if (a == "--max-growth-mib")
-            maxGrowth = std::atof(argv[i + 1]);
-        else if (a == "--max-heap-growth-mib")
-            maxHeapGrowth = std::atof(argv[i + 1]);
-        else
-        {
-            std::fprintf(stderr, "soak: unknown option %s\n", argv[i]);
-            return 2;
-        }
+        app.parse(argc, argv);
+        if (warmup >= plans)
+            throw CLI::ValidationError("--warmup", "must be less than --plans (" + std::to_string(plans) +
+                                                       "), got " + std::to_string(warmup));
+        const std::vector<std::string> known = PlannerRegistry::global().names();
+        std::vector<std::string> named = skip;
+        if (!only.empty())
+            named.push_back(only);
+        for (const std::string &name : named)
+            if (std::find(known.begin(), known.end(), name) == known.end())
+                throw CLI::ValidationError(name == only ? "--planner" : "--skip",
+                                           "no planner named '" + name + "' (see `pathlab planners`)");
     }
+    catch (const CLI::ParseError &e)
+    {
+        return app.exit(e);
+    }
+    try
+    {
+        return soak(plans, warmup, time, only, skip, maxGrowth, maxHeapGrowth);
+    }
+    catch (const std::exception &e)
+    {
+        std::fprintf(stderr, "soak: %s\n", e.what());
+        return 1;
+    }
+}
+
+namespace {
+
+int soak(long plans, long warmup, double time, const std::string &only, const std::vector<std::string> &skip,
+         double maxGrowth, double maxHeapGrowth)
+{
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     const Measured start = measure();
     std::vector<PlanningProblem> problems;
@@ -171,3 +186,5 @@ int main(int argc, char **argv)
     }
     return status;
 }
+
+}  // namespace
