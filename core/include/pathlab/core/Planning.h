@@ -56,7 +56,10 @@ struct PlanResult
     double toolPathLength = 0.0;           ///< m, polyline through the tool points of the densified path
     bool recheckValid = false;             ///< independent re-check at 10x the planning resolution
     std::string recheckMessage;            ///< the first invalid point when the re-check fails
-    std::uint64_t collisionChecks = 0;     ///< state validity checks during solve()
+    /// State validity checks during solve(), counted on the problem's checker: plans running at the same time
+    /// on one PlanningProblem count each other's too (the checker cannot tell which plan asked, and OMPL's
+    /// PRM checks from a thread of its own). Plan on separate problems for exact per-plan counts.
+    std::uint64_t collisionChecks = 0;
     /// The planner's graph (OMPL PlannerData) when PlanRequest::keepPlannerData: a sampling planner's tree
     /// or roadmap, A*'s expanded lattice. Vertices are configurations; edges index them.
     std::vector<std::vector<double>> graphVertices;
