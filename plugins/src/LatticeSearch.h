@@ -373,10 +373,12 @@ private:
 /// (whose samples certificates subsume):
 /// - with a coarseRadius(), a motion without dense samples probes checkMotion()'s samples, and a probe certified
 ///   coarse vouches for the samples within that radius (motionByCoarseProbes());
-/// - with a coarseRadius(), a dense motion is first tried with coarse certificates at points at most twice
-///   that radius apart: if every one is certified, every state on the motion is valid;
 /// - with a certifiedRadius() of at least half a step, the dense check certifies checkMotion()'s states instead
-///   of checking them, and samples densely only the steps without a certificate at both ends.
+///   of checking them, and samples densely only the steps without a certificate at both ends;
+/// - with both, stretches between coarse-certified states at most twice the coarse radius apart need nothing
+///   more, and only the other stretches are certified step by step (denseByCoarseAndFine());
+/// - with a coarseRadius() alone, a dense motion is first tried with coarse certificates at points at most twice
+///   that radius apart: if every one is certified, every state on the motion is valid.
 /// Either way the answer is what checkMotion() and the dense samples would give, for a fraction of the checks.
 /// Not thread-safe (one probe state); the owner calls release() before the space information goes.
 class DenseMotionCheck
@@ -464,6 +466,8 @@ public:
     {
         if (!dense || substeps_ <= 1)
             return coarse_ > 0.0 ? motionByCoarseProbes(a, b) : si_->checkMotion(a, b);
+        if (coarse_ >= fine_ && fine_ > 0.0)
+            return denseByCoarseAndFine(a, b);
         if (certified(a, b))
             return true;
         if (fine_ > 0.0)
@@ -554,6 +558,117 @@ private:
                 }
             }
             previous = certifiedEnd;
+        }
+        return true;
+    }
+
+    /// checkMotion(a, b) and the dense samples, with the same answer, through both kinds of certificate. Coarse
+    /// ones are tried at every q-th of checkMotion()'s states (q steps: at most twice the coarse radius), so a
+    /// stretch between two coarse-certified states is valid all along. Each other stretch is checked as
+    /// denseByCertificates() checks a whole motion: its states certified (fine), and the dense samples of its
+    /// steps without a certificate at both ends. A motion that grazes an obstacle over a few steps is then
+    /// sampled densely there only, not along its whole length. Where a coarse certificate fails, the next 1, 2,
+    /// 4 or 8 are not tried (as in certified()): in clutter they rarely hold.
+    bool denseByCoarseAndFine(const ompl::base::State *a, const ompl::base::State *b) const
+    {
+        using C = ValidityCertifier::Certainty;
+        const double d = si_->distance(a, b);
+        const unsigned int steps = std::max(1U, si_->getStateSpace()->validSegmentCount(a, b));
+        const double n = std::ceil(d / spacing_);
+        if (!(d <= 2.0 * fine_ * static_cast<double>(steps)) || !(n < 4.0e9))
+            return si_->checkMotion(a, b) && interiorValid(a, b);  // steps too long for the balls (or not finite)
+        const double stepLength = d / static_cast<double>(steps);
+        // Steps per stretch; the margin keeps the midpoint of a stretch inside both balls whatever the rounding.
+        const double perStretch = stepLength > 0.0 ? std::floor(2.0 * coarse_ / stepLength * (1.0 - 1e-9))
+                                                   : static_cast<double>(steps);
+        if (!(perStretch >= 2.0))
+            return denseByCertificates(a, b);  // a coarse ball would vouch for no more than fine ones do
+        // A coarse-certified state is certified (fine) too: coarseRadius() >= certifiedRadius() (motion()).
+        const auto q = static_cast<unsigned int>(std::min(perStretch, static_cast<double>(steps)));
+        const auto count = static_cast<std::uint64_t>(n);
+        auto at = [&](unsigned int k) -> const ompl::base::State * {
+            if (k == 0)
+                return a;
+            if (k == steps)
+                return b;
+            si_->getStateSpace()->interpolate(a, b, static_cast<double>(k) / static_cast<double>(steps), probe_);
+            return probe_;
+        };
+        // Positions along the motion in steps (state k at k) and the balls' radii in steps, less a margin that
+        // keeps a sample on a ball's rim out of it whatever the rounding.
+        const double coarseReach = coarse_ / stepLength * (1.0 - 1e-9);
+        const double fineReach = fine_ / stepLength * (1.0 - 1e-9);
+        // The dense samples j/count of step k, (k-1)/steps < j/count < k/steps, outside the balls: those up to
+        // `left` and from `right` on are covered.
+        auto denseStepValid = [&](unsigned int k, double left, double right) {
+            const std::uint64_t first = (k - 1) * count / steps + 1;
+            const std::uint64_t last = std::min(count - 1, static_cast<std::uint64_t>(k) * count / steps);
+            for (std::uint64_t j = first; j <= last; ++j)
+            {
+                const double x = static_cast<double>(j) * static_cast<double>(steps) / static_cast<double>(count);
+                if (x <= left || x >= right)
+                    continue;
+                si_->getStateSpace()->interpolate(a, b, static_cast<double>(j) / static_cast<double>(count), probe_);
+                if (!si_->isValid(probe_))
+                    return false;
+            }
+            return true;
+        };
+        // A coarse certificate at state k, unless paused. a's validity is not part of the answer.
+        auto coarseAt = [&](unsigned int k, C &answer) {
+            if (pause_ > 0)
+            {
+                --pause_;
+                return false;
+            }
+            answer = certifier_->certifyCoarseOrCheck(at(k));
+            if (answer == C::Certified)
+            {
+                backoff_ = 0;
+                return true;
+            }
+            pause_ = backoff_ = std::min(8U, std::max(1U, 2 * backoff_));
+            return false;
+        };
+        // Every position up to `left` is covered by the balls of the certified states before it.
+        C answer = C::Valid;
+        bool startCoarse = coarseAt(0, answer);  // the current stretch starts at a coarse-certified state
+        double left = startCoarse ? coarseReach : 0.0;
+        for (unsigned int s = 0; s < steps;)
+        {
+            const unsigned int e = std::min(steps, s + q);
+            answer = C::Valid;
+            const bool endCoarse = coarseAt(e, answer);
+            if (answer == C::Invalid)
+                return false;
+            if (!(startCoarse && endCoarse))
+            {
+                if (s == 0 && !startCoarse && certifier_->certify(a) == C::Certified)
+                    left = fineReach;
+                // From `fromRight` on, the stretch is covered by the coarse ball at e.
+                const double fromRight =
+                    endCoarse ? static_cast<double>(e) - coarseReach : std::numeric_limits<double>::infinity();
+                for (unsigned int k = s + 1; k <= e; ++k)
+                {
+                    const auto position = static_cast<double>(k);
+                    bool certifiedHere = false;
+                    if (position > left && position < fromRight)
+                    {
+                        const C c = certifier_->certify(at(k));
+                        if (c == C::Invalid)
+                            return false;
+                        certifiedHere = c == C::Certified;
+                    }
+                    if (!denseStepValid(k, left, certifiedHere ? std::min(fromRight, position - fineReach) : fromRight))
+                        return false;
+                    if (certifiedHere)
+                        left = std::max(left, position + fineReach);
+                }
+            }
+            if (endCoarse)
+                left = std::max(left, static_cast<double>(e) + coarseReach);
+            startCoarse = endCoarse;
+            s = e;
         }
         return true;
     }

@@ -98,20 +98,23 @@ struct Plane
     std::shared_ptr<DiscChecker> checker;
 };
 
-Plane makePlane(double certifiedFraction, double coarseFraction)
+/// The 10 x 10 plane checked every 0.04 of its diagonal (steps of 0.57), with @p discs, or without them 12
+/// random discs a quarter to half a step wide: the step samples miss many a disc the dense ones hit.
+Plane makePlane(double certifiedFraction, double coarseFraction, std::vector<Disc> discs = {})
 {
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
     space->setBounds(0.0, 10.0);
     Plane p;
     p.si = std::make_shared<ob::SpaceInformation>(space);
-    // Steps of 0.57 past discs a quarter to half that wide: the step samples miss many a disc the dense ones hit.
     p.si->setStateValidityCheckingResolution(0.04);
     const double step = 0.04 * space->getMaximumExtent();
-    std::vector<Disc> discs;
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<double> at(1.0, 9.0);
-    for (int i = 0; i < 12; ++i)
-        discs.push_back({at(rng), at(rng), 0.07 + 0.02 * i});
+    if (discs.empty())
+    {
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> at(1.0, 9.0);
+        for (int i = 0; i < 12; ++i)
+            discs.push_back({at(rng), at(rng), 0.07 + 0.02 * i});
+    }
     p.checker = std::make_shared<DiscChecker>(p.si, discs, certifiedFraction * step, coarseFraction * step);
     p.si->setStateValidityChecker(p.checker);
     p.si->setup();
@@ -268,4 +271,55 @@ TEST(DenseMotionCheck, CoarseProbesThroughTheInterfacesDefaultAgreeToo)
     EXPECT_EQ(t.disagreements, 0);
     EXPECT_GT(t.onlyInterior, 50);
     EXPECT_LT(t.certifiedCalls, t.plainCalls);
+}
+
+TEST(DenseMotionCheck, LongMotionsAreSampledDenselyOnlyWhereTheyGraze)
+{
+    // Motions up to 20 units (35 steps) among the discs: most pass some disc closely over a few steps only.
+    // With coarse certificates beside the fine ones, stretches between coarse-certified states need nothing
+    // more and only the rest is certified step by step, and a certified state's ball vouches for the dense
+    // samples near it even when the other end of its step has none. The answers are still exactly the plain
+    // check's, for fewer checks than the fine certificates alone take on the same motions.
+    const Plane both = makePlane(0.5, 2.0);
+    const Tally t = compare(both, 10, 3000, 20.0);
+    const Plane fineOnly = makePlane(0.5, 0.0);
+    const Tally f = compare(fineOnly, 10, 3000, 20.0);
+    std::cout << t.motions << " motions, " << t.valid << " valid, " << t.onlyDense
+              << " invalid only at the dense samples; checks: " << t.certifiedCalls << " with both certificates, "
+              << f.certifiedCalls << " with fine ones alone, " << t.plainCalls << " plain\n";
+    EXPECT_EQ(t.disagreements, 0);
+    EXPECT_EQ(f.disagreements, 0);
+    EXPECT_GT(t.valid, 500);
+    EXPECT_GT(t.onlyDense, 20) << "too few grazing motions for the test to tell a wrong cover";
+    EXPECT_LT(t.certifiedCalls * 10, f.certifiedCalls * 9);  // 29,608 against 37,345 when written
+}
+
+TEST(DenseMotionCheck, ACoarseBallVouchesForNoMoreThanItsRadius)
+{
+    // A motion of 8 steps along y = 5; a disc 0.07 steps wide centred 6.15 steps along, so that state 4 is
+    // coarse-certified (2.08 steps clear, the radius is 2.002) and state 8 is not. Dense samples lie every 0.1
+    // step: the ones at 6.1 and 6.2 are in the disc, just past the coarse ball of state 4 (which ends at 6.002).
+    // The check must sample them; a ball taken even 0.3 steps too wide skips both and calls the motion valid.
+    const double step = 0.04 * std::hypot(10.0, 10.0);
+    const double stepLength = 0.999 * step;
+    const Plane p = makePlane(0.5, 2.0, {{1.0 + 6.15 * stepLength, 5.0, 0.07 * stepLength}});
+    ob::State *a = p.si->allocState();
+    ob::State *b = p.si->allocState();
+    a->as<ob::RealVectorStateSpace::StateType>()->values[0] = 1.0;
+    a->as<ob::RealVectorStateSpace::StateType>()->values[1] = 5.0;
+    b->as<ob::RealVectorStateSpace::StateType>()->values[0] = 1.0 + 8.0 * stepLength;
+    b->as<ob::RealVectorStateSpace::StateType>()->values[1] = 5.0;
+    ASSERT_EQ(p.si->getStateSpace()->validSegmentCount(a, b), 8U);
+    bool onlyDense = false;
+    bool onlyInterior = false;
+    EXPECT_FALSE(plainDense(*p.si, a, b, 10, onlyDense, onlyInterior));
+    EXPECT_TRUE(onlyDense);
+    EXPECT_TRUE(p.si->checkMotion(a, b));
+    DenseMotionCheck dense;
+    dense.reset(p.si.get(), 10);
+    EXPECT_FALSE(dense.motion(a, b, true));
+    EXPECT_FALSE(dense.motion(b, a, true));
+    dense.release();
+    p.si->freeState(a);
+    p.si->freeState(b);
 }
