@@ -58,8 +58,9 @@ foreach(t ${PLANNER_TESTS})
   # Planner tests use only OMPL and the plugin library, as a third-party OMPL program would.
   pathlab_add_gtest(${t} planners pathlab::planners)
 endforeach()
-# A white-box test of the searches' private motion check (plugins/src/LatticeSearch.h, header-only).
+# White-box tests of the searches' private motion check and state arena (plugins/src/LatticeSearch.h).
 target_include_directories(test_dense_motion_check PRIVATE ${PROJECT_SOURCE_DIR}/plugins/src)
+target_include_directories(test_state_arena PRIVATE ${PROJECT_SOURCE_DIR}/plugins/src)
 
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
 foreach(t ${CLI_TESTS})

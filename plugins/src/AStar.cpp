@@ -402,7 +402,8 @@ struct AStar::Impl
     std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> startCorners;  // corner key -> start nodes
     std::unordered_map<std::uint32_t, std::vector<std::uint64_t>> cornersOf;     // start/goal node -> keys
     ob::State *scratch{nullptr};
-    std::vector<ob::State *> spareStates;  // allocated by the space, reused by later searches
+    std::vector<ob::State *> spareStates;  // node states for reuse by later searches (from `arena` if it has any)
+    search::StateArena arena;              // node states of a plain RealVectorStateSpace
     mutable std::size_t searchSteps = 0;   // the search's motion-checking work, for tighten()'s budget
     std::vector<std::int64_t> idx;
     std::vector<std::int64_t> nidx;
@@ -758,11 +759,21 @@ struct AStar::Impl
             open = {};
             index.release();
         }
-        while (spareStates.size() > (keep ? kSpareStates : 0))
+        if (!arena.empty())
         {
-            si()->freeState(spareStates.back());
-            spareStates.pop_back();
+            // Arena states are freed together, so all of them go when any must.
+            if (!keep || spareStates.size() > kSpareStates)
+            {
+                spareStates.clear();
+                arena.release();
+            }
         }
+        else
+            while (spareStates.size() > (keep ? kSpareStates : 0))
+            {
+                si()->freeState(spareStates.back());
+                spareStates.pop_back();
+            }
         if (!keep && scratch != nullptr)
         {
             si()->freeState(scratch);
@@ -791,7 +802,11 @@ struct AStar::Impl
     {
         ob::State *s = nullptr;
         if (spareStates.empty())
-            s = si()->allocState();
+        {
+            s = arena.allocate(*si()->getStateSpace());
+            if (s == nullptr)
+                s = si()->allocState();
+        }
         else
         {
             s = spareStates.back();
