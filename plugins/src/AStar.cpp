@@ -1366,12 +1366,13 @@ struct AStar::Impl
                 continue;
             }
             Node n;
-            n.state = st;
+            n.state = copyOf(st);  // node states come from copyOf(): released with the others (arena or space)
+            si()->freeState(st);
             n.kind = Kind::Goal;
             n.goal = true;
             n.goalDistance = 0.0;
             const std::uint32_t id = addNode(n);
-            cornersOf[id] = cornersOfState(st);
+            cornersOf[id] = cornersOfState(nodes[id].state);
             for (const std::uint64_t key : cornersOf[id])
                 goalCorners[key].push_back(id);
         }
