@@ -377,8 +377,8 @@ public:
     StateArena(const StateArena &) = delete;
     StateArena &operator=(const StateArena &) = delete;
 
-    /// A state of @p space, or nullptr when @p space is not a plain RealVectorStateSpace. The arena serves one
-    /// space between release()s.
+    /// A state of @p space, or nullptr when @p space's states are not plain RealVectorStateSpace::StateType
+    /// ones. The arena serves one space between release()s.
     ompl::base::State *allocate(const ompl::base::StateSpace &space)
     {
         if (!checked_)
