@@ -7,7 +7,8 @@
 
 #include "pathlab/core/Problem.h"
 
-namespace pathlab::bench {
+namespace pathlab::bench
+{
 
 /// scenes/paper/@p scene.yaml, loaded on first use and kept for the process. Not thread-safe: benchmark
 /// programs call it from their main thread.

@@ -22,7 +22,8 @@
 #include "../tests/planners/AStarTestSupport.h"
 #include "pathlab/planners/AStar.h"
 
-namespace {
+namespace
+{
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -32,7 +33,8 @@ using pathlab::planners::GridAStarSettings;
 using pathlab::planners::GridCell;
 using pathlab::planners::GridSearchResult;
 
-const bool kQuiet = [] {
+const bool kQuiet = []
+{
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     ompl::RNG::setSeed(1);
     return true;
@@ -57,7 +59,8 @@ GridQuery makeGrid(double density)
     q.blocked.resize(static_cast<std::size_t>(kSide) * kSide);
     for (auto &b : q.blocked)
         b = blocked(rng) ? 1 : 0;
-    auto free = [&](int x, int y) {
+    auto free = [&](int x, int y)
+    {
         return x >= 0 && y >= 0 && x < kSide && y < kSide && q.blocked[static_cast<std::size_t>(y) * kSide + x] == 0;
     };
     q.start = {0, 0};
@@ -108,7 +111,8 @@ void runGrid(benchmark::State &state, const GridQuery &q, const GridAStarSetting
     }
     if (!r.found)
         state.SkipWithError("no path");
-    state.counters["expansions_per_s"] = benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
+    state.counters["expansions_per_s"] =
+        benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
     state.counters["expansions"] = static_cast<double>(r.expansions);
     state.counters["cost"] = r.cost;
 }
@@ -155,8 +159,8 @@ enum class Checker
 pathlab::test::PlanarProblem paperProblem(int index, Checker checker)
 {
     const pathlab::test::PlanarCase c = pathlab::test::paperCases()[static_cast<std::size_t>(index)];
-    return checker == Checker::Exact ? pathlab::test::makePlanarProblem(c)
-                                     : pathlab::test::makePlanarProblem(c, false, 0.001, 0.1);
+    return checker == Checker::Exact ? pathlab::test::makePlanarProblem(c) :
+                                       pathlab::test::makePlanarProblem(c, false, 0.001, 0.1);
 }
 
 void solveRepeatedly(benchmark::State &state, const pathlab::test::PlanarProblem &p, ob::Planner &planner)
@@ -185,7 +189,8 @@ void solveRepeatedly(benchmark::State &state, const pathlab::test::PlanarProblem
 /// Args: case index (0..2), checker (0 exact, 1 discrete), any_angle (1 default, 0 lattice).
 void BM_Paper_AStar(benchmark::State &state)
 {
-    const pathlab::test::PlanarProblem p = paperProblem(static_cast<int>(state.range(0)), static_cast<Checker>(state.range(1)));
+    const pathlab::test::PlanarProblem p =
+        paperProblem(static_cast<int>(state.range(0)), static_cast<Checker>(state.range(1)));
     AStar planner(p.si);
     planner.setResolution(1.0);  // the paper's 1-unit grid (the default gives it only for the default checker)
     planner.setAnyAngle(state.range(2) != 0);
@@ -201,7 +206,8 @@ BENCHMARK(BM_Paper_AStar)
 /// Args: case index, checker.
 void BM_Paper_RRTConnect(benchmark::State &state)
 {
-    const pathlab::test::PlanarProblem p = paperProblem(static_cast<int>(state.range(0)), static_cast<Checker>(state.range(1)));
+    const pathlab::test::PlanarProblem p =
+        paperProblem(static_cast<int>(state.range(0)), static_cast<Checker>(state.range(1)));
     og::RRTConnect planner(p.si);
     solveRepeatedly(state, p, planner);
 }

@@ -49,7 +49,8 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 namespace core = pathlab::core;
 
-namespace {
+namespace
+{
 
 double threadCpuSeconds()
 {
@@ -166,8 +167,8 @@ int run(int argc, char **argv)
     }
     if (scenes.empty())
     {
-        for (const auto &e : std::filesystem::directory_iterator(std::filesystem::path(PATHLAB_SOURCE_DIR) /
-                                                                 "scenes" / "paper"))
+        for (const auto &e :
+             std::filesystem::directory_iterator(std::filesystem::path(PATHLAB_SOURCE_DIR) / "scenes" / "paper"))
             if (e.path().extension() == ".yaml")
                 scenes.push_back(e.path());
         std::sort(scenes.begin(), scenes.end());
@@ -177,8 +178,8 @@ int run(int argc, char **argv)
     // the sequence is the same from one invocation of this program to the next.
     ompl::RNG::setSeed(1);
 
-    std::printf("%-18s %-15s %6s %7s %10s %10s %10s %9s %10s\n", "scene", "planner", "solved", "recheck",
-                "cpu_med_s", "wall_med_s", "length_med", "checks", "expansions");
+    std::printf("%-18s %-15s %6s %7s %10s %10s %10s %9s %10s\n", "scene", "planner", "solved", "recheck", "cpu_med_s",
+                "wall_med_s", "length_med", "checks", "expansions");
     for (const auto &file : scenes)
     {
         const core::PlanningProblem problem = core::PlanningProblem::load(file);

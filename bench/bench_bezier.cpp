@@ -36,7 +36,8 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using pathlab::planners::Bezier;
 
-namespace {
+namespace
+{
 
 const bool kSeeded = (ompl::RNG::setSeed(7), true);
 
@@ -140,7 +141,8 @@ Scene paperLayout(int c)
         walls = {{{30, 60}, {50, 10}}};
         goal = {60, 40};
     }
-    auto free = [walls](const double *q) {
+    auto free = [walls](const double *q)
+    {
         const Eigen::Vector2d p(q[0], q[1]);
         for (const auto &w : walls)
             if (segmentDistance(w.a, w.b, p) < 1.0)
@@ -179,7 +181,8 @@ Scene clutter(unsigned int seed)
             obstacles.push_back({false, c, h, 0.0});
         }
     }
-    auto freeWithMargin = [obstacles, dim](const double *q, double margin) {
+    auto freeWithMargin = [obstacles, dim](const double *q, double margin)
+    {
         const Eigen::Map<const Eigen::VectorXd> p(q, dim);
         for (const auto &o : obstacles)
         {
@@ -190,7 +193,8 @@ Scene clutter(unsigned int seed)
         }
         return true;
     };
-    auto point = [&](bool nearOrigin) {
+    auto point = [&](bool nearOrigin)
+    {
         for (;;)
         {
             Eigen::VectorXd q(dim);
@@ -202,9 +206,10 @@ Scene clutter(unsigned int seed)
     };
     const Eigen::VectorXd start = point(true);
     const Eigen::VectorXd goal = point(false);
-    return makeScene("clutter" + std::to_string(dim) + "d_s" + std::to_string(seed), dim,
-                     Eigen::VectorXd::Zero(dim), Eigen::VectorXd::Ones(dim),
-                     [freeWithMargin](const double *q) { return freeWithMargin(q, 0.0); }, start, goal, 0.005);
+    return makeScene(
+        "clutter" + std::to_string(dim) + "d_s" + std::to_string(seed), dim, Eigen::VectorXd::Zero(dim),
+        Eigen::VectorXd::Ones(dim), [freeWithMargin](const double *q) { return freeWithMargin(q, 0.0); }, start, goal,
+        0.005);
 }
 
 /// A planar 5-link chain (links 0.2) among discs; joints in [−π, π]. Random discs and random valid start and
@@ -225,7 +230,8 @@ Scene arm(unsigned int seed, double costUs)
         const double d = dist(gen);
         discs.push_back({Eigen::Vector2d(d * std::cos(a), d * std::sin(a)), rad(gen)});
     }
-    auto tool = [](const double *q, std::vector<Eigen::Vector2d> *joints) {
+    auto tool = [](const double *q, std::vector<Eigen::Vector2d> *joints)
+    {
         Eigen::Vector2d p(0, 0);
         double a = 0.0;
         if (joints)
@@ -239,7 +245,8 @@ Scene arm(unsigned int seed, double costUs)
         }
         return p;
     };
-    auto free = [discs, tool](const double *q) {
+    auto free = [discs, tool](const double *q)
+    {
         std::vector<Eigen::Vector2d> j;
         tool(q, &j);
         for (std::size_t i = 0; i + 1 < j.size(); ++i)
@@ -248,7 +255,8 @@ Scene arm(unsigned int seed, double costUs)
                     return false;
         return true;
     };
-    auto sample = [&] {
+    auto sample = [&]
+    {
         for (;;)
         {
             Eigen::VectorXd q(5);
@@ -279,10 +287,11 @@ Scene paperCurve(int c)
         cp = {Eigen::Vector3d(180, 80, 130), Eigen::Vector3d(180, 230, 330), Eigen::Vector3d(330, 280, 230),
               Eigen::Vector3d(330, 330, 430), Eigen::Vector3d(180, 380, 430)};
     else
-        cp = {Eigen::Vector3d(330, 80, 110), Eigen::Vector3d(80, 130, 230), Eigen::Vector3d(230, 230, 330),
+        cp = {Eigen::Vector3d(330, 80, 110),  Eigen::Vector3d(80, 130, 230),  Eigen::Vector3d(230, 230, 330),
               Eigen::Vector3d(330, 280, 380), Eigen::Vector3d(130, 330, 280), Eigen::Vector3d(230, 380, 255)};
-    Scene s = makeScene("paper_curve" + std::to_string(c), 3, Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(500),
-                        [](const double *) { return true; }, cp.front(), cp.back(), 0.01);
+    Scene s = makeScene(
+        "paper_curve" + std::to_string(c), 3, Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(500),
+        [](const double *) { return true; }, cp.front(), cp.back(), 0.01);
     s.controlPoints = cp;
     return s;
 }
@@ -424,8 +433,8 @@ int main(int argc, char **argv)
             ->Unit(benchmark::kMicrosecond);
         if (paper)
             continue;
-        benchmark::RegisterBenchmark((scene.name + "/Bezier_substeps1").c_str(), run, &scene, std::string("Bezier"),
-                                     1u, false)
+        benchmark::RegisterBenchmark((scene.name + "/Bezier_substeps1").c_str(), run, &scene, std::string("Bezier"), 1u,
+                                     false)
             ->UseManualTime()
             ->Iterations(iterations)
             ->Unit(benchmark::kMicrosecond);
@@ -454,22 +463,23 @@ int main(int argc, char **argv)
                 "Bezier lazy_search", "RRTConnect", "RRTConnect+smooth", "Bez/RRTC", "Bez ok", "RRTC ok");
     for (const auto &[problem, planners] : gResults)
     {
-        auto get = [&](const char *k) {
+        auto get = [&](const char *k)
+        {
             const auto it = planners.find(k);
             return it == planners.end() ? Result{} : it->second;
         };
-        const Result b = get("Bezier"), b1 = get("Bezier(substeps=1)"), bl = get("Bezier(lazy)"),
-                     r = get("RRTConnect"), rs = get("RRTConnect+smooth");
-        auto cell = [](const Result &x) {
+        const Result b = get("Bezier"), b1 = get("Bezier(substeps=1)"), bl = get("Bezier(lazy)"), r = get("RRTConnect"),
+                     rs = get("RRTConnect+smooth");
+        auto cell = [](const Result &x)
+        {
             static char buffer[5][64];
             static int i = 0;
             i = (i + 1) % 5;
             std::snprintf(buffer[i], sizeof buffer[i], "%9.1f [%9.1f]", x.medianUs, x.wallMedianUs);
             return buffer[i];
         };
-        std::printf("%-14s %22s %22s %22s %22s %22s %8.2f %7.2f %7.2f\n", problem.c_str(), cell(b), cell(b1),
-                    cell(bl), cell(r), cell(rs), r.medianUs > 0 ? b.medianUs / r.medianUs : 0.0, b.success,
-                    r.success);
+        std::printf("%-14s %22s %22s %22s %22s %22s %8.2f %7.2f %7.2f\n", problem.c_str(), cell(b), cell(b1), cell(bl),
+                    cell(r), cell(rs), r.medianUs > 0 ? b.medianUs / r.medianUs : 0.0, b.success, r.success);
     }
     return 0;
 }

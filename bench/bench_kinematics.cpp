@@ -22,7 +22,8 @@
 using namespace pathlab::core;
 using K = LabVolt5250Kinematics;
 
-namespace {
+namespace
+{
 
 constexpr std::size_t kSamples = 1024;  // cycle through many inputs so branch prediction cannot memorise one
 
@@ -41,12 +42,14 @@ const K &kinematics()
 
 const std::vector<K::Joints> &configurations()
 {
-    static const std::vector<K::Joints> qs = [] {
+    static const std::vector<K::Joints> qs = []
+    {
         std::mt19937 rng(1);
         std::vector<K::Joints> out(kSamples);
         for (auto &q : out)
             for (std::size_t i = 0; i < 5; ++i)
-                q[i] = std::uniform_real_distribution<double>(robot()->joints()[i].lower, robot()->joints()[i].upper)(rng);
+                q[i] =
+                    std::uniform_real_distribution<double>(robot()->joints()[i].lower, robot()->joints()[i].upper)(rng);
         return out;
     }();
     return qs;
@@ -121,7 +124,8 @@ void BM_IkClosedFormTarget(benchmark::State &state)
         solutions += r.count;
         i = (i + 1) % kSamples;
     }
-    state.counters["solutions"] = benchmark::Counter(static_cast<double>(solutions), benchmark::Counter::kAvgIterations);
+    state.counters["solutions"] =
+        benchmark::Counter(static_cast<double>(solutions), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_IkClosedFormTarget);
 
@@ -220,12 +224,25 @@ void dls(benchmark::State &state, bool pose, bool warm)
         benchmark::DoNotOptimize(r.q.data());
         i = (i + 1) % kSamples;
     }
-    state.counters["converged"] = benchmark::Counter(static_cast<double>(converged), benchmark::Counter::kAvgIterations);
+    state.counters["converged"] =
+        benchmark::Counter(static_cast<double>(converged), benchmark::Counter::kAvgIterations);
 }
-void BM_DlsPositionWarm(benchmark::State &state) { dls(state, false, true); }
-void BM_DlsPoseWarm(benchmark::State &state) { dls(state, true, true); }
-void BM_DlsPositionFromZero(benchmark::State &state) { dls(state, false, false); }
-void BM_DlsPoseFromZero(benchmark::State &state) { dls(state, true, false); }
+void BM_DlsPositionWarm(benchmark::State &state)
+{
+    dls(state, false, true);
+}
+void BM_DlsPoseWarm(benchmark::State &state)
+{
+    dls(state, true, true);
+}
+void BM_DlsPositionFromZero(benchmark::State &state)
+{
+    dls(state, false, false);
+}
+void BM_DlsPoseFromZero(benchmark::State &state)
+{
+    dls(state, true, false);
+}
 BENCHMARK(BM_DlsPositionWarm)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DlsPoseWarm)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DlsPositionFromZero)->Unit(benchmark::kMicrosecond);

@@ -26,7 +26,8 @@
 #include "PaperProblems.h"
 #include "pathlab/core/Problem.h"
 
-namespace {
+namespace
+{
 
 namespace ob = ompl::base;
 
@@ -45,7 +46,6 @@ void configure(const pathlab::core::PlanningProblem &p, ob::Planner &planner, co
 }
 using pathlab::core::PlannerRegistry;
 using pathlab::core::PlanningProblem;
-
 
 void BM_Plan(benchmark::State &state, const std::string &scene, const std::string &plannerName)
 {
@@ -127,7 +127,8 @@ void BM_PlanFresh(benchmark::State &state, const std::string &scene, const std::
         setupSeconds.push_back(std::chrono::duration<double>(t1 - t0).count());
         solveSeconds.push_back(std::chrono::duration<double>(t2 - t1).count());
     }
-    auto median = [](std::vector<double> v) {
+    auto median = [](std::vector<double> v)
+    {
         std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
         return v[v.size() / 2];
     };
@@ -137,9 +138,8 @@ void BM_PlanFresh(benchmark::State &state, const std::string &scene, const std::
 
 void registerAll()
 {
-    const char *scenes[] = {"astar_case1",     "astar_case2",     "astar_case3",  "bezier_case1",
-                            "bezier_case2",    "bezier_case3",    "astar_case1_arm", "astar_case2_arm",
-                            "astar_case3_arm"};
+    const char *scenes[] = {"astar_case1",  "astar_case2",     "astar_case3",     "bezier_case1",   "bezier_case2",
+                            "bezier_case3", "astar_case1_arm", "astar_case2_arm", "astar_case3_arm"};
     for (const char *scene : scenes)
         for (const char *planner : {"AStar", "Bezier", "RRTConnect"})
             benchmark::RegisterBenchmark((std::string(scene) + "/" + planner).c_str(), BM_Plan, std::string(scene),

@@ -17,16 +17,17 @@
 #include "pathlab/core/Problem.h"
 #include "pathlab/core/SceneIO.h"
 
-namespace {
+namespace
+{
 
 using pathlab::core::PlanningProblem;
-
 
 // 1,024 uniformly sampled configurations, cycled through so caches see a realistic mix.
 std::vector<ompl::base::State *> samples(const ompl::base::SpaceInformationPtr &si)
 {
     // OMPL takes a seed only before its first random number (it logs an error after that).
-    static const bool seeded = [] {
+    static const bool seeded = []
+    {
         ompl::RNG::setSeed(42);
         return true;
     }();
@@ -97,10 +98,11 @@ void BM_CheckAlongBezierPath(benchmark::State &state, const std::string &scene, 
     std::size_t i = 0, yes = 0;
     for (auto _ : state)
     {
-        yes += (certify ? p.validityChecker()->certify(states[i]) == pathlab::planners::ValidityCertifier::Certainty::Certified
-                        : si->isValid(states[i]))
-                   ? 1
-                   : 0;
+        yes += (certify ? p.validityChecker()->certify(states[i]) ==
+                              pathlab::planners::ValidityCertifier::Certainty::Certified :
+                          si->isValid(states[i])) ?
+                   1 :
+                   0;
         i = (i + 1) % states.size();
     }
     state.counters[certify ? "certified_fraction" : "valid_fraction"] =

@@ -40,7 +40,8 @@ using namespace pathlab::core;
 using pathlab::bench::numberIn;
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 /// RSS once the allocator has handed its free pages back (malloc_trim), and the heap's bytes in use. Without the
 /// trim, a time-limited plan that happens to build a larger tree than any warm-up plan (more likely on a loaded
@@ -91,8 +92,8 @@ int main(int argc, char **argv)
     {
         app.parse(argc, argv);
         if (warmup >= plans)
-            throw CLI::ValidationError("--warmup", "must be less than --plans (" + std::to_string(plans) +
-                                                       "), got " + std::to_string(warmup));
+            throw CLI::ValidationError("--warmup", "must be less than --plans (" + std::to_string(plans) + "), got " +
+                                                       std::to_string(warmup));
         const std::vector<std::string> known = PlannerRegistry::global().names();
         std::vector<std::string> named = skip;
         if (!only.empty())
@@ -117,7 +118,8 @@ int main(int argc, char **argv)
     }
 }
 
-namespace {
+namespace
+{
 
 int soak(long plans, long warmup, double time, const std::string &only, const std::vector<std::string> &skip,
          double maxGrowth, double maxHeapGrowth)
@@ -166,8 +168,9 @@ int soak(long plans, long warmup, double time, const std::string &only, const st
         }
     }
     const Measured end = measure();
-    std::printf("soak: end            VmRSS %8.1f MiB  VmHWM %8.1f MiB  heap in use %8.1f MiB  (%ld plans, %ld solved)\n",
-                end.usage.rssMiB, end.usage.peakRssMiB, end.heapInUseMiB, done, solved);
+    std::printf(
+        "soak: end            VmRSS %8.1f MiB  VmHWM %8.1f MiB  heap in use %8.1f MiB  (%ld plans, %ld solved)\n",
+        end.usage.rssMiB, end.usage.peakRssMiB, end.heapInUseMiB, done, solved);
     const double growth = end.usage.rssMiB - afterWarmup.usage.rssMiB;
     std::printf("soak: growth after warm-up %.1f MiB (heap in use %+.2f MiB)\n", growth,
                 end.heapInUseMiB - afterWarmup.heapInUseMiB);
@@ -180,8 +183,8 @@ int soak(long plans, long warmup, double time, const std::string &only, const st
     const double heapGrowth = end.heapInUseMiB - afterWarmup.heapInUseMiB;
     if (maxHeapGrowth >= 0.0 && heapGrowth > maxHeapGrowth)
     {
-        std::printf("soak: FAILED: the heap's bytes in use grew %.2f MiB after warm-up (bound %.2f MiB)\n",
-                    heapGrowth, maxHeapGrowth);
+        std::printf("soak: FAILED: the heap's bytes in use grew %.2f MiB after warm-up (bound %.2f MiB)\n", heapGrowth,
+                    maxHeapGrowth);
         status = 1;
     }
     return status;

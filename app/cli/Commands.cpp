@@ -15,9 +15,11 @@
 #include "pathlab/core/Problem.h"
 #include "pathlab/core/SceneIO.h"
 
-namespace pathlab::cli {
+namespace pathlab::cli
+{
 
-namespace {
+namespace
+{
 
 std::string formatJoints(const core::PlanningProblem &problem, const std::vector<double> &q)
 {
@@ -68,9 +70,10 @@ int runCheck(const CheckOptions &options)
     if (!problem.pointRobot())
         std::cout << "self-collision pairs checked: " << problem.collision().selfCheckedPairs().size()
                   << ", disabled: " << problem.collision().disabledPairs().size() << "\n";
-    std::cout << "motion resolution " << problem.motionFraction() << " of the space extent ("
-              << problem.motionStep() << (problem.pointRobot() ? " m" : " rad") << ")\n";
-    auto endpoint = [&](const char *label, const std::vector<double> &q, const core::EndpointStatus &status) {
+    std::cout << "motion resolution " << problem.motionFraction() << " of the space extent (" << problem.motionStep()
+              << (problem.pointRobot() ? " m" : " rad") << ")\n";
+    auto endpoint = [&](const char *label, const std::vector<double> &q, const core::EndpointStatus &status)
+    {
         std::cout << label << formatJoints(problem, q) << "  " << (status.valid ? "valid" : "INVALID");
         if (!status.valid)
         {
@@ -110,8 +113,7 @@ int runPlan(const PlanOptions &options)
     core::PlanResult result = core::plan(problem, request);
     std::printf("%s on %s: %s in %.4f s, %zu waypoints, length %.4f %s, tool path %.1f mm, re-check %s\n",
                 result.planner.c_str(), problem.scene().name.c_str(), result.status.c_str(), result.planningTime,
-                result.jointPath.size(),
-                problem.pointRobot() ? problem.toSceneLength(result.length) : result.length,
+                result.jointPath.size(), problem.pointRobot() ? problem.toSceneLength(result.length) : result.length,
                 problem.pointRobot() ? problem.lengthUnitName().c_str() : "rad", result.toolPathLength * 1000.0,
                 result.jointPath.empty() ? "n/a" : (result.recheckValid ? "valid" : result.recheckMessage.c_str()));
     if (!options.out.empty())
@@ -184,9 +186,9 @@ int runPlanners(bool namesOnly)
             std::cout << factory.name << "\n";
             continue;
         }
-        const char *origin = factory.origin == core::PlannerOrigin::Ompl      ? "ompl"
-                             : factory.origin == core::PlannerOrigin::PathLab ? "pathlab"
-                                                                              : "plugin";
+        const char *origin = factory.origin == core::PlannerOrigin::Ompl    ? "ompl" :
+                             factory.origin == core::PlannerOrigin::PathLab ? "pathlab" :
+                                                                              "plugin";
         std::cout << factory.name << "  [" << origin << "]  " << factory.description << "\n";
         ompl::base::PlannerPtr planner = factory.allocate(si);
         if (!planner)

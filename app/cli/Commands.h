@@ -2,14 +2,16 @@
 // The CLI's commands: each reads its options, calls core, prints, and returns the exit code.
 #include <optional>
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 class PlanningProblem;
 struct PlanResult;
-}
+}  // namespace pathlab::core
 #include <string>
 #include <vector>
 
-namespace pathlab::cli {
+namespace pathlab::cli
+{
 
 struct CheckOptions
 {

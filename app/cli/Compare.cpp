@@ -24,12 +24,14 @@
 
 #include <cstring>
 
-namespace pathlab::cli {
+namespace pathlab::cli
+{
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-namespace {
+namespace
+{
 
 // The spec written back as a comparison file (absolute scene paths), so `merge` and `--resume` read the same
 // matrix the comparison ran (shared with the desktop app's export).
@@ -64,8 +66,10 @@ void applyParamOverrides(core::ComparisonSpec &spec, const std::vector<std::stri
 class Progress
 {
 public:
-    Progress(std::size_t total, std::size_t done) : total_(total), done_(done), start_(Clock::now()),
-                                                    tty_(isatty(STDOUT_FILENO) != 0) {}
+    Progress(std::size_t total, std::size_t done)
+      : total_(total), done_(done), start_(Clock::now()), tty_(isatty(STDOUT_FILENO) != 0)
+    {
+    }
     void advance(const std::string &what)
     {
         ++done_;
@@ -122,7 +126,9 @@ int openRecordFile(const fs::path &file)
         throw core::Error(file.string() + ": cannot open for writing: " + std::strerror(errno));
     // A comparison killed mid-write leaves a partial last line (readRunRecords() skips it and its run is
     // redone). Cut it off before appending, or the next record would be glued onto it and lost as well.
-    struct stat st{};
+    struct stat st
+    {
+    };
     if (::fstat(fd, &st) == 0 && st.st_size > 0)
     {
         off_t end = st.st_size;
@@ -131,12 +137,13 @@ int openRecordFile(const fs::path &file)
             --end;
         if (end != st.st_size)
         {
-            std::fprintf(stderr, "pathlab compare: %s: dropping an incomplete last record (%lld bytes) left by an "
-                                 "interrupted run; that run is redone\n",
+            std::fprintf(stderr,
+                         "pathlab compare: %s: dropping an incomplete last record (%lld bytes) left by an "
+                         "interrupted run; that run is redone\n",
                          file.c_str(), static_cast<long long>(st.st_size - end));
             if (::ftruncate(fd, end) != 0)
-                throw core::Error(file.string() + ": cannot cut off the incomplete last record: " +
-                                  std::strerror(errno));
+                throw core::Error(file.string() +
+                                  ": cannot cut off the incomplete last record: " + std::strerror(errno));
         }
     }
     return fd;
@@ -159,10 +166,11 @@ Matrix loadMatrix(const core::ComparisonSpec &spec)
     {
         auto problem = std::make_shared<core::PlanningProblem>(core::PlanningProblem::load(file));
         if (!problem->usable())
-            throw core::Error(!problem->startStatus().valid ? problem->startStatus().message
-                                                            : problem->goalStatus().message);
+            throw core::Error(!problem->startStatus().valid ? problem->startStatus().message :
+                                                              problem->goalStatus().message);
         if (!names.insert(problem->scene().name).second)
-            throw core::Error(file + ": another scene in this comparison is also named '" + problem->scene().name + "'");
+            throw core::Error(file + ": another scene in this comparison is also named '" + problem->scene().name +
+                              "'");
         m.sceneNames.push_back(problem->scene().name);
         m.problems.push_back(problem);
     }
@@ -173,8 +181,8 @@ Matrix loadMatrix(const core::ComparisonSpec &spec)
     return m;
 }
 
-void runCells(const Matrix &m, const std::vector<core::RunCell> &cells, const fs::path &runsDir,
-              const std::string &tag, unsigned int jobs, std::size_t total, std::size_t alreadyDone)
+void runCells(const Matrix &m, const std::vector<core::RunCell> &cells, const fs::path &runsDir, const std::string &tag,
+              unsigned int jobs, std::size_t total, std::size_t alreadyDone)
 {
     Progress progress(total, alreadyDone);
     if (jobs <= 1 || cells.size() <= 1)
@@ -249,7 +257,8 @@ void runCells(const Matrix &m, const std::vector<core::RunCell> &cells, const fs
             failures += " worker " + std::to_string(w) + " was killed by signal " + std::to_string(WTERMSIG(status)) +
                         " (" + strsignal(WTERMSIG(status)) + ");";
         else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-            failures += " worker " + std::to_string(w) + " exited with code " + std::to_string(WEXITSTATUS(status)) + ";";
+            failures +=
+                " worker " + std::to_string(w) + " exited with code " + std::to_string(WEXITSTATUS(status)) + ";";
     }
     if (!failures.empty())
         throw core::Error("comparison incomplete:" + failures + " finished runs are kept in " + runsDir.string() +
@@ -335,10 +344,10 @@ int runCompare(const CompareOptions &options)
     runCells(m, todo, runsDir, tag, options.jobs, cells.size(), cells.size() - todo.size());
     const double runSeconds = std::chrono::duration<double>(Clock::now() - started).count();
 
-    ReportTiming timing = writeReports(out, m.spec, m.problems, m.sceneNames, core::readRunRecords(out),
-                                       options.pictures);
-    std::printf("pathlab compare: runs %.1f s, reports %.1f s (plots %.1f s, pictures %.1f s); wrote %s\n",
-                runSeconds, timing.total, timing.plots, timing.pictures, (out / "summary.md").c_str());
+    ReportTiming timing =
+        writeReports(out, m.spec, m.problems, m.sceneNames, core::readRunRecords(out), options.pictures);
+    std::printf("pathlab compare: runs %.1f s, reports %.1f s (plots %.1f s, pictures %.1f s); wrote %s\n", runSeconds,
+                timing.total, timing.plots, timing.pictures, (out / "summary.md").c_str());
     return 0;
 }
 
@@ -370,7 +379,8 @@ int runMerge(const MergeOptions &options)
     core::writeFileAtomically(out / "comparison.cfg", specToCfg(spec));
     if (all.size() != m.cells.size())
         std::fprintf(stderr, "pathlab merge: %zu of %zu runs present (missing shards?)\n", all.size(), m.cells.size());
-    ReportTiming timing = writeReports(out, spec, m.problems, m.sceneNames, core::readRunRecords(out), options.pictures);
+    ReportTiming timing =
+        writeReports(out, spec, m.problems, m.sceneNames, core::readRunRecords(out), options.pictures);
     std::printf("pathlab merge: %zu runs from %zu folders; reports %.1f s; wrote %s\n", all.size(),
                 options.inputs.size(), timing.total, (out / "summary.md").c_str());
     return 0;

@@ -6,7 +6,8 @@
 #include "pathlab/core/Error.h"
 #include "pathlab/core/Log.h"
 
-namespace pathlab::cli {
+namespace pathlab::cli
+{
 
 PictureWriter::PictureWriter(int width, int height) : context_(width, height)
 {

@@ -9,7 +9,8 @@
 #include "pathlab/render/Renderer.h"
 #include "pathlab/render/Scene.h"
 
-namespace pathlab::cli {
+namespace pathlab::cli
+{
 
 class PictureWriter
 {
@@ -17,10 +18,22 @@ public:
     PictureWriter(int width, int height);
     /// Renders @p scene with @p camera and writes a PNG (atomically).
     void write(const render::Scene &scene, const render::Camera &camera, const std::filesystem::path &file);
-    int width() const { return context_.width(); }
-    int height() const { return context_.height(); }
-    double aspect() const { return static_cast<double>(width()) / height(); }
-    const std::string &glRenderer() const { return glRenderer_; }
+    int width() const
+    {
+        return context_.width();
+    }
+    int height() const
+    {
+        return context_.height();
+    }
+    double aspect() const
+    {
+        return static_cast<double>(width()) / height();
+    }
+    const std::string &glRenderer() const
+    {
+        return glRenderer_;
+    }
 
 private:
     offscreen::OffscreenContext context_;

@@ -8,7 +8,8 @@
 #include "pathlab/core/Problem.h"
 #include "pathlab/view/SceneView.h"
 
-namespace pathlab::cli {
+namespace pathlab::cli
+{
 
 int runRender(const RenderOptions &options)
 {

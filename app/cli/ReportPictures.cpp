@@ -10,7 +10,8 @@
 #include "pathlab/core/Problem.h"
 #include "pathlab/view/SceneView.h"
 
-namespace pathlab::cli {
+namespace pathlab::cli
+{
 
 double writePictures(const std::filesystem::path &out, const core::ComparisonSpec &spec,
                      const std::vector<std::shared_ptr<core::PlanningProblem>> &problems,

@@ -12,7 +12,8 @@
 #include "pathlab/core/Comparison.h"
 #include "pathlab/core/Error.h"
 
-namespace pathlab::cli {
+namespace pathlab::cli
+{
 
 namespace fs = std::filesystem;
 

@@ -4,12 +4,14 @@
 
 #include "pathlab/core/Comparison.h"
 
-namespace pathlab::cli {
+namespace pathlab::cli
+{
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-namespace {
+namespace
+{
 
 double since(Clock::time_point t)
 {

@@ -8,7 +8,8 @@
 #include "pathlab/core/Comparison.h"
 #include "pathlab/core/Problem.h"
 
-namespace pathlab::cli {
+namespace pathlab::cli
+{
 
 struct ReportTiming
 {

@@ -29,7 +29,8 @@ int main(int argc, char **argv)
 
     // CLI::PositiveNumber lets "nan" through and prints DBL_MAX as its upper bound.
     const CLI::Validator positiveSeconds(
-        [](std::string &text) -> std::string {
+        [](std::string &text) -> std::string
+        {
             char *end = nullptr;
             const double v = std::strtod(text.c_str(), &end);
             if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0)
@@ -45,10 +46,10 @@ int main(int argc, char **argv)
     cli::PlanOptions planOpts;
     auto *planCmd = app.add_subcommand("plan", "Plan one path in a scene");
     planCmd->add_option("scene", planOpts.scene, "Scene file (YAML)")->required();
-    planCmd->add_option("--planner", planOpts.planner, "Planner name (see `pathlab planners`)")
-        ->capture_default_str();
-    planCmd->add_option("--time", planOpts.time, "Time limit in seconds")->capture_default_str()->check(
-        positiveSeconds);
+    planCmd->add_option("--planner", planOpts.planner, "Planner name (see `pathlab planners`)")->capture_default_str();
+    planCmd->add_option("--time", planOpts.time, "Time limit in seconds")
+        ->capture_default_str()
+        ->check(positiveSeconds);
     planCmd->add_option("--seed", planOpts.seed, "OMPL random seed");
     planCmd->add_flag("--simplify", planOpts.simplify, "Simplify the path with OMPL's PathSimplifier");
     planCmd->add_option("--param", planOpts.params, "Planner parameter NAME=VALUE (repeatable)");
@@ -79,10 +80,11 @@ int main(int argc, char **argv)
     compareCmd->add_option("--planners", compare.planners,
                            "Comma-separated planners (LABEL=PLANNER allowed); default: PathLab's and a stock set");
     compareCmd->add_option("--runs", compare.runs, "Runs per planner and scene (default 20)");
-    compareCmd->add_option("--time", compare.time, "Time limit per run in seconds (default 1)")
-        ->check(positiveSeconds);
+    compareCmd->add_option("--time", compare.time, "Time limit per run in seconds (default 1)")->check(positiveSeconds);
     compareCmd->add_option("--seed", compare.seed, "Base seed (default 1)");
-    compareCmd->add_option("--jobs", compare.jobs, "Worker processes")->check(CLI::Range(1u, 256u))->capture_default_str();
+    compareCmd->add_option("--jobs", compare.jobs, "Worker processes")
+        ->check(CLI::Range(1u, 256u))
+        ->capture_default_str();
     compareCmd->add_option("--shard", compare.shard, "Run only part K of N of the run matrix (K/N)");
     compareCmd->add_flag("--simplify", compare.simplify, "Let OMPL's Benchmark simplify each solution");
     compareCmd->add_flag("--resume", compare.resume, "Continue the comparison in --out, skipping finished runs");

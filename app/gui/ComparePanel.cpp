@@ -33,11 +33,13 @@
 #include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/core/SceneIO.h"
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 enum ConfigColumn
 {
@@ -57,7 +59,8 @@ QString niceNumber(double v, int digits)
 
 QString quartileText(std::vector<double> values, int precision = 3)
 {
-    values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }), values.end());
+    values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+                 values.end());
     if (values.empty())
         return QStringLiteral("–");
     const core::Quartiles q = core::quartiles(values);
@@ -70,7 +73,7 @@ QString quartileText(std::vector<double> values, int precision = 3)
 }  // namespace
 
 ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
-    : QWidget(parent), document_(document), controller_(new CompareController(this))
+  : QWidget(parent), document_(document), controller_(new CompareController(this))
 {
     auto *layout = new QHBoxLayout(this);
     auto *splitter = new QSplitter(Qt::Horizontal, this);
@@ -90,8 +93,9 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     configs_->setSelectionBehavior(QAbstractItemView::SelectRows);
     configs_->setMinimumHeight(120);
     configs_->verticalHeader()->setDefaultSectionSize(configs_->fontMetrics().height() + 8);
-    configs_->setToolTip(tr("Tick the configurations to compare. Parameters as name=value separated by spaces "
-                            "(range=0.2); an empty time uses the comparison's time limit."));
+    configs_->setToolTip(
+        tr("Tick the configurations to compare. Parameters as name=value separated by spaces "
+           "(range=0.2); an empty time uses the comparison's time limit."));
     configLayout->addWidget(configs_);
     auto *rowButtons = new QHBoxLayout;
     auto *duplicate = new QPushButton(tr("Duplicate row"), configBox);
@@ -202,7 +206,8 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     QStringList checked = settings.value(QStringLiteral("compare/planners")).toStringList();
     if (checked.isEmpty())
         checked = {QStringLiteral("AStar"), QStringLiteral("RRTConnect")};
-    for (core::PlannerOrigin origin : {core::PlannerOrigin::PathLab, core::PlannerOrigin::Ompl, core::PlannerOrigin::Plugin})
+    for (core::PlannerOrigin origin :
+         {core::PlannerOrigin::PathLab, core::PlannerOrigin::Ompl, core::PlannerOrigin::Plugin})
         for (const core::PlannerFactory &f : core::PlannerRegistry::global().planners())
             if (f.origin == origin)
             {
@@ -222,14 +227,16 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     connect(showBest_, &QCheckBox::toggled, this, &ComparePanel::bestPathsChanged);
     connect(controller_, &CompareController::runFinished, this, &ComparePanel::onRunFinished);
     connect(controller_, &CompareController::comparisonFinished, this, &ComparePanel::onComparisonFinished);
-    connect(controller_, &CompareController::comparisonFailed, this, [this](const QString &message) {
-        status_->setText(QStringLiteral("<span style='color:#c62828'>%1</span>").arg(message.toHtmlEscaped()));
-    });
+    connect(controller_, &CompareController::comparisonFailed, this,
+            [this](const QString &message) {
+                status_->setText(QStringLiteral("<span style='color:#c62828'>%1</span>").arg(message.toHtmlEscaped()));
+            });
     updateButtons();
     updateChart();
 }
 
-void ComparePanel::addConfigurationRow(const QString &label, const QString &planner, const QString &params, bool checked)
+void ComparePanel::addConfigurationRow(const QString &label, const QString &planner, const QString &params,
+                                       bool checked)
 {
     const int row = configs_->rowCount();
     configs_->insertRow(row);
@@ -266,8 +273,8 @@ void ComparePanel::duplicateSelectedRow()
 void ComparePanel::setCheckedPlanners(const QStringList &labels)
 {
     for (int r = 0; r < configs_->rowCount(); ++r)
-        configs_->item(r, kCfgLabel)->setCheckState(labels.contains(configs_->item(r, kCfgLabel)->text()) ? Qt::Checked
-                                                                                                           : Qt::Unchecked);
+        configs_->item(r, kCfgLabel)
+            ->setCheckState(labels.contains(configs_->item(r, kCfgLabel)->text()) ? Qt::Checked : Qt::Unchecked);
 }
 
 QStringList ComparePanel::checkedPlanners() const
@@ -338,8 +345,8 @@ void ComparePanel::run()
         if (!problem || !document_->problemCurrent())
             throw core::Error("the scene cannot be planned: " + document_->problemError().toStdString());
         if (!problem->usable())
-            throw core::Error(!problem->startStatus().valid ? problem->startStatus().message
-                                                            : problem->goalStatus().message);
+            throw core::Error(!problem->startStatus().valid ? problem->startStatus().message :
+                                                              problem->goalStatus().message);
         CompareJob job;
         job.spec.planners = configurations();
         if (job.spec.planners.empty())
@@ -349,8 +356,8 @@ void ComparePanel::run()
         job.spec.seed = static_cast<unsigned int>(seed_->value());
         // The scene file when what ran is what it holds; otherwise export writes the scene that ran beside the
         // results (empty here), so the exported comparison.cfg always names a scene that reproduces the runs.
-        job.spec.scenes = {document_->filePath().empty() || document_->isModified() ? std::string()
-                                                                                     : document_->filePath().string()};
+        job.spec.scenes = {document_->filePath().empty() || document_->isModified() ? std::string() :
+                                                                                      document_->filePath().string()};
         job.problems = {std::make_shared<core::PlanningProblem>(*problem)};
         job.sceneNames = {document_->scene().name};
         QSettings settings;
@@ -366,7 +373,8 @@ void ComparePanel::run()
     }
     catch (const std::exception &e)
     {
-        status_->setText(QStringLiteral("<span style='color:#c62828'>%1</span>").arg(QString::fromStdString(e.what()).toHtmlEscaped()));
+        status_->setText(QStringLiteral("<span style='color:#c62828'>%1</span>")
+                             .arg(QString::fromStdString(e.what()).toHtmlEscaped()));
     }
     updateButtons();
 }
@@ -424,14 +432,16 @@ void ComparePanel::fillStatistics()
         for (const auto &r : records_)
             if (r.label == planners[i].label)
                 runs.push_back(&r);
-        auto values = [&](const char *property, bool all) {
+        auto values = [&](const char *property, bool all)
+        {
             std::vector<double> v;
             for (const auto *r : runs)
                 if (all || r->solved())
                     v.push_back(r->number(property));
             return v;
         };
-        const std::size_t solved = static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), [](auto *r) { return r->solved(); }));
+        const std::size_t solved =
+            static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), [](auto *r) { return r->solved(); }));
         const int row = stats_->rowCount();
         stats_->insertRow(row);
         auto *name = new QTableWidgetItem(QString::fromStdString(planners[i].label));
@@ -441,9 +451,10 @@ void ComparePanel::fillStatistics()
         name->setFont(bold);
         stats_->setItem(row, kColPlanner, name);
         stats_->setItem(row, kColRuns, new QTableWidgetItem(QString::number(runs.size())));
-        stats_->setItem(row, kColSuccess, new QTableWidgetItem(
-                                              runs.empty() ? QStringLiteral("–")
-                                                           : QStringLiteral("%1 %").arg(100.0 * solved / runs.size(), 0, 'f', 0)));
+        stats_->setItem(row, kColSuccess,
+                        new QTableWidgetItem(runs.empty() ?
+                                                 QStringLiteral("–") :
+                                                 QStringLiteral("%1 %").arg(100.0 * solved / runs.size(), 0, 'f', 0)));
         stats_->setItem(row, kColTime, new QTableWidgetItem(quartileText(values("time", true))));
         stats_->setItem(row, kColLength, new QTableWidgetItem(quartileText(values("joint path length", false))));
         stats_->setItem(row, kColToolLength, new QTableWidgetItem(quartileText(values("tool path length", false), 4)));
@@ -527,7 +538,8 @@ std::vector<view::PathView> ComparePanel::bestPaths() const
     for (std::size_t i = 0; i < labels.size(); ++i)
         for (const auto &[key, record] : best)
             if (key.second == labels[i] && record != nullptr && !record->jointPath.empty())
-                out.push_back({labels[i], record->jointPath, render::Rgba{colours[i].r, colours[i].g, colours[i].b, colours[i].a}});
+                out.push_back({labels[i], record->jointPath,
+                               render::Rgba{colours[i].r, colours[i].g, colours[i].b, colours[i].a}});
     return out;
 }
 
@@ -558,9 +570,11 @@ void ComparePanel::exportTo(const fs::path &dir) const
     {
         fs::create_directories(dir / "plots");
         QProcess process;
-        process.start(plot, {QString::fromStdString((dir / "results.csv").string()), QString::fromStdString((dir / "plots").string())});
+        process.start(plot, {QString::fromStdString((dir / "results.csv").string()),
+                             QString::fromStdString((dir / "plots").string())});
         if (!process.waitForFinished(120000) || process.exitCode() != 0)
-            throw core::Error("export: " + plot.toStdString() + " failed to draw the plots into " + (dir / "plots").string());
+            throw core::Error("export: " + plot.toStdString() + " failed to draw the plots into " +
+                              (dir / "plots").string());
     }
 }
 

@@ -25,7 +25,8 @@ QT_FORWARD_DECLARE_CLASS(QComboBox)
 QT_FORWARD_DECLARE_CLASS(QCheckBox)
 QT_FORWARD_DECLARE_CLASS(QChartView)
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 /// Statistics columns of the table, in order.
 enum CompareColumn
@@ -48,7 +49,10 @@ class ComparePanel : public QWidget
 public:
     explicit ComparePanel(SceneDocument *document, QWidget *parent = nullptr);
 
-    CompareController *controller() { return controller_; }
+    CompareController *controller()
+    {
+        return controller_;
+    }
     /// Checks exactly the planners named (by label), unchecking the rest.
     void setCheckedPlanners(const QStringList &labels);
     QStringList checkedPlanners() const;
@@ -56,10 +60,22 @@ public:
     void setTimeLimit(double seconds);
     /// The configurations the checked rows describe. @throws core::Error for a malformed parameter field.
     std::vector<core::PlannerConfig> configurations() const;
-    QTableWidget *statisticsTable() { return stats_; }
-    QTableWidget *configurationTable() { return configs_; }
-    QChartView *chartView() { return chart_; }
-    QComboBox *metricCombo() { return metric_; }
+    QTableWidget *statisticsTable()
+    {
+        return stats_;
+    }
+    QTableWidget *configurationTable()
+    {
+        return configs_;
+    }
+    QChartView *chartView()
+    {
+        return chart_;
+    }
+    QComboBox *metricCombo()
+    {
+        return metric_;
+    }
     /// Best solved path of each planner of the last comparison (for the view), when shown.
     std::vector<view::PathView> bestPaths() const;
     /// Writes comparison.cfg, runs/gui-0.jsonl, <scene>.log, results.csv, summary.md and (when pathlab-plot is

@@ -4,18 +4,23 @@
 #include <QtWidgets/QPlainTextEdit>
 #include <QtWidgets/QVBoxLayout>
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 LogBridge &LogBridge::instance()
 {
-    static LogBridge *bridge = [] {
+    static LogBridge *bridge = []
+    {
         auto *b = new LogBridge;
         core::setLogLevel(core::LogLevel::Info);
-        core::setLogSink([b](core::LogLevel level, const std::string &message) {
-            const QString text = QString::fromStdString(message);
-            QMetaObject::invokeMethod(
-                b, [b, level, text]() { emit b->messageLogged(static_cast<int>(level), text); }, Qt::QueuedConnection);
-        });
+        core::setLogSink(
+            [b](core::LogLevel level, const std::string &message)
+            {
+                const QString text = QString::fromStdString(message);
+                QMetaObject::invokeMethod(
+                    b, [b, level, text]() { emit b->messageLogged(static_cast<int>(level), text); },
+                    Qt::QueuedConnection);
+            });
         core::installOmplForwarding();
         return b;
     }();
@@ -44,10 +49,18 @@ void LogPanel::append(core::LogLevel level, const QString &message)
     const char *colour = "#444";
     switch (level)
     {
-        case core::LogLevel::Debug: colour = "#888"; break;
-        case core::LogLevel::Info: colour = "#333"; break;
-        case core::LogLevel::Warning: colour = "#b26a00"; break;
-        case core::LogLevel::Error: colour = "#c62828"; break;
+        case core::LogLevel::Debug:
+            colour = "#888";
+            break;
+        case core::LogLevel::Info:
+            colour = "#333";
+            break;
+        case core::LogLevel::Warning:
+            colour = "#b26a00";
+            break;
+        case core::LogLevel::Error:
+            colour = "#c62828";
+            break;
     }
     view_->appendHtml(QStringLiteral("<span style='color:#888'>%1</span> <span style='color:%2'><b>%3</b> %4</span>")
                           .arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss")), QLatin1String(colour),

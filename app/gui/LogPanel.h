@@ -10,7 +10,8 @@
 
 QT_FORWARD_DECLARE_CLASS(QPlainTextEdit)
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 /// Receives core's log messages on any thread and re-emits them on the GUI thread. One per process, never
 /// destroyed (a planner thread may still log while the application exits).

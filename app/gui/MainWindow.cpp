@@ -29,11 +29,13 @@
 
 #include <fstream>
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 constexpr int kMaxRecent = 8;
 constexpr int kKindRole = Qt::UserRole;
@@ -51,10 +53,14 @@ QString shapeName(const core::ObstacleGeometry &g)
 {
     switch (g.index())
     {
-        case 0: return QStringLiteral("box");
-        case 1: return QStringLiteral("sphere");
-        case 2: return QStringLiteral("cylinder");
-        default: return QStringLiteral("wall");
+        case 0:
+            return QStringLiteral("box");
+        case 1:
+            return QStringLiteral("sphere");
+        case 2:
+            return QStringLiteral("cylinder");
+        default:
+            return QStringLiteral("wall");
     }
 }
 
@@ -77,30 +83,37 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), document_(new Sce
     viewport_->setObjectName(QStringLiteral("viewport"));
     setCentralWidget(viewport_);
     // Presets and fits frame the scene as `pathlab render` does (planar scenes: from the top, whole area).
-    viewport_->setFraming([this](const std::string &view, double aspect) {
-        const auto problem = document_->problem();
-        if (!problem)
-            return viewport_->camera();
-        return view::cameraFor(*problem, viewport_->renderScene(), view, aspect);
-    });
+    viewport_->setFraming(
+        [this](const std::string &view, double aspect)
+        {
+            const auto problem = document_->problem();
+            if (!problem)
+                return viewport_->camera();
+            return view::cameraFor(*problem, viewport_->renderScene(), view, aspect);
+        });
     buildDocks();
     buildActions();
-    statusBar()->showMessage(tr("Left drag: orbit · Middle/Shift drag: pan · Wheel: zoom · Click: select · "
-                                "Ctrl+drag: move the selection"));
+    statusBar()->showMessage(
+        tr("Left drag: orbit · Middle/Shift drag: pan · Wheel: zoom · Click: select · "
+           "Ctrl+drag: move the selection"));
 
-    connect(document_, &SceneDocument::sceneChanged, this, [this]() {
-        rebuildTree();
-        refreshView(fitNext_);
-        fitNext_ = false;
-        if (!document_->problemError().isEmpty())
-            statusBar()->showMessage(tr("The scene cannot be planned: %1").arg(document_->problemError()));
-    });
+    connect(document_, &SceneDocument::sceneChanged, this,
+            [this]()
+            {
+                rebuildTree();
+                refreshView(fitNext_);
+                fitNext_ = false;
+                if (!document_->problemError().isEmpty())
+                    statusBar()->showMessage(tr("The scene cannot be planned: %1").arg(document_->problemError()));
+            });
     connect(document_, &SceneDocument::fileStateChanged, this, &MainWindow::updateTitle);
-    connect(document_, &SceneDocument::problemChanged, this, [this]() {
-        rebuildTree();
-        properties_->refresh();
-        refreshView();
-    });
+    connect(document_, &SceneDocument::problemChanged, this,
+            [this]()
+            {
+                rebuildTree();
+                properties_->refresh();
+                refreshView();
+            });
     connect(document_, &SceneDocument::planResultChanged, this, [this]() { refreshView(); });
     connect(planning_, &PlanningPanel::displayChanged, this, [this]() { refreshView(); });
     connect(compare_, &ComparePanel::bestPathsChanged, this, [this]() { refreshView(); });
@@ -112,16 +125,19 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), document_(new Sce
 
     autosave_ = new QTimer(this);
     autosave_->setInterval(30000);
-    connect(autosave_, &QTimer::timeout, this, [this]() {
-        try
-        {
-            document_->writeAutosave();
-        }
-        catch (const std::exception &e)
-        {
-            log_->append(core::LogLevel::Warning, tr("autosave failed: %1").arg(QString::fromStdString(e.what())));
-        }
-    });
+    connect(autosave_, &QTimer::timeout, this,
+            [this]()
+            {
+                try
+                {
+                    document_->writeAutosave();
+                }
+                catch (const std::exception &e)
+                {
+                    log_->append(core::LogLevel::Warning,
+                                 tr("autosave failed: %1").arg(QString::fromStdString(e.what())));
+                }
+            });
     autosave_->start();
 
     QSettings settings;
@@ -192,27 +208,31 @@ void MainWindow::buildActions()
 {
     QStyle *s = style();
     QMenu *file = menuBar()->addMenu(tr("&File"));
-    QAction *newAction = file->addAction(s->standardIcon(QStyle::SP_FileIcon), tr("&New"), this, [this]() {
-        if (!maybeSave())
-            return;
-        fitNext_ = true;
-        try
-        {
-            document_->newScene();
-        }
-        catch (const std::exception &e)
-        {
-            showError(tr("New scene"), QString::fromStdString(e.what()));
-        }
-    });
+    QAction *newAction = file->addAction(s->standardIcon(QStyle::SP_FileIcon), tr("&New"), this,
+                                         [this]()
+                                         {
+                                             if (!maybeSave())
+                                                 return;
+                                             fitNext_ = true;
+                                             try
+                                             {
+                                                 document_->newScene();
+                                             }
+                                             catch (const std::exception &e)
+                                             {
+                                                 showError(tr("New scene"), QString::fromStdString(e.what()));
+                                             }
+                                         });
     newAction->setShortcut(QKeySequence::New);
-    QAction *openAction = file->addAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this, &MainWindow::openDialog);
+    QAction *openAction =
+        file->addAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this, &MainWindow::openDialog);
     openAction->setShortcut(QKeySequence::Open);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     rebuildRecentMenu();
     file->addAction(tr("&Import MoveIt .scene…"), this, &MainWindow::importDialog);
     file->addSeparator();
-    QAction *saveAction = file->addAction(s->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), this, &MainWindow::saveDocument);
+    QAction *saveAction =
+        file->addAction(s->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), this, &MainWindow::saveDocument);
     saveAction->setShortcut(QKeySequence::Save);
     QAction *saveAsAction = file->addAction(tr("Save &As…"), this, &MainWindow::saveDocumentAs);
     saveAsAction->setShortcut(QKeySequence::SaveAs);
@@ -230,24 +250,43 @@ void MainWindow::buildActions()
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
-    QAction *addBox = edit->addAction(tr("Add &Box"), this, [this]() { select({Selection::Kind::Obstacle, document_->addObstacle(ShapeKind::Box)}); });
-    QAction *addSphere = edit->addAction(tr("Add S&phere"), this, [this]() { select({Selection::Kind::Obstacle, document_->addObstacle(ShapeKind::Sphere)}); });
-    QAction *addCylinder = edit->addAction(tr("Add &Cylinder"), this, [this]() { select({Selection::Kind::Obstacle, document_->addObstacle(ShapeKind::Cylinder)}); });
-    edit->addAction(tr("Add Bézier control &point"), this, [this]() { select({Selection::Kind::ControlPoint, document_->addControlPoint()}); });
-    duplicateAction_ = edit->addAction(tr("&Duplicate"), this, [this]() {
-        if (selection_.kind == Selection::Kind::Obstacle)
-            select({Selection::Kind::Obstacle, document_->duplicateObstacle(selection_.index)});
-    });
+    QAction *addBox = edit->addAction(tr("Add &Box"), this,
+                                      [this]() {
+                                          select({Selection::Kind::Obstacle, document_->addObstacle(ShapeKind::Box)});
+                                      });
+    QAction *addSphere =
+        edit->addAction(tr("Add S&phere"), this,
+                        [this]() {
+                            select({Selection::Kind::Obstacle, document_->addObstacle(ShapeKind::Sphere)});
+                        });
+    QAction *addCylinder =
+        edit->addAction(tr("Add &Cylinder"), this,
+                        [this]() {
+                            select({Selection::Kind::Obstacle, document_->addObstacle(ShapeKind::Cylinder)});
+                        });
+    edit->addAction(tr("Add Bézier control &point"), this,
+                    [this]() {
+                        select({Selection::Kind::ControlPoint, document_->addControlPoint()});
+                    });
+    duplicateAction_ =
+        edit->addAction(tr("&Duplicate"), this,
+                        [this]()
+                        {
+                            if (selection_.kind == Selection::Kind::Obstacle)
+                                select({Selection::Kind::Obstacle, document_->duplicateObstacle(selection_.index)});
+                        });
     duplicateAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
-    deleteAction_ = edit->addAction(s->standardIcon(QStyle::SP_TrashIcon), tr("De&lete"), this, [this]() {
-        if (selection_.kind == Selection::Kind::Obstacle)
-            document_->removeObstacle(selection_.index);
-        else if (selection_.kind == Selection::Kind::ControlPoint)
-            document_->removeControlPoint(selection_.index);
-        else
-            return;
-        select({});
-    });
+    deleteAction_ = edit->addAction(s->standardIcon(QStyle::SP_TrashIcon), tr("De&lete"), this,
+                                    [this]()
+                                    {
+                                        if (selection_.kind == Selection::Kind::Obstacle)
+                                            document_->removeObstacle(selection_.index);
+                                        else if (selection_.kind == Selection::Kind::ControlPoint)
+                                            document_->removeControlPoint(selection_.index);
+                                        else
+                                            return;
+                                        select({});
+                                    });
     deleteAction_->setShortcut(QKeySequence::Delete);
     duplicateAction_->setEnabled(false);
     deleteAction_->setEnabled(false);
@@ -273,7 +312,8 @@ void MainWindow::buildActions()
 
     QMenu *paper = menuBar()->addMenu(tr("&Paper"));
     const fs::path paperDir = scenesFolder() / "paper";
-    QStringList files = QDir(QString::fromStdString(paperDir.string())).entryList({QStringLiteral("*.yaml")}, QDir::Files, QDir::Name);
+    QStringList files =
+        QDir(QString::fromStdString(paperDir.string())).entryList({QStringLiteral("*.yaml")}, QDir::Files, QDir::Name);
     for (const QString &f : files)
     {
         const fs::path path = paperDir / f.toStdString();
@@ -287,28 +327,38 @@ void MainWindow::buildActions()
         catch (const std::exception &)
         {
         }
-        paper->addAction(title, this, [this, path]() {
-            if (maybeSave())
-                openFile(path);
-        });
+        paper->addAction(title, this,
+                         [this, path]()
+                         {
+                             if (maybeSave())
+                                 openFile(path);
+                         });
     }
     if (files.isEmpty())
-        paper->addAction(tr("(no paper scenes found in %1)").arg(QString::fromStdString(paperDir.string())))->setEnabled(false);
+        paper->addAction(tr("(no paper scenes found in %1)").arg(QString::fromStdString(paperDir.string())))
+            ->setEnabled(false);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&Controls"), this, [this]() {
-        QMessageBox::information(this, tr("Controls"),
-                                 tr("<b>View</b>: left drag orbits, middle drag or Shift+left drag pans, the wheel zooms; "
-                                    "Ctrl+1…4 iso/top/front/side, F fits the scene.<br><b>Select</b>: click an obstacle "
-                                    "in the view or any item in the Scene tree.<br><b>Move</b>: Ctrl+drag moves the "
-                                    "selected obstacle, control point or start/goal tool target on the horizontal "
-                                    "plane; Ctrl+Shift+drag moves it up and down.<br>Every edit can be undone."));
-    });
-    help->addAction(tr("&About PathLab"), this, [this]() {
-        QMessageBox::about(this, tr("About PathLab"),
-                           tr("<b>PathLab</b> %1<br>Collision-free path planning for the Lab-Volt 5250 with OMPL.<br>"
-                              "OpenGL: %2").arg(QCoreApplication::applicationVersion(), viewport_->glDescription()));
-    });
+    help->addAction(tr("&Controls"), this,
+                    [this]()
+                    {
+                        QMessageBox::information(
+                            this, tr("Controls"),
+                            tr("<b>View</b>: left drag orbits, middle drag or Shift+left drag pans, the wheel zooms; "
+                               "Ctrl+1…4 iso/top/front/side, F fits the scene.<br><b>Select</b>: click an obstacle "
+                               "in the view or any item in the Scene tree.<br><b>Move</b>: Ctrl+drag moves the "
+                               "selected obstacle, control point or start/goal tool target on the horizontal "
+                               "plane; Ctrl+Shift+drag moves it up and down.<br>Every edit can be undone."));
+                    });
+    help->addAction(tr("&About PathLab"), this,
+                    [this]()
+                    {
+                        QMessageBox::about(
+                            this, tr("About PathLab"),
+                            tr("<b>PathLab</b> %1<br>Collision-free path planning for the Lab-Volt 5250 with OMPL.<br>"
+                               "OpenGL: %2")
+                                .arg(QCoreApplication::applicationVersion(), viewport_->glDescription()));
+                    });
 
     QToolBar *main = addToolBar(tr("File and edit"));
     main->setObjectName(QStringLiteral("mainToolBar"));
@@ -346,17 +396,21 @@ void MainWindow::rebuildTree()
     treeItem(root, robot, Selection::Kind::Robot);
     auto *obstacles = treeItem(root, tr("Obstacles (%1)").arg(scene.obstacles.size()), Selection::Kind::None);
     for (std::size_t i = 0; i < scene.obstacles.size(); ++i)
-        treeItem(obstacles, QStringLiteral("%1  (%2)").arg(QString::fromStdString(scene.obstacles[i].name), shapeName(scene.obstacles[i].geometry)),
+        treeItem(obstacles,
+                 QStringLiteral("%1  (%2)")
+                     .arg(QString::fromStdString(scene.obstacles[i].name), shapeName(scene.obstacles[i].geometry)),
                  Selection::Kind::Obstacle, static_cast<int>(i));
     const auto problem = document_->problem();
-    auto endpointText = [&](const QString &name, bool valid) {
+    auto endpointText = [&](const QString &name, bool valid)
+    {
         return problem && !valid ? name + tr("  ⚠ in collision") : name;
     };
     treeItem(root, endpointText(tr("Start"), problem && problem->startStatus().valid), Selection::Kind::Start);
     treeItem(root, endpointText(tr("Goal"), problem && problem->goalStatus().valid), Selection::Kind::Goal);
     if (scene.bezier)
     {
-        auto *points = treeItem(root, tr("Bézier control points (%1)").arg(scene.bezier->controlPoints.size()), Selection::Kind::None);
+        auto *points = treeItem(root, tr("Bézier control points (%1)").arg(scene.bezier->controlPoints.size()),
+                                Selection::Kind::None);
         for (std::size_t i = 0; i < scene.bezier->controlPoints.size(); ++i)
             treeItem(points, QStringLiteral("P%1").arg(i), Selection::Kind::ControlPoint, static_cast<int>(i));
     }
@@ -389,7 +443,8 @@ void MainWindow::onTreeSelection()
     if (items.isEmpty())
         select({});
     else
-        select({static_cast<Selection::Kind>(items.front()->data(0, kKindRole).toInt()), items.front()->data(0, kIndexRole).toInt()});
+        select({static_cast<Selection::Kind>(items.front()->data(0, kKindRole).toInt()),
+                items.front()->data(0, kIndexRole).toInt()});
 }
 
 void MainWindow::select(const Selection &selection)
@@ -398,7 +453,8 @@ void MainWindow::select(const Selection &selection)
     properties_->setSelection(selection);
     selection_ = properties_->selection();  // the panel drops selections that no longer exist
     duplicateAction_->setEnabled(selection_.kind == Selection::Kind::Obstacle);
-    deleteAction_->setEnabled(selection_.kind == Selection::Kind::Obstacle || selection_.kind == Selection::Kind::ControlPoint);
+    deleteAction_->setEnabled(selection_.kind == Selection::Kind::Obstacle ||
+                              selection_.kind == Selection::Kind::ControlPoint);
     syncTreeSelection();
     refreshView();
 }
@@ -420,7 +476,8 @@ void MainWindow::refreshView(bool fit)
     if (sel.kind == Selection::Kind::Start || sel.kind == Selection::Kind::Goal)
     {
         // Show the arm at the endpoint being edited, with whatever it hits highlighted.
-        const std::vector<double> q = document_->endpointJoints(sel.kind == Selection::Kind::Start ? Endpoint::Start : Endpoint::Goal);
+        const std::vector<double> q =
+            document_->endpointJoints(sel.kind == Selection::Kind::Start ? Endpoint::Start : Endpoint::Goal);
         if (q.size() == problem->robot().dof())
         {
             options.robotAt = q;
@@ -450,7 +507,8 @@ void MainWindow::refreshView(bool fit)
                 options.highlightObstacles.push_back(pair.other);
         }
     }
-    if (sel.kind == Selection::Kind::Obstacle && sel.index >= 0 && sel.index < static_cast<int>(document_->scene().obstacles.size()))
+    if (sel.kind == Selection::Kind::Obstacle && sel.index >= 0 &&
+        sel.index < static_cast<int>(document_->scene().obstacles.size()))
         anchor = document_->scene().obstacles[static_cast<std::size_t>(sel.index)].position;
     if (planning_->showPlannerGraph() && result)
     {
@@ -464,7 +522,8 @@ void MainWindow::refreshView(bool fit)
         options.highlightObstacles.push_back(document_->scene().obstacles[static_cast<std::size_t>(sel.index)].name);
     render::Scene scene = view::makeRenderScene(*problem, paths, options);
     // A rim alone is easy to miss on a small link: colliding links turn red and colliding obstacles yellow.
-    auto contains = [](const std::vector<std::string> &names, const std::string &name) {
+    auto contains = [](const std::vector<std::string> &names, const std::string &name)
+    {
         return std::find(names.begin(), names.end(), name) != names.end();
     };
     for (render::Primitive &p : scene.primitives)
@@ -481,7 +540,8 @@ void MainWindow::refreshView(bool fit)
         sel.index < static_cast<int>(document_->scene().bezier->controlPoints.size()))
     {
         anchor = document_->scene().bezier->controlPoints[static_cast<std::size_t>(sel.index)];
-        scene.primitives.push_back(marker(*anchor, 1.5 * markerRadius, render::rgb(0xff8f00), "selected control point"));
+        scene.primitives.push_back(
+            marker(*anchor, 1.5 * markerRadius, render::rgb(0xff8f00), "selected control point"));
     }
     else if ((sel.kind == Selection::Kind::Start || sel.kind == Selection::Kind::Goal) && anchor)
         scene.primitives.push_back(marker(*anchor, markerRadius, render::rgb(0xff8f00), "tool target"));
@@ -518,7 +578,8 @@ void MainWindow::onDragMoved(const Eigen::Vector3d &position, bool finished)
             break;
         case Selection::Kind::Start:
         case Selection::Kind::Goal:
-            if (!document_->setEndpointTool(selection_.kind == Selection::Kind::Start ? Endpoint::Start : Endpoint::Goal, position, key))
+            if (!document_->setEndpointTool(
+                    selection_.kind == Selection::Kind::Start ? Endpoint::Start : Endpoint::Goal, position, key))
                 statusBar()->showMessage(tr("The tool cannot reach that point."), 2000);
             break;
         default:
@@ -571,21 +632,24 @@ QString MainWindow::lastFolder() const
 
 void MainWindow::setLastFolder(const fs::path &file)
 {
-    QSettings().setValue(QStringLiteral("files/lastFolder"), QString::fromStdString(fs::absolute(file).parent_path().string()));
+    QSettings().setValue(QStringLiteral("files/lastFolder"),
+                         QString::fromStdString(fs::absolute(file).parent_path().string()));
 }
 
 void MainWindow::openDialog()
 {
     if (!maybeSave())
         return;
-    const QString file = QFileDialog::getOpenFileName(this, tr("Open scene"), lastFolder(), tr("PathLab scenes (*.yaml *.yml);;All files (*)"));
+    const QString file = QFileDialog::getOpenFileName(this, tr("Open scene"), lastFolder(),
+                                                      tr("PathLab scenes (*.yaml *.yml);;All files (*)"));
     if (!file.isEmpty())
         openFile(file.toStdString());
 }
 
 void MainWindow::importDialog()
 {
-    const QString file = QFileDialog::getOpenFileName(this, tr("Import MoveIt scene"), lastFolder(), tr("MoveIt scenes (*.scene);;All files (*)"));
+    const QString file = QFileDialog::getOpenFileName(this, tr("Import MoveIt scene"), lastFolder(),
+                                                      tr("MoveIt scenes (*.scene);;All files (*)"));
     if (file.isEmpty())
         return;
     try
@@ -618,8 +682,10 @@ bool MainWindow::saveDocument()
 
 bool MainWindow::saveDocumentAs()
 {
-    const QString start = document_->filePath().empty() ? lastFolder() + QStringLiteral("/") + QString::fromStdString(document_->scene().name) + QStringLiteral(".yaml")
-                                                        : QString::fromStdString(document_->filePath().string());
+    const QString start = document_->filePath().empty() ?
+                              lastFolder() + QStringLiteral("/") + QString::fromStdString(document_->scene().name) +
+                                  QStringLiteral(".yaml") :
+                              QString::fromStdString(document_->filePath().string());
     QString file = QFileDialog::getSaveFileName(this, tr("Save scene as"), start, tr("PathLab scenes (*.yaml)"));
     if (file.isEmpty())
         return false;
@@ -646,9 +712,9 @@ bool MainWindow::maybeSave()
         return true;
     if (!prompts_)
         return true;
-    const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
-                                             tr("%1 has unsaved changes. Save them?").arg(document_->displayName()),
-                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved changes"), tr("%1 has unsaved changes. Save them?").arg(document_->displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     if (answer == QMessageBox::Save)
         return saveDocument();
     return answer == QMessageBox::Discard;
@@ -707,10 +773,14 @@ void MainWindow::rebuildRecentMenu()
     recentMenu_->clear();
     const QStringList recent = QSettings().value(QStringLiteral("files/recent")).toStringList();
     for (const QString &path : recent)
-        recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path]() {
-            if (maybeSave())
-                openFile(path.toStdString());
-        })->setToolTip(path);
+        recentMenu_
+            ->addAction(QFileInfo(path).fileName(), this,
+                        [this, path]()
+                        {
+                            if (maybeSave())
+                                openFile(path.toStdString());
+                        })
+            ->setToolTip(path);
     recentMenu_->setEnabled(!recent.isEmpty());
 }
 
@@ -727,10 +797,12 @@ void MainWindow::offerRecovery()
         origin = line;
     }
     const QString from = origin.empty() ? tr("an unsaved scene") : QString::fromStdString(origin.string());
-    const bool recover = !prompts_ || QMessageBox::question(this, tr("Recover unsaved changes"),
-                                                            tr("PathLab did not close normally. Recover the autosaved "
-                                                               "edits of %1?").arg(from),
-                                                            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+    const bool recover =
+        !prompts_ || QMessageBox::question(this, tr("Recover unsaved changes"),
+                                           tr("PathLab did not close normally. Recover the autosaved "
+                                              "edits of %1?")
+                                               .arg(from),
+                                           QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
     if (!recover)
     {
         document_->removeAutosave();

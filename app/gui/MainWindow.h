@@ -17,7 +17,8 @@ QT_FORWARD_DECLARE_CLASS(QMenu)
 QT_FORWARD_DECLARE_CLASS(QTimer)
 QT_FORWARD_DECLARE_CLASS(QAction)
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 class Viewport;
 class PropertyPanel;
@@ -32,23 +33,50 @@ public:
     explicit MainWindow(QWidget *parent = nullptr);
     ~MainWindow() override;
 
-    SceneDocument *document() { return document_; }
-    Viewport *viewport() { return viewport_; }
-    PropertyPanel *properties() { return properties_; }
-    PlanningPanel *planning() { return planning_; }
-    ComparePanel *compare() { return compare_; }
-    LogPanel *log() { return log_; }
-    QTreeWidget *sceneTree() { return tree_; }
+    SceneDocument *document()
+    {
+        return document_;
+    }
+    Viewport *viewport()
+    {
+        return viewport_;
+    }
+    PropertyPanel *properties()
+    {
+        return properties_;
+    }
+    PlanningPanel *planning()
+    {
+        return planning_;
+    }
+    ComparePanel *compare()
+    {
+        return compare_;
+    }
+    LogPanel *log()
+    {
+        return log_;
+    }
+    QTreeWidget *sceneTree()
+    {
+        return tree_;
+    }
     QList<QDockWidget *> docks() const;
 
     /// Opens @p file, reporting failures in a message box (or the log when prompts are off). True on success.
     bool openFile(const std::filesystem::path &file);
     void select(const Selection &selection);
-    const Selection &selection() const { return selection_; }
+    const Selection &selection() const
+    {
+        return selection_;
+    }
     /// Offers the autosave copy of an earlier session, if there is one.
     void offerRecovery();
     /// Tests turn modal dialogs off: questions take their default answer and errors go to the log.
-    void setPromptsEnabled(bool enabled) { prompts_ = enabled; }
+    void setPromptsEnabled(bool enabled)
+    {
+        prompts_ = enabled;
+    }
     /// Rebuilds the render scene now (normally done on every change).
     void refreshView(bool fit = false);
 

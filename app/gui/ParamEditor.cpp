@@ -14,9 +14,11 @@
 
 #include "pathlab/core/PlannerRegistry.h"
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
-namespace {
+namespace
+{
 
 std::vector<std::string> split(const std::string &text, char separator)
 {
@@ -123,7 +125,8 @@ void ParamEditor::setPlanner(const std::string &planner, const ompl::base::Space
             if (steps.size() == 2)
                 step = (hi - lo) / 100.0;
             // As OMPL.app: a hint written with decimal points ("0.:1.:10000.") is a real parameter.
-            const bool real = param.range.find('.') != std::string::npos || param.defaultValue.find('.') != std::string::npos;
+            const bool real =
+                param.range.find('.') != std::string::npos || param.defaultValue.find('.') != std::string::npos;
             if (!real && isInteger(lo) && isInteger(hi) && isInteger(step) && step >= 1.0 && isInteger(current) &&
                 std::abs(hi) < 2e9 && std::abs(lo) < 2e9 && std::abs(current) < 2e9)
             {
@@ -137,7 +140,8 @@ void ParamEditor::setPlanner(const std::string &planner, const ompl::base::Space
             else
             {
                 auto *spin = new QDoubleSpinBox(this);
-                const int decimals = step > 0.0 ? std::clamp(static_cast<int>(std::ceil(-std::log10(step))) + 1, 2, 6) : 4;
+                const int decimals =
+                    step > 0.0 ? std::clamp(static_cast<int>(std::ceil(-std::log10(step))) + 1, 2, 6) : 4;
                 spin->setDecimals(decimals);
                 // A declared default outside the hint (e.g. a range computed from the space) stays reachable.
                 spin->setRange(std::min(lo, current), std::max(hi, current));
@@ -153,10 +157,10 @@ void ParamEditor::setPlanner(const std::string &planner, const ompl::base::Space
             field.editor = edit;
         }
         field.editor->setObjectName(QString::fromStdString("param_" + param.name));
-        field.editor->setToolTip(tr("%1 (default %2%3)")
-                                     .arg(QString::fromStdString(param.name), QString::fromStdString(param.defaultValue),
-                                          param.range.empty() ? QString()
-                                                              : tr(", range %1").arg(QString::fromStdString(param.range))));
+        field.editor->setToolTip(
+            tr("%1 (default %2%3)")
+                .arg(QString::fromStdString(param.name), QString::fromStdString(param.defaultValue),
+                     param.range.empty() ? QString() : tr(", range %1").arg(QString::fromStdString(param.range))));
         setValueOf(field, param.defaultValue);
         auto *label = new QLabel(QString::fromStdString(param.name), this);
         label->setToolTip(field.editor->toolTip());

@@ -13,7 +13,8 @@
 
 QT_FORWARD_DECLARE_CLASS(QFormLayout)
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 /// One declared parameter as the editor shows it.
 struct ParamField
@@ -35,14 +36,20 @@ public:
 
     /// Rebuilds the fields for @p planner. @throws core::Error for an unknown planner.
     void setPlanner(const std::string &planner, const ompl::base::SpaceInformationPtr &si);
-    const std::string &planner() const { return planner_; }
+    const std::string &planner() const
+    {
+        return planner_;
+    }
     /// The parameters whose value differs from the planner's default, as PlanRequest::params takes them.
     std::vector<std::pair<std::string, std::string>> changedValues() const;
     /// Sets fields by name (unknown names are ignored: a planner may have lost a parameter between versions).
     void setValues(const std::vector<std::pair<std::string, std::string>> &values);
     /// Every field back to the planner's default.
     void resetToDefaults();
-    int fieldCount() const { return static_cast<int>(fields_.size()); }
+    int fieldCount() const
+    {
+        return static_cast<int>(fields_.size());
+    }
 
 signals:
     void valuesChanged();

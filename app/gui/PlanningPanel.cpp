@@ -24,9 +24,11 @@
 #include "pathlab/core/Metrics.h"
 #include "pathlab/core/PlannerRegistry.h"
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
-namespace {
+namespace
+{
 
 constexpr int kScrubSteps = 1000;
 
@@ -34,9 +36,12 @@ QString originName(core::PlannerOrigin origin)
 {
     switch (origin)
     {
-        case core::PlannerOrigin::Ompl: return QStringLiteral("OMPL");
-        case core::PlannerOrigin::PathLab: return QStringLiteral("PathLab");
-        case core::PlannerOrigin::Plugin: return QStringLiteral("plugin");
+        case core::PlannerOrigin::Ompl:
+            return QStringLiteral("OMPL");
+        case core::PlannerOrigin::PathLab:
+            return QStringLiteral("PathLab");
+        case core::PlannerOrigin::Plugin:
+            return QStringLiteral("plugin");
     }
     return {};
 }
@@ -49,7 +54,7 @@ QString number(double v, int precision = 3)
 }  // namespace
 
 PlanningPanel::PlanningPanel(SceneDocument *document, QWidget *parent)
-    : QWidget(parent), document_(document), controller_(new PlanController(this))
+  : QWidget(parent), document_(document), controller_(new PlanController(this))
 {
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
@@ -60,7 +65,8 @@ PlanningPanel::PlanningPanel(SceneDocument *document, QWidget *parent)
     plannerCombo_->setObjectName(QStringLiteral("plannerCombo"));
     plannerCombo_->setMaxVisibleItems(24);
     // PathLab's own first (the paper's methods), then OMPL's, then plugins: one list of every planner.
-    for (core::PlannerOrigin origin : {core::PlannerOrigin::PathLab, core::PlannerOrigin::Ompl, core::PlannerOrigin::Plugin})
+    for (core::PlannerOrigin origin :
+         {core::PlannerOrigin::PathLab, core::PlannerOrigin::Ompl, core::PlannerOrigin::Plugin})
     {
         bool first = true;
         for (const core::PlannerFactory &f : core::PlannerRegistry::global().planners())
@@ -72,7 +78,8 @@ PlanningPanel::PlanningPanel(SceneDocument *document, QWidget *parent)
             first = false;
             plannerCombo_->addItem(QStringLiteral("%1  (%2)").arg(QString::fromStdString(f.name), originName(f.origin)),
                                    QString::fromStdString(f.name));
-            plannerCombo_->setItemData(plannerCombo_->count() - 1, QString::fromStdString(f.description), Qt::ToolTipRole);
+            plannerCombo_->setItemData(plannerCombo_->count() - 1, QString::fromStdString(f.description),
+                                       Qt::ToolTipRole);
         }
     }
     plannerLayout->addWidget(plannerCombo_);
@@ -104,8 +111,9 @@ PlanningPanel::PlanningPanel(SceneDocument *document, QWidget *parent)
     seed_ = new QSpinBox(runBox);
     seed_->setRange(0, 1 << 30);
     seed_->setSpecialValueText(tr("random"));
-    seed_->setToolTip(tr("OMPL's process-wide seed; it takes effect only before the first random sample of the "
-                         "session, so set it before the first plan for reproducible runs."));
+    seed_->setToolTip(
+        tr("OMPL's process-wide seed; it takes effect only before the first random sample of the "
+           "session, so set it before the first plan for reproducible runs."));
     form->addRow(tr("Seed"), seed_);
     simplify_ = new QCheckBox(tr("Simplify the path"), runBox);
     simplify_->setToolTip(tr("Run OMPL's PathSimplifier on the solution"));
@@ -166,22 +174,26 @@ PlanningPanel::PlanningPanel(SceneDocument *document, QWidget *parent)
     timer_->setInterval(33);
     connect(timer_, &QTimer::timeout, this, &PlanningPanel::advanceAnimation);
     connect(play_, &QToolButton::toggled, this, &PlanningPanel::setAnimationPlaying);
-    connect(scrub_, &QSlider::valueChanged, this, [this]() {
-        timeLabel_->setText(QStringLiteral("%1 s").arg(duration_ * scrub_->value() / kScrubSteps, 0, 'f', 2));
-        emit displayChanged();
-    });
+    connect(scrub_, &QSlider::valueChanged, this,
+            [this]()
+            {
+                timeLabel_->setText(QStringLiteral("%1 s").arg(duration_ * scrub_->value() / kScrubSteps, 0, 'f', 2));
+                emit displayChanged();
+            });
     connect(plannerCombo_, &QComboBox::currentIndexChanged, this, &PlanningPanel::onPlannerChanged);
     connect(planButton_, &QPushButton::clicked, this, &PlanningPanel::plan);
     connect(cancelButton_, &QPushButton::clicked, this, &PlanningPanel::cancel);
     connect(controller_, &PlanController::planningFinished, this, &PlanningPanel::onPlanningFinished);
     connect(controller_, &PlanController::planningStarted, this, &PlanningPanel::updateButtons);
     connect(document_, &SceneDocument::planResultChanged, this, &PlanningPanel::onPlanResultChanged);
-    connect(document_, &SceneDocument::sceneChanged, this, [this]() {
-        // The first scene gives the space the parameter editor needs.
-        if (params_->planner().empty())
-            onPlannerChanged();
-        updateButtons();
-    });
+    connect(document_, &SceneDocument::sceneChanged, this,
+            [this]()
+            {
+                // The first scene gives the space the parameter editor needs.
+                if (params_->planner().empty())
+                    onPlannerChanged();
+                updateButtons();
+            });
 
     QSettings settings;
     const QString saved = settings.value(QStringLiteral("planning/planner"), QStringLiteral("RRTConnect")).toString();
@@ -268,7 +280,8 @@ void PlanningPanel::plan()
     }
     if (!problem->usable())
     {
-        const std::string why = !problem->startStatus().valid ? problem->startStatus().message : problem->goalStatus().message;
+        const std::string why =
+            !problem->startStatus().valid ? problem->startStatus().message : problem->goalStatus().message;
         status_->setText(tr("<span style='color:#c62828'>%1</span>").arg(QString::fromStdString(why).toHtmlEscaped()));
         return;
     }
@@ -351,19 +364,18 @@ void PlanningPanel::onPlanResultChanged()
         const core::PathMetrics &m = *outcome->metrics;
         const auto problem = document_->problem();
         const QString jointUnit = problem && problem->pointRobot() ? QStringLiteral("m") : QStringLiteral("rad");
-        metrics_->setText(
-            tr("<table cellspacing='2'>"
-               "<tr><td>Waypoints</td><td align='right'>%1</td></tr>"
-               "<tr><td>Path length</td><td align='right'>%2 %3</td></tr>"
-               "<tr><td>Tool path length</td><td align='right'>%4 mm</td></tr>"
-               "<tr><td>Smoothness</td><td align='right'>%5</td></tr>"
-               "<tr><td>Min clearance</td><td align='right'>%6 mm</td></tr>"
-               "<tr><td>Traversal time</td><td align='right'>%7 s</td></tr>"
-               "<tr><td>Collision checks</td><td align='right'>%8</td></tr></table>")
-                .arg(m.waypoints)
-                .arg(number(m.jointPathLength), jointUnit, number(m.toolPathLengthMm, 4), number(m.smoothness),
-                     number(m.minClearanceMm), number(m.traversalTime))
-                .arg(static_cast<qulonglong>(m.collisionChecks)));
+        metrics_->setText(tr("<table cellspacing='2'>"
+                             "<tr><td>Waypoints</td><td align='right'>%1</td></tr>"
+                             "<tr><td>Path length</td><td align='right'>%2 %3</td></tr>"
+                             "<tr><td>Tool path length</td><td align='right'>%4 mm</td></tr>"
+                             "<tr><td>Smoothness</td><td align='right'>%5</td></tr>"
+                             "<tr><td>Min clearance</td><td align='right'>%6 mm</td></tr>"
+                             "<tr><td>Traversal time</td><td align='right'>%7 s</td></tr>"
+                             "<tr><td>Collision checks</td><td align='right'>%8</td></tr></table>")
+                              .arg(m.waypoints)
+                              .arg(number(m.jointPathLength), jointUnit, number(m.toolPathLengthMm, 4),
+                                   number(m.smoothness), number(m.minClearanceMm), number(m.traversalTime))
+                              .arg(static_cast<qulonglong>(m.collisionChecks)));
         duration_ = std::isfinite(m.traversalTime) && m.traversalTime > 0.0 ? m.traversalTime : 2.0;
     }
     else
@@ -389,7 +401,8 @@ std::optional<std::vector<double>> PlanningPanel::animatedConfiguration() const
         return std::nullopt;
     const double s = arcLength_.back() * scrub_->value() / kScrubSteps;
     const auto it = std::lower_bound(arcLength_.begin(), arcLength_.end(), s);
-    const std::size_t i = std::clamp<std::size_t>(static_cast<std::size_t>(it - arcLength_.begin()), 1, densePath_.size() - 1);
+    const std::size_t i =
+        std::clamp<std::size_t>(static_cast<std::size_t>(it - arcLength_.begin()), 1, densePath_.size() - 1);
     const double span = arcLength_[i] - arcLength_[i - 1];
     const double t = span > 0.0 ? std::clamp((s - arcLength_[i - 1]) / span, 0.0, 1.0) : 1.0;
     std::vector<double> q(densePath_[i].size());

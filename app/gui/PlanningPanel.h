@@ -23,7 +23,8 @@ QT_FORWARD_DECLARE_CLASS(QSlider)
 QT_FORWARD_DECLARE_CLASS(QTimer)
 QT_FORWARD_DECLARE_CLASS(QFormLayout)
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 class ParamEditor;
 
@@ -33,11 +34,17 @@ class PlanningPanel : public QWidget
 public:
     explicit PlanningPanel(SceneDocument *document, QWidget *parent = nullptr);
 
-    PlanController *controller() { return controller_; }
+    PlanController *controller()
+    {
+        return controller_;
+    }
     /// Selects a planner by registry name; false when there is none of that name.
     bool setPlanner(const QString &name);
     QString planner() const;
-    ParamEditor *paramEditor() { return params_; }
+    ParamEditor *paramEditor()
+    {
+        return params_;
+    }
     void setTimeLimit(double seconds);
     double timeLimit() const;
     /// The request Plan would send.
@@ -46,7 +53,10 @@ public:
     std::optional<std::vector<double>> animatedConfiguration() const;
     bool showPlannerGraph() const;
     QString statusText() const;
-    QSlider *scrubber() { return scrub_; }
+    QSlider *scrubber()
+    {
+        return scrub_;
+    }
     void setAnimationPlaying(bool playing);
     bool animationPlaying() const;
 
@@ -85,7 +95,7 @@ private:
     QLabel *timeLabel_ = nullptr;
     QTimer *timer_ = nullptr;
     unsigned long planRevision_ = 0;  ///< the document revision the running plan was started on
-    double duration_ = 2.0;  ///< s of animation at 1x: the path's traversal time when known
+    double duration_ = 2.0;           ///< s of animation at 1x: the path's traversal time when known
     std::vector<std::vector<double>> densePath_;
     std::vector<double> arcLength_;  ///< cumulative, joint space, parallel to densePath_
 };

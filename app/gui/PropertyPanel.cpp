@@ -16,9 +16,11 @@
 #include "Units.h"
 #include "pathlab/core/SceneIO.h"
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
-namespace {
+namespace
+{
 
 constexpr int kSliderSteps = 2000;
 constexpr double kDeg = 180.0 / M_PI;
@@ -73,10 +75,12 @@ QWidget *PropertyPanel::buildRobotPage()
     auto *form = new QFormLayout(page);
     sceneName_ = new QLineEdit(page);
     sceneName_->setObjectName(QStringLiteral("sceneName"));
-    connect(sceneName_, &QLineEdit::editingFinished, this, [this]() {
-        if (!updating_ && sceneName_->text().toStdString() != document_->scene().name)
-            document_->setSceneName(sceneName_->text().toStdString());
-    });
+    connect(sceneName_, &QLineEdit::editingFinished, this,
+            [this]()
+            {
+                if (!updating_ && sceneName_->text().toStdString() != document_->scene().name)
+                    document_->setSceneName(sceneName_->text().toStdString());
+            });
     form->addRow(tr("Scene name"), sceneName_);
     robotInfo_ = new QLabel(page);
     robotInfo_->setWordWrap(true);
@@ -123,8 +127,9 @@ QWidget *PropertyPanel::buildObstaclePage()
         connect(rpy_[i], &QDoubleSpinBox::valueChanged, this, [this, i]() { commitObstacle(7 + i); });
         form->addRow(tr(angles[i]), rpy_[i]);
     }
-    form->addRow(hint(tr("Ctrl+drag in the view moves the obstacle on the horizontal plane; Ctrl+Shift+drag "
-                         "moves it up and down.")));
+    form->addRow(
+        hint(tr("Ctrl+drag in the view moves the obstacle on the horizontal plane; Ctrl+Shift+drag "
+                "moves it up and down.")));
     return page;
 }
 
@@ -176,11 +181,16 @@ QWidget *PropertyPanel::buildPointPage()
     auto *buttons = new QHBoxLayout;
     auto *add = new QPushButton(tr("Add point"), page);
     auto *remove = new QPushButton(tr("Delete point"), page);
-    connect(add, &QPushButton::clicked, this, [this]() { setSelection({Selection::Kind::ControlPoint, document_->addControlPoint()}); });
-    connect(remove, &QPushButton::clicked, this, [this]() {
-        document_->removeControlPoint(selection_.index);
-        setSelection({});
-    });
+    connect(add, &QPushButton::clicked, this,
+            [this]() {
+                setSelection({Selection::Kind::ControlPoint, document_->addControlPoint()});
+            });
+    connect(remove, &QPushButton::clicked, this,
+            [this]()
+            {
+                document_->removeControlPoint(selection_.index);
+                setSelection({});
+            });
     buttons->addWidget(add);
     buttons->addWidget(remove);
     form->addRow(buttons);
@@ -252,14 +262,16 @@ void PropertyPanel::refresh()
             sceneName_->setText(QString::fromStdString(scene.name));
             QString info;
             if (const auto *urdf = scene.urdfRobot())
-                info = tr("URDF robot: %1\nTool link: %2").arg(QString::fromStdString(urdf->urdf), QString::fromStdString(urdf->toolLink));
+                info = tr("URDF robot: %1\nTool link: %2")
+                           .arg(QString::fromStdString(urdf->urdf), QString::fromStdString(urdf->toolLink));
             else if (const auto *p = scene.pointRobot())
                 info = tr("Point robot in %1-D, radius %2%3").arg(p->dimension).arg(p->radius * scale).arg(unit);
             if (problem)
             {
                 info += tr("\n%1 joints:").arg(problem->robot().dof());
                 for (const auto &j : problem->robot().joints())
-                    info += QStringLiteral("\n  %1  [%2, %3]").arg(QString::fromStdString(j.name))
+                    info += QStringLiteral("\n  %1  [%2, %3]")
+                                .arg(QString::fromStdString(j.name))
                                 .arg(problem->pointRobot() ? j.lower * scale : j.lower * kDeg, 0, 'f', 1)
                                 .arg(problem->pointRobot() ? j.upper * scale : j.upper * kDeg, 0, 'f', 1);
             }
@@ -310,8 +322,10 @@ void PropertyPanel::refresh()
             {
                 const auto &w = std::get<core::WallShape>(o.geometry);
                 obstacleShape_->setText(tr("Wall (%1, %2) to (%3, %4)")
-                                            .arg(w.from.x() * scale).arg(w.from.y() * scale)
-                                            .arg(w.to.x() * scale).arg(w.to.y() * scale));
+                                            .arg(w.from.x() * scale)
+                                            .arg(w.from.y() * scale)
+                                            .arg(w.to.x() * scale)
+                                            .arg(w.to.y() * scale));
                 size = Eigen::Vector3d(w.thickness, w.height, 0.0);
                 labels[0] = tr("Thickness");
                 labels[1] = tr("Height");
@@ -347,9 +361,9 @@ void PropertyPanel::refresh()
                 const core::JointInfo &info = problem->robot().joints()[j];
                 const double t = (q[j] - info.lower) / std::max(info.upper - info.lower, 1e-12);
                 sliders_[j]->setValue(static_cast<int>(std::lround(t * kSliderSteps)));
-                sliderLabels_[j]->setText(problem->pointRobot()
-                                              ? QStringLiteral("%1%2").arg(q[j] * scale, 0, 'f', 1).arg(unit)
-                                              : QStringLiteral("%1 °").arg(q[j] * kDeg, 0, 'f', 1));
+                sliderLabels_[j]->setText(problem->pointRobot() ?
+                                              QStringLiteral("%1%2").arg(q[j] * scale, 0, 'f', 1).arg(unit) :
+                                              QStringLiteral("%1 °").arg(q[j] * kDeg, 0, 'f', 1));
             }
             const core::CollisionReport report = document_->checkConfiguration(q);
             if (q.empty())
@@ -465,8 +479,9 @@ void PropertyPanel::commitToolTarget()
     if (document_->setEndpointTool(endpoint, p))
         ikStatus_->setText(QString());
     else
-        ikStatus_->setText(tr("<span style='color:#c62828'>No joint configuration within the limits reaches this "
-                              "point.</span>"));
+        ikStatus_->setText(
+            tr("<span style='color:#c62828'>No joint configuration within the limits reaches this "
+               "point.</span>"));
 }
 
 void PropertyPanel::commitControlPoint()

@@ -18,7 +18,8 @@ QT_FORWARD_DECLARE_CLASS(QSlider)
 QT_FORWARD_DECLARE_CLASS(QVBoxLayout)
 QT_FORWARD_DECLARE_CLASS(QGroupBox)
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 class PropertyPanel : public QWidget
 {
@@ -27,9 +28,15 @@ public:
     explicit PropertyPanel(SceneDocument *document, QWidget *parent = nullptr);
 
     void setSelection(const Selection &selection);
-    const Selection &selection() const { return selection_; }
+    const Selection &selection() const
+    {
+        return selection_;
+    }
     /// The joint sliders of the shown endpoint, in joint order (empty unless start or goal is selected).
-    const std::vector<QSlider *> &jointSliders() const { return sliders_; }
+    const std::vector<QSlider *> &jointSliders() const
+    {
+        return sliders_;
+    }
     /// The collision feedback line under the sliders.
     QString collisionText() const;
 

@@ -16,11 +16,13 @@
 #include "pathlab/core/Error.h"
 #include "pathlab/core/SceneIO.h"
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 // One edit: the whole scene before and after. Scenes are a few kilobytes, so snapshots are simpler and safer
 // than per-field inverse operations, and undo restores exactly what was there.
@@ -28,13 +30,25 @@ class SceneCommand : public QUndoCommand
 {
 public:
     SceneCommand(SceneDocument *document, core::Scene before, core::Scene after, const QString &text, int mergeKey)
-        : QUndoCommand(text), document_(document), before_(std::move(before)), after_(std::move(after)),
-          mergeKey_(mergeKey)
+      : QUndoCommand(text)
+      , document_(document)
+      , before_(std::move(before))
+      , after_(std::move(after))
+      , mergeKey_(mergeKey)
     {
     }
-    void undo() override { document_->setSceneFromCommand(before_); }
-    void redo() override { document_->setSceneFromCommand(after_, mergeKey_); }
-    int id() const override { return mergeKey_ != 0 ? 1 : -1; }
+    void undo() override
+    {
+        document_->setSceneFromCommand(before_);
+    }
+    void redo() override
+    {
+        document_->setSceneFromCommand(after_, mergeKey_);
+    }
+    int id() const override
+    {
+        return mergeKey_ != 0 ? 1 : -1;
+    }
     bool mergeWith(const QUndoCommand *other) override
     {
         const auto *next = dynamic_cast<const SceneCommand *>(other);
@@ -62,9 +76,9 @@ std::optional<Eigen::Vector3d> targetPoint(const core::PlanningProblem &problem,
 
 fs::path scenesFolder()
 {
-    const fs::path exe = QCoreApplication::instance() != nullptr
-                             ? fs::path(QCoreApplication::applicationDirPath().toStdString())
-                             : fs::path();
+    const fs::path exe = QCoreApplication::instance() != nullptr ?
+                             fs::path(QCoreApplication::applicationDirPath().toStdString()) :
+                             fs::path();
     const fs::path installed = exe / ".." / "share" / "pathlab" / "scenes";
     if (!exe.empty() && fs::exists(installed / "paper"))
         return fs::weakly_canonical(installed);
@@ -83,7 +97,8 @@ SceneDocument::SceneDocument(QObject *parent) : QObject(parent)
     connect(&rebuildTimer_, &QTimer::timeout, this, &SceneDocument::rebuildDeferred);
 }
 
-namespace {
+namespace
+{
 
 // True when @p a and @p b differ at most in start and goal: the same robot, obstacles and settings, so the same
 // collision checker.
@@ -355,9 +370,8 @@ int SceneDocument::duplicateObstacle(int index)
     copy.name = uniqueObstacleName(stem.empty() ? "obstacle" : stem);
     copy.mark = {};
     // Offset so the copy does not hide inside the original.
-    copy.position.x() += 0.02 * (scene_.pointRobot() && scene_.bounds
-                                     ? (scene_.bounds->max - scene_.bounds->min).x() / 0.2
-                                     : 1.0);
+    copy.position.x() +=
+        0.02 * (scene_.pointRobot() && scene_.bounds ? (scene_.bounds->max - scene_.bounds->min).x() / 0.2 : 1.0);
     next.obstacles.push_back(copy);
     applyScene(next, tr("Duplicate %1").arg(QString::fromStdString(scene_.obstacles[index].name)));
     return static_cast<int>(scene_.obstacles.size()) - 1;

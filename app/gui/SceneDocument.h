@@ -19,7 +19,8 @@
 #include "pathlab/core/Problem.h"
 #include "pathlab/core/Scene.h"
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 /// Which end of the motion an edit is about.
 enum class Endpoint
@@ -63,23 +64,47 @@ public:
     explicit SceneDocument(QObject *parent = nullptr);
     ~SceneDocument() override;
 
-    const core::Scene &scene() const { return scene_; }
-    QUndoStack *undoStack() { return &undo_; }
+    const core::Scene &scene() const
+    {
+        return scene_;
+    }
+    QUndoStack *undoStack()
+    {
+        return &undo_;
+    }
     /// The file the scene is saved in; empty for a new or imported scene.
-    const std::filesystem::path &filePath() const { return path_; }
-    bool isModified() const { return !undo_.isClean(); }
+    const std::filesystem::path &filePath() const
+    {
+        return path_;
+    }
+    bool isModified() const
+    {
+        return !undo_.isClean();
+    }
     /// The file name, or the scene name for an unsaved scene.
     QString displayName() const;
 
     /// The problem built from the current scene; the last one that could be built when the current scene
     /// cannot (then problemError() says why). Null only before the first successful build.
-    std::shared_ptr<const core::PlanningProblem> problem() const { return problem_; }
+    std::shared_ptr<const core::PlanningProblem> problem() const
+    {
+        return problem_;
+    }
     /// Why the current scene is not a plannable problem (unreachable target, bad joint count); empty when it is.
-    const QString &problemError() const { return problemError_; }
+    const QString &problemError() const
+    {
+        return problemError_;
+    }
     /// Counts scene changes (edits, undo, redo, open), so a worker's result can be matched to its scene.
-    unsigned long revision() const { return revision_; }
+    unsigned long revision() const
+    {
+        return revision_;
+    }
     /// True when problem() was built from the current scene (not an older one).
-    bool problemCurrent() const { return problemCurrent_; }
+    bool problemCurrent() const
+    {
+        return problemCurrent_;
+    }
     /// problem() brought up to date first: what planning must use. During a slider or mouse drag of the start or
     /// goal the rebuild (about 70 ms for the 5250, mostly its self-collision matrix) waits until the drag pauses,
     /// since the obstacles, and so every collision answer, are unchanged.
@@ -126,7 +151,10 @@ public:
     core::CollisionReport checkConfiguration(const std::vector<double> &q) const;
 
     /// The last plan on this scene; cleared when the scene changes.
-    const std::optional<core::PlanResult> &planResult() const { return planResult_; }
+    const std::optional<core::PlanResult> &planResult() const
+    {
+        return planResult_;
+    }
     void setPlanResult(std::optional<core::PlanResult> result);
 
     /// Writes the scene to autosavePath() when modified (and removes that file when not).
@@ -163,7 +191,7 @@ private:
     QString problemError_;
     bool problemCurrent_ = false;
     unsigned long revision_ = 0;
-    int lastMergeKey_ = 0;       ///< merge key of the command being applied (0: a discrete edit)
+    int lastMergeKey_ = 0;  ///< merge key of the command being applied (0: a discrete edit)
     bool rebuildPending_ = false;
     QTimer rebuildTimer_;
     std::optional<core::PlanResult> planResult_;

@@ -8,14 +8,16 @@
 #include <QtGui/QSurfaceFormat>
 #include <QtGui/QWheelEvent>
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 Ray rayThroughPixel(const render::Camera &camera, double x, double y, int width, int height)
 {
     const Eigen::Matrix4d inverse = camera.viewProjectionMatrix(width, height).inverse();
     const double nx = 2.0 * x / std::max(width, 1) - 1.0;
     const double ny = 1.0 - 2.0 * y / std::max(height, 1);
-    auto unproject = [&](double z) {
+    auto unproject = [&](double z)
+    {
         const Eigen::Vector4d p = inverse * Eigen::Vector4d(nx, ny, z, 1.0);
         return Eigen::Vector3d(p.head<3>() / p.w());
     };
@@ -42,9 +44,9 @@ std::optional<double> intersect(const Ray &ray, const render::Primitive &primiti
             return std::nullopt;
         return t >= 0.0 ? t : t2;
     }
-    const Eigen::Vector3d half = primitive.shape == render::Shape::Box
-                                     ? Eigen::Vector3d(0.5 * primitive.size)
-                                     : Eigen::Vector3d(primitive.radius, primitive.radius, 0.5 * primitive.length);
+    const Eigen::Vector3d half = primitive.shape == render::Shape::Box ?
+                                     Eigen::Vector3d(0.5 * primitive.size) :
+                                     Eigen::Vector3d(primitive.radius, primitive.radius, 0.5 * primitive.length);
     // Slab test.
     double tMin = -std::numeric_limits<double>::infinity();
     double tMax = std::numeric_limits<double>::infinity();
@@ -128,7 +130,8 @@ void Viewport::initializeGL()
     try
     {
         QOpenGLContext *ctx = context();
-        renderer_.initialize([ctx](const char *name) { return reinterpret_cast<render::GlProc>(ctx->getProcAddress(name)); });
+        renderer_.initialize([ctx](const char *name)
+                             { return reinterpret_cast<render::GlProc>(ctx->getProcAddress(name)); });
         glError_.clear();
     }
     catch (const std::exception &e)
@@ -173,8 +176,8 @@ void Viewport::setCamera(const render::Camera &camera)
 void Viewport::setPreset(render::CameraPreset preset)
 {
     const double aspect = static_cast<double>(std::max(width(), 1)) / std::max(height(), 1);
-    camera_ = framing_ ? framing_(std::string(render::toString(preset)), aspect)
-                       : render::Camera::preset(preset, render::sceneBounds(scene_), aspect);
+    camera_ = framing_ ? framing_(std::string(render::toString(preset)), aspect) :
+                         render::Camera::preset(preset, render::sceneBounds(scene_), aspect);
     fitPending_ = false;
     update();
 }

@@ -15,7 +15,8 @@
 #include "pathlab/render/Renderer.h"
 #include "pathlab/render/Scene.h"
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 /// A ray in world coordinates (direction normalised).
 struct Ray
@@ -52,8 +53,14 @@ public:
 
     /// Replaces what is drawn. @p fit refits the camera (a newly opened scene).
     void setRenderScene(render::Scene scene, bool fit = false);
-    const render::Scene &renderScene() const { return scene_; }
-    const render::Camera &camera() const { return camera_; }
+    const render::Scene &renderScene() const
+    {
+        return scene_;
+    }
+    const render::Camera &camera() const
+    {
+        return camera_;
+    }
     void setCamera(const render::Camera &camera);
     void setPreset(render::CameraPreset preset);
     /// Fits the camera to the scene: the framing function's default view when set, else the current direction.
@@ -61,13 +68,25 @@ public:
     /// How presets and fits frame the scene (PathLab: view::cameraFor, so the view matches `pathlab render`):
     /// view name ("iso", "top", ..., empty for the scene's default) and aspect to camera.
     using Framing = std::function<render::Camera(const std::string &view, double aspect)>;
-    void setFraming(Framing framing) { framing_ = std::move(framing); }
+    void setFraming(Framing framing)
+    {
+        framing_ = std::move(framing);
+    }
     /// Where a Ctrl-drag starts from (the selected object's position); unset disables dragging.
-    void setDragAnchor(const std::optional<Eigen::Vector3d> &anchor) { anchor_ = anchor; }
+    void setDragAnchor(const std::optional<Eigen::Vector3d> &anchor)
+    {
+        anchor_ = anchor;
+    }
     /// True when drags are confined to the plane z = 0 (planar scenes): Ctrl+Shift does nothing then.
-    void setPlanar(bool planar) { planar_ = planar; }
+    void setPlanar(bool planar)
+    {
+        planar_ = planar;
+    }
     /// Why GL could not be used (empty when fine).
-    const QString &glError() const { return glError_; }
+    const QString &glError() const
+    {
+        return glError_;
+    }
     /// GL_RENDERER / GL_VERSION once initialised.
     QString glDescription() const;
 

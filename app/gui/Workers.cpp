@@ -5,7 +5,8 @@
 #include "pathlab/core/Error.h"
 #include "pathlab/core/PlannerRegistry.h"
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 void WorkerController::launch(std::function<void()> work, const QString &name)
 {
@@ -54,7 +55,8 @@ void PlanController::start(std::shared_ptr<const core::PlanningProblem> problem,
     request.cancel = &cancelFlag();
     pending_ = {};
     launch(
-        [this, problem = std::move(problem), request]() {
+        [this, problem = std::move(problem), request]()
+        {
             try
             {
                 pending_.result = core::plan(*problem, request);
@@ -108,36 +110,41 @@ void CompareController::start(CompareJob job)
     }
     cancelled_ = false;
     const int total = static_cast<int>(cells_.size());
-    launch([this, total]() {
-        int done = 0;
-        for (const core::RunCell &cell : cells_)
+    launch(
+        [this, total]()
         {
-            if (cancelFlag())
-                break;
-            try
+            int done = 0;
+            for (const core::RunCell &cell : cells_)
             {
-                core::RunRecord record = core::runCell(*job_.problems[cell.scene], job_.spec, cell);
-                const QString what = QStringLiteral("%1 #%2: %3 in %4 s")
-                                         .arg(QString::fromStdString(record.label))
-                                         .arg(record.run)
-                                         .arg(record.solved() ? QStringLiteral("solved") : QStringLiteral("not solved"))
-                                         .arg(record.number("time"), 0, 'g', 3);
+                if (cancelFlag())
+                    break;
+                try
+                {
+                    core::RunRecord record = core::runCell(*job_.problems[cell.scene], job_.spec, cell);
+                    const QString what =
+                        QStringLiteral("%1 #%2: %3 in %4 s")
+                            .arg(QString::fromStdString(record.label))
+                            .arg(record.run)
+                            .arg(record.solved() ? QStringLiteral("solved") : QStringLiteral("not solved"))
+                            .arg(record.number("time"), 0, 'g', 3);
+                    {
+                        std::lock_guard lock(mutex_);
+                        records_.push_back(std::move(record));
+                    }
+                    ++done;
+                    QMetaObject::invokeMethod(
+                        this, [this, done, total, what]() { emit runFinished(done, total, what); },
+                        Qt::QueuedConnection);
+                }
+                catch (const std::exception &e)
                 {
                     std::lock_guard lock(mutex_);
-                    records_.push_back(std::move(record));
+                    error_ = e.what();
+                    break;
                 }
-                ++done;
-                QMetaObject::invokeMethod(
-                    this, [this, done, total, what]() { emit runFinished(done, total, what); }, Qt::QueuedConnection);
             }
-            catch (const std::exception &e)
-            {
-                std::lock_guard lock(mutex_);
-                error_ = e.what();
-                break;
-            }
-        }
-    }, QStringLiteral("pathlab-compare"));
+        },
+        QStringLiteral("pathlab-compare"));
     emit comparisonStarted(total);
 }
 

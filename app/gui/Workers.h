@@ -21,7 +21,8 @@
 
 QT_FORWARD_DECLARE_CLASS(QThread)
 
-namespace pathlab::gui {
+namespace pathlab::gui
+{
 
 /// One plan and the metrics of its path.
 struct PlanOutcome
@@ -39,9 +40,15 @@ class WorkerController : public QObject
     Q_OBJECT
 
 public:
-    bool isRunning() const { return thread_ != nullptr; }
+    bool isRunning() const
+    {
+        return thread_ != nullptr;
+    }
     /// Asks the running work to stop (through the termination condition, or between runs).
-    void cancel() { cancel_ = true; }
+    void cancel()
+    {
+        cancel_ = true;
+    }
     /// Blocks until the worker is done (tests, shutdown); true when it finished within @p ms (< 0: no limit).
     bool wait(int ms);
 
@@ -50,7 +57,10 @@ protected:
     /// Clears the cancel flag and runs @p work in a new thread named @p name. Ignored while one runs.
     void launch(std::function<void()> work, const QString &name);
     /// The flag the work polls; core's PlanRequest::cancel may point at it.
-    std::atomic<bool> &cancelFlag() { return cancel_; }
+    std::atomic<bool> &cancelFlag()
+    {
+        return cancel_;
+    }
     /// On the GUI thread, once the worker thread has ended and is gone.
     virtual void workFinished() = 0;
 
@@ -72,7 +82,10 @@ public:
     /// Starts planning; ignored while a plan runs. The problem is shared, so the document may change meanwhile.
     void start(std::shared_ptr<const core::PlanningProblem> problem, core::PlanRequest request);
     // cancel(): planningFinished() follows with PlanResult::cancelled.
-    const std::optional<PlanOutcome> &lastOutcome() const { return last_; }
+    const std::optional<PlanOutcome> &lastOutcome() const
+    {
+        return last_;
+    }
 
 signals:
     void planningStarted();
@@ -105,11 +118,20 @@ public:
 
     /// @throws core::Error for an unknown planner or parameter (checked before any run, as `pathlab compare` does).
     void start(CompareJob job);
-    bool wasCancelled() const { return cancelled_; }
-    const CompareJob &job() const { return job_; }
+    bool wasCancelled() const
+    {
+        return cancelled_;
+    }
+    const CompareJob &job() const
+    {
+        return job_;
+    }
     /// Finished runs so far (a copy; safe while running).
     std::vector<core::RunRecord> records() const;
-    std::size_t totalRuns() const { return cells_.size(); }
+    std::size_t totalRuns() const
+    {
+        return cells_.size();
+    }
 
 signals:
     void comparisonStarted(int totalRuns);

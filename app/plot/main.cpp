@@ -17,7 +17,8 @@
 #include "pathlab/charts/Export.h"
 #include "pathlab/charts/Palette.h"
 
-namespace {
+namespace
+{
 
 // RFC 4180 fields: quoted fields may hold commas and doubled quotes.
 std::vector<std::string> splitCsv(const std::string &line)

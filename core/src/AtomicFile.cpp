@@ -11,9 +11,11 @@
 
 #include "pathlab/core/Error.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
-namespace {
+namespace
+{
 
 void writeAll(int fd, std::string_view bytes)
 {
@@ -40,7 +42,8 @@ void writeFileAtomically(const std::filesystem::path &file, std::string_view byt
 void writeFileAtomically(const std::filesystem::path &file, std::string_view bytes, const FileWriter &writer,
                          const AtomicFaultHook &fault)
 {
-    auto step = [&fault](AtomicStep s) {
+    auto step = [&fault](AtomicStep s)
+    {
         if (fault)
             fault(s);
     };
@@ -73,7 +76,9 @@ void writeFileAtomically(const std::filesystem::path &file, std::string_view byt
         if (::fsync(fd) != 0)
             throw Error(std::strerror(errno));
         // mkstemp creates 0600: keep the replaced file's permissions, or use the usual 0644 for a new one.
-        struct stat previous{};
+        struct stat previous
+        {
+        };
         ::fchmod(fd, ::stat(file.c_str(), &previous) == 0 ? (previous.st_mode & 07777) : 0644);
         step(AtomicStep::Close);
         if (::close(fd) != 0)

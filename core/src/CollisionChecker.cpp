@@ -19,9 +19,11 @@
 
 #include "pathlab/core/Error.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
-namespace {
+namespace
+{
 
 std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const Shape &shape, double padding)
 {
@@ -68,7 +70,8 @@ public:
         const Eigen::Vector3d half = 0.5 * (local.max_ - local.min_);
         const Eigen::Vector3d centre = pose * local.center();
         // A sphere's local box is the same in every orientation.
-        const Eigen::Vector3d reach = getNodeType() == fcl::GEOM_SPHERE ? half : Eigen::Vector3d(pose.linear().cwiseAbs() * half);
+        const Eigen::Vector3d reach =
+            getNodeType() == fcl::GEOM_SPHERE ? half : Eigen::Vector3d(pose.linear().cwiseAbs() * half);
         aabb.min_ = centre - reach;
         aabb.max_ = centre + reach;
         obbValid_ = false;
@@ -143,7 +146,10 @@ struct CollisionChecker::ContextLease
             owner->pool_.push_back(std::move(context));
         }
     }
-    Context &operator*() const { return *context; }
+    Context &operator*() const
+    {
+        return *context;
+    }
 };
 
 std::string CollisionReport::describe() const
@@ -159,8 +165,10 @@ std::string CollisionReport::describe() const
 
 CollisionChecker::CollisionChecker(std::shared_ptr<const RobotModel> robot, std::vector<Obstacle> obstacles,
                                    CollisionSettings settings)
-  : robot_(std::move(robot)), obstacles_(std::move(obstacles)), settings_(std::move(settings)),
-    fcl_(std::make_unique<Fcl>())
+  : robot_(std::move(robot))
+  , obstacles_(std::move(obstacles))
+  , settings_(std::move(settings))
+  , fcl_(std::make_unique<Fcl>())
 {
     if (!robot_)
         throw Error("CollisionChecker: no robot model");
@@ -202,7 +210,8 @@ void CollisionChecker::buildGeometry(const std::vector<double> *extraPadding)
             Element e;
             e.link = static_cast<int>(l);
             e.origin = g.origin;
-            e.geometry = makeGeometry(g.shape, settings_.padding + (extraPadding ? (*extraPadding)[elements_.size()] : 0.0));
+            e.geometry =
+                makeGeometry(g.shape, settings_.padding + (extraPadding ? (*extraPadding)[elements_.size()] : 0.0));
             e.tag = {true, static_cast<int>(elements_.size())};
             linkElements_[l].push_back(static_cast<int>(elements_.size()));
             elements_.push_back(std::move(e));
@@ -301,7 +310,8 @@ void CollisionChecker::place(Context &context, const double *q) const
     context.basePlaced = false;
 }
 
-namespace {
+namespace
+{
 
 struct CollideData
 {
@@ -388,12 +398,14 @@ bool distanceCallback(fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *
 
 }  // namespace
 
-namespace {
+namespace
+{
 
 /// Calls visit(link pair index, element a, element b) for the primitives of the checked link pairs whose AABBs
 /// and OBBs overlap, until visit returns true. @return whether it did.
 template <typename Visit>
-bool forEachCloseSelfPair(const std::vector<std::pair<int, int>> &pairs, const std::vector<std::vector<int>> &linkElements,
+bool forEachCloseSelfPair(const std::vector<std::pair<int, int>> &pairs,
+                          const std::vector<std::vector<int>> &linkElements,
                           const std::vector<std::unique_ptr<PlacedObject>> &objects, Visit &&visit)
 {
     for (std::size_t p = 0; p < pairs.size(); ++p)
@@ -415,27 +427,31 @@ bool CollisionChecker::selfCollide(Context &context, const CollisionQuery &query
     bool hit = false;
     std::size_t lastHit = selfPairs_.size();  // a link pair is reported once, whichever primitives touch
     fcl::CollisionRequestd request;
-    forEachCloseSelfPair(selfPairs_, linkElements_, context.objects, [&](std::size_t p, int ea, int eb) {
-        if (p == lastHit)
-            return false;
-        fcl::CollisionResultd result;
-        if (fcl::collide(context.objects[static_cast<std::size_t>(ea)].get(),
-                         context.objects[static_cast<std::size_t>(eb)].get(), request, result) == 0)
-            return false;
-        hit = true;
-        lastHit = p;
-        if (report)
+    forEachCloseSelfPair(
+        selfPairs_, linkElements_, context.objects,
+        [&](std::size_t p, int ea, int eb)
         {
-            report->collision = true;
-            report->pairs.push_back({robot_->links()[static_cast<std::size_t>(selfPairs_[p].first)].name,
-                                     robot_->links()[static_cast<std::size_t>(selfPairs_[p].second)].name, true});
-        }
-        return !query.allContacts;
-    });
+            if (p == lastHit)
+                return false;
+            fcl::CollisionResultd result;
+            if (fcl::collide(context.objects[static_cast<std::size_t>(ea)].get(),
+                             context.objects[static_cast<std::size_t>(eb)].get(), request, result) == 0)
+                return false;
+            hit = true;
+            lastHit = p;
+            if (report)
+            {
+                report->collision = true;
+                report->pairs.push_back({robot_->links()[static_cast<std::size_t>(selfPairs_[p].first)].name,
+                                         robot_->links()[static_cast<std::size_t>(selfPairs_[p].second)].name, true});
+            }
+            return !query.allContacts;
+        });
     return hit;
 }
 
-namespace {
+namespace
+{
 
 bool touches(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b)
 {
@@ -449,8 +465,8 @@ bool touches(const fcl::CollisionObjectd &a, const fcl::CollisionObjectd &b)
 struct CertifyData
 {
     std::function<const PlacedObject &(int)> baseObject;  // element index -> the primitive at base size
-    bool uncertified = false;  // a grown primitive touches something
-    bool colliding = false;    // and at base size it does too
+    bool uncertified = false;                             // a grown primitive touches something
+    bool colliding = false;                               // and at base size it does too
 };
 
 bool certifyCallback(fcl::CollisionObjectd *a, fcl::CollisionObjectd *b, void *raw)
@@ -488,7 +504,8 @@ CollisionChecker::Certification CollisionChecker::certify(const double *q) const
     Context &context = *leased;
     place(context, q);
     CertifyData data;
-    data.baseObject = [&](int element) -> const PlacedObject & {
+    data.baseObject = [&](int element) -> const PlacedObject &
+    {
         if (!context.basePlaced)
         {
             // A grown primitive has its base primitive's origin (buildGeometry()), so it has its pose too.
@@ -505,18 +522,22 @@ CollisionChecker::Certification CollisionChecker::certify(const double *q) const
             return Certification::Colliding;
     }
     if (settings_.selfCollision &&
-        forEachCloseSelfPair(selfPairs_, linkElements_, context.objects, [&](std::size_t, int ea, int eb) {
-            if (touches(data.baseObject(ea), data.baseObject(eb)))
-                return true;
-            if (!data.uncertified)
-            {
-                fcl::CollisionRequestd request;
-                fcl::CollisionResultd result;
-                data.uncertified = fcl::collide(context.objects[static_cast<std::size_t>(ea)].get(),
-                                                context.objects[static_cast<std::size_t>(eb)].get(), request, result) > 0;
-            }
-            return false;
-        }))
+        forEachCloseSelfPair(selfPairs_, linkElements_, context.objects,
+                             [&](std::size_t, int ea, int eb)
+                             {
+                                 if (touches(data.baseObject(ea), data.baseObject(eb)))
+                                     return true;
+                                 if (!data.uncertified)
+                                 {
+                                     fcl::CollisionRequestd request;
+                                     fcl::CollisionResultd result;
+                                     data.uncertified =
+                                         fcl::collide(context.objects[static_cast<std::size_t>(ea)].get(),
+                                                      context.objects[static_cast<std::size_t>(eb)].get(), request,
+                                                      result) > 0;
+                                 }
+                                 return false;
+                             }))
         return Certification::Colliding;
     return data.uncertified ? Certification::Free : Certification::Certified;
 }
@@ -584,7 +605,10 @@ CollisionReport CollisionChecker::check(const double *q, const CollisionQuery &q
     data.robot = robot_.get();
     data.allContacts = query.allContacts;
     data.report = &report;
-    data.elementLink = [this](int element) { return elements_[element].link; };
+    data.elementLink = [this](int element)
+    {
+        return elements_[element].link;
+    };
     for (auto &object : (*context).objects)
     {
         fcl_->manager.collide(object.get(), &data, collideCallback);
@@ -643,16 +667,17 @@ void CollisionChecker::computeSelfCollisionPairs()
         geometricParent[l] = p;
     }
 
-    auto declared = [&](const std::string &a, const std::string &b) {
-        return std::any_of(settings_.disabledPairs.begin(), settings_.disabledPairs.end(), [&](const auto &p) {
-            return (p.first == a && p.second == b) || (p.first == b && p.second == a);
-        });
+    auto declared = [&](const std::string &a, const std::string &b)
+    {
+        return std::any_of(settings_.disabledPairs.begin(), settings_.disabledPairs.end(),
+                           [&](const auto &p)
+                           { return (p.first == a && p.second == b) || (p.first == b && p.second == a); });
     };
     for (const auto &[a, b] : settings_.disabledPairs)
         for (const std::string &name : {a, b})
             if (robot_->linkIndex(name) < 0)
-                throw Error("self-collision: disabled pair names link '" + name + "', which robot '" +
-                            robot_->name() + "' does not have");
+                throw Error("self-collision: disabled pair names link '" + name + "', which robot '" + robot_->name() +
+                            "' does not have");
 
     std::vector<std::pair<int, int>> candidates;
     for (int a = 0; a < n; ++a)
@@ -685,7 +710,10 @@ void CollisionChecker::computeSelfCollisionPairs()
     const auto &joints = robot_->joints();
     const int samples = std::max(1, settings_.selfCollisionSamples);
     std::string key;
-    auto put = [&key](const auto &value) { key.append(reinterpret_cast<const char *>(&value), sizeof value); };
+    auto put = [&key](const auto &value)
+    {
+        key.append(reinterpret_cast<const char *>(&value), sizeof value);
+    };
     put(settings_.padding);
     put(samples);
     put(settings_.selfCollisionSeed);

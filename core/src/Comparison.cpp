@@ -25,13 +25,15 @@
 #include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/core/Planning.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 namespace ot = ompl::tools;
 
-namespace {
+namespace
+{
 
 /// The items written into @p detail, each followed by "; ", without the last separator.
 std::string listed(const std::ostringstream &detail)
@@ -44,7 +46,8 @@ std::string listed(const std::ostringstream &detail)
 
 }  // namespace
 
-namespace {
+namespace
+{
 
 std::string trim(const std::string &s)
 {
@@ -90,7 +93,10 @@ class LogWriter : public ot::Benchmark
 {
 public:
     explicit LogWriter(og::SimpleSetup &setup, const std::string &name) : ot::Benchmark(setup, name) {}
-    CompleteExperiment &experiment() { return exp_; }
+    CompleteExperiment &experiment()
+    {
+        return exp_;
+    }
 };
 
 }  // namespace
@@ -120,8 +126,8 @@ const std::vector<MetricColumn> &metricColumns()
 std::vector<PlannerConfig> defaultComparisonPlanners()
 {
     std::vector<PlannerConfig> out;
-    for (const char *name : {"AStar", "WorkspaceAStar", "Bezier", kBezierPaperName, "RRTConnect", "RRTstar",
-                             "PRMstar", "BITstar"})
+    for (const char *name :
+         {"AStar", "WorkspaceAStar", "Bezier", kBezierPaperName, "RRTConnect", "RRTstar", "PRMstar", "BITstar"})
         out.push_back({name, name, {}, std::nullopt});
     return out;
 }
@@ -162,10 +168,12 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
     std::string line;
     int lineNumber = 0;
     const std::filesystem::path base = file.parent_path();
-    auto fail = [&](const std::string &field, const std::string &what) {
+    auto fail = [&](const std::string &field, const std::string &what)
+    {
         throw Error(formatLocation(file.string(), lineNumber, 0, field, what));
     };
-    auto toNumber = [&](const std::string &key, const std::string &value, double max) {
+    auto toNumber = [&](const std::string &key, const std::string &value, double max)
+    {
         try
         {
             std::size_t used = 0;
@@ -183,7 +191,8 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file)
         return 0.0;
     };
     // Whole numbers in [lo, hi]: a fraction or an out-of-range value is refused, never truncated or wrapped.
-    auto toCount = [&](const std::string &key, const std::string &value, unsigned long lo, unsigned long hi) {
+    auto toCount = [&](const std::string &key, const std::string &value, unsigned long lo, unsigned long hi)
+    {
         unsigned long v = 0;
         const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
         if (value.empty() || ec != std::errc() || ptr != value.data() + value.size() || v < lo || v > hi)
@@ -270,7 +279,8 @@ std::uint32_t runSeed(unsigned int baseSeed, const std::string &scene, const std
 {
     // FNV-1a over the run's identity: stable across processes, platforms and shard layouts.
     std::uint32_t h = 2166136261u;
-    auto mix = [&](const std::string &s) {
+    auto mix = [&](const std::string &s)
+    {
         for (unsigned char c : s)
         {
             h ^= c;
@@ -294,7 +304,8 @@ std::vector<RunCell> runMatrix(const ComparisonSpec &spec, const std::vector<std
          spec.planners.size() * spec.runs > kMaxComparisonCells / sceneNames.size()))
         throw Error("comparison of " + std::to_string(sceneNames.size()) + " scenes x " +
                     std::to_string(spec.planners.size()) + " planner configurations x " + std::to_string(spec.runs) +
-                    " runs is more than the " + std::to_string(kMaxComparisonCells) + " runs PathLab does in one comparison");
+                    " runs is more than the " + std::to_string(kMaxComparisonCells) +
+                    " runs PathLab does in one comparison");
     std::vector<RunCell> cells;
     cells.reserve(sceneNames.size() * spec.planners.size() * spec.runs);
     for (std::size_t s = 0; s < sceneNames.size(); ++s)
@@ -338,8 +349,7 @@ double RunRecord::number(const std::string &name) const
 bool RunRecord::exact() const
 {
     auto it = properties.find("status ENUM");
-    return it != properties.end() &&
-           it->second == std::to_string(static_cast<int>(ob::PlannerStatus::EXACT_SOLUTION));
+    return it != properties.end() && it->second == std::to_string(static_cast<int>(ob::PlannerStatus::EXACT_SOLUTION));
 }
 
 bool RunRecord::solved() const
@@ -372,49 +382,52 @@ RunRecord runCell(const PlanningProblem &problem, const ComparisonSpec &spec, co
     record.seed = cell.seed;
 
     benchmark.setPreRunEvent([&](const ob::PlannerPtr &) { problem.validityChecker()->resetCheckCount(); });
-    benchmark.setPostRunEvent([&](const ob::PlannerPtr &ran, ot::Benchmark::RunProperties &properties) {
-        const std::uint64_t checks = problem.validityChecker()->checkCount();
-        // Bezier says why a curve failed (interval, link, obstacle): the report quotes it. OMPL's log separates
-        // values with ';', so none may appear in one.
-        if (const auto *bezier = dynamic_cast<const planners::Bezier *>(ran.get()); bezier && bezier->lastFailure().failed())
+    benchmark.setPostRunEvent(
+        [&](const ob::PlannerPtr &ran, ot::Benchmark::RunProperties &properties)
         {
-            std::string why = bezier->lastFailure().message;
-            std::replace(why.begin(), why.end(), ';', ',');
-            std::replace(why.begin(), why.end(), '\n', ' ');
-            properties["failure STRING"] = why;
-        }
-        const ob::ProblemDefinitionPtr &pdef = setup->getProblemDefinition();
-        properties["collision checks INTEGER"] = std::to_string(checks);
-        properties["peak rss REAL"] = formatNumber(currentMemoryUsage().peakRssMiB);
-        if (!pdef->hasExactSolution())
-        {
-            properties["recheck valid BOOLEAN"] = "0";
-            return;
-        }
-        const auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
-        const unsigned int dof = problem.spaceInformation()->getStateDimension();
-        for (std::size_t i = 0; i < path->getStateCount(); ++i)
-        {
-            const double *v = path->getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
-            record.jointPath.emplace_back(v, v + dof);
-        }
-        const PathMetrics m = computeMetrics(problem, record.jointPath);
-        properties["joint path length REAL"] = formatNumber(m.jointPathLength);
-        properties["tool path length REAL"] = formatNumber(m.toolPathLengthMm);
-        properties["resampled smoothness REAL"] = formatNumber(m.smoothness);
-        properties["peak curvature REAL"] = formatNumber(m.peakCurvature);
-        properties["squared jerk REAL"] = formatNumber(m.integratedSquaredJerk);
-        properties["min clearance REAL"] = formatNumber(m.minClearanceMm);
-        // The comparison's traversal time follows the path as a trajectory controller would; stopping at every
-        // waypoint (point-to-point moves) would penalise finely sampled curves for their sampling.
-        properties["traversal time REAL"] = formatNumber(m.traversalTimeSmooth);
-        properties["traversal time ptp REAL"] = formatNumber(m.traversalTimeTrapezoidal);
-        properties["recheck valid BOOLEAN"] = m.recheckValid ? "1" : "0";
-        properties["waypoints INTEGER"] = std::to_string(m.waypoints);
-    });
+            const std::uint64_t checks = problem.validityChecker()->checkCount();
+            // Bezier says why a curve failed (interval, link, obstacle): the report quotes it. OMPL's log separates
+            // values with ';', so none may appear in one.
+            if (const auto *bezier = dynamic_cast<const planners::Bezier *>(ran.get());
+                bezier && bezier->lastFailure().failed())
+            {
+                std::string why = bezier->lastFailure().message;
+                std::replace(why.begin(), why.end(), ';', ',');
+                std::replace(why.begin(), why.end(), '\n', ' ');
+                properties["failure STRING"] = why;
+            }
+            const ob::ProblemDefinitionPtr &pdef = setup->getProblemDefinition();
+            properties["collision checks INTEGER"] = std::to_string(checks);
+            properties["peak rss REAL"] = formatNumber(currentMemoryUsage().peakRssMiB);
+            if (!pdef->hasExactSolution())
+            {
+                properties["recheck valid BOOLEAN"] = "0";
+                return;
+            }
+            const auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
+            const unsigned int dof = problem.spaceInformation()->getStateDimension();
+            for (std::size_t i = 0; i < path->getStateCount(); ++i)
+            {
+                const double *v = path->getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
+                record.jointPath.emplace_back(v, v + dof);
+            }
+            const PathMetrics m = computeMetrics(problem, record.jointPath);
+            properties["joint path length REAL"] = formatNumber(m.jointPathLength);
+            properties["tool path length REAL"] = formatNumber(m.toolPathLengthMm);
+            properties["resampled smoothness REAL"] = formatNumber(m.smoothness);
+            properties["peak curvature REAL"] = formatNumber(m.peakCurvature);
+            properties["squared jerk REAL"] = formatNumber(m.integratedSquaredJerk);
+            properties["min clearance REAL"] = formatNumber(m.minClearanceMm);
+            // The comparison's traversal time follows the path as a trajectory controller would; stopping at every
+            // waypoint (point-to-point moves) would penalise finely sampled curves for their sampling.
+            properties["traversal time REAL"] = formatNumber(m.traversalTimeSmooth);
+            properties["traversal time ptp REAL"] = formatNumber(m.traversalTimeTrapezoidal);
+            properties["recheck valid BOOLEAN"] = m.recheckValid ? "1" : "0";
+            properties["waypoints INTEGER"] = std::to_string(m.waypoints);
+        });
 
-    ot::Benchmark::Request request(config.timeLimit.value_or(spec.timeLimit), spec.memoryLimitMb, 1, 0.05, false,
-                                   false, spec.simplify);
+    ot::Benchmark::Request request(config.timeLimit.value_or(spec.timeLimit), spec.memoryLimitMb, 1, 0.05, false, false,
+                                   spec.simplify);
     benchmark.benchmark(request);
     const auto &experiment = benchmark.getRecordedExperimentData();
     if (!experiment.planners.empty() && !experiment.planners[0].runs.empty())
@@ -564,7 +577,8 @@ void writeOmplLog(const PlanningProblem &problem, const ComparisonSpec &spec, co
 
 void writeResultsCsv(const std::vector<RunRecord> &records, const std::filesystem::path &file)
 {
-    auto quote = [](const std::string &s) {
+    auto quote = [](const std::string &s)
+    {
         if (s.find_first_of(",\"\n") == std::string::npos)
             return s;
         std::string q = "\"";
@@ -589,8 +603,8 @@ void writeResultsCsv(const std::vector<RunRecord> &records, const std::filesyste
         {
             try
             {
-                statusText = ob::PlannerStatus(static_cast<ob::PlannerStatus::StatusType>(std::stoi(status->second)))
-                                 .asString();
+                statusText =
+                    ob::PlannerStatus(static_cast<ob::PlannerStatus::StatusType>(std::stoi(status->second))).asString();
             }
             catch (const std::exception &)
             {
@@ -598,8 +612,8 @@ void writeResultsCsv(const std::vector<RunRecord> &records, const std::filesyste
             }
         }
         out << quote(r.scene) << "," << quote(r.label) << "," << quote(r.planner) << "," << r.run << "," << r.seed
-            << "," << quote(statusText) << "," << (r.solved() ? 1 : 0) << "," << formatNumber(r.number("time"))
-            << "," << formatNumber(r.number("memory"));
+            << "," << quote(statusText) << "," << (r.solved() ? 1 : 0) << "," << formatNumber(r.number("time")) << ","
+            << formatNumber(r.number("memory"));
         for (const MetricColumn &c : metricColumns())
             out << "," << formatNumber(r.number(c.name));
         out << "\n";
@@ -616,7 +630,8 @@ Quartiles quartiles(std::vector<double> values)
     if (values.empty())
         return q;
     std::sort(values.begin(), values.end());
-    auto at = [&](double p) {
+    auto at = [&](double p)
+    {
         const double h = p * static_cast<double>(values.size() - 1);
         const auto lo = static_cast<std::size_t>(std::floor(h));
         const std::size_t hi = std::min(lo + 1, values.size() - 1);
@@ -644,7 +659,8 @@ std::map<std::pair<std::string, std::string>, const RunRecord *> bestRuns(const 
     return best;
 }
 
-namespace {
+namespace
+{
 
 std::string cell(const Quartiles &q, int precision)
 {
@@ -716,8 +732,7 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
             md << "| " << p.label << " | " << solved << "/" << runs.size();
             if (exact != solved)
                 md << " (" << exact - solved << " more failed the re-check)";
-            md << " | "
-               << cell(quartiles(column(runs, "time", false)), 4) << " | "
+            md << " | " << cell(quartiles(column(runs, "time", false)), 4) << " | "
                << cell(quartiles(column(runs, "joint path length", true)), 3) << " | "
                << cell(quartiles(column(runs, "tool path length", true)), 1) << " | "
                << cell(quartiles(column(runs, "resampled smoothness", true)), 4) << " | "
@@ -728,13 +743,15 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
     }
 
     // The paper's Table 4 beside PathLab's measurements.
-    auto median = [&](const std::string &scene, const std::string &label, const std::string &metric) {
+    auto median = [&](const std::string &scene, const std::string &label, const std::string &metric)
+    {
         auto it = byCell.find({scene, label});
         if (it == byCell.end())
             return Quartiles{};
         return quartiles(column(it->second, metric, metric != "time"));
     };
-    auto solvedShare = [&](const std::string &scene, const std::string &label) -> std::string {
+    auto solvedShare = [&](const std::string &scene, const std::string &label) -> std::string
+    {
         auto it = byCell.find({scene, label});
         if (it == byCell.end())
             return "not run";
@@ -743,7 +760,8 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
             solved += r->solved() ? 1 : 0;
         return std::to_string(solved) + "/" + std::to_string(it->second.size());
     };
-    auto has = [&](const std::string &scene) {
+    auto has = [&](const std::string &scene)
+    {
         return std::find(sceneNames.begin(), sceneNames.end(), scene) != sceneNames.end();
     };
     md << "## The paper's Table 4 beside PathLab\n\n";
@@ -755,7 +773,8 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
           "planning time (s) | traversal time (s) | path length | smoothness |\n";
     md << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     auto row = [&](const PaperCase &c, const char *method, double taken, double elapsed, const std::string &scene,
-                   const std::string &label) {
+                   const std::string &label)
+    {
         if (!has(scene))
             return;
         const bool arm = scene.rfind("bezier", 0) == 0 || scene.find("_arm") != std::string::npos;
@@ -766,11 +785,14 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
             l << std::fixed << std::setprecision(3) << length.median << (arm ? " rad" : " m");
         else
             l << "–";
-        auto paperValue = [](double v) { return std::isfinite(v) ? formatNumber(v) : std::string("–"); };
-        md << "| " << c.number << " | " << method << " | " << paperValue(taken) << " | " << paperValue(elapsed) << " | " << scene << " | "
-           << label << " | " << solvedShare(scene, label) << " | " << cell(median(scene, label, "time"), 4) << " | "
-           << cell(median(scene, label, "traversal time"), 2) << " | " << l.str() << " | "
-           << cell(median(scene, label, "resampled smoothness"), 4) << " |\n";
+        auto paperValue = [](double v)
+        {
+            return std::isfinite(v) ? formatNumber(v) : std::string("–");
+        };
+        md << "| " << c.number << " | " << method << " | " << paperValue(taken) << " | " << paperValue(elapsed) << " | "
+           << scene << " | " << label << " | " << solvedShare(scene, label) << " | "
+           << cell(median(scene, label, "time"), 4) << " | " << cell(median(scene, label, "traversal time"), 2) << " | "
+           << l.str() << " | " << cell(median(scene, label, "resampled smoothness"), 4) << " |\n";
     };
     for (const PaperCase &c : kTable4)
     {
@@ -798,8 +820,9 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
 
     // Conclusions, stated from the measurements.
     md << "### Do the paper's conclusions hold?\n\n";
-    auto bestOther = [&](const std::string &scene, const std::string &metric, const std::string &exclude,
-                         std::string *who) {
+    auto bestOther =
+        [&](const std::string &scene, const std::string &metric, const std::string &exclude, std::string *who)
+    {
         double best = std::numeric_limits<double>::infinity();
         for (const PlannerConfig &p : spec.planners)
         {
@@ -814,7 +837,8 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
         }
         return best;
     };
-    auto labelOf = [&](const std::string &planner) -> std::string {
+    auto labelOf = [&](const std::string &planner) -> std::string
+    {
         for (const PlannerConfig &p : spec.planners)
             if (p.planner == planner)
                 return p.label;
@@ -853,8 +877,8 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
                 const bool isNear = a.median <= 1.01 * other || !std::isfinite(other);
                 near += isNear ? 1 : 0;
                 detail << "case " << c.number << ": A* " << std::fixed << std::setprecision(4) << a.median
-                       << " m, shortest other " << (std::isfinite(other) ? shortNumber(other) + " m (" + who + ")" : "none")
-                       << "; ";
+                       << " m, shortest other "
+                       << (std::isfinite(other) ? shortNumber(other) + " m (" + who + ")" : "none") << "; ";
             }
             if (cases == 0)
                 md << "Not measured (AStar or the planar A* scenes were not run).\n";
@@ -864,7 +888,8 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
                    << listed(detail) << ").\n";
         }
         // 2. Bezier smoother than A*.
-        md << "- **Bezier paths are smoother than A*'s** (A* = " << (astar.empty() ? std::string("none") : astar) << "). ";
+        md << "- **Bezier paths are smoother than A*'s** (A* = " << (astar.empty() ? std::string("none") : astar)
+           << "). ";
         {
             std::ostringstream detail;
             int smoother = 0, cases = 0;
@@ -882,19 +907,21 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
                 Quartiles cb = median(scene, bezier, "peak curvature");
                 detail << scene << ": Bezier " << shortNumber(b.median) << " vs A* " << shortNumber(a.median);
                 if (ca.count && cb.count)
-                    detail << ", peak tool-path curvature " << shortNumber(cb.median) << " vs " << shortNumber(ca.median)
-                           << " 1/m";
+                    detail << ", peak tool-path curvature " << shortNumber(cb.median) << " vs "
+                           << shortNumber(ca.median) << " 1/m";
                 detail << "; ";
             }
             if (cases == 0)
                 md << "Not measured (no scene where both solved).\n";
             else
-                md << (smoother == cases ? "Holds" : (smoother == 0 ? "Does not hold" : "Holds only partly")) << ": Bezier's "
+                md << (smoother == cases ? "Holds" : (smoother == 0 ? "Does not hold" : "Holds only partly"))
+                   << ": Bezier's "
                    << "median OMPL smoothness (lower is smoother) is lower in " << smoother << " of " << cases
                    << " scenes where both solved (" << listed(detail) << ").\n";
         }
         // 3. Traversal time.
-        md << "- **A* paths are faster to traverse than Bezier paths** (the paper's Table 4; A* = " << (astar.empty() ? std::string("none") : astar) << "). ";
+        md << "- **A* paths are faster to traverse than Bezier paths** (the paper's Table 4; A* = "
+           << (astar.empty() ? std::string("none") : astar) << "). ";
         {
             std::ostringstream detail;
             int faster = 0, cases = 0;
@@ -946,8 +973,8 @@ std::string summaryMarkdown(const ComparisonSpec &spec, const std::vector<std::s
             {
                 const RunRecord &r = *it->second.front();
                 auto failure = r.properties.find("failure STRING");
-                detail << (failure != r.properties.end() && !failure->second.empty() ? failure->second
-                                                                                     : std::string("no valid path"));
+                detail << (failure != r.properties.end() && !failure->second.empty() ? failure->second :
+                                                                                       std::string("no valid path"));
             }
             detail << "; ";
         }

@@ -1,6 +1,7 @@
 #include "pathlab/core/Error.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 std::string formatLocation(const std::string &file, int line, int column, const std::string &field,
                            const std::string &what)

@@ -4,7 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 std::string jsonQuote(std::string_view text)
 {
@@ -13,11 +14,21 @@ std::string jsonQuote(std::string_view text)
     {
         switch (c)
         {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\n': out += "\\n"; break;
-            case '\r': out += "\\r"; break;
-            case '\t': out += "\\t"; break;
+            case '"':
+                out += "\\\"";
+                break;
+            case '\\':
+                out += "\\\\";
+                break;
+            case '\n':
+                out += "\\n";
+                break;
+            case '\r':
+                out += "\\r";
+                break;
+            case '\t':
+                out += "\\t";
+                break;
             default:
                 if (static_cast<unsigned char>(c) < 0x20)
                 {

@@ -10,9 +10,11 @@
 
 #include "pathlab/core/Error.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
-namespace {
+namespace
+{
 
 constexpr double kTwoPi = 2.0 * M_PI;
 /// Shape checks on the URDF (m or rad). Loose enough for URDFs that write π/2 with six digits.
@@ -30,13 +32,22 @@ constexpr double kNewtonPitchStep = 0.25;
 /// Below this distance from the base axis the azimuth of a point is undefined (m).
 constexpr double kOnAxis = 1e-12;
 
-double deg(double rad) { return rad * 180.0 / M_PI; }
+double deg(double rad)
+{
+    return rad * 180.0 / M_PI;
+}
 
 /// To [-pi, pi]; the test first because IK angles are nearly always in range already.
-double wrapPi(double a) { return (a >= -M_PI && a <= M_PI) ? a : std::remainder(a, kTwoPi); }
+double wrapPi(double a)
+{
+    return (a >= -M_PI && a <= M_PI) ? a : std::remainder(a, kTwoPi);
+}
 
 /// Bit of a branch in solveArm()'s mask: front/back reach, elbow up/down.
-constexpr unsigned branchBit(bool back, bool elbowUp) { return 1u << ((back ? 2u : 0u) + (elbowUp ? 0u : 1u)); }
+constexpr unsigned branchBit(bool back, bool elbowUp)
+{
+    return 1u << ((back ? 2u : 0u) + (elbowUp ? 0u : 1u));
+}
 
 std::string fmt(const char *format, double a, double b = 0.0, double c = 0.0, double d = 0.0)
 {
@@ -70,7 +81,8 @@ const char *ikFailureName(IkFailure failure)
 LabVolt5250Kinematics::LabVolt5250Kinematics(const RobotModel &model)
 {
     const std::string &source = model.sourceName();
-    auto shapeError = [&](const std::string &field, const std::string &what) {
+    auto shapeError = [&](const std::string &field, const std::string &what)
+    {
         return Error(formatLocation(source, 0, 0, field, "not a Lab-Volt 5250-shaped arm: " + what));
     };
 
@@ -105,7 +117,10 @@ LabVolt5250Kinematics::LabVolt5250Kinematics(const RobotModel &model)
         axis[i] = (frame.linear() * link.axis).normalized();
     }
     const Eigen::Isometry3d &tool = poses[static_cast<std::size_t>(model.toolLink())];
-    auto jointField = [&](std::size_t i) { return "joint '" + names_[i] + "'"; };
+    auto jointField = [&](std::size_t i)
+    {
+        return "joint '" + names_[i] + "'";
+    };
 
     // Joint 1: vertical, through the root origin.
     const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
@@ -132,7 +147,10 @@ LabVolt5250Kinematics::LabVolt5250Kinematics(const RobotModel &model)
     p_.baseZero = std::atan2(f.y(), f.x());
 
     // Joint origins may sit anywhere along their (lateral) axes: project them onto the arm's plane.
-    auto inPlane = [&](const Eigen::Vector3d &x) { return Eigen::Vector2d(x.dot(f), x.z()); };
+    auto inPlane = [&](const Eigen::Vector3d &x)
+    {
+        return Eigen::Vector2d(x.dot(f), x.z());
+    };
     const Eigen::Vector2d shoulder = inPlane(origin[1]);
     const Eigen::Vector2d elbow = inPlane(origin[2]);
     const Eigen::Vector2d wrist = inPlane(origin[3]);
@@ -371,9 +389,10 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solve(const Eigen::Isometry
     {
         Result result;
         result.failure = IkFailure::OrientationUnreachable;
-        result.message = fmt("the tool axis is %.3f deg out of the vertical plane through the base axis and the "
-                             "tool point; a 5-axis arm cannot reach that orientation",
-                             deg(outOfPlane));
+        result.message =
+            fmt("the tool axis is %.3f deg out of the vertical plane through the base axis and the "
+                "tool point; a 5-axis arm cannot reach that orientation",
+                deg(outOfPlane));
         return result;
     }
     const double pitch = std::atan2(approach.z(), approach.dot(towards));
@@ -410,7 +429,8 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
         reference = target(s).pitch;
     }
 
-    auto cost = [&](const Solution &s) {
+    auto cost = [&](const Solution &s)
+    {
         if (!seed)
         {
             const double d = wrapPi(s.pitch - options.preferredPitch);
@@ -422,7 +442,10 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
         return sum;
     };
     // Branch index; also the tie-break order: front before back, elbow up before elbow down.
-    auto branchOf = [](const Solution &s) -> std::size_t { return (s.backReach ? 2u : 0u) + (s.elbowUp ? 0u : 1u); };
+    auto branchOf = [](const Solution &s) -> std::size_t
+    {
+        return (s.backReach ? 2u : 0u) + (s.elbowUp ? 0u : 1u);
+    };
 
     struct Best
     {
@@ -434,7 +457,8 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
     Diagnosis diagnosis;
     std::array<Solution, kMaxSolutions> arm;
     // Solves every branch at one pitch and keeps, per branch, the cheapest solution.
-    auto evaluate = [&](double pitch) {
+    auto evaluate = [&](double pitch)
+    {
         const std::size_t n = solveArm(azimuth, radius, x.z(), pitch, arm.data(), diagnosis);
         for (std::size_t i = 0; i < n; ++i)
         {
@@ -445,7 +469,8 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
         }
     };
     // Cost of branch b at one pitch (infinite when infeasible), keeping the branch's best.
-    auto costAt = [&](double pitch, std::size_t b) {
+    auto costAt = [&](double pitch, std::size_t b)
+    {
         const std::size_t n = solveArm(azimuth, radius, x.z(), pitch, arm.data(), diagnosis, 1u << b);
         for (std::size_t i = 0; i < n; ++i)
         {
@@ -462,7 +487,8 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
     // Per branch, from its best pitch so far: first Newton steps on a parabola through three samples (the
     // cost is smooth within a branch, so a few solves reach the minimum), then a pattern search, which also
     // walks up to the edge of a feasible pitch range when the minimum lies beyond it.
-    auto refine = [&](std::size_t b, double step) {
+    auto refine = [&](std::size_t b, double step)
+    {
         if (!best[b].found || best[b].cost == 0.0)
             return;
         double h = std::min(step, 1e-3);
@@ -495,7 +521,8 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
             step *= 0.5;
         }
     };
-    auto cheapest = [&]() {
+    auto cheapest = [&]()
+    {
         std::size_t pick = kMaxSolutions;
         for (std::size_t b = 0; b < kMaxSolutions; ++b)
             if (best[b].found && (pick == kMaxSolutions || best[b].cost < best[pick].cost))
@@ -538,7 +565,8 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
     }
 
     std::array<std::size_t, kMaxSolutions> order{0, 1, 2, 3};
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return best[a].cost < best[b].cost; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return best[a].cost < best[b].cost; });
     for (std::size_t b : order)
     {
         if (!best[b].found || (!options.allBranches && result.count == 1))
@@ -554,8 +582,8 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::
     {
         fail(result, diagnosis, x);
         if (result.failure == IkFailure::OutOfReach)
-            result.message = fmt("tool point (%.4f, %.4f, %.4f) m is out of reach at every tool pitch", x.x(), x.y(),
-                                 x.z());
+            result.message =
+                fmt("tool point (%.4f, %.4f, %.4f) m is out of reach at every tool pitch", x.x(), x.y(), x.z());
         else
             result.message = "no tool pitch puts every joint within its limits; e.g. " + result.message;
     }
@@ -658,7 +686,8 @@ NumericalIk::NumericalIk(std::shared_ptr<const RobotModel> model, NumericalIkSet
         throw Error("NumericalIk: no robot model");
 }
 
-namespace {
+namespace
+{
 
 /// Geometric Jacobian of the tool point into @p j (6 x dof), using @p poses as scratch (links().size()).
 void toolJacobian(const RobotModel &m, const double *q, Eigen::Isometry3d *poses, Eigen::Ref<Eigen::MatrixXd> j)
@@ -726,7 +755,8 @@ NumericalIkResult NumericalIk::solve(const Eigen::Isometry3d &target, bool withO
         return r;
     }
     const auto &joints = m.joints();
-    auto clampToLimits = [&](Eigen::VectorXd &q) {
+    auto clampToLimits = [&](Eigen::VectorXd &q)
+    {
         for (Eigen::Index i = 0; i < n; ++i)
         {
             const JointInfo &j = joints[static_cast<std::size_t>(i)];
@@ -739,7 +769,8 @@ NumericalIkResult NumericalIk::solve(const Eigen::Isometry3d &target, bool withO
     std::vector<Eigen::Isometry3d> poses(m.links().size());
     Eigen::MatrixXd full(6, n);
     const double weight = settings_.orientationWeight;
-    auto taskError = [&](const Eigen::VectorXd &q, Eigen::VectorXd &e, double &posErr, double &rotErr) {
+    auto taskError = [&](const Eigen::VectorXd &q, Eigen::VectorXd &e, double &posErr, double &rotErr)
+    {
         const Eigen::Isometry3d tool = m.toolPose(q.data());
         e.head<3>() = target.translation() - tool.translation();
         posErr = e.head<3>().norm();
@@ -752,7 +783,8 @@ NumericalIkResult NumericalIk::solve(const Eigen::Isometry3d &target, bool withO
         }
         return e.squaredNorm();
     };
-    auto converged = [&](double posErr, double rotErr) {
+    auto converged = [&](double posErr, double rotErr)
+    {
         return posErr <= settings_.positionTolerance && (!withOrientation || rotErr <= settings_.orientationTolerance);
     };
 

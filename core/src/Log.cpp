@@ -6,14 +6,17 @@
 
 #include <ompl/util/Console.h>
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
-namespace {
+namespace
+{
 
 std::mutex sinkMutex;
 LogSink &sinkStorage()
 {
-    static LogSink sink = [](LogLevel level, const std::string &message) {
+    static LogSink sink = [](LogLevel level, const std::string &message)
+    {
         std::fprintf(stderr, "%s: %s\n", logLevelName(level), message.c_str());
     };
     return sink;
@@ -24,10 +27,14 @@ ompl::msg::LogLevel toOmpl(LogLevel level)
 {
     switch (level)
     {
-        case LogLevel::Debug: return ompl::msg::LOG_DEBUG;
-        case LogLevel::Info: return ompl::msg::LOG_INFO;
-        case LogLevel::Warning: return ompl::msg::LOG_WARN;
-        case LogLevel::Error: break;
+        case LogLevel::Debug:
+            return ompl::msg::LOG_DEBUG;
+        case LogLevel::Info:
+            return ompl::msg::LOG_INFO;
+        case LogLevel::Warning:
+            return ompl::msg::LOG_WARN;
+        case LogLevel::Error:
+            break;
     }
     return ompl::msg::LOG_ERROR;
 }
@@ -42,10 +49,17 @@ public:
         {
             case ompl::msg::LOG_DEV2:
             case ompl::msg::LOG_DEV1:
-            case ompl::msg::LOG_DEBUG: ours = LogLevel::Debug; break;
-            case ompl::msg::LOG_INFO: ours = LogLevel::Info; break;
-            case ompl::msg::LOG_WARN: ours = LogLevel::Warning; break;
-            default: break;
+            case ompl::msg::LOG_DEBUG:
+                ours = LogLevel::Debug;
+                break;
+            case ompl::msg::LOG_INFO:
+                ours = LogLevel::Info;
+                break;
+            case ompl::msg::LOG_WARN:
+                ours = LogLevel::Warning;
+                break;
+            default:
+                break;
         }
         pathlab::core::log(ours, "ompl: " + text);
     }
@@ -57,10 +71,14 @@ const char *logLevelName(LogLevel level)
 {
     switch (level)
     {
-        case LogLevel::Debug: return "debug";
-        case LogLevel::Info: return "info";
-        case LogLevel::Warning: return "warning";
-        case LogLevel::Error: break;
+        case LogLevel::Debug:
+            return "debug";
+        case LogLevel::Info:
+            return "info";
+        case LogLevel::Warning:
+            return "warning";
+        case LogLevel::Error:
+            break;
     }
     return "error";
 }

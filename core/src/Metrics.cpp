@@ -9,12 +9,14 @@
 
 #include "pathlab/core/Error.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-namespace {
+namespace
+{
 
 using Vec = std::vector<double>;
 
@@ -32,7 +34,10 @@ double distance(const Vec &a, const Vec &b)
     return std::sqrt(d);
 }
 
-double distance(const Eigen::Vector3d &a, const Eigen::Vector3d &b) { return (b - a).norm(); }
+double distance(const Eigen::Vector3d &a, const Eigen::Vector3d &b)
+{
+    return (b - a).norm();
+}
 
 Vec lerp(const Vec &a, const Vec &b, double f)
 {
@@ -42,7 +47,10 @@ Vec lerp(const Vec &a, const Vec &b, double f)
     return q;
 }
 
-Eigen::Vector3d lerp(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double f) { return a + f * (b - a); }
+Eigen::Vector3d lerp(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double f)
+{
+    return a + f * (b - a);
+}
 
 template <class Point>
 double lengthOf(const std::vector<Point> &points)
@@ -133,9 +141,15 @@ MemoryUsage currentMemoryUsage()
     return {readStatusKb(status, "VmRSS") / 1024.0, readStatusKb(status, "VmHWM") / 1024.0};
 }
 
-double polylineLength(const std::vector<std::vector<double>> &path) { return lengthOf(path); }
+double polylineLength(const std::vector<std::vector<double>> &path)
+{
+    return lengthOf(path);
+}
 
-double polylineLength(const std::vector<Eigen::Vector3d> &points) { return lengthOf(points); }
+double polylineLength(const std::vector<Eigen::Vector3d> &points)
+{
+    return lengthOf(points);
+}
 
 std::vector<std::vector<double>> densify(const std::vector<std::vector<double>> &path, double maxStep)
 {
@@ -147,7 +161,8 @@ std::vector<std::vector<double>> densify(const std::vector<std::vector<double>> 
     out.push_back(path.front());
     for (std::size_t i = 1; i < path.size(); ++i)
     {
-        const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(distance(path[i - 1], path[i]) / maxStep)));
+        const auto n =
+            std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(distance(path[i - 1], path[i]) / maxStep)));
         for (std::size_t k = 1; k < n; ++k)
             out.push_back(lerp(path[i - 1], path[i], static_cast<double>(k) / static_cast<double>(n)));
         out.push_back(path[i]);
@@ -224,8 +239,8 @@ double peakCurvature(const std::vector<Eigen::Vector3d> &points, double spacing)
     const double length = lengthOf(points);
     if (!(length > 0.0))
         return 0.0;
-    const auto steps = std::clamp<std::size_t>(static_cast<std::size_t>(std::llround(length / spacing)), 2,
-                                               kMaxCurvatureSamples);
+    const auto steps =
+        std::clamp<std::size_t>(static_cast<std::size_t>(std::llround(length / spacing)), 2, kMaxCurvatureSamples);
     const std::vector<Eigen::Vector3d> even = resample(points, steps + 1);
     double peak = 0.0;
     for (std::size_t i = 1; i + 1 < even.size(); ++i)
@@ -268,9 +283,9 @@ PathMetrics computeMetrics(const PlanningProblem &problem, const std::vector<std
     m.smoothness = resampledSmoothness(problem.spaceInformation(), jointPath,
                                        static_cast<std::size_t>(settings.smoothnessSamples));
 
-    m.peakCurvature = peakCurvature(
-        fineToolPath(problem, dense, tool, settings.curvatureSpacing / kCurvatureOversampling),
-        settings.curvatureSpacing);
+    m.peakCurvature =
+        peakCurvature(fineToolPath(problem, dense, tool, settings.curvatureSpacing / kCurvatureOversampling),
+                      settings.curvatureSpacing);
 
     if (settings.clearance)
     {
@@ -320,7 +335,8 @@ PathMetrics computeMetrics(const PlanningProblem &problem, const std::vector<std
     return m;
 }
 
-PathMetrics computePlanMetrics(const PlanningProblem &problem, const PlanResult &result, const MetricsSettings &settings)
+PathMetrics computePlanMetrics(const PlanningProblem &problem, const PlanResult &result,
+                               const MetricsSettings &settings)
 {
     PathMetrics m = computeMetrics(problem, result.jointPath, settings);
     m.planningTime = result.planningTime;

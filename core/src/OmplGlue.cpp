@@ -9,9 +9,11 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
-namespace {
+namespace
+{
 
 std::recursive_mutex &seedMutex()
 {
@@ -54,7 +56,10 @@ class IdentityProjection : public ompl::base::ProjectionEvaluator
 {
 public:
     explicit IdentityProjection(const ompl::base::StateSpace *space) : ompl::base::ProjectionEvaluator(space) {}
-    unsigned int getDimension() const override { return space_->getDimension(); }
+    unsigned int getDimension() const override
+    {
+        return space_->getDimension();
+    }
     void defaultCellSizes() override
     {
         bounds_ = space_->as<ompl::base::RealVectorStateSpace>()->getBounds();
@@ -123,7 +128,8 @@ bool motionChecksStopped()
     return tlsStop != nullptr && (*tlsStop)();
 }
 
-namespace {
+namespace
+{
 
 /// When the thread's StopChecksScope condition holds, a motion with lastValid fails at its first state.
 /// @return true when stopped (and @p lastValid then says so).
@@ -153,13 +159,15 @@ bool StoppableMotionValidator::checkMotion(const ompl::base::State *s1, const om
 
 void useSeededSamplers(ompl::base::StateSpace &space)
 {
-    space.setStateSamplerAllocator([](const ompl::base::StateSpace *s) -> ompl::base::StateSamplerPtr {
-        std::lock_guard<std::recursive_mutex> lock(seedMutex());
-        if (tlsStream == nullptr)
-            return s->allocDefaultStateSampler();
-        const std::uint64_t n = tlsStream->next++;
-        return std::make_shared<SeededRealVectorSampler>(s, mix((std::uint64_t{tlsStream->seed} << 32) ^ n));
-    });
+    space.setStateSamplerAllocator(
+        [](const ompl::base::StateSpace *s) -> ompl::base::StateSamplerPtr
+        {
+            std::lock_guard<std::recursive_mutex> lock(seedMutex());
+            if (tlsStream == nullptr)
+                return s->allocDefaultStateSampler();
+            const std::uint64_t n = tlsStream->next++;
+            return std::make_shared<SeededRealVectorSampler>(s, mix((std::uint64_t{tlsStream->seed} << 32) ^ n));
+        });
 }
 
 std::shared_ptr<ompl::base::RealVectorStateSpace> makeJointStateSpace(const RobotModel &robot)
@@ -232,7 +240,7 @@ FclStateValidityChecker::Certainty FclStateValidityChecker::certify(const ompl::
 }
 
 FclStateValidityChecker::Certainty FclStateValidityChecker::certifyWith(const CollisionChecker *grown,
-                                                                       const ompl::base::State *state) const
+                                                                        const ompl::base::State *state) const
 {
     if (grown == nullptr)
         return isValid(state) ? Certainty::Valid : Certainty::Invalid;
@@ -241,9 +249,12 @@ FclStateValidityChecker::Certainty FclStateValidityChecker::certifyWith(const Co
         return Certainty::Invalid;
     switch (grown->certify(state->as<ompl::base::RealVectorStateSpace::StateType>()->values))
     {
-        case CollisionChecker::Certification::Colliding: return Certainty::Invalid;
-        case CollisionChecker::Certification::Free: return Certainty::Valid;
-        case CollisionChecker::Certification::Certified: return Certainty::Certified;
+        case CollisionChecker::Certification::Colliding:
+            return Certainty::Invalid;
+        case CollisionChecker::Certification::Free:
+            return Certainty::Valid;
+        case CollisionChecker::Certification::Certified:
+            return Certainty::Certified;
     }
     return Certainty::Invalid;
 }
@@ -255,7 +266,8 @@ double FclStateValidityChecker::clearance(const ompl::base::State *state) const
 
 }  // namespace pathlab::core
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 std::string FclStateValidityChecker::describeCollision(const ompl::base::State *state) const
 {
@@ -276,8 +288,7 @@ SweptSphereMotionValidator::SweptSphereMotionValidator(const ompl::base::SpaceIn
 
 Eigen::Vector3d SweptSphereMotionValidator::centre(const ompl::base::State *state) const
 {
-    return validity_->checker().robot().toolPosition(
-        state->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+    return validity_->checker().robot().toolPosition(state->as<ompl::base::RealVectorStateSpace::StateType>()->values);
 }
 
 bool SweptSphereMotionValidator::sweepFree(const ompl::base::State *s1, const ompl::base::State *s2) const

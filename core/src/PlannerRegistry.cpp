@@ -48,18 +48,26 @@
 #include "pathlab/core/Error.h"
 #include "pathlab/planners/Plugin.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 namespace og = ompl::geometric;
 namespace ob = ompl::base;
 
-namespace {
+namespace
+{
 
 template <class P>
 PlannerFactory stock(const char *name, const char *description)
 {
-    return {name, description, PlannerOrigin::Ompl, {},
-            [](const ob::SpaceInformationPtr &si) -> ob::PlannerPtr { return std::make_shared<P>(si); }};
+    return {name,
+            description,
+            PlannerOrigin::Ompl,
+            {},
+            [](const ob::SpaceInformationPtr &si) -> ob::PlannerPtr
+            {
+                return std::make_shared<P>(si);
+            }};
 }
 
 // BIT* and ABIT* default to their k-nearest variants, which OMPL names "kBITstar" and "kABITstar": constructed
@@ -67,8 +75,14 @@ PlannerFactory stock(const char *name, const char *description)
 template <class P>
 PlannerFactory stockNamed(const char *name, const char *omplName, const char *description)
 {
-    return {name, description, PlannerOrigin::Ompl, {},
-            [omplName](const ob::SpaceInformationPtr &si) -> ob::PlannerPtr { return std::make_shared<P>(si, omplName); }};
+    return {name,
+            description,
+            PlannerOrigin::Ompl,
+            {},
+            [omplName](const ob::SpaceInformationPtr &si) -> ob::PlannerPtr
+            {
+                return std::make_shared<P>(si, omplName);
+            }};
 }
 
 // OMPL 1.5.2's geometric planners that work on a plain SpaceInformation (planners that need extra inputs,
@@ -146,7 +160,10 @@ std::vector<PlannerFactory> factoriesFrom(const PathlabPlannerPlugin &plugin, Pl
             continue;
         PathlabPlannerAllocator allocate = entry.allocate;
         out.push_back({entry.name, entry.description ? entry.description : "", origin, library,
-                       [allocate](const ob::SpaceInformationPtr &si) { return allocate(si); }});
+                       [allocate](const ob::SpaceInformationPtr &si)
+                       {
+                           return allocate(si);
+                       }});
     }
     return out;
 }
@@ -168,8 +185,11 @@ PlannerRegistry::PlannerRegistry()
     if (const PlannerFactory *bezier = find("Bezier"))
     {
         auto allocateBezier = bezier->allocate;
-        add({kBezierPaperName, "The paper's Bezier method on the scene's control points (fails honestly if the curve collides)",
-             PlannerOrigin::PathLab, library, [allocateBezier](const ob::SpaceInformationPtr &si) {
+        add({kBezierPaperName,
+             "The paper's Bezier method on the scene's control points (fails honestly if the curve collides)",
+             PlannerOrigin::PathLab, library,
+             [allocateBezier](const ob::SpaceInformationPtr &si)
+             {
                  ob::PlannerPtr planner = allocateBezier(si);
                  if (planner)
                      planner->setName(kBezierPaperName);
@@ -180,7 +200,8 @@ PlannerRegistry::PlannerRegistry()
 
 const PlannerRegistry &PlannerRegistry::global()
 {
-    static const PlannerRegistry registry = [] {
+    static const PlannerRegistry registry = []
+    {
         PlannerRegistry r;
         r.discoverPlugins();
         return r;
@@ -256,8 +277,8 @@ bool PlannerRegistry::loadPlugin(const std::filesystem::path &library)
         entry = nullptr;
     if (!entry)
     {
-        errors_.push_back({library, std::string("not a PathLab plugin: no ") + PATHLAB_PLUGIN_ENTRY_POINT +
-                                        " entry point"});
+        errors_.push_back(
+            {library, std::string("not a PathLab plugin: no ") + PATHLAB_PLUGIN_ENTRY_POINT + " entry point"});
         dlclose(handle);
         return false;
     }
@@ -304,9 +325,10 @@ void PlannerRegistry::discoverPlugins()
         std::string folder;
         while (std::getline(stream, folder, ':'))
             if (!folder.empty() && std::filesystem::path(folder).is_relative())
-                errors_.push_back({folder, "PATHLAB_PLUGIN_PATH entry is relative and was not searched: plugin "
-                                           "folders must be absolute, so what loads does not depend on the "
-                                           "current directory"});
+                errors_.push_back({folder,
+                                   "PATHLAB_PLUGIN_PATH entry is relative and was not searched: plugin "
+                                   "folders must be absolute, so what loads does not depend on the "
+                                   "current directory"});
     }
     for (std::size_t i = 0; i < folders.size(); ++i)
     {

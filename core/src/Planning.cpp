@@ -18,12 +18,14 @@
 #include "pathlab/planners/Bezier.h"
 #include "pathlab/planners/WorkspaceAStar.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-namespace {
+namespace
+{
 
 /// Empty when @p value fits OMPL's range suggestion (or the suggestion says nothing), else why not.
 std::string outsideRange(const std::string &value, const std::string &suggestion)
@@ -76,8 +78,8 @@ void applyPlannerParams(ob::Planner &planner, const std::vector<std::pair<std::s
             std::ostringstream known;
             for (std::size_t i = 0; i < names.size(); ++i)
                 known << (i ? ", " : "") << names[i];
-            throw Error("planner '" + planner.getName() + "' has no parameter '" + name + "' (it has: " +
-                        (names.empty() ? std::string("none") : known.str()) + ")");
+            throw Error("planner '" + planner.getName() + "' has no parameter '" + name +
+                        "' (it has: " + (names.empty() ? std::string("none") : known.str()) + ")");
         }
         // OMPL's range hint ("lo:step:hi" or "a,b,c") is only advice to GUIs; setParam() itself takes any
         // number, so goal_bias=5 or range=-1 would run silently wrong. Values outside the hint are refused.
@@ -122,23 +124,23 @@ void configurePlanner(const PlanningProblem &problem, ob::Planner &planner)
                                               "' needs the scene's Bezier control points"));
             std::vector<Eigen::VectorXd> points;
             for (const Eigen::Vector3d &p : scene.bezier->controlPoints)
-                points.emplace_back(problem.workspaceDimension() == 2 ? Eigen::VectorXd(p.head<2>())
-                                                                      : Eigen::VectorXd(p));
+                points.emplace_back(problem.workspaceDimension() == 2 ? Eigen::VectorXd(p.head<2>()) :
+                                                                        Eigen::VectorXd(p));
             bezier->setControlPoints(std::move(points));
             planner.params().setParam("use_workspace", "1");
         }
     }
 }
 
-std::string recheckPath(const PlanningProblem &problem, const std::vector<std::vector<double>> &path,
-                        int subdivisions)
+std::string recheckPath(const PlanningProblem &problem, const std::vector<std::vector<double>> &path, int subdivisions)
 {
     if (path.empty())
         return "empty path";
     const double step = problem.motionStep() / std::max(1, subdivisions);
     const auto &joints = problem.robot().joints();
     std::vector<double> q(joints.size());
-    auto bad = [&](const std::vector<double> &state, std::size_t segment, double t) -> std::string {
+    auto bad = [&](const std::vector<double> &state, std::size_t segment, double t) -> std::string
+    {
         for (std::size_t j = 0; j < joints.size(); ++j)
             if (!joints[j].continuous && (state[j] < joints[j].lower - 1e-9 || state[j] > joints[j].upper + 1e-9))
                 return "segment " + std::to_string(segment) + " at t=" + std::to_string(t) + ": joint '" +

@@ -12,12 +12,14 @@
 #include "pathlab/core/SceneIO.h"
 #include "pathlab/core/ToolKinematics5250.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-namespace {
+namespace
+{
 
 double angleOut(const Scene &scene, double radians)
 {
@@ -42,7 +44,10 @@ class PointToolKinematics : public planners::ToolKinematics
 {
 public:
     explicit PointToolKinematics(unsigned int dimension) : dimension_(dimension) {}
-    unsigned int workspaceDimension() const override { return dimension_; }
+    unsigned int workspaceDimension() const override
+    {
+        return dimension_;
+    }
     Eigen::Vector3d forward(const ob::State *state) const override
     {
         const double *v = state->as<ob::RealVectorStateSpace::StateType>()->values;
@@ -65,7 +70,10 @@ class NumericalToolKinematics : public planners::ToolKinematics
 {
 public:
     explicit NumericalToolKinematics(std::shared_ptr<const RobotModel> robot) : ik_(robot), robot_(std::move(robot)) {}
-    unsigned int workspaceDimension() const override { return 3; }
+    unsigned int workspaceDimension() const override
+    {
+        return 3;
+    }
     Eigen::Vector3d forward(const ob::State *state) const override
     {
         return robot_->toolPosition(state->as<ob::RealVectorStateSpace::StateType>()->values);
@@ -207,8 +215,9 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
     // A scene names a planner only by registry name (never a library): an unknown one is an error here, not
     // a silent fall-back when someone plans with the scene's settings.
     if (scene->planning.planner && !PlannerRegistry::global().find(*scene->planning.planner))
-        throw Error(sceneLocation(*scene, {}, "planning.planner",
-                                  "unknown planner '" + *scene->planning.planner + "' (run pathlab planners for the list)"));
+        throw Error(
+            sceneLocation(*scene, {}, "planning.planner",
+                          "unknown planner '" + *scene->planning.planner + "' (run pathlab planners for the list)"));
 
     // Robot.
     if (const PointRobot *point = scene->pointRobot())
@@ -271,8 +280,9 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
     p.si_->setup();
 
     // Endpoints.
-    auto resolve = [&](const std::optional<SceneTarget> &target, const char *field, std::vector<double> &q,
-                       EndpointStatus &status) {
+    auto resolve =
+        [&](const std::optional<SceneTarget> &target, const char *field, std::vector<double> &q, EndpointStatus &status)
+    {
         if (!target)
             throw Error(sceneLocation(*scene, {}, field, "missing: the scene needs a " + std::string(field)));
         const auto &joints = p.robot_->joints();
@@ -291,11 +301,11 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
                 const JointInfo &j = joints[i];
                 const double v = jt->joints[i];
                 if (!j.continuous && (v < j.lower - 1e-9 || v > j.upper + 1e-9))
-                    throw Error(sceneLocation(
-                        *scene, target->mark, std::string(field) + ".joints[" + std::to_string(i) + "]",
-                        number(angleOut(*scene, v)) + " " + angleUnit(*scene) + " is outside joint '" + j.name +
-                            "' limits [" + number(angleOut(*scene, j.lower)) + ", " +
-                            number(angleOut(*scene, j.upper)) + "] " + angleUnit(*scene)));
+                    throw Error(
+                        sceneLocation(*scene, target->mark, std::string(field) + ".joints[" + std::to_string(i) + "]",
+                                      number(angleOut(*scene, v)) + " " + angleUnit(*scene) + " is outside joint '" +
+                                          j.name + "' limits [" + number(angleOut(*scene, j.lower)) + ", " +
+                                          number(angleOut(*scene, j.upper)) + "] " + angleUnit(*scene)));
             }
             candidates.push_back(jt->joints);
         }
@@ -380,9 +390,12 @@ std::string PlanningProblem::lengthUnitName() const
 {
     switch (scene_->units.length)
     {
-        case LengthUnit::Millimetre: return "mm";
-        case LengthUnit::Centimetre: return "cm";
-        case LengthUnit::Metre: break;
+        case LengthUnit::Millimetre:
+            return "mm";
+        case LengthUnit::Centimetre:
+            return "cm";
+        case LengthUnit::Metre:
+            break;
     }
     return "m";
 }
@@ -391,9 +404,12 @@ double PlanningProblem::toSceneLength(double metres) const
 {
     switch (scene_->units.length)
     {
-        case LengthUnit::Millimetre: return metres * 1000.0;
-        case LengthUnit::Centimetre: return metres * 100.0;
-        case LengthUnit::Metre: break;
+        case LengthUnit::Millimetre:
+            return metres * 1000.0;
+        case LengthUnit::Centimetre:
+            return metres * 100.0;
+        case LengthUnit::Metre:
+            break;
     }
     return metres;
 }

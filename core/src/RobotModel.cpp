@@ -20,9 +20,11 @@
 #include "pathlab/core/Error.h"
 #include "pathlab/core/Log.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
-namespace {
+namespace
+{
 
 constexpr const char *kAccelerationAttribute = "pathlab:acceleration";
 
@@ -31,12 +33,33 @@ constexpr const char *kAccelerationAttribute = "pathlab:acceleration";
 /// urdfdom cannot do.
 bool isNumericAttribute(const std::string &name)
 {
-    static const char *const kNames[] = {"xyz",        "rpy",       "size",     "radius",   "length",
-                                         "lower",      "upper",     "velocity", "effort",   "value",
-                                         "ixx",        "ixy",       "ixz",      "iyy",      "iyz",
-                                         "izz",        "rgba",      "damping",  "friction", "k_position",
-                                         "k_velocity", "soft_lower_limit",      "soft_upper_limit",
-                                         "rising",     "falling",   "multiplier",           "offset",
+    static const char *const kNames[] = {"xyz",
+                                         "rpy",
+                                         "size",
+                                         "radius",
+                                         "length",
+                                         "lower",
+                                         "upper",
+                                         "velocity",
+                                         "effort",
+                                         "value",
+                                         "ixx",
+                                         "ixy",
+                                         "ixz",
+                                         "iyy",
+                                         "iyz",
+                                         "izz",
+                                         "rgba",
+                                         "damping",
+                                         "friction",
+                                         "k_position",
+                                         "k_velocity",
+                                         "soft_lower_limit",
+                                         "soft_upper_limit",
+                                         "rising",
+                                         "falling",
+                                         "multiplier",
+                                         "offset",
                                          kAccelerationAttribute};
     return std::any_of(std::begin(kNames), std::end(kNames), [&](const char *n) { return name == n; });
 }
@@ -60,8 +83,8 @@ bool parseFinite(const std::string &token, double &value)
 /// What the text scan learns that urdfdom does not keep.
 struct XmlFacts
 {
-    std::map<std::string, int> jointOrder;          ///< joint name -> position in the file
-    std::map<std::string, double> acceleration;     ///< joint name -> pathlab:acceleration
+    std::map<std::string, int> jointOrder;       ///< joint name -> position in the file
+    std::map<std::string, double> acceleration;  ///< joint name -> pathlab:acceleration
 };
 
 class XmlScanner
@@ -121,8 +144,7 @@ private:
                 double value = 0.0;
                 ++count;
                 if (!parseFinite(token, value))
-                    fail(element, describe(element, context, a->NameTStr()),
-                         "'" + token + "' is not a finite number");
+                    fail(element, describe(element, context, a->NameTStr()), "'" + token + "' is not a finite number");
             }
             const std::string &name = a->NameTStr();
             const int expected = name == "xyz" || name == "rpy" || name == "size" ? 3 : name == "rgba" ? 4 : 1;
@@ -140,8 +162,7 @@ private:
         const std::string jointType = type ? type : "";
         const TiXmlElement *limit = joint->FirstChildElement("limit");
         if ((jointType == "revolute" || jointType == "prismatic") && !limit)
-            fail(joint, context,
-                 jointType + " joint has no <limit> (lower, upper, velocity and effort are required)");
+            fail(joint, context, jointType + " joint has no <limit> (lower, upper, velocity and effort are required)");
         if (limit)
         {
             // urdfdom requires both on every <limit>; saying so here gives the line and the joint.
@@ -237,8 +258,8 @@ bool isFinite(const Eigen::Isometry3d &t)
     return t.matrix().allFinite();
 }
 
-LinkGeometry toGeometry(const urdf::GeometrySharedPtr &geometry, const urdf::Pose &origin,
-                        const std::string &source, const std::string &field)
+LinkGeometry toGeometry(const urdf::GeometrySharedPtr &geometry, const urdf::Pose &origin, const std::string &source,
+                        const std::string &field)
 {
     if (!geometry)
         throw Error(formatLocation(source, 0, 0, field, "has no geometry"));
@@ -293,7 +314,8 @@ void checkUrdfText(const std::string &xml, const std::string &source)
     int line = 1;
     int column = 1;
     std::size_t i = 0;
-    auto step = [&] {
+    auto step = [&]
+    {
         if (xml[i] == '\n')
         {
             ++line;
@@ -303,7 +325,8 @@ void checkUrdfText(const std::string &xml, const std::string &source)
             ++column;
         ++i;
     };
-    auto skipPast = [&](std::string_view end) {
+    auto skipPast = [&](std::string_view end)
+    {
         while (i < xml.size() && xml.compare(i, end.size(), end) != 0)
             step();
         for (std::size_t k = 0; k < end.size() && i < xml.size(); ++k)
@@ -355,7 +378,6 @@ void checkUrdfText(const std::string &xml, const std::string &source)
         }
     }
 }
-
 
 }  // namespace
 
@@ -411,7 +433,8 @@ RobotModel RobotModel::loadUrdfString(const std::string &xml, const std::string 
         int parent;
     };
     std::vector<Pending> stack{{root, -1}};
-    auto orderOf = [&](const urdf::LinkSharedPtr &child) {
+    auto orderOf = [&](const urdf::LinkSharedPtr &child)
+    {
         const auto it = facts.jointOrder.find(child->parent_joint ? child->parent_joint->name : "");
         return it == facts.jointOrder.end() ? 0 : it->second;
     };
@@ -464,18 +487,18 @@ RobotModel RobotModel::loadUrdfString(const std::string &xml, const std::string 
                             throw Error(formatLocation(source, 0, 0, field + " <limit>", "limits must be finite"));
                         if (info.lower > info.upper)
                             throw Error(formatLocation(source, 0, 0, field + " <limit>",
-                                                       "lower (" + std::to_string(info.lower) +
-                                                           ") is above upper (" + std::to_string(info.upper) + ")"));
+                                                       "lower (" + std::to_string(info.lower) + ") is above upper (" +
+                                                           std::to_string(info.upper) + ")"));
                     }
                     if (uj->limits)
                         info.velocity = uj->limits->velocity;
                     if (!std::isfinite(info.velocity) || info.velocity < 0.0)
-                        throw Error(formatLocation(source, 0, 0, field + " <limit velocity>",
-                                                   "must be a finite number >= 0"));
+                        throw Error(
+                            formatLocation(source, 0, 0, field + " <limit velocity>", "must be a finite number >= 0"));
                     const auto acc = facts.acceleration.find(uj->name);
                     info.accelerationFromUrdf = acc != facts.acceleration.end();
-                    info.acceleration = info.accelerationFromUrdf ? acc->second
-                                                                  : kDefaultAccelerationPerVelocity * info.velocity;
+                    info.acceleration =
+                        info.accelerationFromUrdf ? acc->second : kDefaultAccelerationPerVelocity * info.velocity;
                     link.joint = static_cast<int>(model.joints_.size());
                     model.joints_.push_back(std::move(info));
                     break;
@@ -551,7 +574,8 @@ int RobotModel::jointIndex(const std::string &name) const
 
 void RobotModel::buildKinematics()
 {
-    auto setMotion = [](FkStep &step, const Link &link) {
+    auto setMotion = [](FkStep &step, const Link &link)
+    {
         step.joint = link.joint;
         if (link.joint < 0)
         {
@@ -575,7 +599,8 @@ void RobotModel::buildKinematics()
             }
         }
     };
-    auto setFixed = [](FkStep &step, const Eigen::Isometry3d &t) {
+    auto setFixed = [](FkStep &step, const Eigen::Isometry3d &t)
+    {
         step.rotation = t.linear();
         step.translation = t.translation();
         step.pureTranslation = (step.rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-15;
@@ -617,9 +642,11 @@ void RobotModel::buildKinematics()
         setFixed(step, folded);
         toolSteps_.push_back(step);
     }
-    toolTranslatesOnly_ = std::all_of(toolSteps_.begin(), toolSteps_.end(), [](const FkStep &step) {
-        return step.pureTranslation && (step.motion == Motion::Fixed || step.motion == Motion::Translate);
-    });
+    toolTranslatesOnly_ = std::all_of(toolSteps_.begin(), toolSteps_.end(),
+                                      [](const FkStep &step) {
+                                          return step.pureTranslation &&
+                                                 (step.motion == Motion::Fixed || step.motion == Motion::Translate);
+                                      });
 }
 
 inline void RobotModel::applyStep(const FkStep &step, const double *q, Eigen::Matrix3d &r, Eigen::Vector3d &t)

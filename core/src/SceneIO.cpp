@@ -22,15 +22,17 @@
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Error.h"
 
-namespace pathlab::core {
-namespace {
+namespace pathlab::core
+{
+namespace
+{
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMaxObstacles = 100000;
 constexpr std::size_t kMaxJoints = 64;
 constexpr std::size_t kMaxControlPoints = 10000;
-constexpr double kMaxPlain = 1.0e9;        // unitless numbers (time limit, colour, resolution)
-constexpr double kMaxTimeLimit = 1.0e6;    // s
+constexpr double kMaxPlain = 1.0e9;      // unitless numbers (time limit, colour, resolution)
+constexpr double kMaxTimeLimit = 1.0e6;  // s
 constexpr std::size_t kMaxMoveItShapes = 100000;
 
 // ---------------------------------------------------------------------------------------------------------
@@ -40,37 +42,52 @@ double unitsPerMetre(LengthUnit unit)
 {
     switch (unit)
     {
-    case LengthUnit::Millimetre:
-        return 1000.0;
-    case LengthUnit::Centimetre:
-        return 100.0;
-    case LengthUnit::Metre:
-        break;
+        case LengthUnit::Millimetre:
+            return 1000.0;
+        case LengthUnit::Centimetre:
+            return 100.0;
+        case LengthUnit::Metre:
+            break;
     }
     return 1.0;
 }
 
 // Division by 1000 rather than multiplication by 0.001: 0.001 is inexact, the quotient is correctly rounded.
-double lengthToSi(double value, LengthUnit unit) { return value / unitsPerMetre(unit); }
-double lengthFromSi(double value, LengthUnit unit) { return value * unitsPerMetre(unit); }
-double angleToSi(double value, AngleUnit unit) { return unit == AngleUnit::Degree ? value * (kPi / 180.0) : value; }
-double angleFromSi(double value, AngleUnit unit) { return unit == AngleUnit::Degree ? value * (180.0 / kPi) : value; }
+double lengthToSi(double value, LengthUnit unit)
+{
+    return value / unitsPerMetre(unit);
+}
+double lengthFromSi(double value, LengthUnit unit)
+{
+    return value * unitsPerMetre(unit);
+}
+double angleToSi(double value, AngleUnit unit)
+{
+    return unit == AngleUnit::Degree ? value * (kPi / 180.0) : value;
+}
+double angleFromSi(double value, AngleUnit unit)
+{
+    return unit == AngleUnit::Degree ? value * (180.0 / kPi) : value;
+}
 
 const char *lengthName(LengthUnit unit)
 {
     switch (unit)
     {
-    case LengthUnit::Millimetre:
-        return "mm";
-    case LengthUnit::Centimetre:
-        return "cm";
-    case LengthUnit::Metre:
-        break;
+        case LengthUnit::Millimetre:
+            return "mm";
+        case LengthUnit::Centimetre:
+            return "cm";
+        case LengthUnit::Metre:
+            break;
     }
     return "m";
 }
 
-const char *angleName(AngleUnit unit) { return unit == AngleUnit::Degree ? "deg" : "rad"; }
+const char *angleName(AngleUnit unit)
+{
+    return unit == AngleUnit::Degree ? "deg" : "rad";
+}
 
 enum class Quantity
 {
@@ -209,8 +226,14 @@ bool isNonFiniteWord(const std::string &s)
 // ---------------------------------------------------------------------------------------------------------
 // Reading YAML with locations.
 
-int lineOf(const YAML::Mark &m) { return m.line >= 0 ? m.line + 1 : 0; }
-int columnOf(const YAML::Mark &m) { return m.column >= 0 ? m.column + 1 : 0; }
+int lineOf(const YAML::Mark &m)
+{
+    return m.line >= 0 ? m.line + 1 : 0;
+}
+int columnOf(const YAML::Mark &m)
+{
+    return m.column >= 0 ? m.column + 1 : 0;
+}
 
 /// A node with the place it was written and its field path (`obstacles[2].box.size`).
 struct Field
@@ -257,13 +280,19 @@ struct Context
     bool point = false;  // point robot
     int pointDimension = 0;
 
-    bool planar() const { return point && pointDimension == 2; }
+    bool planar() const
+    {
+        return point && pointDimension == 2;
+    }
 
     [[noreturn]] void fail(const YAML::Mark &mark, const std::string &path, const std::string &what) const
     {
         throw Error(formatLocation(source, lineOf(mark), columnOf(mark), path, what));
     }
-    [[noreturn]] void fail(const Field &field, const std::string &what) const { fail(field.mark, field.path, what); }
+    [[noreturn]] void fail(const Field &field, const std::string &what) const
+    {
+        fail(field.mark, field.path, what);
+    }
 };
 
 /// A YAML mapping checked against the keys it may have: unknown keys (with a "did you mean"), duplicate keys
@@ -275,7 +304,7 @@ public:
     /// unknown shape type rather than an unknown key.
     MapView(const Context &ctx, const Field &field, std::vector<std::string> allowed,
             const std::vector<std::string> &shapeKeys = {})
-        : ctx_(ctx), field_(field)
+      : ctx_(ctx), field_(field)
     {
         if (!field.node.IsMap())
             ctx.fail(field, "expected a mapping, got " + describe(field.node));
@@ -289,15 +318,15 @@ public:
             {
                 if (!shapeKeys.empty() && it->second.IsMap())
                     ctx.fail(key.Mark(), field.path,
-                             "unknown obstacle type " + quote(name) + " (expected " + joinChoices(shapeKeys) +
-                                 ")" + didYouMean(name, shapeKeys));
+                             "unknown obstacle type " + quote(name) + " (expected " + joinChoices(shapeKeys) + ")" +
+                                 didYouMean(name, shapeKeys));
                 ctx.fail(key.Mark(), field.path, "unknown key " + quote(name) + didYouMean(name, allowed));
             }
             for (const Entry &e : entries_)
                 if (e.key == name)
                     ctx.fail(key.Mark(), field.path,
-                             "duplicate key " + quote(name) + " (first at line " +
-                                 std::to_string(lineOf(e.keyMark)) + ")");
+                             "duplicate key " + quote(name) + " (first at line " + std::to_string(lineOf(e.keyMark)) +
+                                 ")");
             const YAML::Node value = it->second;
             const YAML::Mark mark = value.IsNull() ? key.Mark() : value.Mark();
             entries_.push_back({name, key.Mark(), Field{value, mark, childPath(field.path, name)}});
@@ -311,7 +340,10 @@ public:
                 return &e.value;
         return nullptr;
     }
-    bool has(const std::string &key) const { return find(key) != nullptr; }
+    bool has(const std::string &key) const
+    {
+        return find(key) != nullptr;
+    }
     std::optional<Field> get(const std::string &key) const
     {
         const Field *f = find(key);
@@ -323,7 +355,10 @@ public:
             return *f;
         ctx_.fail(field_, "missing required key " + quote(key));
     }
-    const Field &self() const { return field_; }
+    const Field &self() const
+    {
+        return field_;
+    }
 
 private:
     struct Entry
@@ -341,12 +376,12 @@ double toSi(double value, Quantity q, const SceneUnits &units)
 {
     switch (q)
     {
-    case Quantity::Length:
-        return lengthToSi(value, units.length);
-    case Quantity::Angle:
-        return angleToSi(value, units.angle);
-    case Quantity::Plain:
-        break;
+        case Quantity::Length:
+            return lengthToSi(value, units.length);
+        case Quantity::Angle:
+            return angleToSi(value, units.angle);
+        case Quantity::Plain:
+            break;
     }
     return value;
 }
@@ -355,12 +390,12 @@ double fromSi(double value, Quantity q, const SceneUnits &units)
 {
     switch (q)
     {
-    case Quantity::Length:
-        return lengthFromSi(value, units.length);
-    case Quantity::Angle:
-        return angleFromSi(value, units.angle);
-    case Quantity::Plain:
-        break;
+        case Quantity::Length:
+            return lengthFromSi(value, units.length);
+        case Quantity::Angle:
+            return angleFromSi(value, units.angle);
+        case Quantity::Plain:
+            break;
     }
     return value;
 }
@@ -406,12 +441,12 @@ const char *signWord(Sign sign)
 {
     switch (sign)
     {
-    case Sign::Positive:
-        return "positive ";
-    case Sign::NonNegative:
-        return "non-negative ";
-    case Sign::Any:
-        break;
+        case Sign::Positive:
+            return "positive ";
+        case Sign::NonNegative:
+            return "non-negative ";
+        case Sign::Any:
+            break;
     }
     return "";
 }
@@ -420,12 +455,12 @@ bool signOk(double v, Sign sign)
 {
     switch (sign)
     {
-    case Sign::Positive:
-        return v > 0.0;
-    case Sign::NonNegative:
-        return v >= 0.0;
-    case Sign::Any:
-        break;
+        case Sign::Positive:
+            return v > 0.0;
+        case Sign::NonNegative:
+            return v >= 0.0;
+        case Sign::Any:
+            break;
     }
     return true;
 }
@@ -441,8 +476,9 @@ double readScalarNumber(const Context &ctx, const Field &f, Quantity q, Sign sig
 }
 
 /// Reads a list of numbers whose length is one of @p sizes ("expected 3 positive numbers, got [40, 0]").
-std::vector<double> readNumbers(const Context &ctx, const Field &f, Quantity q, std::initializer_list<std::size_t> sizes,
-                                Sign sign = Sign::Any, const char *what = nullptr)
+std::vector<double> readNumbers(const Context &ctx, const Field &f, Quantity q,
+                                std::initializer_list<std::size_t> sizes, Sign sign = Sign::Any,
+                                const char *what = nullptr)
 {
     std::string expected = "expected ";
     {
@@ -517,14 +553,17 @@ Eigen::Vector3d readPoint(const Context &ctx, const Field &f, bool allowBoth = f
 {
     std::vector<double> v;
     if (ctx.planar())
-        v = allowBoth ? readNumbers(ctx, f, Quantity::Length, {2, 3}, Sign::Any, "x, y[, z]")
-                      : readNumbers(ctx, f, Quantity::Length, {2}, Sign::Any, "x, y");
+        v = allowBoth ? readNumbers(ctx, f, Quantity::Length, {2, 3}, Sign::Any, "x, y[, z]") :
+                        readNumbers(ctx, f, Quantity::Length, {2}, Sign::Any, "x, y");
     else
         v = readNumbers(ctx, f, Quantity::Length, {3}, Sign::Any, "x, y, z");
     return {v[0], v[1], v.size() > 2 ? v[2] : 0.0};
 }
 
-SourceMark markOf(const Field &f) { return SourceMark{lineOf(f.mark), columnOf(f.mark)}; }
+SourceMark markOf(const Field &f)
+{
+    return SourceMark{lineOf(f.mark), columnOf(f.mark)};
+}
 
 // ---------------------------------------------------------------------------------------------------------
 // Scene sections.
@@ -637,8 +676,7 @@ ObstacleGeometry readGeometry(const Context &ctx, const std::string &kind, const
     if (kind == "box")
     {
         const MapView map(ctx, f, {"size"});
-        const std::vector<double> v =
-            readNumbers(ctx, map.require("size"), Quantity::Length, {3}, Sign::Positive);
+        const std::vector<double> v = readNumbers(ctx, map.require("size"), Quantity::Length, {3}, Sign::Positive);
         return BoxShape{{v[0], v[1], v[2]}};
     }
     if (kind == "sphere")
@@ -673,8 +711,7 @@ SceneObstacle readObstacle(const Context &ctx, const Field &f, std::size_t index
 {
     SceneObstacle o;
     o.mark = markOf(f);
-    const MapView map(ctx, f, {"name", "box", "sphere", "cylinder", "wall", "position", "rpy", "color"},
-                      kShapeKeys);
+    const MapView map(ctx, f, {"name", "box", "sphere", "cylinder", "wall", "position", "rpy", "color"}, kShapeKeys);
     if (auto name = map.get("name"))
         o.name = readName(ctx, *name);
     else
@@ -705,10 +742,12 @@ SceneObstacle readObstacle(const Context &ctx, const Field &f, std::size_t index
     }
     if (auto color = map.get("color"))
     {
-        const std::vector<double> v = readNumbers(ctx, *color, Quantity::Plain, {3, 4}, Sign::NonNegative, "r, g, b[, a] in 0..1");
+        const std::vector<double> v =
+            readNumbers(ctx, *color, Quantity::Plain, {3, 4}, Sign::NonNegative, "r, g, b[, a] in 0..1");
         for (std::size_t i = 0; i < v.size(); ++i)
             if (v[i] > 1.0)
-                ctx.fail(color->node[i].Mark(), color->path, "colour components are between 0 and 1, got " + color->node[i].Scalar());
+                ctx.fail(color->node[i].Mark(), color->path,
+                         "colour components are between 0 and 1, got " + color->node[i].Scalar());
         o.color = Eigen::Vector4d(v[0], v[1], v[2], v.size() > 3 ? v[3] : 1.0);
     }
     return o;
@@ -722,7 +761,8 @@ std::vector<SceneObstacle> readObstacles(const Context &ctx, const Field &f)
     if (!f.node.IsSequence())
         ctx.fail(f, "expected a list of obstacles, got " + describe(f.node));
     if (f.node.size() > kMaxObstacles)
-        ctx.fail(f, "too many obstacles (" + std::to_string(f.node.size()) + ", limit " + std::to_string(kMaxObstacles) + ")");
+        ctx.fail(f, "too many obstacles (" + std::to_string(f.node.size()) + ", limit " +
+                        std::to_string(kMaxObstacles) + ")");
     std::map<std::string, int> firstLine;
     for (std::size_t i = 0; i < f.node.size(); ++i)
     {
@@ -735,7 +775,8 @@ std::vector<SceneObstacle> readObstacles(const Context &ctx, const Field &f)
             const YAML::Node nameNode = n.IsMap() ? n["name"] : YAML::Node();
             const YAML::Mark mark = nameNode.IsDefined() ? nameNode.Mark() : ef.mark;
             ctx.fail(mark, ef.path + ".name",
-                     "duplicate obstacle name " + quote(o.name) + " (first at line " + std::to_string(it->second) + ")");
+                     "duplicate obstacle name " + quote(o.name) + " (first at line " + std::to_string(it->second) +
+                         ")");
         }
         out.push_back(std::move(o));
     }
@@ -760,7 +801,8 @@ SceneTarget readTarget(const Context &ctx, const Field &f)
         return target;
     }
     if (position != nullptr)
-        ctx.fail(*position, "an arm's target is {joints: [...]} or {tool: {position: [...]}}; position alone is for point robots");
+        ctx.fail(*position,
+                 "an arm's target is {joints: [...]} or {tool: {position: [...]}}; position alone is for point robots");
     if (joints != nullptr && tool != nullptr)
         ctx.fail(f, "give either joints or tool, not both");
     if (joints == nullptr && tool == nullptr)
@@ -768,12 +810,14 @@ SceneTarget readTarget(const Context &ctx, const Field &f)
     if (joints != nullptr)
     {
         if (!joints->node.IsSequence() || joints->node.size() == 0 || joints->node.size() > kMaxJoints)
-            ctx.fail(*joints, "expected a list of 1 to " + std::to_string(kMaxJoints) + " joint values, got " + describe(joints->node));
+            ctx.fail(*joints, "expected a list of 1 to " + std::to_string(kMaxJoints) + " joint values, got " +
+                                  describe(joints->node));
         JointTarget j;
         for (std::size_t i = 0; i < joints->node.size(); ++i)
         {
             const YAML::Node n = joints->node[i];
-            j.joints.push_back(readNumber(ctx, Field{n, n.Mark(), joints->path + "[" + std::to_string(i) + "]"}, Quantity::Angle));
+            j.joints.push_back(
+                readNumber(ctx, Field{n, n.Mark(), joints->path + "[" + std::to_string(i) + "]"}, Quantity::Angle));
         }
         target.value = j;
         return target;
@@ -796,11 +840,13 @@ BezierSpec readBezier(const Context &ctx, const Field &f)
     const MapView map(ctx, f, {"control_points"});
     const Field points = map.require("control_points");
     if (!points.node.IsSequence() || points.node.size() < 2 || points.node.size() > kMaxControlPoints)
-        ctx.fail(points, "expected a list of 2 to " + std::to_string(kMaxControlPoints) + " points, got " + describe(points.node));
+        ctx.fail(points, "expected a list of 2 to " + std::to_string(kMaxControlPoints) + " points, got " +
+                             describe(points.node));
     for (std::size_t i = 0; i < points.node.size(); ++i)
     {
         const YAML::Node n = points.node[i];
-        b.controlPoints.push_back(readPoint(ctx, Field{n, n.IsNull() ? points.mark : n.Mark(), points.path + "[" + std::to_string(i) + "]"}));
+        b.controlPoints.push_back(
+            readPoint(ctx, Field{n, n.IsNull() ? points.mark : n.Mark(), points.path + "[" + std::to_string(i) + "]"}));
     }
     return b;
 }
@@ -881,8 +927,9 @@ void checkNesting(const std::string &text, const std::string &source)
         else if (c == '[' || c == '{')
         {
             if (++depth > kMaxSceneNesting)
-                throw Error(formatLocation(source, line, column, "",
-                                           "nesting deeper than " + std::to_string(kMaxSceneNesting) + " levels; refused"));
+                throw Error(
+                    formatLocation(source, line, column, "",
+                                   "nesting deeper than " + std::to_string(kMaxSceneNesting) + " levels; refused"));
         }
         else if ((c == ']' || c == '}') && depth > 0)
             --depth;
@@ -895,7 +942,10 @@ class DocumentCounter : public YAML::EventHandler
 {
 public:
     std::vector<YAML::Mark> starts;
-    void OnDocumentStart(const YAML::Mark &mark) override { starts.push_back(mark); }
+    void OnDocumentStart(const YAML::Mark &mark) override
+    {
+        starts.push_back(mark);
+    }
     void OnDocumentEnd() override {}
     void OnNull(const YAML::Mark &, YAML::anchor_t) override {}
     void OnAlias(const YAML::Mark &, YAML::anchor_t) override {}
@@ -923,14 +973,15 @@ YAML::Node loadSingleDocument(const std::string &text, const std::string &source
         if (starts[i].pos == starts[i - 1].pos)
         {
             const auto pos = static_cast<std::size_t>(std::max(0, starts[i].pos));
-            const std::string what = pos < text.size() ? " " + quote(std::string_view(text).substr(pos, 1)) : std::string();
-            throw Error(formatLocation(source, lineOf(starts[i]), columnOf(starts[i]), "",
-                                       "invalid YAML: unexpected" + what));
+            const std::string what =
+                pos < text.size() ? " " + quote(std::string_view(text).substr(pos, 1)) : std::string();
+            throw Error(
+                formatLocation(source, lineOf(starts[i]), columnOf(starts[i]), "", "invalid YAML: unexpected" + what));
         }
     if (starts.size() > 1)
-        throw Error(formatLocation(source, lineOf(starts[1]), columnOf(starts[1]), "",
-                                   "expected one YAML document, found " +
-                                       std::string(starts.size() > 2 ? "more" : "2")));
+        throw Error(
+            formatLocation(source, lineOf(starts[1]), columnOf(starts[1]), "",
+                           "expected one YAML document, found " + std::string(starts.size() > 2 ? "more" : "2")));
     return YAML::Load(text);
 }
 
@@ -1019,30 +1070,30 @@ std::string yamlString(const std::string &s)
         const unsigned char u = static_cast<unsigned char>(c);
         switch (c)
         {
-        case '"':
-            out += "\\\"";
-            break;
-        case '\\':
-            out += "\\\\";
-            break;
-        case '\n':
-            out += "\\n";
-            break;
-        case '\t':
-            out += "\\t";
-            break;
-        case '\r':
-            out += "\\r";
-            break;
-        default:
-            if (u < 0x20 || u == 0x7f)
-            {
-                char buf[8];
-                std::snprintf(buf, sizeof buf, "\\x%02x", u);
-                out += buf;
-            }
-            else
-                out += c;
+            case '"':
+                out += "\\\"";
+                break;
+            case '\\':
+                out += "\\\\";
+                break;
+            case '\n':
+                out += "\\n";
+                break;
+            case '\t':
+                out += "\\t";
+                break;
+            case '\r':
+                out += "\\r";
+                break;
+            default:
+                if (u < 0x20 || u == 0x7f)
+                {
+                    char buf[8];
+                    std::snprintf(buf, sizeof buf, "\\x%02x", u);
+                    out += buf;
+                }
+                else
+                    out += c;
         }
     }
     return out + "\"";
@@ -1096,9 +1147,18 @@ class Emitter
 public:
     explicit Emitter(const Scene &scene) : scene_(scene), units_(scene.units), planar_(scene.planar()) {}
 
-    std::string length(double v) const { return formatNumber(v, Quantity::Length, units_); }
-    std::string angle(double v) const { return formatNumber(v, Quantity::Angle, units_); }
-    static std::string plain(double v) { return formatNumber(v, Quantity::Plain, SceneUnits{}); }
+    std::string length(double v) const
+    {
+        return formatNumber(v, Quantity::Length, units_);
+    }
+    std::string angle(double v) const
+    {
+        return formatNumber(v, Quantity::Angle, units_);
+    }
+    static std::string plain(double v)
+    {
+        return formatNumber(v, Quantity::Plain, SceneUnits{});
+    }
 
     /// Position in the scene's space; planar scenes write x, y (and z only when it is not 0 and allowed).
     std::string point(const Eigen::Vector3d &p, bool keepNonZeroZ = false) const
@@ -1117,7 +1177,8 @@ public:
             const std::string d = yamlDescription(scene_.description);
             out += "description: " + d + (d.back() == '\n' ? "" : "\n");  // a literal block ends its own line
         }
-        out += std::string("units: {length: ") + lengthName(units_.length) + ", angle: " + angleName(units_.angle) + "}\n";
+        out +=
+            std::string("units: {length: ") + lengthName(units_.length) + ", angle: " + angleName(units_.angle) + "}\n";
         out += "robot: " + robot() + "\n";
         if (scene_.bounds)
             out += "bounds: {min: " + point(scene_.bounds->min) + ", max: " + point(scene_.bounds->max) + "}\n";
@@ -1270,16 +1331,17 @@ std::string readInputText(const std::filesystem::path &file, const char *what)
         in.read(buf.data(), buf.size());
         text.append(buf.data(), static_cast<std::size_t>(in.gcount()));
         if (text.size() > kMaxSceneFileBytes)
-            throw Error(formatLocation(name, 0, 0, "", std::string(what) + " is too large (over " +
-                                                            std::to_string(kMaxSceneFileBytes / (1024 * 1024)) +
-                                                            " MiB); refused"));
+            throw Error(formatLocation(name, 0, 0, "",
+                                       std::string(what) + " is too large (over " +
+                                           std::to_string(kMaxSceneFileBytes / (1024 * 1024)) + " MiB); refused"));
     }
     if (in.bad())
         throw Error(formatLocation(name, 0, 0, "", std::string("cannot read ") + what + ": " + std::strerror(errno)));
     // Text formats only: a NUL byte means binary data, which would otherwise be echoed into error messages.
     if (const auto nul = text.find('\0'); nul != std::string::npos)
-        throw Error(formatLocation(name, 0, 0, "", std::string("not a text file (NUL byte at offset ") +
-                                                        std::to_string(nul) + "); expected a " + what));
+        throw Error(formatLocation(name, 0, 0, "",
+                                   std::string("not a text file (NUL byte at offset ") + std::to_string(nul) +
+                                       "); expected a " + what));
     return text;
 }
 
@@ -1344,7 +1406,8 @@ public:
         std::size_t v = 0;
         const auto [ptr, ec] = std::from_chars(t.text.data(), t.text.data() + t.text.size(), v);
         if (ec != std::errc() || ptr != t.text.data() + t.text.size() || v > limit)
-            fail(t.line, t.column, field, "expected " + what + " (0 to " + std::to_string(limit) + "), got " + quote(t.text));
+            fail(t.line, t.column, field,
+                 "expected " + what + " (0 to " + std::to_string(limit) + "), got " + quote(t.text));
         return v;
     }
 
@@ -1380,8 +1443,14 @@ public:
         return trim(line).find(' ') != std::string::npos;
     }
 
-    int line() const { return line_; }
-    int column() const { return column_; }
+    int line() const
+    {
+        return line_;
+    }
+    int column() const
+    {
+        return column_;
+    }
 
 private:
     void advance()
@@ -1438,7 +1507,10 @@ Eigen::Isometry3d readMoveItPose(MoveItReader &in, const std::string &field)
 
 }  // namespace
 
-std::string readTextFile(const std::filesystem::path &file, const char *what) { return readInputText(file, what); }
+std::string readTextFile(const std::filesystem::path &file, const char *what)
+{
+    return readInputText(file, what);
+}
 
 // -------------------------------------------------------------------------------------------------------------
 // Public functions.
@@ -1447,8 +1519,8 @@ Scene parseScene(const std::string &yamlText, const std::string &sourceName, con
 {
     if (yamlText.size() > kMaxSceneFileBytes)
         throw Error(formatLocation(sourceName, 0, 0, "",
-                                   "scene file is too large (over " + std::to_string(kMaxSceneFileBytes / (1024 * 1024)) +
-                                       " MiB); refused"));
+                                   "scene file is too large (over " +
+                                       std::to_string(kMaxSceneFileBytes / (1024 * 1024)) + " MiB); refused"));
     checkNesting(yamlText, sourceName);
 
     YAML::Node root;
@@ -1477,9 +1549,9 @@ Scene parseScene(const std::string &yamlText, const std::string &sourceName, con
     const Field rootField{root, root.Mark(), ""};
     if (!root.IsMap())
         ctx.fail(rootField, "a scene file is a mapping (name:, robot:, obstacles: ...), got " + describe(root));
-    const MapView map(ctx, rootField,
-                      {"name", "description", "units", "robot", "bounds", "obstacles", "start", "goal", "bezier",
-                       "planning"});
+    const MapView map(
+        ctx, rootField,
+        {"name", "description", "units", "robot", "bounds", "obstacles", "start", "goal", "bezier", "planning"});
 
     Scene scene;
     scene.sourceName = sourceName;
@@ -1527,9 +1599,15 @@ Scene loadScene(const std::filesystem::path &file)
     return parseScene(text, file.string(), dir.lexically_normal());
 }
 
-std::string emitScene(const Scene &scene) { return Emitter(scene).run(); }
+std::string emitScene(const Scene &scene)
+{
+    return Emitter(scene).run();
+}
 
-void saveScene(const Scene &scene, const std::filesystem::path &file) { saveScene(scene, file, {}); }
+void saveScene(const Scene &scene, const std::filesystem::path &file)
+{
+    saveScene(scene, file, {});
+}
 
 void saveScene(const Scene &scene, const std::filesystem::path &file, const SceneFileWriter &writer)
 {
@@ -1665,12 +1743,11 @@ Scene importMoveItScene(const std::filesystem::path &file)
         if (imported.obstacles.empty())
             continue;  // MoveIt only moves an existing object when it has no shapes
         for (std::size_t i = 0; i < imported.obstacles.size(); ++i)
-            imported.obstacles[i].name =
-                imported.obstacles.size() == 1 ? object : object + "_" + std::to_string(i + 1);
+            imported.obstacles[i].name = imported.obstacles.size() == 1 ? object : object + "_" + std::to_string(i + 1);
         // A later object with the same name replaces the earlier one, as in MoveIt.
-        objects.erase(std::remove_if(objects.begin(), objects.end(),
-                                     [&](const Imported &o) { return o.object == object; }),
-                      objects.end());
+        objects.erase(
+            std::remove_if(objects.begin(), objects.end(), [&](const Imported &o) { return o.object == object; }),
+            objects.end());
         objects.push_back(std::move(imported));
     }
     if (const auto extra = in.next())
@@ -1682,9 +1759,9 @@ Scene importMoveItScene(const std::filesystem::path &file)
         {
             const auto [it, inserted] = owner.emplace(o.name, object.object);
             if (!inserted)
-                throw Error(formatLocation(source, o.mark.line, o.mark.column, object.object,
-                                           "obstacle name " + quote(o.name) + " clashes with object " +
-                                               quote(it->second)));
+                throw Error(
+                    formatLocation(source, o.mark.line, o.mark.column, object.object,
+                                   "obstacle name " + quote(o.name) + " clashes with object " + quote(it->second)));
             scene.obstacles.push_back(o);
         }
     return scene;
@@ -1697,8 +1774,8 @@ std::string sceneLocation(const Scene &scene, const SourceMark &mark, const std:
 
 Eigen::Matrix3d rpyToRotation(const Eigen::Vector3d &rpy)
 {
-    return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-            Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+    return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+            Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
         .toRotationMatrix();
 }
 

@@ -9,9 +9,11 @@
 #include "pathlab/core/Error.h"
 #include "pathlab/core/RobotModel.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
-namespace {
+namespace
+{
 
 using Vec = std::vector<double>;
 
@@ -465,9 +467,9 @@ Trajectory timeParameterize(const std::vector<std::vector<double>> &path, const 
         const double sd = std::max(0.0, p.v0 + p.a * tau);
         const double sdd = p.a;
 
-        const auto seg = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(
-            std::upper_bound(line.s.begin(), line.s.end(), s) - line.s.begin() - 1, 0,
-            static_cast<std::ptrdiff_t>(line.dir.size()) - 1));
+        const auto seg = static_cast<std::size_t>(
+            std::clamp<std::ptrdiff_t>(std::upper_bound(line.s.begin(), line.s.end(), s) - line.s.begin() - 1, 0,
+                                       static_cast<std::ptrdiff_t>(line.dir.size()) - 1));
         const Vec &d = line.dir[seg];
         const double along = s - line.s[seg];
         Vec q(dof), qd(dof), qdd(dof);
@@ -502,7 +504,8 @@ double integratedSquaredJerk(const Trajectory &trajectory, bool atRestOutside)
         return 0.0;
     const std::size_t dof = trajectory.qdd.front().size();
     double total = 0.0;
-    auto add = [&](const std::vector<double> *a, const std::vector<double> *b, double h) {
+    auto add = [&](const std::vector<double> *a, const std::vector<double> *b, double h)
+    {
         if (!(h > 0.0))
             return;
         for (std::size_t j = 0; j < dof; ++j)

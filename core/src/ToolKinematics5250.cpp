@@ -6,9 +6,11 @@
 
 #include "pathlab/core/Error.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
-namespace {
+namespace
+{
 
 const double *valuesOf(const ompl::base::State *state)
 {

@@ -23,7 +23,8 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-namespace {
+namespace
+{
 
 bool isFree(const ob::State *state)
 {

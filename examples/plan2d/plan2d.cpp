@@ -16,7 +16,8 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-namespace {
+namespace
+{
 
 // The obstacle: a box from (0.4, 0.2) to (0.6, 0.8); start and goal on either side of it.
 bool isFree(const ob::State *state)
@@ -35,9 +36,8 @@ bool solveWith(const ob::PlannerPtr &planner, og::SimpleSetup &ss)
     const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
     const bool valid = exact && ss.getSolutionPath().check();
     std::printf("%-8s %-16s time %.6f s, length %.4f, %zu states, path check %s\n", planner->getName().c_str(),
-                status.asString().c_str(), ss.getLastPlanComputationTime(),
-                exact ? ss.getSolutionPath().length() : 0.0, exact ? ss.getSolutionPath().getStateCount() : 0,
-                valid ? "passed" : "FAILED");
+                status.asString().c_str(), ss.getLastPlanComputationTime(), exact ? ss.getSolutionPath().length() : 0.0,
+                exact ? ss.getSolutionPath().getStateCount() : 0, valid ? "passed" : "FAILED");
     return valid;
 }
 
@@ -60,8 +60,8 @@ int main()
     ss.setStartAndGoalStates(start, goal);
 
     auto astar = std::make_shared<pathlab::planners::AStar>(ss.getSpaceInformation());
-    astar->setResolution(0.01);        // lattice step (0 derives it from the space)
-    astar->setNeighbors("full");       // 8-connected in the plane
+    astar->setResolution(0.01);   // lattice step (0 derives it from the space)
+    astar->setNeighbors("full");  // 8-connected in the plane
     auto bezier = std::make_shared<pathlab::planners::Bezier>(ss.getSpaceInformation());
     bezier->params().setParam("segment_degree", "3");  // parameters also work by name, as in OMPL
 

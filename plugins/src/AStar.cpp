@@ -25,11 +25,13 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-namespace pathlab::planners {
+namespace pathlab::planners
+{
 
 using search::kNoNode;
 
-namespace {
+namespace
+{
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTwoPi = 2.0 * M_PI;
@@ -135,9 +137,7 @@ struct GridAStar::Impl
     }
 };
 
-GridAStar::GridAStar() : impl_(std::make_unique<Impl>())
-{
-}
+GridAStar::GridAStar() : impl_(std::make_unique<Impl>()) {}
 
 GridAStar::GridAStar(int width, int height, std::vector<std::uint8_t> blocked) : GridAStar()
 {
@@ -252,14 +252,18 @@ GridSearchResult GridAStar::search(GridCell start, GridCell goal)
     // never reorder them. Costs are scaled by cellSize only in the result.
     const int gx = goal.x + 1;
     const int gy = goal.y + 1;
-    auto fOf = [&](std::uint32_t gs, std::uint32_t gd, int x, int y) {
+    auto fOf = [&](std::uint32_t gs, std::uint32_t gd, int x, int y)
+    {
         const int dx = std::abs(x - gx);
         const int dy = std::abs(y - gy);
         const double hs = eight ? std::abs(dx - dy) : dx + dy;
         const double hd = eight ? std::min(dx, dy) : 0;
         return (static_cast<double>(gs) + w * hs) + (static_cast<double>(gd) + w * hd) * kSqrt2;
     };
-    auto gOf = [&](const Impl::Record &r) { return static_cast<double>(r.straight) + static_cast<double>(r.diagonal) * kSqrt2; };
+    auto gOf = [&](const Impl::Record &r)
+    {
+        return static_cast<double>(r.straight) + static_cast<double>(r.diagonal) * kSqrt2;
+    };
 
     m.nodes.reset(m.blocked.size());
     m.open.clear();
@@ -380,9 +384,7 @@ struct AStar::Impl
         std::uint64_t stride{1};
     };
 
-    explicit Impl(AStar &owner) : planner(owner)
-    {
-    }
+    explicit Impl(AStar &owner) : planner(owner) {}
 
     AStar &planner;
 
@@ -1076,7 +1078,8 @@ struct AStar::Impl
         ob::State *target = si()->allocState();
         ob::State *probe = si()->allocState();
         ob::State *original = si()->allocState();
-        auto length = [&] {
+        auto length = [&]
+        {
             double l = 0.0;
             for (std::size_t i = 0; i + 1 < states.size(); ++i)
                 l += si()->distance(states[i], states[i + 1]);
@@ -1086,10 +1089,11 @@ struct AStar::Impl
         double before = length();
         bool stopped = false;
         // The work budget (kTightenBudget); running out stops tightening as the termination condition does.
-        const auto budget = std::max(kTightenFloorSteps,
-                                     static_cast<std::size_t>(kTightenBudget * static_cast<double>(searchSteps)));
+        const auto budget =
+            std::max(kTightenFloorSteps, static_cast<std::size_t>(kTightenBudget * static_cast<double>(searchSteps)));
         std::size_t spent = 0;
-        auto charge = [&](const ob::State *x, const ob::State *y, bool denseToo) {
+        auto charge = [&](const ob::State *x, const ob::State *y, bool denseToo)
+        {
             spent += motionSteps(x, y, denseToo);
             return spent <= budget;
         };
@@ -1149,7 +1153,8 @@ struct AStar::Impl
                     double hi = direction == 0 ? 1.0 : 0.5;  // stay off the neighbours themselves
                     // Both legs are checked even when sliding along one: a sub-segment of a valid motion need not
                     // pass a discrete validator, whose samples fall elsewhere on it.
-                    auto validAt = [&](double t, bool denseToo) {
+                    auto validAt = [&](double t, bool denseToo)
+                    {
                         si()->getStateSpace()->interpolate(b, target, t, probe);
                         if (!charge(a, probe, denseToo) || !charge(probe, c, denseToo))
                         {
@@ -1451,9 +1456,10 @@ struct AStar::Impl
             {
                 if (!denseEdges && dense.substeps() > 1)
                 {
-                    OMPL_INFORM("%s: a lattice edge of the path failed the check at %u substeps; searching again "
-                                "with every edge checked so",
-                                name.c_str(), dense.substeps());
+                    OMPL_INFORM(
+                        "%s: a lattice edge of the path failed the check at %u substeps; searching again "
+                        "with every edge checked so",
+                        name.c_str(), dense.substeps());
                     return std::nullopt;
                 }
                 // Every edge of this search passed the very same check: only a validity checker that changes its
@@ -1472,9 +1478,10 @@ struct AStar::Impl
             if (approximate)
             {
                 const double gap = addApproximatePath(closest, ptc);
-                OMPL_INFORM("%s: stopped after %zu expansions; returning the path to the closest node (distance "
-                            "%.6g to the goal)",
-                            name.c_str(), expansions, gap);
+                OMPL_INFORM(
+                    "%s: stopped after %zu expansions; returning the path to the closest node (distance "
+                    "%.6g to the goal)",
+                    name.c_str(), expansions, gap);
                 return finish(AStarOutcome::ApproximateSolution, ob::PlannerStatus::APPROXIMATE_SOLUTION);
             }
             OMPL_INFORM("%s: stopped after %zu expansions without a path", name.c_str(), expansions);
@@ -1486,14 +1493,16 @@ struct AStar::Impl
         if (approximate)
         {
             const double gap = addApproximatePath(closest, ptc);
-            OMPL_INFORM("%s: no path at this resolution (%s; %zu nodes expanded); returning the path to the closest "
-                        "node (distance %.6g to the goal)",
-                        name.c_str(), steps.str().c_str(), expansions, gap);
+            OMPL_INFORM(
+                "%s: no path at this resolution (%s; %zu nodes expanded); returning the path to the closest "
+                "node (distance %.6g to the goal)",
+                name.c_str(), steps.str().c_str(), expansions, gap);
             return finish(AStarOutcome::ApproximateSolution, ob::PlannerStatus::APPROXIMATE_SOLUTION);
         }
-        OMPL_WARN("%s: no path at this resolution (%s; the open list emptied after %zu expansions). A finer "
-                  "resolution may find one.",
-                  name.c_str(), steps.str().c_str(), expansions);
+        OMPL_WARN(
+            "%s: no path at this resolution (%s; the open list emptied after %zu expansions). A finer "
+            "resolution may find one.",
+            name.c_str(), steps.str().c_str(), expansions);
         return finish(AStarOutcome::NoPathAtResolution, ob::PlannerStatus::ABORT);
     }
 
@@ -1548,8 +1557,8 @@ AStar::AStar(const ob::SpaceInformationPtr &si) : ob::Planner(si, "AStar"), impl
     declareParam<bool>("lazy_edges", this, &AStar::setLazyEdges, &AStar::getLazyEdges, "0,1");
     declareParam<bool>("any_angle", this, &AStar::setAnyAngle, &AStar::getAnyAngle, "0,1");
     declareParam<bool>("tighten_path", this, &AStar::setTightenPath, &AStar::getTightenPath, "0,1");
-    declareParam<bool>("approximate_solutions", this, &AStar::setApproximateSolutions,
-                       &AStar::getApproximateSolutions, "0,1");
+    declareParam<bool>("approximate_solutions", this, &AStar::setApproximateSolutions, &AStar::getApproximateSolutions,
+                       "0,1");
     declareParam<unsigned int>("goal_samples", this, &AStar::setGoalSamples, &AStar::getGoalSamples, "1:1:1000");
     declareParam<unsigned int>("check_substeps", this, &AStar::setCheckSubsteps, &AStar::getCheckSubsteps, "1:1:32");
 }
@@ -1693,9 +1702,12 @@ std::string AStar::getNeighbors() const
 {
     switch (settings_.neighbors)
     {
-        case AStarNeighbors::Full: return "full";
-        case AStarNeighbors::Axis: return "axis";
-        case AStarNeighbors::Auto: break;
+        case AStarNeighbors::Full:
+            return "full";
+        case AStarNeighbors::Axis:
+            return "axis";
+        case AStarNeighbors::Auto:
+            break;
     }
     return "auto";
 }

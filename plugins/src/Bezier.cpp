@@ -15,7 +15,6 @@
 #include <sstream>
 #include <utility>
 
-
 #include <Eigen/Cholesky>
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/PlannerData.h>
@@ -25,7 +24,8 @@
 #include <ompl/tools/config/SelfConfig.h>
 #include <ompl/util/Console.h>
 
-namespace pathlab::planners {
+namespace pathlab::planners
+{
 
 CollisionDescriber::~CollisionDescriber() = default;
 ValidityCertifier::~ValidityCertifier() = default;
@@ -60,7 +60,8 @@ const char *toString(BezierFailureKind kind)
     return "unknown";
 }
 
-namespace {
+namespace
+{
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -74,8 +75,8 @@ using Vec = Eigen::VectorXd;
 /// return for no solution. lastFailure() and the log say what actually happened.
 ob::PlannerStatus noSolutionStatus()
 {
-    static const bool abortHasName =
-        ob::PlannerStatus(ob::PlannerStatus::ABORT).asString() != ob::PlannerStatus(ob::PlannerStatus::UNKNOWN).asString();
+    static const bool abortHasName = ob::PlannerStatus(ob::PlannerStatus::ABORT).asString() !=
+                                     ob::PlannerStatus(ob::PlannerStatus::UNKNOWN).asString();
     return abortHasName ? ob::PlannerStatus::ABORT : ob::PlannerStatus::TIMEOUT;
 }
 
@@ -83,9 +84,7 @@ ob::PlannerStatus noSolutionStatus()
 class ScopedTimer
 {
 public:
-    explicit ScopedTimer(double &total) : total_(total), start_(std::chrono::steady_clock::now())
-    {
-    }
+    explicit ScopedTimer(double &total) : total_(total), start_(std::chrono::steady_clock::now()) {}
     ScopedTimer(const ScopedTimer &) = delete;
     ScopedTimer &operator=(const ScopedTimer &) = delete;
     ~ScopedTimer()
@@ -107,9 +106,7 @@ constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 /// allocate (allocState() is two heap allocations per state). Freed by clear() and the destructor.
 struct Bezier::StateCache
 {
-    explicit StateCache(const ob::SpaceInformation *si) : si(si)
-    {
-    }
+    explicit StateCache(const ob::SpaceInformation *si) : si(si) {}
     StateCache(const StateCache &) = delete;
     StateCache &operator=(const StateCache &) = delete;
     ~StateCache()
@@ -137,7 +134,8 @@ struct Bezier::StateCache
     std::vector<ob::State *> spare;
 };
 
-namespace {
+namespace
+{
 
 using StateCache = Bezier::StateCache;
 
@@ -148,9 +146,7 @@ using StateCache = Bezier::StateCache;
 class StateList
 {
 public:
-    explicit StateList(const ob::SpaceInformation *si, StateCache *cache = nullptr) : si_(si), cache_(cache)
-    {
-    }
+    explicit StateList(const ob::SpaceInformation *si, StateCache *cache = nullptr) : si_(si), cache_(cache) {}
     StateList(const StateList &) = delete;
     StateList &operator=(const StateList &) = delete;
     StateList(StateList &&other) noexcept
@@ -337,15 +333,13 @@ enum class TraceMode
 /// A curve walked node by node: the states after the start state, and what was found.
 struct Trace
 {
-    explicit Trace(const ob::SpaceInformation *si, StateCache *cache = nullptr) : states(si, cache)
-    {
-    }
+    explicit Trace(const ob::SpaceInformation *si, StateCache *cache = nullptr) : states(si, cache) {}
     StateList states;
     std::vector<double> lambdas;
     std::vector<NodeMap> mapping;
     std::vector<char> valid;
-    std::vector<char> fine;    // the step into the node has had its fine checks
-    std::vector<char> probed;  // a probe pass checked the node's validity
+    std::vector<char> fine;       // the step into the node has had its fine checks
+    std::vector<char> probed;     // a probe pass checked the node's validity
     std::vector<char> certified;  // the validity checker vouched for the node's neighbourhood (ValidityCertifier)
     std::vector<BezierCurveIssue> issues;
     std::vector<std::pair<std::size_t, std::size_t>> issueNodes;  // first and last node of each issue
@@ -419,7 +413,8 @@ CornerPolygon buildCornerPolygon(const std::vector<Vec> &w, const std::vector<do
 
     std::vector<Vec> pts;
     CornerPolygon poly;
-    auto add = [&](const Vec &q, int owner, int e1, int e2) {
+    auto add = [&](const Vec &q, int owner, int e1, int e2)
+    {
         pts.push_back(q);
         poly.owner.push_back(owner);
         poly.edges.emplace_back(e1, e2);
@@ -437,8 +432,7 @@ CornerPolygon buildCornerPolygon(const std::vector<Vec> &w, const std::vector<do
                 add(w[e] + dir * radius[e] * static_cast<double>(k) / static_cast<double>(a), ie, ie, -1);
         if (e + 1 < m)
             for (unsigned int k = a; k >= 1; --k)
-                add(w[e + 1] - dir * radius[e + 1] * static_cast<double>(k) / static_cast<double>(a), ie + 1, ie,
-                    -1);
+                add(w[e + 1] - dir * radius[e + 1] * static_cast<double>(k) / static_cast<double>(a), ie + 1, ie, -1);
         const bool interior = e + 1 < m;
         add(w[e + 1], interior ? ie + 1 : -1, ie, interior ? ie + 1 : -1);
     }
@@ -453,8 +447,8 @@ class Engine
 {
 public:
     Engine(const ob::Planner &planner, const ob::SpaceInformationPtr &si, const BezierSettings &settings,
-           const ToolKinematics *kinematics, ob::StateSampler &sampler,
-           const ob::PlannerTerminationCondition &ptc, BezierStats &stats, StateCache *cache)
+           const ToolKinematics *kinematics, ob::StateSampler &sampler, const ob::PlannerTerminationCondition &ptc,
+           BezierStats &stats, StateCache *cache)
       : planner_(planner)
       , si_(si.get())
       , settings_(settings)
@@ -752,8 +746,8 @@ public:
     std::vector<double> paperNodes(const BezierCurve &curve) const
     {
         const std::size_t count = std::max(2u, settings_.nodes);
-        std::vector<double> partition = settings_.arcLengthNodes ? curve.arcLengthParameters(count)
-                                                                 : BezierCurve::uniformParameters(count);
+        std::vector<double> partition =
+            settings_.arcLengthNodes ? curve.arcLengthParameters(count) : BezierCurve::uniformParameters(count);
         if (space_.workspace())
             return partition;
         std::vector<double> nodes{partition.front()};
@@ -784,7 +778,8 @@ public:
         if (!base)
             stepper.emplace(curve, space_.workspace() ? workspaceStep_ : jointStep_);
         std::size_t k = 1;
-        auto nextBase = [&](double &lambda) {
+        auto nextBase = [&](double &lambda)
+        {
             if (stepper)
                 return stepper->next(lambda, p);
             if (k >= base->size())
@@ -793,7 +788,8 @@ public:
             return true;
         };
         std::size_t counter = 0;
-        auto timedOut = [&] {
+        auto timedOut = [&]
+        {
             if ((++counter & 7) != 0 || !ptc_)
                 return false;
             out.timedOut = true;
@@ -883,7 +879,8 @@ public:
         const ob::State *prev = start;
         std::size_t checked = 0;
         // One node as a stride-1 trace checks it; false when the trace now fails there (or timed out).
-        auto checkNode = [&](std::size_t i) {
+        auto checkNode = [&](std::size_t i)
+        {
             if ((++checked & 7) == 0 && ptc_)
             {
                 t.timedOut = true;
@@ -891,18 +888,17 @@ public:
                 return false;
             }
             const ob::State *s = t.states[i];
-            const bool known = t.probed[i] && discreteValidator_ &&
-                               si_->getStateSpace()->validSegmentCount(prev, s) <= 1;
+            const bool known =
+                t.probed[i] && discreteValidator_ && si_->getStateSpace()->validSegmentCount(prev, s) <= 1;
             if (!known)
             {
-                const Step step =
-                    !si_->satisfiesBounds(s) ? Step::Invalid : checkStep(prev, s, false, &t.certified[i]);
+                const Step step = !si_->satisfiesBounds(s) ? Step::Invalid : checkStep(prev, s, false, &t.certified[i]);
                 if (step != Step::Ok || t.mapping[i] == NodeMap::Jump)
                 {
-                    const BezierFailureKind kind = t.mapping[i] == NodeMap::Jump && step == Step::Ok
-                                                       ? BezierFailureKind::BranchJump
-                                                   : step == Step::Rejected ? BezierFailureKind::InvalidMotion
-                                                                            : BezierFailureKind::Collision;
+                    const BezierFailureKind kind = t.mapping[i] == NodeMap::Jump && step == Step::Ok ?
+                                                       BezierFailureKind::BranchJump :
+                                                   step == Step::Rejected ? BezierFailureKind::InvalidMotion :
+                                                                            BezierFailureKind::Collision;
                     if (kind == BezierFailureKind::Collision)
                         addWitness(s);
                     t.failAt(i);
@@ -922,7 +918,8 @@ public:
                     return;
             return;
         }
-        auto coarseCertified = [&](const ob::State *s) {
+        auto coarseCertified = [&](const ob::State *s)
+        {
             ++stats_.checks;
             return certifier_->certifyCoarse(s);
         };
@@ -1004,7 +1001,8 @@ public:
                 issue.lambdaBegin = first == 0 ? lambda0 : t.lambdas[first - 1];
                 continue;
             }
-            auto bad = [&](double lambda, const ob::State *seed) {
+            auto bad = [&](double lambda, const ob::State *seed)
+            {
                 Vec p = curve.evaluate(lambda);
                 if (!space_.stateOf(p, seed, probe))
                     return issue.kind == BezierFailureKind::Unreachable;
@@ -1075,7 +1073,8 @@ public:
         BezierCurve best = BezierCurve::line(s, g);
         if (space_.workspace())
             setWorkspaceScale((g - s).norm());
-        auto evaluate = [&](const BezierCurve &curve, Trace &t) {
+        auto evaluate = [&](const BezierCurve &curve, Trace &t)
+        {
             trace(curve, nullptr, start, TraceMode::FirstRun, false, t, probeStride_);
             if (t.ok())
                 completeProbe(start, t);
@@ -1101,13 +1100,15 @@ public:
             return false;
         // Budget: shaping_budget times the straight curve's checks (its length in checkMotion() steps).
         // Workspace curves: the nodes mapped so far, extrapolated over the whole curve.
-        const double lineChecks =
-            std::max(16.0, space_.workspace() ? static_cast<double>(traceOut.states.size()) /
-                                                    std::max(1e-3, traceOut.lambdas.back())
-                                              : (g - s).norm() / jointStep_);
+        const double lineChecks = std::max(16.0, space_.workspace() ? static_cast<double>(traceOut.states.size()) /
+                                                                          std::max(1e-3, traceOut.lambdas.back()) :
+                                                                      (g - s).norm() / jointStep_);
         const auto budget = static_cast<std::size_t>(settings_.shapingBudget * lineChecks);
         const std::size_t budgetStart = stats_.checks;
-        auto withinBudget = [&] { return stats_.checks - budgetStart < budget; };
+        auto withinBudget = [&]
+        {
+            return stats_.checks - budgetStart < budget;
+        };
         const double lineLength = std::max(1e-12, (g - s).norm());
         double bestScore = score(traceOut);
         Trace candidateTrace(si_, cache_);
@@ -1116,8 +1117,7 @@ public:
         StateList scratch(si_);
         ob::State *sample = scratch.push();
         const double limit = 2.0 * si_->getMaximumExtent();
-        for (unsigned int iteration = 0; iteration < settings_.maxIterations && withinBudget() && !ptc_;
-             ++iteration)
+        for (unsigned int iteration = 0; iteration < settings_.maxIterations && withinBudget() && !ptc_; ++iteration)
         {
             ++stats_.shapingIterations;
             // Cubic at least (two interior points to bend with); one degree more after each failed round.
@@ -1262,16 +1262,18 @@ public:
         ++stats_.searchRounds;
         std::deque<Motion> motions;
         using Tree = std::unique_ptr<ompl::NearestNeighbors<Motion *>>;
-        auto makeTree = [&] {
+        auto makeTree = [&]
+        {
             Tree tree(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion *>(&planner_));
             const ob::SpaceInformation *si = si_;
-            tree->setDistanceFunction(
-                [si](const Motion *a, const Motion *b) { return si->distance(a->state, b->state); });
+            tree->setDistanceFunction([si](const Motion *a, const Motion *b)
+                                      { return si->distance(a->state, b->state); });
             return tree;
         };
         Tree startTree = makeTree();
         Tree goalTree = makeTree();
-        auto newMotion = [&](const ob::State *state, Motion *parent, bool inStartTree) {
+        auto newMotion = [&](const ob::State *state, Motion *parent, bool inStartTree)
+        {
             motions.emplace_back();
             Motion *m = &motions.back();
             m->state = store.push(state);
@@ -1300,7 +1302,8 @@ public:
             Advanced,
             Reached
         };
-        auto grow = [&](Tree &tree, bool fromStart, Motion *&added) {
+        auto grow = [&](Tree &tree, bool fromStart, Motion *&added)
+        {
             Motion *nearest = tree->nearest(&target);
             const ob::State *destination = target.state;
             bool reach = true;
@@ -1318,8 +1321,8 @@ public:
             {
                 // Directed: motions are checked in path direction, towards the goal.
                 stats_.checks += si_->getStateSpace()->validSegmentCount(nearest->state, destination);
-                ok = fromStart ? si_->checkMotion(nearest->state, destination)
-                               : valid(destination) && si_->checkMotion(destination, nearest->state);
+                ok = fromStart ? si_->checkMotion(nearest->state, destination) :
+                                 valid(destination) && si_->checkMotion(destination, nearest->state);
             }
             if (!ok)
                 return Grow::Trapped;
@@ -1329,7 +1332,8 @@ public:
             return reach ? Grow::Reached : Grow::Advanced;
         };
         // Cuts `m` and everything grown from it off its tree.
-        auto cut = [&](Motion *m) {
+        auto cut = [&](Motion *m)
+        {
             Tree &tree = m->startTree ? startTree : goalTree;
             if (m->parent)
             {
@@ -1553,7 +1557,8 @@ public:
                         pool.push_back(std::move(c.trace));
             }
         } recycle{cache, spare};
-        auto newTrace = [&] {
+        auto newTrace = [&]
+        {
             if (spare.empty())
                 return std::make_unique<Trace>(si_, cache_);
             std::unique_ptr<Trace> t = std::move(spare.back());
@@ -1766,12 +1771,12 @@ public:
     }
 
 private:
-    static constexpr unsigned int kProbeStride = 4;  // probes check every 4th state until obstacles are seen
-    static constexpr double kDetourBudget = 3.0;     // detour(): at most 3 straight curves' worth of checks
-    static constexpr double kFitBudget = 8.0;        // fit() of probed waypoints: 8 polylines' worth
-    static constexpr double kThinRun = 12.0;          // obstacles crossed in fewer steps count as thin
-    static constexpr double kMaxStretch = 2.5;       // shaped curves at most 2.5 times the straight one
-    static constexpr int kDetourPulls = 1;           // bisection steps pulling a detour waypoint in
+    static constexpr unsigned int kProbeStride = 4;    // probes check every 4th state until obstacles are seen
+    static constexpr double kDetourBudget = 3.0;       // detour(): at most 3 straight curves' worth of checks
+    static constexpr double kFitBudget = 8.0;          // fit() of probed waypoints: 8 polylines' worth
+    static constexpr double kThinRun = 12.0;           // obstacles crossed in fewer steps count as thin
+    static constexpr double kMaxStretch = 2.5;         // shaped curves at most 2.5 times the straight one
+    static constexpr int kDetourPulls = 1;             // bisection steps pulling a detour waypoint in
     static constexpr std::size_t kMaxWitnesses = 512;  // beyond: fine checks everywhere
 
     /// Where the straight curve failed first, for detour(): a state in the middle of the failing run (or the
@@ -2006,9 +2011,9 @@ private:
             return;
         const auto interior = static_cast<Eigen::Index>(n - 1);
         std::sort(lambdas.begin(), lambdas.end());
-        lambdas.erase(std::unique(lambdas.begin(), lambdas.end(),
-                                  [](double a, double b) { return std::abs(a - b) < 1e-6; }),
-                      lambdas.end());
+        lambdas.erase(
+            std::unique(lambdas.begin(), lambdas.end(), [](double a, double b) { return std::abs(a - b) < 1e-6; }),
+            lambdas.end());
         if (static_cast<Eigen::Index>(lambdas.size()) > interior)
             lambdas = {lambdas[lambdas.size() / 2]};
         const auto m = static_cast<Eigen::Index>(lambdas.size());
@@ -2146,15 +2151,12 @@ Bezier::Bezier(const ob::SpaceInformationPtr &si) : ob::Planner(si, "Bezier"), d
     declareParam<unsigned int>("max_degree", this, &Bezier::setMaxDegree, &Bezier::getMaxDegree, "1:1:24");
     declareParam<unsigned int>("max_iterations", this, &Bezier::setMaxIterations, &Bezier::getMaxIterations,
                                "0:1:1000");
-    declareParam<double>("shaping_budget", this, &Bezier::setShapingBudget, &Bezier::getShapingBudget,
-                         "0.:0.25:16.");
-    declareParam<unsigned int>("segment_degree", this, &Bezier::setSegmentDegree, &Bezier::getSegmentDegree,
-                               "3:1:5");
+    declareParam<double>("shaping_budget", this, &Bezier::setShapingBudget, &Bezier::getShapingBudget, "0.:0.25:16.");
+    declareParam<unsigned int>("segment_degree", this, &Bezier::setSegmentDegree, &Bezier::getSegmentDegree, "3:1:5");
     declareParam<bool>("use_workspace", this, &Bezier::setUseWorkspace, &Bezier::getUseWorkspace, "0,1");
     declareParam<double>("range", this, &Bezier::setRange, &Bezier::getRange, "0.:1.:10000.");
     declareParam<bool>("shortcut", this, &Bezier::setShortcut, &Bezier::getShortcut, "0,1");
-    declareParam<unsigned int>("check_substeps", this, &Bezier::setCheckSubsteps, &Bezier::getCheckSubsteps,
-                               "1:1:32");
+    declareParam<unsigned int>("check_substeps", this, &Bezier::setCheckSubsteps, &Bezier::getCheckSubsteps, "1:1:32");
     declareParam<unsigned int>("fine_checks", this, &Bezier::setFineChecks, &Bezier::getFineChecks, "0:1:2");
     declareParam<double>("fine_radius", this, &Bezier::setFineRadius, &Bezier::getFineRadius, "0.:1.:1000.");
     declareParam<bool>("certify", this, &Bezier::setCertify, &Bezier::getCertify, "0,1");
@@ -2327,7 +2329,8 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
         lastCurveInWorkspace_ = useWorkspace();
         const ob::State *start = starts.front();
 
-        auto finish = [&](StateList &states, PiecewiseBezier curve, BezierMethod method) {
+        auto finish = [&](StateList &states, PiecewiseBezier curve, BezierMethod method)
+        {
             const std::size_t count = states.size();
             auto path = std::make_shared<og::PathGeometric>(si_);
             path->getStates() = states.release();  // the path owns and frees them
@@ -2384,8 +2387,7 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             if (startGap > settings_.endpointTolerance)
             {
                 std::ostringstream msg;
-                msg << "P0 is " << startGap << " away from the start"
-                    << (useWorkspace() ? "'s tool point" : " state");
+                msg << "P0 is " << startGap << " away from the start" << (useWorkspace() ? "'s tool point" : " state");
                 fail({BezierFailureKind::StartMismatch, msg.str(), {}});
                 return ob::PlannerStatus::INVALID_START;
             }
@@ -2393,7 +2395,8 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             Trace t(si_.get(), stateCache_.get());
             engine.trace(curve, &base, start, TraceMode::Full, true, t);
             // A failing curve stays in the planner data, failing nodes tagged, so a GUI can show where it fails.
-            auto keepFailingCurve = [&] {
+            auto keepFailingCurve = [&]
+            {
                 keepNode(start, true);
                 for (std::size_t i = 0; i < t.states.size(); ++i)
                     if (t.mapping[i] != NodeMap::Unreachable)
@@ -2410,8 +2413,7 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             if (t.timedOut)
             {
                 keepFailingCurve();
-                fail({BezierFailureKind::Timeout, "stopped by the termination condition while checking the curve",
-                      {}});
+                fail({BezierFailureKind::Timeout, "stopped by the termination condition while checking the curve", {}});
                 return ob::PlannerStatus::TIMEOUT;
             }
             if (!t.issues.empty())
@@ -2466,8 +2468,7 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
         // Curve spaces: the workspace where the tool point fixes the configuration up to the branch (and the
         // kinematics are not the identity, where both are the same), else joint space, which any
         // RealVectorStateSpace allows.
-        const bool workspaceCurves =
-            useWorkspace() && planInWorkspace(*si_, *kinematics_, start, goals.front());
+        const bool workspaceCurves = useWorkspace() && planInWorkspace(*si_, *kinematics_, start, goals.front());
         const bool workspaceShaping = workspaceCurves;
         const bool workspaceFit = workspaceCurves;
 
@@ -2499,7 +2500,8 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
         lastCurveInWorkspace_ = workspaceFit;
         StateList fitStore(si_.get());
         std::optional<ob::PlannerStatus> solved;
-        auto fitAround = [&](const std::vector<const ob::State *> &waypoints) {
+        auto fitAround = [&](const std::vector<const ob::State *> &waypoints)
+        {
             PiecewiseBezier curve;
             StateList states(si_.get());
             bool fitted = false;
@@ -2529,7 +2531,8 @@ ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
             if (found)
                 return *solved;
         }
-        auto nextGoal = [&]() -> const ob::State * {
+        auto nextGoal = [&]() -> const ob::State *
+        {
             const ob::State *g = pis_.nextGoal();
             return g ? store.push(g) : nullptr;
         };
@@ -2625,9 +2628,7 @@ ob::PlannerStatus Bezier::smoothPath(const og::PathGeometric &input, og::PathGeo
         // The smoothed path must end where the input ends.
         struct EndGoal : ob::Goal
         {
-            EndGoal(const ob::SpaceInformationPtr &si, const ob::State *end) : ob::Goal(si), end_(end)
-            {
-            }
+            EndGoal(const ob::SpaceInformationPtr &si, const ob::State *end) : ob::Goal(si), end_(end) {}
             bool isSatisfied(const ob::State *st) const override
             {
                 return si_->distance(st, end_) <= 1e-9;
@@ -2709,13 +2710,13 @@ void Bezier::getPlannerData(ob::PlannerData &data) const
         if (i == 0)
             data.addVertex(v);
         else
-            data.addEdge(ob::PlannerDataVertex(dataPolygon_.getState(static_cast<unsigned int>(i - 1)),
-                                               kControlPointTag),
-                         v);
+            data.addEdge(
+                ob::PlannerDataVertex(dataPolygon_.getState(static_cast<unsigned int>(i - 1)), kControlPointTag), v);
     }
     const std::size_t count = dataNodes_.getStateCount();
     const bool solved = !failure_.failed() && count > 0;
-    auto vertex = [&](std::size_t i) {
+    auto vertex = [&](std::size_t i)
+    {
         return ob::PlannerDataVertex(dataNodes_.getState(static_cast<unsigned int>(i)),
                                      dataNodeValid_[i] ? kCurveNodeTag : kInvalidNodeTag);
     };

@@ -7,9 +7,11 @@
 #include <stdexcept>
 #include <string>
 
-namespace pathlab::planners {
+namespace pathlab::planners
+{
 
-namespace {
+namespace
+{
 
 // 5-point Gauss–Legendre rule on [-1, 1]: exact for polynomials of degree 9, and |P'| of a low-degree curve is
 // smooth, so a few adaptive halvings reach 1e-12.
@@ -70,13 +72,27 @@ void deCasteljau(const Eigen::MatrixXd &points, double lambda, Eigen::Ref<Eigen:
         bool fixed = true;
         switch (d)
         {
-            case 2: deCasteljauFixed<2>(points.data(), count, lambda, result); break;
-            case 3: deCasteljauFixed<3>(points.data(), count, lambda, result); break;
-            case 4: deCasteljauFixed<4>(points.data(), count, lambda, result); break;
-            case 5: deCasteljauFixed<5>(points.data(), count, lambda, result); break;
-            case 6: deCasteljauFixed<6>(points.data(), count, lambda, result); break;
-            case 7: deCasteljauFixed<7>(points.data(), count, lambda, result); break;
-            default: fixed = false; break;
+            case 2:
+                deCasteljauFixed<2>(points.data(), count, lambda, result);
+                break;
+            case 3:
+                deCasteljauFixed<3>(points.data(), count, lambda, result);
+                break;
+            case 4:
+                deCasteljauFixed<4>(points.data(), count, lambda, result);
+                break;
+            case 5:
+                deCasteljauFixed<5>(points.data(), count, lambda, result);
+                break;
+            case 6:
+                deCasteljauFixed<6>(points.data(), count, lambda, result);
+                break;
+            case 7:
+                deCasteljauFixed<7>(points.data(), count, lambda, result);
+                break;
+            default:
+                fixed = false;
+                break;
         }
         if (fixed)
         {
@@ -219,8 +235,7 @@ BezierCurve::BezierCurve(const std::vector<Eigen::VectorXd> &controlPoints)
     {
         if (controlPoints[i].size() != d)
             throw std::invalid_argument("BezierCurve: control point " + std::to_string(i) + " has dimension " +
-                                        std::to_string(controlPoints[i].size()) + ", expected " +
-                                        std::to_string(d));
+                                        std::to_string(controlPoints[i].size()) + ", expected " + std::to_string(d));
         points_.col(static_cast<Eigen::Index>(i)) = controlPoints[i];
     }
 }
@@ -373,8 +388,7 @@ double BezierCurve::curvature(double lambda) const
     const double s2 = d1.squaredNorm();
     const double cross2 = std::max(0.0, s2 * d2.squaredNorm() - std::pow(d1.dot(d2), 2));
     if (s2 <= std::numeric_limits<double>::min())
-        return d2.squaredNorm() <= std::numeric_limits<double>::min() ? 0.0
-                                                                       : std::numeric_limits<double>::infinity();
+        return d2.squaredNorm() <= std::numeric_limits<double>::min() ? 0.0 : std::numeric_limits<double>::infinity();
     return std::sqrt(cross2) / (s2 * std::sqrt(s2));
 }
 
@@ -412,8 +426,7 @@ std::vector<double> BezierCurve::arcLengthParameters(std::size_t count) const
     std::vector<double> cumulative(cells + 1, 0.0);
     for (std::size_t i = 0; i < cells; ++i)
         cumulative[i + 1] = cumulative[i] + lengthOf(h, static_cast<double>(i) / static_cast<double>(cells),
-                                                     static_cast<double>(i + 1) / static_cast<double>(cells),
-                                                     buffer);
+                                                     static_cast<double>(i + 1) / static_cast<double>(cells), buffer);
     const double total = cumulative.back();
     std::vector<double> parameters(count);
     parameters.front() = 0.0;
@@ -768,7 +781,8 @@ PiecewiseBezier BSpline::toPiecewiseBezier() const
     std::vector<double> t = knots_;
 
     // Boehm: inserting u into span k replaces P_(k−p+1..k−1) by convex combinations and adds one point.
-    auto insert = [&](double u) {
+    auto insert = [&](double u)
+    {
         std::size_t k = p;
         while (k + 1 < cp.size() && t[k + 1] <= u)
             ++k;

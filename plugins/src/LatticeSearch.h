@@ -31,7 +31,8 @@
 
 #include "pathlab/planners/ValidityCertifier.h"
 
-namespace pathlab::planners::search {
+namespace pathlab::planners::search
+{
 
 /// Id of "no node" (no parent, key not present).
 inline constexpr std::uint32_t kNoNode = std::numeric_limits<std::uint32_t>::max();
@@ -397,8 +398,8 @@ public:
             return nullptr;
         if (used_ == kBlockStates)
         {
-            blocks_.push_back({std::make_unique<State[]>(kBlockStates),
-                               std::make_unique<double[]>(kBlockStates * dimension_)});
+            blocks_.push_back(
+                {std::make_unique<State[]>(kBlockStates), std::make_unique<double[]>(kBlockStates * dimension_)});
             used_ = 0;
         }
         Block &b = blocks_.back();
@@ -652,14 +653,15 @@ private:
             return si_->checkMotion(a, b) && interiorValid(a, b);  // steps too long for the balls (or not finite)
         const double stepLength = d / static_cast<double>(steps);
         // Steps per stretch; the margin keeps the midpoint of a stretch inside both balls whatever the rounding.
-        const double perStretch = stepLength > 0.0 ? std::floor(2.0 * coarse_ / stepLength * (1.0 - 1e-9))
-                                                   : static_cast<double>(steps);
+        const double perStretch =
+            stepLength > 0.0 ? std::floor(2.0 * coarse_ / stepLength * (1.0 - 1e-9)) : static_cast<double>(steps);
         if (!(perStretch >= 2.0))
             return denseByCertificates(a, b);  // a coarse ball would vouch for no more than fine ones do
         // A coarse-certified state is certified (fine) too: coarseRadius() >= certifiedRadius() (motion()).
         const auto q = static_cast<unsigned int>(std::min(perStretch, static_cast<double>(steps)));
         const auto count = static_cast<std::uint64_t>(n);
-        auto at = [&](unsigned int k) -> const ompl::base::State * {
+        auto at = [&](unsigned int k) -> const ompl::base::State *
+        {
             if (k == 0)
                 return a;
             if (k == steps)
@@ -673,7 +675,8 @@ private:
         const double fineReach = fine_ / stepLength * (1.0 - 1e-9);
         // The dense samples j/count of step k, (k-1)/steps < j/count < k/steps, outside the balls: those up to
         // `left` and from `right` on are covered.
-        auto denseStepValid = [&](unsigned int k, double left, double right) {
+        auto denseStepValid = [&](unsigned int k, double left, double right)
+        {
             const std::uint64_t first = (k - 1) * count / steps + 1;
             const std::uint64_t last = std::min(count - 1, static_cast<std::uint64_t>(k) * count / steps);
             for (std::uint64_t j = first; j <= last; ++j)
@@ -688,7 +691,8 @@ private:
             return true;
         };
         // A coarse certificate at state k, unless paused. a's validity is not part of the answer.
-        auto coarseAt = [&](unsigned int k, C &answer) {
+        auto coarseAt = [&](unsigned int k, C &answer)
+        {
             if (pause_ > 0)
             {
                 --pause_;

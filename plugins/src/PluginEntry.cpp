@@ -10,7 +10,8 @@
 #include "pathlab/planners/Plugin.h"
 #include "pathlab/planners/WorkspaceAStar.h"
 
-namespace {
+namespace
+{
 
 namespace ob = ompl::base;
 namespace pp = pathlab::planners;
@@ -44,8 +45,7 @@ ob::PlannerPtr allocatePlanner(const ob::SpaceInformationPtr &si) noexcept
 }
 
 const PathlabPlannerEntry kPlanners[] = {
-    {"AStar", "Lattice A* (any-angle Theta* by default) over real-vector and SO2 spaces",
-     &allocatePlanner<pp::AStar>},
+    {"AStar", "Lattice A* (any-angle Theta* by default) over real-vector and SO2 spaces", &allocatePlanner<pp::AStar>},
     {"WorkspaceAStar", "The paper's A* over the tool point's workspace grid (needs ToolKinematics)",
      &allocatePlanner<pp::WorkspaceAStar>},
     {"Bezier", "Smooth collision-free Bezier paths; the paper's curve when control points are given",

@@ -22,11 +22,13 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-namespace pathlab::planners {
+namespace pathlab::planners
+{
 
 using search::kNoNode;
 
-namespace {
+namespace
+{
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kIndexSlack = 1e-9;
@@ -85,9 +87,7 @@ struct WorkspaceAStar::Impl
         double cost;
     };
 
-    explicit Impl(WorkspaceAStar &owner) : planner(owner)
-    {
-    }
+    explicit Impl(WorkspaceAStar &owner) : planner(owner) {}
 
     ~Impl()
     {
@@ -109,7 +109,7 @@ struct WorkspaceAStar::Impl
     search::NodeIndex index;
     search::OpenList open;
     std::vector<std::uint32_t> goalNodes;
-    std::vector<std::vector<GoalJoin>> goalJoins;  // per goalNodes entry
+    std::vector<std::vector<GoalJoin>> goalJoins;                               // per goalNodes entry
     std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> goalCorners;  // corner key -> goal nodes
     ob::State *scratch{nullptr};
     ob::State *seedState{nullptr};
@@ -324,7 +324,8 @@ struct WorkspaceAStar::Impl
         }
         const bool configValid = n.isGoalState || si()->isValid(n.config);
         std::vector<std::pair<double, std::uint32_t>> candidates;
-        auto consider = [&](std::uint64_t key) {
+        auto consider = [&](std::uint64_t key)
+        {
             const std::uint32_t c = index.find(key);
             if (c != kNoNode && c != nodes[id].parent && nodes[c].closed && nodes[c].config != nullptr)
                 candidates.emplace_back(nodes[c].g + (nodes[id].point - nodes[c].point).norm(), c);
@@ -706,9 +707,10 @@ struct WorkspaceAStar::Impl
             {
                 if (!denseEdges && dense.substeps() > 1)
                 {
-                    OMPL_INFORM("%s: a transition of the path failed the check at %u substeps; searching again with "
-                                "every transition checked so",
-                                name, dense.substeps());
+                    OMPL_INFORM(
+                        "%s: a transition of the path failed the check at %u substeps; searching again with "
+                        "every transition checked so",
+                        name, dense.substeps());
                     return std::nullopt;
                 }
                 OMPL_ERROR("%s: the path failed a motion check it had passed during the search", name);
@@ -732,9 +734,10 @@ struct WorkspaceAStar::Impl
             OMPL_INFORM("%s: stopped after %zu expansions without a path", name, expansions);
             return finish(AStarOutcome::Timeout, ob::PlannerStatus::TIMEOUT);
         }
-        OMPL_WARN("%s: no path at this resolution (workspace step %g; the open list emptied after %zu expansions). "
-                  "A finer resolution may find one.",
-                  name, step, expansions);
+        OMPL_WARN(
+            "%s: no path at this resolution (workspace step %g; the open list emptied after %zu expansions). "
+            "A finer resolution may find one.",
+            name, step, expansions);
         return finish(AStarOutcome::NoPathAtResolution, ob::PlannerStatus::ABORT);
     }
 
@@ -787,8 +790,8 @@ WorkspaceAStar::WorkspaceAStar(const ob::SpaceInformationPtr &si, ToolKinematics
                          &WorkspaceAStar::getHeuristicWeight, "0.:0.1:10.");
     declareParam<bool>("approximate_solutions", this, &WorkspaceAStar::setApproximateSolutions,
                        &WorkspaceAStar::getApproximateSolutions, "0,1");
-    declareParam<unsigned int>("goal_samples", this, &WorkspaceAStar::setGoalSamples,
-                               &WorkspaceAStar::getGoalSamples, "1:1:1000");
+    declareParam<unsigned int>("goal_samples", this, &WorkspaceAStar::setGoalSamples, &WorkspaceAStar::getGoalSamples,
+                               "1:1:1000");
     declareParam<unsigned int>("check_substeps", this, &WorkspaceAStar::setCheckSubsteps,
                                &WorkspaceAStar::getCheckSubsteps, "1:1:32");
 }

@@ -33,7 +33,8 @@
 namespace fs = std::filesystem;
 using namespace pathlab::charts;
 
-namespace {
+namespace
+{
 
 // Captured before any test runs, i.e. before ensureApplication() may set it.
 const bool kPlatformUnsetAtStart = qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
@@ -77,7 +78,8 @@ int countNear(const QImage &image, QColor color, int tolerance, QRect area = {})
         area = image.rect();
     int n = 0;
     for (int y = area.top(); y <= area.bottom(); ++y)
-        for (int x = area.left(); x <= area.right(); ++x) {
+        for (int x = area.left(); x <= area.right(); ++x)
+        {
             const QColor c = image.pixelColor(x, y);
             if (std::abs(c.red() - color.red()) <= tolerance && std::abs(c.green() - color.green()) <= tolerance &&
                 std::abs(c.blue() - color.blue()) <= tolerance)
@@ -94,7 +96,10 @@ int countNonWhite(const QImage &image, QRect area)
 /// Box fill as it appears on white: the planner colour at alpha 0.45 over white.
 QColor fillOnWhite(const Rgba &c)
 {
-    const auto mix = [](float v) { return static_cast<int>(std::lround((0.45F * v + 0.55F) * 255.0F)); };
+    const auto mix = [](float v)
+    {
+        return static_cast<int>(std::lround((0.45F * v + 0.55F) * 255.0F));
+    };
     return {mix(c.r), mix(c.g), mix(c.b)};
 }
 
@@ -186,8 +191,8 @@ TEST(Palette, PlannerColorsAreDeterministic)
     // FNV-1a of "KPIECE1" mod 10, fixed on every platform; guards against a switch to std::hash.
     EXPECT_EQ(plannerColor("KPIECE1"), plannerColor(std::string("KPIECE1")));
 
-    const std::vector<std::string> labels = {"AStar", "Bezier", "RRTConnect", "RRTstar", "PRMstar",
-                                             "BITstar", "KPIECE1", "EST", "SBL", "STRIDE"};
+    const std::vector<std::string> labels = {"AStar",   "Bezier",  "RRTConnect", "RRTstar", "PRMstar",
+                                             "BITstar", "KPIECE1", "EST",        "SBL",     "STRIDE"};
     const std::vector<Rgba> colors = plannerColors(labels);
     ASSERT_EQ(colors.size(), labels.size());
     EXPECT_EQ(colors[0], plannerColor("AStar"));  // known planners keep their own colour
@@ -205,7 +210,8 @@ TEST(Application, OffscreenWhenNoPlatformChosen)
 {
     ensureApplication();
     ASSERT_NE(QCoreApplication::instance(), nullptr);
-    if (kPlatformUnsetAtStart) {
+    if (kPlatformUnsetAtStart)
+    {
         EXPECT_EQ(QGuiApplication::platformName(), QStringLiteral("offscreen"));
     }
     EXPECT_EQ(&ensureApplication(), &ensureApplication());  // one application, not one per call
@@ -215,13 +221,19 @@ TEST(Application, OtherThreadIsRefused)
 {
     ensureApplication();
     bool threw = false;
-    std::thread([&] {
-        try {
-            ensureApplication();
-        } catch (const ChartError &) {
-            threw = true;
-        }
-    }).join();
+    std::thread(
+        [&]
+        {
+            try
+            {
+                ensureApplication();
+            }
+            catch (const ChartError &)
+            {
+                threw = true;
+            }
+        })
+        .join();
     EXPECT_TRUE(threw);
 }
 
@@ -286,8 +298,10 @@ TEST(BoxPlotChart, OutliersAndLogScale)
     EXPECT_EQ(boxStatsFor(spec, spec.series[1]).count, 5U);
     // AStar's 0.031 and RRTConnect's 0.120 lie beyond 1.5 IQR; BITstar's single value gets a dot too.
     int outlierSeries = 0;
-    for (QAbstractSeries *s : chart->series()) {
-        if (auto *dots = qobject_cast<QScatterSeries *>(s)) {
+    for (QAbstractSeries *s : chart->series())
+    {
+        if (auto *dots = qobject_cast<QScatterSeries *>(s))
+        {
             ++outlierSeries;
             EXPECT_EQ(dots->count(), 1);
         }
@@ -329,7 +343,8 @@ TEST(BarChart, OneColouredBarPerCategory)
     spec.unit = "%";
     spec.maxValue = 100.0;
     spec.valueFormat = "%.0f";
-    spec.bars = {{"AStar", 100.0, std::nullopt}, {"RRTConnect", 85.0, std::nullopt},
+    spec.bars = {{"AStar", 100.0, std::nullopt},
+                 {"RRTConnect", 85.0, std::nullopt},
                  {"PRMstar", std::numeric_limits<double>::quiet_NaN(), std::nullopt}};
     std::unique_ptr<QChart> chart(makeBarChart(spec));
     auto *bars = qobject_cast<QStackedBarSeries *>(chart->series().front());
@@ -404,11 +419,13 @@ TEST(BoxPlotPng, LogScaleAndManyPlanners)
     many.title = "Path length — many planners";
     many.valueLabel = "Joint path length";
     many.unit = "rad";
-    const char *names[] = {"AStar", "Bezier", "RRTConnect", "RRTstar", "PRMstar", "BITstar", "InformedRRTstar",
-                           "LazyPRMstar", "KPIECE1", "BKPIECE1", "LBKPIECE1", "EST", "BiEST", "SBL", "STRIDE",
-                           "FMT", "BFMT", "ABITstar", "AITstar", "TRRT", "LBTRRT", "SPARStwo"};
+    const char *names[] = {"AStar",           "Bezier",      "RRTConnect", "RRTstar",  "PRMstar",   "BITstar",
+                           "InformedRRTstar", "LazyPRMstar", "KPIECE1",    "BKPIECE1", "LBKPIECE1", "EST",
+                           "BiEST",           "SBL",         "STRIDE",     "FMT",      "BFMT",      "ABITstar",
+                           "AITstar",         "TRRT",        "LBTRRT",     "SPARStwo"};
     double base = 2.0;
-    for (const char *n : names) {
+    for (const char *n : names)
+    {
         many.series.push_back({n, std::nullopt, {base, base * 1.1, base * 1.3, base * 0.95, base * 1.2}});
         base += 0.15;
     }

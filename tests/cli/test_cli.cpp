@@ -17,7 +17,8 @@
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 struct CliRun
 {
@@ -56,7 +57,10 @@ protected:
                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(dir_);
     }
-    void TearDown() override { fs::remove_all(dir_); }
+    void TearDown() override
+    {
+        fs::remove_all(dir_);
+    }
 
     std::string write(const std::string &name, const std::string &text)
     {
@@ -275,7 +279,8 @@ TEST_F(CliTest, MalformedUrdf)
 
 // ---- pictures through OSMesa ----
 
-namespace {
+namespace
+{
 
 // Width and height from a PNG's IHDR chunk (pixels are checked by the render tests).
 bool pngSize(const std::string &file, int &width, int &height)
@@ -343,7 +348,8 @@ TEST_F(CliTest, RenderRejectsBadSizeViewAndResult)
 TEST_F(CliTest, PlanRenderCanShowThePlannersGraph)
 {
     const std::string plain = (dir_ / "plain.png").string(), graph = (dir_ / "graph.png").string();
-    ASSERT_EQ(pathlab("plan " + paperScene("astar_case3") + " --planner RRTConnect --seed 4 --render " + plain).code, 0);
+    ASSERT_EQ(pathlab("plan " + paperScene("astar_case3") + " --planner RRTConnect --seed 4 --render " + plain).code,
+              0);
     CliRun run = pathlab("plan " + paperScene("astar_case3") + " --planner RRTConnect --seed 4 --render " + graph +
                          " --show-graph");
     ASSERT_EQ(run.code, 0) << run.output;

@@ -25,7 +25,8 @@
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 struct Output
 {
@@ -102,13 +103,15 @@ class CompareTest : public ::testing::Test
 protected:
     void SetUp() override
     {
-        dir_ = fs::temp_directory_path() /
-               ("pathlab_compare_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir_ = fs::temp_directory_path() / ("pathlab_compare_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
-    void TearDown() override { fs::remove_all(dir_); }
+    void TearDown() override
+    {
+        fs::remove_all(dir_);
+    }
 
     Output compare(const std::string &args, const fs::path &out)
     {
@@ -189,8 +192,8 @@ TEST_F(CompareTest, ShardsMergeIntoTheSingleRunsResults)
     Output s2 = compare(kScenes + " " + kPlanners + " --shard 2/2", dir_ / "s2");
     ASSERT_EQ(s2.code, 0) << s2.text;
     EXPECT_EQ(csv(dir_ / "s1" / "results.csv").size(), 7u);  // 6 of 12 runs + header
-    Output merged = shell(std::string(PATHLAB_CLI) + " merge " + (dir_ / "s1").string() + " " +
-                          (dir_ / "s2").string() + " --no-pictures --out " + (dir_ / "merged").string());
+    Output merged = shell(std::string(PATHLAB_CLI) + " merge " + (dir_ / "s1").string() + " " + (dir_ / "s2").string() +
+                          " --no-pictures --out " + (dir_ / "merged").string());
     ASSERT_EQ(merged.code, 0) << merged.text;
     EXPECT_EQ(lengths(dir_ / "merged" / "results.csv"), lengths(dir_ / "single" / "results.csv"));
     for (const char *file : {"astar_case2.log", "bezier_case1.log", "summary.md"})
@@ -224,8 +227,8 @@ TEST_F(CompareTest, ComparisonFileConfiguresSeveralVariantsOfOnePlanner)
                        << "[benchmark]\ntime_limit = 5\nruns = 2\nseed = 3\nscenes = " << scene("astar_case2")
                        << "\n[planner]\nRRTConnect =\nRRTConnect_short = RRTConnect range=0.05\n";
     const fs::path out = dir_ / "cfg";
-    Output run = shell(std::string(PATHLAB_CLI) + " compare --config " + cfg.string() + " --no-pictures --out " +
-                       out.string());
+    Output run =
+        shell(std::string(PATHLAB_CLI) + " compare --config " + cfg.string() + " --no-pictures --out " + out.string());
     ASSERT_EQ(run.code, 0) << run.text;
     const std::string log = read(out / "astar_case2.log");
     EXPECT_NE(log.find("RRTConnect_short\n"), std::string::npos) << log.substr(0, 2000);
@@ -233,8 +236,8 @@ TEST_F(CompareTest, ComparisonFileConfiguresSeveralVariantsOfOnePlanner)
     EXPECT_EQ(csv(out / "results.csv").size(), 5u);
 
     std::ofstream(dir_ / "bad.cfg") << "[benchmark]\nruns = many\n";
-    Output bad = shell(std::string(PATHLAB_CLI) + " compare --config " + (dir_ / "bad.cfg").string() +
-                       " --out " + (dir_ / "bad").string());
+    Output bad = shell(std::string(PATHLAB_CLI) + " compare --config " + (dir_ / "bad.cfg").string() + " --out " +
+                       (dir_ / "bad").string());
     EXPECT_EQ(bad.code, 3);
     EXPECT_NE(bad.text.find("bad.cfg:2"), std::string::npos) << bad.text;
     EXPECT_NE(bad.text.find("benchmark.runs"), std::string::npos) << bad.text;
@@ -245,8 +248,8 @@ TEST_F(CompareTest, UnknownPlannerOrParameterFailsBeforeAnyRun)
     Output planner = compare(scene("astar_case2") + " --planners RRTConnect,Nope --runs 1", dir_ / "a");
     EXPECT_EQ(planner.code, 3);
     EXPECT_NE(planner.text.find("unknown planner 'Nope'"), std::string::npos) << planner.text;
-    Output param = compare(scene("astar_case2") + " --planners RRTConnect --runs 1 --param RRTConnect.nope=1",
-                           dir_ / "b");
+    Output param =
+        compare(scene("astar_case2") + " --planners RRTConnect --runs 1 --param RRTConnect.nope=1", dir_ / "b");
     EXPECT_EQ(param.code, 3);
     EXPECT_NE(param.text.find("no parameter 'nope'"), std::string::npos) << param.text;
     EXPECT_EQ(param.text.find("run 1/"), std::string::npos);
@@ -282,7 +285,8 @@ TEST_F(CompareTest, ReportQuotesWhyThePapersOwnCurveFails)
 
 // ---- killed part-way (issue 6): SIGINT and SIGKILL, then --resume
 
-namespace {
+namespace
+{
 
 std::size_t completeLines(const fs::path &runs)
 {
@@ -324,9 +328,11 @@ TEST_P(CompareKillTest, KilledComparisonKeepsFinishedRunsAndResumeCompletesIt)
 {
     const int signal = GetParam();
     // 20 runs; RRTstar uses its whole 0.05 s, so the comparison lasts long enough to be killed part-way.
-    const std::vector<std::string> args = {scene("astar_case2"), "--planners", "RRTConnect,RRTstar", "--runs", "10",
-                                           "--time", "0.05", "--seed", "11", "--no-pictures"};
-    ASSERT_EQ(compare(args[0] + " --planners RRTConnect,RRTstar --runs 10 --time 0.05 --seed 11", dir_ / "whole").code, 0);
+    const std::vector<std::string> args = {
+        scene("astar_case2"), "--planners", "RRTConnect,RRTstar", "--runs", "10", "--time", "0.05", "--seed", "11",
+        "--no-pictures"};
+    ASSERT_EQ(compare(args[0] + " --planners RRTConnect,RRTstar --runs 10 --time 0.05 --seed 11", dir_ / "whole").code,
+              0);
     const auto reference = deterministic(pathlab::core::readRunRecords(dir_ / "whole"));
     ASSERT_EQ(reference.size(), 20u);
 
@@ -382,6 +388,5 @@ TEST_P(CompareKillTest, KilledComparisonKeepsFinishedRunsAndResumeCompletesIt)
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, CompareKillTest, ::testing::Values(SIGINT, SIGKILL),
-                         [](const ::testing::TestParamInfo<int> &info) {
-                             return std::string(info.param == SIGINT ? "SIGINT" : "SIGKILL");
-                         });
+                         [](const ::testing::TestParamInfo<int> &info)
+                         { return std::string(info.param == SIGINT ? "SIGINT" : "SIGKILL"); });

@@ -31,7 +31,8 @@
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 const std::string kPaper = std::string(PATHLAB_SOURCE_DIR) + "/scenes/paper";
 const std::string kRobot = std::string(PATHLAB_SOURCE_DIR) + "/scenes/robots/labvolt5250/labvolt5250.urdf";
@@ -60,18 +61,21 @@ std::string replaced(std::string text, const std::string &from, const std::strin
 }
 
 // A planar point-robot scene every scene row starts from (valid as written).
-const std::string kPoint = "name: p\nunits: {length: cm, angle: deg}\nrobot: {point: 2, radius: 0.5}\n"
-                           "bounds: {min: [0, 0], max: [100, 100]}\nobstacles:\n"
-                           "  - {name: w1, box: {size: [10, 10, 10]}, position: [50, 50]}\n"
-                           "start: {position: [0, 0]}\ngoal: {position: [90, 90]}\n";
+const std::string kPoint =
+    "name: p\nunits: {length: cm, angle: deg}\nrobot: {point: 2, radius: 0.5}\n"
+    "bounds: {min: [0, 0], max: [100, 100]}\nobstacles:\n"
+    "  - {name: w1, box: {size: [10, 10, 10]}, position: [50, 50]}\n"
+    "start: {position: [0, 0]}\ngoal: {position: [90, 90]}\n";
 
 // A one-joint arm the URDF rows break in different ways, and the scene that loads it.
-const std::string kUrdf = "<robot name=\"r\">\n  <link name=\"base\"/>\n  <link name=\"tcp\"/>\n"
-                          "  <joint name=\"j1\" type=\"revolute\">\n    <parent link=\"base\"/>\n"
-                          "    <child link=\"tcp\"/>\n    <axis xyz=\"0 0 1\"/>\n"
-                          "    <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>\n  </joint>\n</robot>\n";
-const std::string kArmScene = "name: a\nunits: {length: mm, angle: rad}\nrobot: {urdf: r.urdf, tool_link: tcp}\n"
-                              "start: {joints: [0]}\ngoal: {joints: [0.5]}\n";
+const std::string kUrdf =
+    "<robot name=\"r\">\n  <link name=\"base\"/>\n  <link name=\"tcp\"/>\n"
+    "  <joint name=\"j1\" type=\"revolute\">\n    <parent link=\"base\"/>\n"
+    "    <child link=\"tcp\"/>\n    <axis xyz=\"0 0 1\"/>\n"
+    "    <limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>\n  </joint>\n</robot>\n";
+const std::string kArmScene =
+    "name: a\nunits: {length: mm, angle: rad}\nrobot: {urdf: r.urdf, tool_link: tcp}\n"
+    "start: {joints: [0]}\ngoal: {joints: [0.5]}\n";
 
 const std::string kCfg = "[benchmark]\ntime_limit = 0.1\nruns = 1\nscenes = s.yaml\n[planner]\nRRTConnect =\n";
 
@@ -89,48 +93,66 @@ using Fixture = std::function<std::string(const fs::path &dir)>;
 std::map<std::string, Fixture> fixtures()
 {
     std::map<std::string, Fixture> f;
-    auto sceneRow = [&f](const std::string &id, std::function<std::string()> text) {
-        f[id] = [text](const fs::path &dir) {
+    auto sceneRow = [&f](const std::string &id, std::function<std::string()> text)
+    {
+        f[id] = [text](const fs::path &dir)
+        {
             write(dir / "s.yaml", text());
             return std::string("pathlab check DIR/s.yaml");
         };
     };
-    auto urdfRow = [&f](const std::string &id, std::function<std::string()> urdf) {
-        f[id] = [urdf](const fs::path &dir) {
+    auto urdfRow = [&f](const std::string &id, std::function<std::string()> urdf)
+    {
+        f[id] = [urdf](const fs::path &dir)
+        {
             write(dir / "r.urdf", urdf());
             write(dir / "s.yaml", kArmScene);
             return std::string("pathlab check DIR/s.yaml");
         };
     };
-    auto cfgRow = [&f](const std::string &id, std::function<std::string()> cfg) {
-        f[id] = [cfg](const fs::path &dir) {
+    auto cfgRow = [&f](const std::string &id, std::function<std::string()> cfg)
+    {
+        f[id] = [cfg](const fs::path &dir)
+        {
             write(dir / "s.yaml", kPoint);
             write(dir / "c.cfg", cfg());
             return std::string("pathlab compare --config DIR/c.cfg --no-pictures --out DIR/out");
         };
     };
-    auto resultRow = [&f](const std::string &id, std::function<std::string()> json) {
-        f[id] = [json](const fs::path &dir) {
+    auto resultRow = [&f](const std::string &id, std::function<std::string()> json)
+    {
+        f[id] = [json](const fs::path &dir)
+        {
             write(dir / "r.json", json());
             return std::string("pathlab render PAPER/astar_case2.yaml --result DIR/r.json --out DIR/x.png");
         };
     };
-    auto commandRow = [&f](const std::string &id, const std::string &command) {
-        f[id] = [command](const fs::path &) { return command; };
+    auto commandRow = [&f](const std::string &id, const std::string &command)
+    {
+        f[id] = [command](const fs::path &)
+        {
+            return command;
+        };
     };
 
     // ---- scene YAML
-    f["scene-missing"] = [](const fs::path &) { return std::string("pathlab check DIR/none.yaml"); };
-    f["scene-directory"] = [](const fs::path &dir) {
+    f["scene-missing"] = [](const fs::path &)
+    {
+        return std::string("pathlab check DIR/none.yaml");
+    };
+    f["scene-directory"] = [](const fs::path &dir)
+    {
         fs::create_directories(dir / "folder.yaml");
         return std::string("pathlab check DIR/folder.yaml");
     };
-    f["scene-unreadable"] = [](const fs::path &dir) {
+    f["scene-unreadable"] = [](const fs::path &dir)
+    {
         write(dir / "locked.yaml", kPoint);
         fs::permissions(dir / "locked.yaml", fs::perms::none);
         return std::string("pathlab check DIR/locked.yaml");
     };
-    f["scene-fifo"] = [](const fs::path &dir) {
+    f["scene-fifo"] = [](const fs::path &dir)
+    {
         ::mkfifo((dir / "fifo.yaml").c_str(), 0644);
         return std::string("pathlab check DIR/fifo.yaml");
     };
@@ -146,13 +168,16 @@ std::map<std::string, Fixture> fixtures()
     sceneRow("scene-infinity", [] { return replaced(kPoint, "position: [50, 50]", "position: [.inf, 50]"); });
     sceneRow("scene-huge-number", [] { return replaced(kPoint, "position: [50, 50]", "position: [1e300, 50]"); });
     sceneRow("scene-unknown-units", [] { return replaced(kPoint, "length: cm", "length: furlong"); });
-    sceneRow("scene-duplicate-names", [] {
-        return replaced(kPoint, "obstacles:\n", "obstacles:\n  - {name: w1, sphere: {radius: 1}, position: [20, 20]}\n");
-    });
+    sceneRow("scene-duplicate-names",
+             [] {
+                 return replaced(kPoint, "obstacles:\n",
+                                 "obstacles:\n  - {name: w1, sphere: {radius: 1}, position: [20, 20]}\n");
+             });
     sceneRow("scene-deep-nesting", [] { return "name: " + std::string(100000, '['); });
     sceneRow("scene-too-large", [] { return kPoint + "# " + std::string(9 * 1024 * 1024, 'x') + "\n"; });
     sceneRow("scene-missing-field", [] { return replaced(kPoint, "goal: {position: [90, 90]}\n", ""); });
-    sceneRow("scene-outside-bounds", [] { return replaced(kPoint, "goal: {position: [90, 90]}", "goal: {position: [150, 90]}"); });
+    sceneRow("scene-outside-bounds",
+             [] { return replaced(kPoint, "goal: {position: [90, 90]}", "goal: {position: [150, 90]}"); });
     sceneRow("scene-names-a-plugin", [] { return kPoint + "plugin: /tmp/libpathlab_evil.so\n"; });
     sceneRow("scene-planner-in-file", [] { return kPoint + "planning: {planner: Nope}\n"; });
     sceneRow("scene-urdf-missing", [] { return replaced(kArmScene, "r.urdf", "none.urdf"); });
@@ -163,39 +188,51 @@ std::map<std::string, Fixture> fixtures()
     urdfRow("urdf-empty", [] { return std::string(); });
     urdfRow("urdf-binary", [] { return binaryGarbage(); });
     urdfRow("urdf-truncated", [] { return kUrdf.substr(0, kUrdf.find("<axis")); });
-    urdfRow("urdf-cyclic", [] {
-        return replaced(kUrdf, "</robot>", "  <joint name=\"back\" type=\"fixed\">\n    <parent link=\"tcp\"/>\n"
-                                           "    <child link=\"base\"/>\n  </joint>\n</robot>");
-    });
+    urdfRow("urdf-cyclic",
+            []
+            {
+                return replaced(kUrdf, "</robot>",
+                                "  <joint name=\"back\" type=\"fixed\">\n    <parent link=\"tcp\"/>\n"
+                                "    <child link=\"base\"/>\n  </joint>\n</robot>");
+            });
     urdfRow("urdf-absent-link", [] { return replaced(kUrdf, "<child link=\"tcp\"/>", "<child link=\"ghost\"/>"); });
-    urdfRow("urdf-missing-mesh", [] {
-        return replaced(kUrdf, "<link name=\"tcp\"/>",
-                        "<link name=\"tcp\"><collision><geometry><mesh filename=\"missing/hand.stl\"/></geometry>"
-                        "</collision></link>");
-    });
+    urdfRow("urdf-missing-mesh",
+            []
+            {
+                return replaced(
+                    kUrdf, "<link name=\"tcp\"/>",
+                    "<link name=\"tcp\"><collision><geometry><mesh filename=\"missing/hand.stl\"/></geometry>"
+                    "</collision></link>");
+            });
     urdfRow("urdf-nan-limit", [] { return replaced(kUrdf, "lower=\"-1\"", "lower=\"nan\""); });
-    urdfRow("urdf-inverted-limits", [] { return replaced(kUrdf, "lower=\"-1\" upper=\"1\"", "lower=\"1\" upper=\"-1\""); });
-    f["urdf-absent-tool-link"] = [](const fs::path &dir) {
+    urdfRow("urdf-inverted-limits",
+            [] { return replaced(kUrdf, "lower=\"-1\" upper=\"1\"", "lower=\"1\" upper=\"-1\""); });
+    f["urdf-absent-tool-link"] = [](const fs::path &dir)
+    {
         write(dir / "r.urdf", kUrdf);
         write(dir / "s.yaml", replaced(kArmScene, "tool_link: tcp", "tool_link: flange"));
         return std::string("pathlab check DIR/s.yaml");
     };
-    f["urdf-no-joints"] = [](const fs::path &dir) {
+    f["urdf-no-joints"] = [](const fs::path &dir)
+    {
         write(dir / "r.urdf", "<robot name=\"r\">\n  <link name=\"tcp\"/>\n</robot>\n");
         write(dir / "s.yaml", replaced(replaced(kArmScene, "[0]", "[]"), "[0.5]", "[]"));
         return std::string("pathlab check DIR/s.yaml");
     };
-    f["urdf-wrong-joint-count"] = [](const fs::path &dir) {
+    f["urdf-wrong-joint-count"] = [](const fs::path &dir)
+    {
         write(dir / "r.urdf", kUrdf);
         write(dir / "s.yaml", replaced(kArmScene, "start: {joints: [0]}", "start: {joints: [0, 0]}"));
         return std::string("pathlab check DIR/s.yaml");
     };
 
     // ---- comparison files
-    f["cfg-missing"] = [](const fs::path &) {
+    f["cfg-missing"] = [](const fs::path &)
+    {
         return std::string("pathlab compare --config DIR/none.cfg --no-pictures --out DIR/out");
     };
-    f["cfg-directory"] = [](const fs::path &dir) {
+    f["cfg-directory"] = [](const fs::path &dir)
+    {
         fs::create_directories(dir / "c.cfg");
         return std::string("pathlab compare --config DIR/c.cfg --no-pictures --out DIR/out");
     };
@@ -212,38 +249,51 @@ std::map<std::string, Fixture> fixtures()
     cfgRow("cfg-absolute-scene-folder", [] { return replaced(kCfg, "scenes = s.yaml", "scenes = /"); });
 
     // ---- plan result JSON
-    f["result-missing"] = [](const fs::path &) {
+    f["result-missing"] = [](const fs::path &)
+    {
         return std::string("pathlab render PAPER/astar_case2.yaml --result DIR/none.json --out DIR/x.png");
     };
     resultRow("result-empty", [] { return std::string(); });
     resultRow("result-binary", [] { return binaryGarbage(); });
-    resultRow("result-truncated", [] { return std::string("{\"planner\": \"RRTConnect\", \"joint_path\": [[1, 2], [3"); });
+    resultRow("result-truncated",
+              [] { return std::string("{\"planner\": \"RRTConnect\", \"joint_path\": [[1, 2], [3"); });
     resultRow("result-not-a-result", [] { return std::string("{\"a\": 1}\n"); });
-    resultRow("result-wrong-type", [] { return std::string("{\"planner\": \"RRTConnect\", \"joint_path\": \"abc\"}\n"); });
-    resultRow("result-wrong-joint-count", [] {
-        return std::string("{\"planner\": \"RRTConnect\", \"joint_path_units\": \"cm\", \"joint_path\": [[1, 2, 3]]}\n");
-    });
-    resultRow("result-nan", [] {
-        return std::string("{\"planner\": \"RRTConnect\", \"joint_path_units\": \"cm\", \"joint_path\": [[.nan, 2]]}\n");
-    });
-    resultRow("result-unknown-units", [] {
-        return std::string("{\"planner\": \"RRTConnect\", \"joint_path_units\": \"furlong\", \"joint_path\": [[1, 2]]}\n");
-    });
+    resultRow("result-wrong-type",
+              [] { return std::string("{\"planner\": \"RRTConnect\", \"joint_path\": \"abc\"}\n"); });
+    resultRow("result-wrong-joint-count",
+              [] {
+                  return std::string(
+                      "{\"planner\": \"RRTConnect\", \"joint_path_units\": \"cm\", \"joint_path\": [[1, 2, 3]]}\n");
+              });
+    resultRow("result-nan",
+              [] {
+                  return std::string(
+                      "{\"planner\": \"RRTConnect\", \"joint_path_units\": \"cm\", \"joint_path\": [[.nan, 2]]}\n");
+              });
+    resultRow("result-unknown-units",
+              []
+              {
+                  return std::string(
+                      "{\"planner\": \"RRTConnect\", \"joint_path_units\": \"furlong\", \"joint_path\": [[1, 2]]}\n");
+              });
 
     // ---- plugin libraries
     commandRow("plugin-not-a-plugin", "PATHLAB_PLUGIN_PATH=FIXTURES/not_a_plugin pathlab planners --names");
     commandRow("plugin-wrong-abi", "PATHLAB_PLUGIN_PATH=FIXTURES/wrong_abi pathlab planners --names");
-    f["plugin-not-a-library"] = [](const fs::path &dir) {
+    f["plugin-not-a-library"] = [](const fs::path &dir)
+    {
         write(dir / "plugins" / "libgarbage.so", "this is not a shared library\n");
         return std::string("PATHLAB_PLUGIN_PATH=DIR/plugins pathlab planners --names");
     };
     commandRow("plugin-missing-folder", "PATHLAB_PLUGIN_PATH=/nonexistent/plugins pathlab planners --names");
-    f["plugin-relative-folder"] = [](const fs::path &dir) {
+    f["plugin-relative-folder"] = [](const fs::path &dir)
+    {
         fs::create_directories(dir / "plugins");
         fs::copy_file(kFixtures + "/thirdparty/libthirdparty_planner.so", dir / "plugins" / "libthirdparty_planner.so");
         return std::string("PATHLAB_PLUGIN_PATH=plugins pathlab plan PAPER/astar_case2.yaml --planner StraightLine");
     };
-    f["plugin-in-working-directory"] = [](const fs::path &dir) {
+    f["plugin-in-working-directory"] = [](const fs::path &dir)
+    {
         fs::copy_file(kFixtures + "/thirdparty/libthirdparty_planner.so", dir / "libpathlab_planted.so");
         return std::string("pathlab plan PAPER/astar_case2.yaml --planner StraightLine");
     };
@@ -264,7 +314,8 @@ std::map<std::string, Fixture> fixtures()
     commandRow("cli-runs-zero", "pathlab compare PAPER/astar_case2.yaml --runs 0 --out DIR/out");
     commandRow("cli-jobs-zero", "pathlab compare PAPER/astar_case2.yaml --jobs 0 --out DIR/out");
     commandRow("cli-bad-shard", "pathlab compare PAPER/astar_case2.yaml --shard 3/2 --out DIR/out");
-    commandRow("cli-compare-param-without-planner", "pathlab compare PAPER/astar_case2.yaml --param range=1 --out DIR/out");
+    commandRow("cli-compare-param-without-planner",
+               "pathlab compare PAPER/astar_case2.yaml --param range=1 --out DIR/out");
     commandRow("cli-out-is-a-folder", "pathlab plan PAPER/astar_case2.yaml --out DIR");
     commandRow("cli-out-folder-missing", "pathlab plan PAPER/astar_case2.yaml --out DIR/no/such/r.json");
     commandRow("cli-render-bad-size", "pathlab render PAPER/astar_case2.yaml --size 0x0 --out DIR/x.png");
@@ -311,8 +362,8 @@ Outcome execute(const std::string &command, const fs::path &dir)
     const fs::path err = dir.parent_path() / (dir.filename().string() + ".stderr");
     // timeout(1) reports a hang as 124 and a signal as 128 + n; --kill-after makes a stuck process go away.
     const std::string shell = "cd '" + dir.string() + "' && env -u PATHLAB_PLUGIN_PATH " + env +
-                              " timeout --kill-after=5 60 " + PATHLAB_CLI + args + " > /dev/null 2> '" +
-                              err.string() + "' < /dev/null";
+                              " timeout --kill-after=5 60 " + PATHLAB_CLI + args + " > /dev/null 2> '" + err.string() +
+                              "' < /dev/null";
     const int status = std::system(shell.c_str());
     Outcome out;
     out.err = slurp(err);
@@ -362,8 +413,8 @@ TEST_F(Robustness, TableAndFixturesMatch)
     std::set<std::string> ids;
     for (const Row &row : rows)
     {
-        EXPECT_TRUE(ids.insert(row.id).second) << "docs/robustness.md:" << row.line << ": row '" << row.id
-                                               << "' appears twice";
+        EXPECT_TRUE(ids.insert(row.id).second)
+            << "docs/robustness.md:" << row.line << ": row '" << row.id << "' appears twice";
         if (row.command.rfind("pathlab ", 0) == 0 || row.command.find(" pathlab ") != std::string::npos)
         {
             EXPECT_TRUE(all.count(row.id)) << "docs/robustness.md:" << row.line << ": row '" << row.id
@@ -413,8 +464,8 @@ TEST_F(Robustness, EveryCommandLineRowGivesItsErrorWithoutCrashOrHang)
             std::printf("note: scene-unreadable runs as root, permission check not applicable\n");
             continue;
         }
-        EXPECT_EQ(std::to_string(out.exit), row.exit) << "docs/robustness.md:" << row.line << ": " << command
-                                                       << "\nstderr: " << out.err;
+        EXPECT_EQ(std::to_string(out.exit), row.exit)
+            << "docs/robustness.md:" << row.line << ": " << command << "\nstderr: " << out.err;
         // "…" in the table stands for text left out (a folder that varies, the list of known planners): the
         // parts around it must appear in this order.
         const std::string expected = substituted(row.message, dir);

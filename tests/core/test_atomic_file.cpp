@@ -19,7 +19,8 @@
 using namespace pathlab::core;
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 std::string slurp(const fs::path &file)
 {
@@ -48,7 +49,10 @@ protected:
         dir_ = pattern;
         file_ = dir_ / "results.json";
     }
-    void TearDown() override { fs::remove_all(dir_); }
+    void TearDown() override
+    {
+        fs::remove_all(dir_);
+    }
     fs::path dir_, file_;
 };
 
@@ -56,11 +60,16 @@ const char *stepName(AtomicStep s)
 {
     switch (s)
     {
-        case AtomicStep::Create: return "create";
-        case AtomicStep::Write: return "write";
-        case AtomicStep::Sync: return "fsync";
-        case AtomicStep::Close: return "close";
-        case AtomicStep::Rename: return "rename";
+        case AtomicStep::Create:
+            return "create";
+        case AtomicStep::Write:
+            return "write";
+        case AtomicStep::Sync:
+            return "fsync";
+        case AtomicStep::Close:
+            return "close";
+        case AtomicStep::Rename:
+            return "rename";
     }
     return "?";
 }
@@ -70,8 +79,8 @@ TEST_F(AtomicSave, FailureAtEveryStepKeepsThePreviousFile)
     const std::string previous = "{\"the\": \"previous file\"}\n";
     const std::string next(100000, 'n');  // bigger than one write, so a partial temp file would show
     int stepsSeen = 0;
-    for (AtomicStep failAt : {AtomicStep::Create, AtomicStep::Write, AtomicStep::Sync, AtomicStep::Close,
-                              AtomicStep::Rename})
+    for (AtomicStep failAt :
+         {AtomicStep::Create, AtomicStep::Write, AtomicStep::Sync, AtomicStep::Close, AtomicStep::Rename})
     {
         SCOPED_TRACE(stepName(failAt));
         for (bool existed : {true, false})
@@ -80,7 +89,8 @@ TEST_F(AtomicSave, FailureAtEveryStepKeepsThePreviousFile)
             if (existed)
                 writeFileAtomically(file_, previous);
             bool reached = false;
-            const AtomicFaultHook fault = [&](AtomicStep s) {
+            const AtomicFaultHook fault = [&](AtomicStep s)
+            {
                 if (s == failAt)
                 {
                     reached = true;
@@ -121,7 +131,8 @@ TEST_F(AtomicSave, FailureAtEveryStepKeepsThePreviousFile)
 TEST_F(AtomicSave, WriterFailingHalfWayKeepsThePreviousFile)
 {
     writeFileAtomically(file_, "old\n");
-    const FileWriter half = [](int fd, std::string_view bytes) {
+    const FileWriter half = [](int fd, std::string_view bytes)
+    {
         ASSERT_EQ(::write(fd, bytes.data(), bytes.size() / 2), static_cast<ssize_t>(bytes.size() / 2));
         throw std::runtime_error("No space left on device");
     };

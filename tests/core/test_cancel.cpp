@@ -37,10 +37,11 @@ using namespace pathlab::core;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-namespace {
+namespace
+{
 
 constexpr double kBoundSeconds = 0.050 * PATHLAB_TEST_TIME_SCALE;  // the bound (x10 in sanitizer trees)
-constexpr int kTries = 5;                // first try plus repeats for a descheduled outlier
+constexpr int kTries = 5;                                          // first try plus repeats for a descheduled outlier
 constexpr auto kCancelDelay = std::chrono::milliseconds(15);
 constexpr double kDeadlineSeconds = 0.040;
 
@@ -55,9 +56,12 @@ const char *stopName(Stop s)
 {
     switch (s)
     {
-        case Stop::CancelAtStart: return "cancel at start";
-        case Stop::CancelPartWay: return "cancel part-way";
-        case Stop::Deadline: return "deadline";
+        case Stop::CancelAtStart:
+            return "cancel at start";
+        case Stop::CancelPartWay:
+            return "cancel part-way";
+        case Stop::Deadline:
+            return "deadline";
     }
     return "?";
 }
@@ -76,7 +80,8 @@ std::optional<double> tryStop(const PlanningProblem &problem, const std::string 
     request.planner = planner;
     request.timeLimit = stop == Stop::Deadline ? kDeadlineSeconds : 10.0;
     request.cancel = &cancel;
-    request.onSolveStart = [&] {
+    request.onSolveStart = [&]
+    {
         std::lock_guard<std::mutex> lock(mutex);
         solveStart = Clock::now();
         if (stop == Stop::CancelAtStart)
@@ -88,7 +93,8 @@ std::optional<double> tryStop(const PlanningProblem &problem, const std::string 
         running = true;
         started.notify_all();
     };
-    request.onSolveEnd = [&] {
+    request.onSolveEnd = [&]
+    {
         std::lock_guard<std::mutex> lock(mutex);
         solveEnd = Clock::now();
         finished = true;
@@ -97,16 +103,18 @@ std::optional<double> tryStop(const PlanningProblem &problem, const std::string 
 
     std::thread canceller;
     if (stop == Stop::CancelPartWay)
-        canceller = std::thread([&] {
-            std::unique_lock<std::mutex> lock(mutex);
-            started.wait(lock, [&] { return running; });
-            // Wakes early when solve() ends first: then there is nothing to cancel.
-            if (started.wait_until(lock, solveStart + kCancelDelay, [&] { return finished; }))
-                return;
-            stopAt = Clock::now();
-            stopped = true;
-            cancel = true;
-        });
+        canceller = std::thread(
+            [&]
+            {
+                std::unique_lock<std::mutex> lock(mutex);
+                started.wait(lock, [&] { return running; });
+                // Wakes early when solve() ends first: then there is nothing to cancel.
+                if (started.wait_until(lock, solveStart + kCancelDelay, [&] { return finished; }))
+                    return;
+                stopAt = Clock::now();
+                stopped = true;
+                cancel = true;
+            });
     PlanResult result = plan(problem, request);
     if (canceller.joinable())
         canceller.join();
@@ -114,8 +122,8 @@ std::optional<double> tryStop(const PlanningProblem &problem, const std::string 
     EXPECT_TRUE(running && finished) << planner << ": the solve hooks were not called";
     if (stop == Stop::Deadline)
     {
-        stopAt = solveStart + std::chrono::duration_cast<Clock::duration>(
-                                  std::chrono::duration<double>(kDeadlineSeconds));
+        stopAt =
+            solveStart + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kDeadlineSeconds));
         stopped = solveEnd > stopAt;
     }
     else if (stopped)
@@ -139,7 +147,10 @@ std::map<std::string, double> &worst()
 class LatencyReport : public ::testing::Environment
 {
 public:
-    void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); }
+    void SetUp() override
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    }
     void TearDown() override
     {
         if (worst().empty())
@@ -161,7 +172,8 @@ TEST_P(CancelLatency, EveryPlannerStopsWithin50ms)
     const PlanningProblem problem = PlanningProblem::load(file);
     ASSERT_TRUE(problem.usable());
     const std::vector<std::string> planners = PlannerRegistry::global().names();
-    ASSERT_GE(planners.size(), 39u) << "OMPL's 35 geometric planners (not LazyLBTRRT, see PlannerRegistry.cpp) and PathLab's own";
+    ASSERT_GE(planners.size(), 39u)
+        << "OMPL's 35 geometric planners (not LazyLBTRRT, see PlannerRegistry.cpp) and PathLab's own";
     int measured = 0;
     for (const std::string &planner : planners)
     {

@@ -19,7 +19,8 @@
 
 using namespace pathlab::core;
 
-namespace {
+namespace
+{
 
 // Three 0.5 m links (boxes 0.5 x 0.05 x 0.05) in the plane z = 0.2, turning about z; a small base box on the
 // floor. At q = 0 the arm lies along +x from x = 0 to 1.5.
@@ -112,7 +113,8 @@ TEST(Collision, BoxAndCylinderObstacles)
     box.name = "crate";
     box.shape.type = ShapeType::Box;
     box.shape.size = {0.2, 0.2, 0.2};
-    box.pose.translation() = Eigen::Vector3d(0.75, 0.5, 0.2);  // 0.4 from the link's far side (0.5 - 0.1 - 0.025 = 0.375)
+    box.pose.translation() =
+        Eigen::Vector3d(0.75, 0.5, 0.2);  // 0.4 from the link's far side (0.5 - 0.1 - 0.025 = 0.375)
     Obstacle post;
     post.name = "post";
     post.shape.type = ShapeType::Cylinder;
@@ -200,8 +202,8 @@ TEST(Collision, ConcurrentQueriesMatchSequentialOnes)
     std::vector<double> qs(n * dof);
     for (int i = 0; i < n; ++i)
         for (std::size_t j = 0; j < dof; ++j)
-            qs[i * dof + j] = std::uniform_real_distribution<double>(robot->joints()[j].lower,
-                                                                     robot->joints()[j].upper)(rng);
+            qs[i * dof + j] =
+                std::uniform_real_distribution<double>(robot->joints()[j].lower, robot->joints()[j].upper)(rng);
     std::vector<int> expectedHit(n);
     std::vector<double> expectedClearance(n);
     for (int i = 0; i < n; ++i)
@@ -220,13 +222,15 @@ TEST(Collision, ConcurrentQueriesMatchSequentialOnes)
     std::vector<double> clearance(n, -1);
     std::vector<std::thread> threads;
     for (int t = 0; t < 4; ++t)
-        threads.emplace_back([&, t] {
-            for (int i = t; i < n; i += 4)
+        threads.emplace_back(
+            [&, t]
             {
-                hit[i] = checker.inCollision(&qs[i * dof]);
-                clearance[i] = checker.clearance(&qs[i * dof]);
-            }
-        });
+                for (int i = t; i < n; i += 4)
+                {
+                    hit[i] = checker.inCollision(&qs[i * dof]);
+                    clearance[i] = checker.clearance(&qs[i * dof]);
+                }
+            });
     for (auto &thread : threads)
         thread.join();
     for (int i = 0; i < n; ++i)
@@ -300,22 +304,28 @@ TEST(Collision, CapsuleSweepAgreesWithDenseSamplingOfTheSphere)
     EXPECT_LT(colliding, 360);
 }
 
-namespace {
+namespace
+{
 
 std::shared_ptr<fcl::CollisionGeometryd> fclShape(const Shape &shape)
 {
     switch (shape.type)
     {
-        case ShapeType::Box: return std::make_shared<fcl::Boxd>(shape.size);
-        case ShapeType::Sphere: return std::make_shared<fcl::Sphered>(shape.radius);
-        case ShapeType::Cylinder: return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
-        default: return nullptr;
+        case ShapeType::Box:
+            return std::make_shared<fcl::Boxd>(shape.size);
+        case ShapeType::Sphere:
+            return std::make_shared<fcl::Sphered>(shape.radius);
+        case ShapeType::Cylinder:
+            return std::make_shared<fcl::Cylinderd>(shape.radius, shape.length);
+        default:
+            return nullptr;
     }
 }
 
 }  // namespace
 
-namespace {
+namespace
+{
 
 std::shared_ptr<const RobotModel> labVolt5250()
 {
@@ -405,7 +415,8 @@ TEST(Collision, AgreesWithPairwiseFclOnRotatedObstacles)
     EXPECT_GT(misses, 300);
 }
 
-namespace {
+namespace
+{
 
 /// World positions of the corners of every collision element's local box at @p q.
 std::vector<Eigen::Vector3d> elementCorners(const RobotModel &robot, const std::vector<double> &q)
@@ -417,9 +428,10 @@ std::vector<Eigen::Vector3d> elementCorners(const RobotModel &robot, const std::
         for (const LinkGeometry &g : robot.links()[l].collision)
         {
             const Shape &s = g.shape;
-            const Eigen::Vector3d half = s.type == ShapeType::Box      ? Eigen::Vector3d(0.5 * s.size)
-                                         : s.type == ShapeType::Sphere ? Eigen::Vector3d::Constant(s.radius)
-                                                                       : Eigen::Vector3d(s.radius, s.radius, 0.5 * s.length);
+            const Eigen::Vector3d half = s.type == ShapeType::Box ? Eigen::Vector3d(0.5 * s.size) :
+                                         s.type == ShapeType::Sphere ?
+                                                                    Eigen::Vector3d::Constant(s.radius) :
+                                                                    Eigen::Vector3d(s.radius, s.radius, 0.5 * s.length);
             for (int c = 0; c < 8; ++c)
             {
                 const Eigen::Vector3d corner((c & 1) ? half.x() : -half.x(), (c & 2) ? half.y() : -half.y(),
@@ -520,7 +532,8 @@ TEST(Collision, MotionBoundHoldsForTheLabVolt5250)
     std::cout << "motion bound " << bound << " m/rad; the worst of 5,000 random motions " << worst << " m/rad\n";
 }
 
-namespace {
+namespace
+{
 
 /// Samples configurations of the 5250 among turned obstacles; where @p certifier finds the robot free, checks
 /// that @p checker finds it free at random configurations up to @p radius away (a fifth of them exactly that
@@ -600,8 +613,8 @@ TEST(Collision, InflatedCheckerVouchesForEveryConfigurationWithinItsRadius)
     EXPECT_GT(counts[2], 100);
     // A checker that was not grown certifies what is free.
     std::vector<double> q(joints.size(), 0.0);
-    EXPECT_EQ(checker->certify(q.data()), checker->inCollision(q.data()) ? CollisionChecker::Certification::Colliding
-                                                                         : CollisionChecker::Certification::Certified);
+    EXPECT_EQ(checker->certify(q.data()), checker->inCollision(q.data()) ? CollisionChecker::Certification::Colliding :
+                                                                           CollisionChecker::Certification::Certified);
 
     // The test can fail: a certifier grown too little (a tenth) vouches for neighbours in contact.
     auto tooSmall = checker->grownForMotion(0.1 * radius);

@@ -24,7 +24,8 @@
 using namespace pathlab::core;
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 constexpr int kThreads = 8;
 
@@ -35,8 +36,7 @@ const PlanningProblem &problem(const std::string &name)
     std::lock_guard<std::mutex> lock(mutex);
     auto it = cache.find(name);
     if (it == cache.end())
-        it = cache.emplace(name, PlanningProblem::load(pathlab::test::paperScene(name)))
-                 .first;
+        it = cache.emplace(name, PlanningProblem::load(pathlab::test::paperScene(name))).first;
     return it->second;
 }
 
@@ -79,7 +79,10 @@ void PrintTo(const Case &c, std::ostream *os)
 class EightThreads : public ::testing::TestWithParam<Case>
 {
 protected:
-    static void SetUpTestSuite() { ompl::msg::setLogLevel(ompl::msg::LOG_ERROR); }
+    static void SetUpTestSuite()
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    }
 };
 
 TEST_P(EightThreads, PlanningAtOnceGivesTheResultsOfOneAtATime)
@@ -103,18 +106,19 @@ TEST_P(EightThreads, PlanningAtOnceGivesTheResultsOfOneAtATime)
     std::barrier start(kThreads);
     std::vector<std::thread> threads;
     for (int i = 0; i < kThreads; ++i)
-        threads.emplace_back([&, i] {
-            start.arrive_and_wait();
-            concurrent[i] = run(p, planner, 1000 + i);
-        });
+        threads.emplace_back(
+            [&, i]
+            {
+                start.arrive_and_wait();
+                concurrent[i] = run(p, planner, 1000 + i);
+            });
     for (auto &t : threads)
         t.join();
     for (int i = 0; i < kThreads; ++i)
     {
         EXPECT_TRUE(concurrent[i] == sequential[i])
             << planner << " seed " << 1000 + i << ": " << concurrent[i].status << " with " << concurrent[i].path.size()
-            << " waypoints in a thread, " << sequential[i].status << " with " << sequential[i].path.size()
-            << " alone";
+            << " waypoints in a thread, " << sequential[i].status << " with " << sequential[i].path.size() << " alone";
         EXPECT_TRUE(concurrent[i].recheckValid);
     }
 }
@@ -124,9 +128,8 @@ INSTANTIATE_TEST_SUITE_P(SharedProblem, EightThreads,
                                            Case{"astar_case2", "KPIECE1"}, Case{"astar_case2", "WorkspaceAStar"},
                                            Case{"astar_case1_arm", "RRTConnect"}, Case{"astar_case1_arm", "BiEST"},
                                            Case{"bezier_case1", "Bezier"}, Case{"bezier_case1", "AStar"}),
-                         [](const ::testing::TestParamInfo<Case> &info) {
-                             return info.param.scene + "_" + info.param.planner;
-                         });
+                         [](const ::testing::TestParamInfo<Case> &info)
+                         { return info.param.scene + "_" + info.param.planner; });
 
 TEST(ConcurrentCollisionChecker, EightThreadsAnswerAsOneDoes)
 {
@@ -149,7 +152,8 @@ TEST(ConcurrentCollisionChecker, EightThreadsAnswerAsOneDoes)
             return collision == o.collision && what == o.what && clearance == o.clearance;
         }
     };
-    auto answer = [&](const std::vector<double> &q) {
+    auto answer = [&](const std::vector<double> &q)
+    {
         CollisionReport report = checker.check(q.data());
         return Answer{report.collision, report.describe(), checker.clearance(q.data())};
     };
@@ -168,15 +172,17 @@ TEST(ConcurrentCollisionChecker, EightThreadsAnswerAsOneDoes)
     std::barrier start(kThreads);
     std::vector<std::thread> threads;
     for (int t = 0; t < kThreads; ++t)
-        threads.emplace_back([&, t] {
-            start.arrive_and_wait();
-            for (std::size_t k = 0; k < configurations.size(); ++k)
+        threads.emplace_back(
+            [&, t]
             {
-                const std::size_t i = (k + static_cast<std::size_t>(t) * 50) % configurations.size();
-                if (!(answer(configurations[i]) == alone[i]))
-                    ++mismatches[t];
-            }
-        });
+                start.arrive_and_wait();
+                for (std::size_t k = 0; k < configurations.size(); ++k)
+                {
+                    const std::size_t i = (k + static_cast<std::size_t>(t) * 50) % configurations.size();
+                    if (!(answer(configurations[i]) == alone[i]))
+                        ++mismatches[t];
+                }
+            });
     for (auto &t : threads)
         t.join();
     for (int t = 0; t < kThreads; ++t)

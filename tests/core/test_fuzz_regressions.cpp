@@ -19,7 +19,8 @@
 namespace fs = std::filesystem;
 using namespace pathlab::core;
 
-namespace {
+namespace
+{
 
 const fs::path kRegressions = fs::path(PATHLAB_TEST_DATA_DIR) / "fuzz-regressions";
 const fs::path kSceneDir = fs::path(PATHLAB_SOURCE_DIR) / "scenes/paper";
@@ -29,12 +30,14 @@ class FuzzRegressions : public ::testing::Test
 protected:
     void SetUp() override
     {
-        dir_ = fs::temp_directory_path() /
-               ("pathlab_fuzz_regressions_" + std::to_string(::getpid()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir_ = fs::temp_directory_path() / ("pathlab_fuzz_regressions_" + std::to_string(::getpid()) + "_" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::create_directories(dir_);
     }
-    void TearDown() override { fs::remove_all(dir_); }
+    void TearDown() override
+    {
+        fs::remove_all(dir_);
+    }
 
     fs::path write(const std::string &name, const std::string &text) const
     {
@@ -86,9 +89,9 @@ TEST_F(FuzzRegressions, ComparisonRunsMustBeAWholeNumberInRange)
         SCOPED_TRACE(value);
         const fs::path file = write("runs.cfg", "[benchmark]\nruns = " + value + "\n");
         const std::string message = errorOf([&] { readComparisonFile(file); });
-        EXPECT_NE(message.find("runs.cfg:2: benchmark.runs: expected a whole number from 1 to 100000, got '" + value +
-                               "'"),
-                  std::string::npos)
+        EXPECT_NE(
+            message.find("runs.cfg:2: benchmark.runs: expected a whole number from 1 to 100000, got '" + value + "'"),
+            std::string::npos)
             << message;
     }
     const fs::path ok = write("ok.cfg", "[benchmark]\nruns = 100000\nseed = 4294967295\n");
@@ -117,8 +120,7 @@ TEST_F(FuzzRegressions, ComparisonTimeLimitsAreBounded)
         << message;
     const fs::path planner = write("planner.cfg", "[planner]\nA = RRTConnect time_limit=2e6\n");
     const std::string plannerMessage = errorOf([&] { readComparisonFile(planner); });
-    EXPECT_NE(plannerMessage.find("planner.cfg:2: planner.A.time_limit: '2e6' is too large"),
-              std::string::npos)
+    EXPECT_NE(plannerMessage.find("planner.cfg:2: planner.A.time_limit: '2e6' is too large"), std::string::npos)
         << plannerMessage;
     const fs::path huge = write("huge.cfg", "[benchmark]\ntime_limit = 1e400\n");
     const std::string hugeMessage = errorOf([&] { readComparisonFile(huge); });
@@ -159,7 +161,8 @@ TEST_F(FuzzRegressions, MoveItNameWithACarriageReturnIsRefused)
     EXPECT_NE(objectMessage.find("object.scene:2:1: object name"), std::string::npos) << objectMessage;
     EXPECT_NE(objectMessage.find("holds a carriage return"), std::string::npos) << objectMessage;
     // A CRLF file (Windows line ends) still imports: the line end's CR is not part of the name.
-    const fs::path crlf = write("crlf.scene", "s\r\n* box\r\n1\r\nbox\r\n1 1 1\r\n0 0 0\r\n0 0 0 1\r\n0 0 0 0\r\n.\r\n");
+    const fs::path crlf =
+        write("crlf.scene", "s\r\n* box\r\n1\r\nbox\r\n1 1 1\r\n0 0 0\r\n0 0 0 1\r\n0 0 0 0\r\n.\r\n");
     const Scene scene = importMoveItScene(crlf);
     EXPECT_EQ(scene.name, "s");
     ASSERT_EQ(scene.obstacles.size(), 1u);
@@ -170,7 +173,8 @@ TEST_F(FuzzRegressions, MoveItNameWithACarriageReturnIsRefused)
 // elements overflowed the stack inside TinyXML, which parses recursively. Now refused before TinyXML runs.
 TEST_F(FuzzRegressions, DeeplyNestedUrdfIsRefusedBeforeTinyXml)
 {
-    auto nested = [](int levels) {
+    auto nested = [](int levels)
+    {
         std::string xml = "<robot name=\"r\">";
         for (int i = 0; i < levels; ++i)
             xml += "<a>";

@@ -24,7 +24,8 @@
 using namespace pathlab::core;
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 using Row = pathlab::test::RobustnessRow;
 
@@ -38,8 +39,9 @@ std::vector<Row> coreRows()
     return rows;
 }
 
-const std::string kMoveIt = "pathlab_table\n* table\n1\nbox\n1.2 0.8 0.04\n0.5 0 0.38\n0 0 0 1\n0.6 0.4 0.2 1\n"
-                            "* ball\n1\nsphere\n0.05\n0.4 0.1 0.45\n0 0 0 1\n0 0 0 0\n.\n";
+const std::string kMoveIt =
+    "pathlab_table\n* table\n1\nbox\n1.2 0.8 0.04\n0.5 0 0.38\n0 0 0 1\n0.6 0.4 0.2 1\n"
+    "* ball\n1\nsphere\n0.05\n0.4 0.1 0.45\n0 0 0 1\n0 0 0 0\n.\n";
 
 std::string replaced(std::string text, const std::string &from, const std::string &to)
 {
@@ -54,8 +56,10 @@ using Fixture = std::function<std::string(const fs::path &dir)>;
 std::map<std::string, Fixture> fixtures()
 {
     std::map<std::string, Fixture> f;
-    auto moveit = [&f](const std::string &id, std::function<std::string()> text) {
-        f[id] = [text](const fs::path &dir) {
+    auto moveit = [&f](const std::string &id, std::function<std::string()> text)
+    {
+        f[id] = [text](const fs::path &dir)
+        {
             std::ofstream(dir / "m.scene", std::ios::binary) << text();
             return std::string("importMoveItScene(DIR/m.scene)");
         };
@@ -70,7 +74,10 @@ std::map<std::string, Fixture> fixtures()
     moveit("moveit-mesh", [] { return replaced(kMoveIt, "sphere", "mesh"); });
     moveit("moveit-huge-count", [] { return replaced(kMoveIt, "* table\n1\n", "* table\n99999999999\n"); });
     moveit("moveit-zero-quaternion", [] { return replaced(kMoveIt, "0.5 0 0.38\n0 0 0 1", "0.5 0 0.38\n0 0 0 0"); });
-    f["moveit-missing"] = [](const fs::path &) { return std::string("importMoveItScene(DIR/none.scene)"); };
+    f["moveit-missing"] = [](const fs::path &)
+    {
+        return std::string("importMoveItScene(DIR/none.scene)");
+    };
     return f;
 }
 

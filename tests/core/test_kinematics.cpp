@@ -29,7 +29,8 @@ using K = LabVolt5250Kinematics;
 
 // Counts every ordinary heap allocation of this program, so a test can check that forward kinematics and the
 // closed-form IK's success path allocate nothing. Not under AddressSanitizer, which owns operator new.
-namespace {
+namespace
+{
 std::atomic<long> gAllocations{0};
 }
 // Sanitizer runtimes replace operator new themselves (GCC says so with __SANITIZE_ADDRESS__, clang with
@@ -53,19 +54,32 @@ void *operator new(std::size_t size)
 // GCC 12 mistakes the replaced pair for a mismatch once it inlines allocators (malloc'd here, freed here).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void operator delete(void *p) noexcept { std::free(p); }
-void operator delete(void *p, std::size_t) noexcept { std::free(p); }
+void operator delete(void *p) noexcept
+{
+    std::free(p);
+}
+void operator delete(void *p, std::size_t) noexcept
+{
+    std::free(p);
+}
 #pragma GCC diagnostic pop
 #endif
 
-namespace {
+namespace
+{
 
 constexpr double kPi = 3.14159265358979323846;
 const fs::path kUrdf = fs::path(PATHLAB_SOURCE_DIR) / "scenes/robots/labvolt5250/labvolt5250.urdf";
 const fs::path kPoints = fs::path(PATHLAB_TEST_DATA_DIR) / "robocim_5250_points.tsv";
 
-double deg(double d) { return d * kPi / 180.0; }
-double wrap(double a) { return std::remainder(a, 2 * kPi); }
+double deg(double d)
+{
+    return d * kPi / 180.0;
+}
+double wrap(double a)
+{
+    return std::remainder(a, 2 * kPi);
+}
 
 std::shared_ptr<const RobotModel> robot()
 {
@@ -132,11 +146,13 @@ std::string armUrdf(const std::string &shoulderOrigin, const std::string &extraJ
     return R"(<?xml version="1.0"?>
 <robot name="arm">
   <link name="base_link"/><link name="l1"/><link name="l2"/><link name="l3"/><link name="l4"/><link name="l5"/>
-  <link name="tcp"/>)" + std::string(extraJoint.empty() ? "" : "<link name=\"l6\"/>") + R"(
+  <link name="tcp"/>)" +
+           std::string(extraJoint.empty() ? "" : "<link name=\"l6\"/>") + R"(
   <joint name="j1" type="revolute"><parent link="base_link"/><child link="l1"/>
     <origin xyz="0 0 0.1"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
   <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/>
-    <origin xyz=")" + shoulderOrigin + R"("/><axis xyz="0 -1 0"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
+    <origin xyz=")" +
+           shoulderOrigin + R"("/><axis xyz="0 -1 0"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
   <joint name="j3" type="revolute"><parent link="l2"/><child link="l3"/>
     <origin xyz="0.3 0 0"/><axis xyz="0 -1 0"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
   <joint name="j4" type="revolute"><parent link="l3"/><child link="l4"/>
@@ -144,7 +160,8 @@ std::string armUrdf(const std::string &shoulderOrigin, const std::string &extraJ
   <joint name="j5" type="revolute"><parent link="l4"/><child link="l5"/>
     <origin xyz="0 0 0"/><axis xyz="1 0 0"/><limit lower="-3" upper="3" velocity="1" effort="1"/></joint>
   <joint name="t" type="fixed"><parent link="l5"/><child link="tcp"/><origin xyz="0.1 0 0"/></joint>
-)" + extraJoint + "</robot>\n";
+)" + extraJoint +
+           "</robot>\n";
 }
 
 }  // namespace
@@ -293,10 +310,11 @@ TEST(LabVolt5250Kinematics, RoundTrip100k)
             found = found || jointDistance(s.q, q) < 1e-6;
         targetMissing += found ? 0 : 1;
     }
-    std::printf("round trips: %d, solutions per target: 1:%d 2:%d 3:%d 4:%d; worst FK error %.2e m, %.2e rad; "
-                "worst original recovery %.2e rad\n",
-                n, countHistogram[1], countHistogram[2], countHistogram[3], countHistogram[4], worstPosition,
-                worstRotation, worstOriginal);
+    std::printf(
+        "round trips: %d, solutions per target: 1:%d 2:%d 3:%d 4:%d; worst FK error %.2e m, %.2e rad; "
+        "worst original recovery %.2e rad\n",
+        n, countHistogram[1], countHistogram[2], countHistogram[3], countHistogram[4], worstPosition, worstRotation,
+        worstOriginal);
     EXPECT_EQ(failed, 0) << firstProblem;
     EXPECT_EQ(badSolution, 0) << firstProblem;
     EXPECT_EQ(missingOriginal, 0) << firstProblem;
@@ -366,7 +384,8 @@ TEST(LabVolt5250Kinematics, BranchesAreDistinctAndLabelled)
             // Front reach turns the base towards the target; back reach turns it away.
             for (const auto &s : r)
             {
-                const double towards = std::atan2(kinematics().target(q).position.y(), kinematics().target(q).position.x());
+                const double towards =
+                    std::atan2(kinematics().target(q).position.y(), kinematics().target(q).position.x());
                 EXPECT_NEAR(std::abs(wrap(s.q[0] - towards)), s.backReach ? kPi : 0.0, 1e-9);
             }
         }
@@ -564,7 +583,8 @@ TEST(LabVolt5250Kinematics, PositionOnlyNearestModeAgreesWithFullSearch)
         ASSERT_TRUE(full.ok() && fast.ok()) << describe(q);
         EXPECT_EQ(fast.count, 1u);
         EXPECT_LT((robot()->toolPose(fast[0].q.data()).translation() - x).norm(), 1e-9);
-        auto distance2 = [&](const K::Joints &a) {
+        auto distance2 = [&](const K::Joints &a)
+        {
             double d = 0.0;
             for (std::size_t j = 0; j < 4; ++j)
                 d += (a[j] - seed[j]) * (a[j] - seed[j]);
@@ -572,9 +592,8 @@ TEST(LabVolt5250Kinematics, PositionOnlyNearestModeAgreesWithFullSearch)
         };
         const double excess = std::sqrt(distance2(fast[0].q)) - std::sqrt(distance2(full[0].q));
         // Near a straight elbow the two elbow branches meet and the cost has a kink: allow 1e-2 rad there.
-        EXPECT_LT(excess, 1e-2) << "q " << describe(q) << " fast " << describe(fast[0].q) << " (pitch "
-                                << fast[0].pitch << ") full " << describe(full[0].q) << " (pitch " << full[0].pitch
-                                << ")";
+        EXPECT_LT(excess, 1e-2) << "q " << describe(q) << " fast " << describe(fast[0].q) << " (pitch " << fast[0].pitch
+                                << ") full " << describe(full[0].q) << " (pitch " << full[0].pitch << ")";
         worstExcess = std::max(worstExcess, excess);
     }
     EXPECT_LT(worstExcess, 1e-2);
@@ -713,7 +732,8 @@ TEST(NumericalIk, UnreachableTargetReportsResidual)
 // ToolKinematics for the planners
 // ---------------------------------------------------------------------------------------------------------
 
-namespace {
+namespace
+{
 
 std::shared_ptr<ompl::base::RealVectorStateSpace> jointSpace()
 {
@@ -794,7 +814,8 @@ TEST(LabVolt5250ToolKinematics, FixedPitchAndThreads)
         points.emplace_back(std::uniform_real_distribution<double>(0.2, 0.5)(rng),
                             std::uniform_real_distribution<double>(-0.3, 0.3)(rng),
                             std::uniform_real_distribution<double>(0.05, 0.3)(rng));
-    auto run = [&](std::vector<double> &out) {
+    auto run = [&](std::vector<double> &out)
+    {
         ompl::base::ScopedState<ompl::base::RealVectorStateSpace> s(space);
         for (const auto &x : points)
         {

@@ -17,7 +17,8 @@
 using namespace pathlab::core;
 using Path = std::vector<std::vector<double>>;
 
-namespace {
+namespace
+{
 
 /// A planar point robot of @p radius in [0, 1]² (metres); with @p ball, a sphere of radius 0.1 m at (0.5, 0.5).
 /// Motion step: 0.25 % of the diagonal, 0.0025·√2 = 0.0035355 m.
@@ -192,7 +193,10 @@ TEST(Metrics, CurvatureOfACircleIsOneOverR)
 {
     // Points on a circle: the circumscribed circle of any three is the circle itself.
     const double R = 0.3;
-    auto on = [&](double phi) { return Eigen::Vector3d(0.5 + R * std::cos(phi), 0.5 + R * std::sin(phi), 0.0); };
+    auto on = [&](double phi)
+    {
+        return Eigen::Vector3d(0.5 + R * std::cos(phi), 0.5 + R * std::sin(phi), 0.0);
+    };
     EXPECT_NEAR(circumscribedCurvature(on(0.1), on(0.7), on(2.0)), 1.0 / R, 1e-12);
     // Straight on: 0. Right angle with legs h: sides h, h, h√2 → 4·area/(abc) = 4·(h²/2)/(h·h·h√2) = √2/h.
     EXPECT_EQ(circumscribedCurvature({0, 0, 0}, {1, 0, 0}, {2, 0, 0}), 0.0);

@@ -34,7 +34,8 @@
 #include "pathlab/planners/ToolKinematics.h"
 #include "pathlab/planners/WorkspaceAStar.h"
 
-namespace {
+namespace
+{
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -73,7 +74,8 @@ public:
 /// PathLab's own planners, plus the third-party fixture loaded as a user's plugin would be.
 const PlannerRegistry &contractRegistry()
 {
-    static const PlannerRegistry registry = [] {
+    static const PlannerRegistry registry = []
+    {
         PlannerRegistry r;
         r.loadPlugin(PATHLAB_TEST_THIRDPARTY_PLUGIN);
         return r;
@@ -173,13 +175,11 @@ const Problem2D kFree{"free", {}, {0.1, 0.1}, {0.9, 0.85}};
 /// A wall from the bottom edge up to y = 0.75 between start and goal: the path must go over it.
 const Problem2D kWall{"wall", {{0.45, 0.0, 0.55, 0.75}}, {0.2, 0.2}, {0.8, 0.2}};
 /// The goal sits inside a closed square ring: no path exists.
-const Problem2D kEnclosedGoal{"enclosed_goal",
-                              {{0.65, 0.65, 0.95, 0.70},
-                               {0.65, 0.90, 0.95, 0.95},
-                               {0.65, 0.65, 0.70, 0.95},
-                               {0.90, 0.65, 0.95, 0.95}},
-                              {0.2, 0.2},
-                              {0.8, 0.8}};
+const Problem2D kEnclosedGoal{
+    "enclosed_goal",
+    {{0.65, 0.65, 0.95, 0.70}, {0.65, 0.90, 0.95, 0.95}, {0.65, 0.65, 0.70, 0.95}, {0.90, 0.65, 0.95, 0.95}},
+    {0.2, 0.2},
+    {0.8, 0.8}};
 
 double coord(const ob::State *state, int i)
 {
@@ -233,7 +233,10 @@ Planning makePlanning(const ContractCase &c, const Problem2D &problem,
 {
     Planning p;
     if (!validity)
-        validity = [problem](const ob::State *s) { return isFree(problem, s); };
+        validity = [problem](const ob::State *s)
+        {
+            return isFree(problem, s);
+        };
     p.si = makeSpace(std::move(validity));
     p.pdef = std::make_shared<ob::ProblemDefinition>(p.si);
     setStartAndGoal(problem, p.pdef);
@@ -416,7 +419,8 @@ TEST_P(PlannerContract, SolveClearSolve)
     ob::PlannerStatus status = p.planner->solve(ob::plannerAlwaysTerminatingCondition());
     double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     expectConsistent(p, status);
-    EXPECT_LT(seconds, kPtcSeconds * PATHLAB_TEST_TIME_SCALE) << "solve() with an always-true condition took " << seconds << " s";
+    EXPECT_LT(seconds, kPtcSeconds * PATHLAB_TEST_TIME_SCALE)
+        << "solve() with an always-true condition took " << seconds << " s";
     p.planner->clear();
     p.planner->clear();
     p.pdef->clearSolutionPaths();
@@ -428,7 +432,8 @@ TEST_P(PlannerContract, SolveClearSolve)
 TEST_P(PlannerContract, ReturnsPromptlyWhenOnlyStartAndGoalAreValid)
 {
     const Problem2D &problem = kFree;
-    auto onlyEndpoints = [problem](const ob::State *s) {
+    auto onlyEndpoints = [problem](const ob::State *s)
+    {
         const double x = coord(s, 0), y = coord(s, 1);
         return (x == problem.start[0] && y == problem.start[1]) || (x == problem.goal[0] && y == problem.goal[1]);
     };
@@ -437,9 +442,10 @@ TEST_P(PlannerContract, ReturnsPromptlyWhenOnlyStartAndGoalAreValid)
         ob::PlannerStatus status;
         std::string label;
         auto attempts = promptness(
-            [&] {
-                Planning p = reference ? makeReference(problem, onlyEndpoints)
-                                       : makePlanning(param(), problem, onlyEndpoints);
+            [&]
+            {
+                Planning p =
+                    reference ? makeReference(problem, onlyEndpoints) : makePlanning(param(), problem, onlyEndpoints);
                 label = p.label;
                 return p;
             },
@@ -459,7 +465,8 @@ TEST_P(PlannerContract, ReturnsPromptlyWhenTheGoalIsEnclosed)
         ob::PlannerStatus status;
         std::string label;
         auto attempts = promptness(
-            [&] {
+            [&]
+            {
                 Planning p = reference ? makeReference(kEnclosedGoal) : makePlanning(param(), kEnclosedGoal);
                 label = p.label;
                 return p;
@@ -565,7 +572,8 @@ TEST_P(PlannerContract, StopsAtTheFirstSolutionUnlessOptimizing)
         if (mustSolveObstacleProblems() || t.status)
         {
             EXPECT_TRUE(isStatus(t.status, ob::PlannerStatus::EXACT_SOLUTION)) << statusName(t.status);
-            EXPECT_LT(t.seconds, 1.0 * PATHLAB_TEST_TIME_SCALE) << "any path meets the objective, yet solve() took " << t.seconds << " s";
+            EXPECT_LT(t.seconds, 1.0 * PATHLAB_TEST_TIME_SCALE)
+                << "any path meets the objective, yet solve() took " << t.seconds << " s";
         }
     }
     if (!optimizing)
@@ -578,8 +586,8 @@ TEST_P(PlannerContract, StopsAtTheFirstSolutionUnlessOptimizing)
         if (mustSolveObstacleProblems() || t.status)
         {
             EXPECT_TRUE(isStatus(t.status, ob::PlannerStatus::EXACT_SOLUTION)) << statusName(t.status);
-            EXPECT_LT(t.seconds, 1.0 * PATHLAB_TEST_TIME_SCALE) << "specs_.optimizingPaths is false, yet solve() used " << t.seconds
-                                      << " s of 2 s";
+            EXPECT_LT(t.seconds, 1.0 * PATHLAB_TEST_TIME_SCALE)
+                << "specs_.optimizingPaths is false, yet solve() used " << t.seconds << " s of 2 s";
         }
     }
 }

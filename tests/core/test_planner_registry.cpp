@@ -24,7 +24,8 @@
 #include "pathlab/core/Problem.h"
 #include "pathlab/planners/Plugin.h"
 
-namespace {
+namespace
+{
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -113,9 +114,11 @@ TEST_F(PlannerRegistryTest, OmplGeometricPlannersUnderTheirOmplNames)
 {
     PlannerRegistry registry;
     ob::SpaceInformationPtr si = unitSquare();
-    for (const char *name : {"RRT", "RRTConnect", "RRTstar", "InformedRRTstar", "PRM", "PRMstar", "LazyPRM",
-                             "LazyPRMstar", "KPIECE1", "BKPIECE1", "LBKPIECE1", "EST", "BiEST", "SBL", "STRIDE",
-                             "FMT", "BFMT", "BITstar", "ABITstar", "AITstar", "TRRT", "LBTRRT", "SPARS", "SPARStwo"})
+    for (const char *name :
+         {"RRT",         "RRTConnect", "RRTstar",  "InformedRRTstar", "PRM",      "PRMstar", "LazyPRM",
+          "LazyPRMstar", "KPIECE1",    "BKPIECE1", "LBKPIECE1",       "EST",      "BiEST",   "SBL",
+          "STRIDE",      "FMT",        "BFMT",     "BITstar",         "ABITstar", "AITstar", "TRRT",
+          "LBTRRT",      "SPARS",      "SPARStwo"})
     {
         SCOPED_TRACE(name);
         const auto *factory = registry.find(name);
@@ -246,8 +249,7 @@ TEST_F(PlannerRegistryTest, LibraryWithoutEntryPointIsReportedAndSkipped)
     EXPECT_FALSE(registry.loadPlugin(kNotAPlugin));
     auto errors = errorsFor(registry, kNotAPlugin);
     ASSERT_EQ(errors.size(), 1u) << describeErrors(registry);
-    EXPECT_NE(errors[0].message.find("no pathlab_planner_plugin entry point"), std::string::npos)
-        << errors[0].message;
+    EXPECT_NE(errors[0].message.find("no pathlab_planner_plugin entry point"), std::string::npos) << errors[0].message;
     // The fixture links pathlab_planners: its entry point, reachable through the fixture's dependencies,
     // must not be mistaken for the fixture's own (that would re-add AStar & co. as "duplicates").
     EXPECT_EQ(registry.loadErrors().size(), 1u) << describeErrors(registry);
@@ -294,9 +296,10 @@ TEST_F(PlannerRegistryTest, ExplicitRelativePathIsAFileNotALibrarySearch)
 
 TEST_F(PlannerRegistryTest, DiscoveryFollowsPathlabPluginPath)
 {
-    setenv("PATHLAB_PLUGIN_PATH", (kNotAPluginDir.string() + ":" + kThirdPartyDir.string() + ":" +
-                                   kWrongAbiDir.string() + ":/nonexistent/pathlab-plugins")
-                                      .c_str(),
+    setenv("PATHLAB_PLUGIN_PATH",
+           (kNotAPluginDir.string() + ":" + kThirdPartyDir.string() + ":" + kWrongAbiDir.string() +
+            ":/nonexistent/pathlab-plugins")
+               .c_str(),
            1);
     auto searched = PlannerRegistry::pluginSearchPath();
     ASSERT_EQ(searched.size(), 5u);  // own folder first, then the four entries in order
@@ -407,8 +410,9 @@ TEST_F(PlannerRegistryTest, SceneFileCannotNameAPlugin)
     // looked up by name only (a library path is just an unknown planner name).
     fs::path dir = makeTempDir();
     fs::copy_file(kThirdParty, dir / "libthirdparty_planner.so");
-    const std::string head = "name: p\nrobot: {point: 2}\nbounds: {min: [0, 0], max: [1, 1]}\n"
-                             "start: {position: [0.1, 0.1]}\ngoal: {position: [0.9, 0.9]}\n";
+    const std::string head =
+        "name: p\nrobot: {point: 2}\nbounds: {min: [0, 0], max: [1, 1]}\n"
+        "start: {position: [0.1, 0.1]}\ngoal: {position: [0.9, 0.9]}\n";
     std::ofstream(dir / "a.yaml") << head << "plugin: " << (dir / "libthirdparty_planner.so").string() << "\n";
     EXPECT_THROW(pathlab::core::loadScene(dir / "a.yaml"), pathlab::core::Error);
     std::ofstream(dir / "b.yaml") << head << "planning: {planner: " << (dir / "libthirdparty_planner.so").string()

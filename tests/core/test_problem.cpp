@@ -26,7 +26,8 @@
 using namespace pathlab::core;
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 fs::path paper(const std::string &name)
 {
@@ -123,8 +124,7 @@ TEST(Problem, ValidityCheckerImplementsClearance)
     const double c = p.validityChecker()->clearance(s.get());
     EXPECT_GT(c, 0.0);
     EXPECT_DOUBLE_EQ(c, p.collision().clearance(p.start().data()));
-    EXPECT_EQ(p.validityChecker()->getSpecs().clearanceComputationType,
-              ompl::base::StateValidityCheckerSpecs::EXACT);
+    EXPECT_EQ(p.validityChecker()->getSpecs().clearanceComputationType, ompl::base::StateValidityCheckerSpecs::EXACT);
 }
 
 TEST(Problem, PlannedPathsPassOmplAndIndependentChecks)
@@ -208,10 +208,12 @@ TEST(Problem, CancelStopsAPlanFromAnotherThread)
     request.timeLimit = 60.0;
     request.seed = 3;
     request.cancel = &cancel;
-    std::thread canceller([&cancel] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        cancel = true;
-    });
+    std::thread canceller(
+        [&cancel]
+        {
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            cancel = true;
+        });
     PlanResult r = plan(p, request);
     canceller.join();
     EXPECT_TRUE(r.cancelled);
@@ -324,12 +326,12 @@ TEST(Problem, BezierPathsOnTheArmScenesPassTheTenfoldRecheck)
     // PATHLAB_TEST_BEZIER_CERTIFY=0 runs this test with that rule (certify=0) to see them fail.
     const int runs = std::max(4, static_cast<int>(std::lround(40.0 / PATHLAB_TEST_TIME_SCALE)));
     const std::vector<std::pair<std::string, unsigned int>> failedBefore{
-        {"bezier_case1", 64},     {"bezier_case1", 117},    {"bezier_case2", 91},     {"bezier_case2", 95},
-        {"bezier_case3", 186},    {"astar_case1_arm", 107}, {"astar_case1_arm", 128}, {"astar_case2_arm", 110}};
+        {"bezier_case1", 64},  {"bezier_case1", 117},    {"bezier_case2", 91},     {"bezier_case2", 95},
+        {"bezier_case3", 186}, {"astar_case1_arm", 107}, {"astar_case1_arm", 128}, {"astar_case2_arm", 110}};
     const char *certify = std::getenv("PATHLAB_TEST_BEZIER_CERTIFY");
     int failures = 0, total = 0;
-    for (const char *scene : {"bezier_case1", "bezier_case2", "bezier_case3", "astar_case1_arm", "astar_case2_arm",
-                              "astar_case3_arm"})
+    for (const char *scene :
+         {"bezier_case1", "bezier_case2", "bezier_case3", "astar_case1_arm", "astar_case2_arm", "astar_case3_arm"})
     {
         const PlanningProblem problem = PlanningProblem::load(pathlab::test::paperScene(scene));
         EXPECT_DOUBLE_EQ(problem.validityChecker()->certifiedRadius(), 0.5 * problem.motionStep()) << scene;
@@ -359,7 +361,8 @@ TEST(Problem, BezierPathsOnTheArmScenesPassTheTenfoldRecheck)
     }
     std::cout << failures << " of " << total << " paths failed the re-check\n";
     // A point robot's motions are checked exactly (swept spheres): nothing to certify.
-    EXPECT_EQ(PlanningProblem::load(pathlab::test::paperScene("astar_case1")).validityChecker()->certifiedRadius(), 0.0);
+    EXPECT_EQ(PlanningProblem::load(pathlab::test::paperScene("astar_case1")).validityChecker()->certifiedRadius(),
+              0.0);
 }
 
 TEST(Problem, CertificatesChangeNoLatticePath)

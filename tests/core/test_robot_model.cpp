@@ -21,13 +21,17 @@
 namespace fs = std::filesystem;
 using namespace pathlab::core;
 
-namespace {
+namespace
+{
 
 constexpr double kPi = 3.14159265358979323846;
 const fs::path kUrdf = fs::path(PATHLAB_SOURCE_DIR) / "scenes/robots/labvolt5250/labvolt5250.urdf";
 const fs::path kPoints = fs::path(PATHLAB_TEST_DATA_DIR) / "robocim_5250_points.tsv";
 
-double deg(double d) { return d * kPi / 180.0; }
+double deg(double d)
+{
+    return d * kPi / 180.0;
+}
 
 const RobotModel &robot()
 {
@@ -143,7 +147,10 @@ Eigen::Isometry3d roboCimForward(const double theta[5])
     return t;
 }
 
-double wrap(double a) { return std::remainder(a, 2 * kPi); }
+double wrap(double a)
+{
+    return std::remainder(a, 2 * kPi);
+}
 
 std::string minimalUrdf(const std::string &body)
 {
@@ -180,8 +187,8 @@ TEST(RobotModel5250, StructureAndOrder)
     }
     EXPECT_EQ(m.links().front().name, "base_link");
     EXPECT_EQ(m.links()[static_cast<std::size_t>(m.toolLink())].name, "tcp");
-    for (const char *name : {"turret", "upper_arm", "forearm", "wrist", "roll_link", "gripper_body", "finger_left",
-                             "finger_right", "tcp"})
+    for (const char *name :
+         {"turret", "upper_arm", "forearm", "wrist", "roll_link", "gripper_body", "finger_left", "finger_right", "tcp"})
         EXPECT_GE(m.linkIndex(name), 0) << name;
     EXPECT_EQ(m.linkIndex("no_such_link"), -1);
     // Parents first.
@@ -247,7 +254,8 @@ TEST(RobotModel5250, GeometryPrimitivesAndColours)
     }
 }
 
-namespace {
+namespace
+{
 
 std::shared_ptr<fcl::CollisionGeometryd> fclShape(const Shape &s)
 {
@@ -316,7 +324,8 @@ TEST(RobotModel5250, OnlyAdjacentLinksOverlapAtZeroPose)
     for (std::size_t a = 0; a < m.links().size(); ++a)
         for (std::size_t b = a + 1; b < m.links().size(); ++b)
         {
-            const bool adjacent = m.links()[b].parent == static_cast<int>(a) || m.links()[a].parent == static_cast<int>(b);
+            const bool adjacent =
+                m.links()[b].parent == static_cast<int>(a) || m.links()[a].parent == static_cast<int>(b);
             const bool overlap = linksOverlap(m, poses, a, b);
             if (adjacent)
                 overlappingAdjacent += overlap ? 1 : 0;
@@ -386,9 +395,9 @@ TEST(RobotModel5250, ForwardKinematicsReproducesRoboCimPoints)
         // axis), cart5 = roll - pi, with pitch and roll read back from the URDF's tool frame.
         const Eigen::Vector3d approach = tool.linear() * Eigen::Vector3d::UnitX();
         const double pitch = std::atan2(approach.z(), approach.x() * std::cos(q[0]) + approach.y() * std::sin(q[0]));
-        const Eigen::Matrix3d arm = (Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitZ()) *
-                                     Eigen::AngleAxisd(pitch, -Eigen::Vector3d::UnitY()))
-                                        .toRotationMatrix();
+        const Eigen::Matrix3d arm =
+            (Eigen::AngleAxisd(q[0], Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, -Eigen::Vector3d::UnitY()))
+                .toRotationMatrix();
         const Eigen::Matrix3d rollOnly = arm.transpose() * tool.linear();
         EXPECT_TRUE(rollOnly.col(0).isApprox(Eigen::Vector3d::UnitX(), 1e-9)) << p.name;
         const double roll = std::atan2(rollOnly(2, 1), rollOnly(1, 1));
@@ -424,7 +433,8 @@ TEST(RobotModel5250, FastForwardKinematicsMatchesNaiveChain)
 // (the second axis would then point elsewhere), and still agrees with the naive chain.
 TEST(RobotModel, ToolPositionOfTranslatingChains)
 {
-    const auto chain = [](const char *rpy) {
+    const auto chain = [](const char *rpy)
+    {
         return minimalUrdf(std::string(R"(
   <link name="root"/><link name="x"/><link name="xy"/><link name="tip"/>
   <joint name="slide_x" type="prismatic">
@@ -434,7 +444,8 @@ TEST(RobotModel, ToolPositionOfTranslatingChains)
   </joint>
   <joint name="slide_y" type="prismatic">
     <parent link="x"/><child link="xy"/>
-    <origin xyz="0.03 -0.04 0.05" rpy=")") + rpy + R"("/><axis xyz="0 1 0"/>
+    <origin xyz="0.03 -0.04 0.05" rpy=")") +
+                           rpy + R"("/><axis xyz="0 1 0"/>
     <limit lower="-1" upper="1" velocity="1" effort="1"/>
   </joint>
   <joint name="tool" type="fixed">
@@ -457,9 +468,8 @@ TEST(RobotModel, ToolPositionOfTranslatingChains)
         }
     }
     const double q[2] = {0.5, 0.25};
-    EXPECT_TRUE(straight.toolPosition(q).isApprox(Eigen::Vector3d(0.1 + 0.03 + 0.007 + 0.5, 0.2 - 0.04 + 0.008 + 0.25,
-                                                                  0.3 + 0.05 - 0.009),
-                                                  1e-15));
+    EXPECT_TRUE(straight.toolPosition(q).isApprox(
+        Eigen::Vector3d(0.1 + 0.03 + 0.007 + 0.5, 0.2 - 0.04 + 0.008 + 0.25, 0.3 + 0.05 - 0.009), 1e-15));
 }
 
 TEST(RobotModel5250, WithinLimits)
@@ -646,7 +656,8 @@ TEST(RobotModelErrors, NanAndInfiniteValues)
     EXPECT_NE(msg.find("joint 'j1' <limit upper>"), std::string::npos) << msg;
     EXPECT_NE(msg.find("'inf' is not a finite number"), std::string::npos) << msg;
 
-    xml = minimalUrdf(R"(<link name="base"><collision><geometry><box size="1 1e999 1"/></geometry></collision></link>)");
+    xml =
+        minimalUrdf(R"(<link name="base"><collision><geometry><box size="1 1e999 1"/></geometry></collision></link>)");
     msg = errorOf([&] { RobotModel::loadUrdfString(xml, "base", "huge.urdf"); });
     EXPECT_NE(msg.find("link 'base' <box size>"), std::string::npos) << msg;
 }

@@ -20,7 +20,8 @@
 namespace fs = std::filesystem;
 using namespace pathlab::core;
 
-namespace {
+namespace
+{
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -58,7 +59,10 @@ public:
         std::error_code ec;
         fs::remove_all(path_, ec);
     }
-    const fs::path &path() const { return path_; }
+    const fs::path &path() const
+    {
+        return path_;
+    }
 
 private:
     fs::path path_;
@@ -113,22 +117,23 @@ std::string importError(const fs::path &file)
 }
 
 /// Error messages are exactly one line and start with the location.
-#define EXPECT_ERROR(message, prefix)                                                                          \
-    do                                                                                                         \
-    {                                                                                                          \
-        const std::string m_ = (message);                                                                      \
-        EXPECT_EQ(m_.find('\n'), std::string::npos) << m_;                                                     \
-        EXPECT_EQ(m_.rfind(prefix, 0), 0u) << "message: " << m_ << "\nexpected prefix: " << (prefix);         \
+#define EXPECT_ERROR(message, prefix)                                                                 \
+    do                                                                                                \
+    {                                                                                                 \
+        const std::string m_ = (message);                                                             \
+        EXPECT_EQ(m_.find('\n'), std::string::npos) << m_;                                            \
+        EXPECT_EQ(m_.rfind(prefix, 0), 0u) << "message: " << m_ << "\nexpected prefix: " << (prefix); \
     } while (0)
 
-#define EXPECT_CONTAINS(message, part)                                                                         \
-    EXPECT_NE(std::string(message).find(part), std::string::npos) << "message: " << (message)                  \
-                                                                   << "\nexpected to contain: " << (part)
+#define EXPECT_CONTAINS(message, part)                            \
+    EXPECT_NE(std::string(message).find(part), std::string::npos) \
+        << "message: " << (message) << "\nexpected to contain: " << (part)
 
 // A valid arm scene (mm/deg) that the bad-input tests alter one line at a time.
-const std::string kArmHead = "name: t\n"
-                             "units: {length: mm, angle: deg}\n"
-                             "robot: {urdf: arm.urdf, tool_link: tcp}\n";
+const std::string kArmHead =
+    "name: t\n"
+    "units: {length: mm, angle: deg}\n"
+    "robot: {urdf: arm.urdf, tool_link: tcp}\n";
 
 Scene parseText(const std::string &yaml, const fs::path &base = "/scenes")
 {
@@ -157,7 +162,8 @@ TEST(SceneIO, ParsesTheIssueExample)
     EXPECT_EQ(s.units.angle, AngleUnit::Degree);
     ASSERT_NE(s.urdfRobot(), nullptr);
     EXPECT_EQ(s.urdfRobot()->urdf, "../robots/labvolt5250/labvolt5250.urdf");
-    EXPECT_EQ(s.urdfRobot()->urdfPath, (kData.parent_path() / "robots/labvolt5250/labvolt5250.urdf").lexically_normal());
+    EXPECT_EQ(s.urdfRobot()->urdfPath,
+              (kData.parent_path() / "robots/labvolt5250/labvolt5250.urdf").lexically_normal());
     EXPECT_TRUE(s.urdfRobot()->urdfPath.is_absolute());
     EXPECT_EQ(s.urdfRobot()->toolLink, "tcp");
     EXPECT_FALSE(s.planar());
@@ -199,10 +205,12 @@ TEST(SceneIO, ParsesTheIssueExample)
 TEST(SceneIO, ConvertsUnitsToSi)
 {
     // Exact known values: mm and cm divide by 1000 and 100, degrees multiply by pi/180.
-    const Scene mm = parseText(kArmHead + "obstacles:\n"
-                                          "  - {name: a, box: {size: [1000, 250, 1]}, position: [-302.5, 0, 1e3], rpy: [90, -45, 180]}\n"
-                                          "start: {joints: [0, 45, -30, 360, 1]}\n"
-                                          "planning: {padding: 5}\n");
+    const Scene mm =
+        parseText(kArmHead +
+                  "obstacles:\n"
+                  "  - {name: a, box: {size: [1000, 250, 1]}, position: [-302.5, 0, 1e3], rpy: [90, -45, 180]}\n"
+                  "start: {joints: [0, 45, -30, 360, 1]}\n"
+                  "planning: {padding: 5}\n");
     const auto &box = std::get<BoxShape>(mm.obstacles[0].geometry);
     EXPECT_EQ(box.size.x(), 1.0);
     EXPECT_EQ(box.size.y(), 0.25);
@@ -221,14 +229,16 @@ TEST(SceneIO, ConvertsUnitsToSi)
     EXPECT_DOUBLE_EQ(joints[4], kPi / 180);
     EXPECT_EQ(*mm.planning.padding, 0.005);
 
-    const Scene cm = parseText("robot: {point: 2, radius: 50}\nunits: {length: cm}\nbounds: {min: [0, 0], max: [100, 250]}\n");
+    const Scene cm =
+        parseText("robot: {point: 2, radius: 50}\nunits: {length: cm}\nbounds: {min: [0, 0], max: [100, 250]}\n");
     EXPECT_EQ(cm.pointRobot()->radius, 0.5);
     EXPECT_EQ(cm.bounds->max.x(), 1.0);
     EXPECT_EQ(cm.bounds->max.y(), 2.5);
     EXPECT_EQ(cm.bounds->max.z(), 0.0);
     EXPECT_EQ(cm.units.angle, AngleUnit::Radian);  // default
 
-    const Scene si = parseText("robot: {urdf: a.urdf}\nstart: {tool: {position: [0.3025, 0.1, 0.2], pitch: 1.5, roll: -0.25}}\n");
+    const Scene si =
+        parseText("robot: {urdf: a.urdf}\nstart: {tool: {position: [0.3025, 0.1, 0.2], pitch: 1.5, roll: -0.25}}\n");
     EXPECT_EQ(si.units.length, LengthUnit::Metre);
     const auto &tool = std::get<ToolTarget>(si.start->value);
     EXPECT_EQ(tool.position.x(), 0.3025);
@@ -238,12 +248,13 @@ TEST(SceneIO, ConvertsUnitsToSi)
 
 TEST(SceneIO, DefaultsAndGeneratedNames)
 {
-    const Scene s = parseScene("robot: {urdf: /abs/arm.urdf}\n"
-                               "obstacles:\n"
-                               "  - {box: {size: [1, 1, 1]}, position: [0, 0, 0]}\n"
-                               "  - {name: b, sphere: {radius: 1}, position: [0, 0, 0]}\n"
-                               "  - {sphere: {radius: 1}, position: [0, 0, 0]}\n",
-                               "some/dir/my_scene.yaml", "/base");
+    const Scene s = parseScene(
+        "robot: {urdf: /abs/arm.urdf}\n"
+        "obstacles:\n"
+        "  - {box: {size: [1, 1, 1]}, position: [0, 0, 0]}\n"
+        "  - {name: b, sphere: {radius: 1}, position: [0, 0, 0]}\n"
+        "  - {sphere: {radius: 1}, position: [0, 0, 0]}\n",
+        "some/dir/my_scene.yaml", "/base");
     EXPECT_EQ(s.name, "my_scene");  // the file's stem
     EXPECT_EQ(s.urdfRobot()->toolLink, "tcp");
     EXPECT_EQ(s.urdfRobot()->urdfPath, fs::path("/abs/arm.urdf"));
@@ -382,9 +393,10 @@ TEST(SceneIO, RoundTripsScenesBuiltInCode)
 
 TEST(SceneIO, RoundTripsAwkwardStrings)
 {
-    for (const std::string &name : {std::string("null"), std::string("123"), std::string("my box"), std::string("a: b"),
-                                    std::string("#x"), std::string("- x"), std::string("tab\there"), std::string("B\xc3\xa9zier"),
-                                    std::string("\"quoted\""), std::string("back\\slash"), std::string(".inf"), std::string("true")})
+    for (const std::string &name :
+         {std::string("null"), std::string("123"), std::string("my box"), std::string("a: b"), std::string("#x"),
+          std::string("- x"), std::string("tab\there"), std::string("B\xc3\xa9zier"), std::string("\"quoted\""),
+          std::string("back\\slash"), std::string(".inf"), std::string("true")})
     {
         SCOPED_TRACE(name);
         Scene s = parseText("robot: {urdf: a.urdf}\n");
@@ -392,10 +404,11 @@ TEST(SceneIO, RoundTripsAwkwardStrings)
         s.obstacles.push_back(SceneObstacle{name, SphereShape{1.0}, {}, {}, {}, {}});
         expectRoundTrip(s);
     }
-    for (const std::string &d : {std::string("one line"), std::string("two\nlines"), std::string("two\nlines\n"),
-                                 std::string("gap\n\nline\n\n"), std::string("  leading spaces\nx"), std::string("trailing \nx"),
-                                 std::string("tab\tinside\nx"), std::string("# not a comment\n- not a list\n"),
-                                 std::string("x\n  indented\n"), std::string("\nstarts with newline"), std::string("bell\a")})
+    for (const std::string &d :
+         {std::string("one line"), std::string("two\nlines"), std::string("two\nlines\n"),
+          std::string("gap\n\nline\n\n"), std::string("  leading spaces\nx"), std::string("trailing \nx"),
+          std::string("tab\tinside\nx"), std::string("# not a comment\n- not a list\n"), std::string("x\n  indented\n"),
+          std::string("\nstarts with newline"), std::string("bell\a")})
     {
         SCOPED_TRACE(d);
         Scene s = parseText("robot: {urdf: a.urdf}\n");
@@ -421,7 +434,8 @@ TEST(SceneIO, SaveWritesALoadableFileAndKeepsTheUrdfReachable)
     std::get<UrdfRobot>(expected.robot.model).urdf = back.urdfRobot()->urdf;
     EXPECT_TRUE(back == expected);
     // Saving where it came from keeps the path as written.
-    const Scene local = parseScene(readFile(kData / "issue_example.yaml"), (dir.path() / "x.yaml").string(), dir.path());
+    const Scene local =
+        parseScene(readFile(kData / "issue_example.yaml"), (dir.path() / "x.yaml").string(), dir.path());
     saveScene(local, dir.path() / "x.yaml");
     EXPECT_EQ(loadScene(dir.path() / "x.yaml").urdfRobot()->urdf, "../robots/labvolt5250/labvolt5250.urdf");
     EXPECT_TRUE(loadScene(dir.path() / "x.yaml") == local);
@@ -437,7 +451,8 @@ TEST(SceneIO, InterruptedSaveKeepsTheOldFile)
     changed.name = "changed";
 
     // A writer that gets half the bytes out and then fails, like a full disk or a crash mid-write.
-    const SceneFileWriter failing = [](int fd, std::string_view bytes) {
+    const SceneFileWriter failing = [](int fd, std::string_view bytes)
+    {
         const std::string_view half = bytes.substr(0, bytes.size() / 2);
         ASSERT_EQ(::write(fd, half.data(), half.size()), static_cast<ssize_t>(half.size()));
         throw std::runtime_error("simulated disk full");
@@ -550,7 +565,8 @@ TEST(SceneIO, ImportsMoveItSceneNewFormatWithObjectPoses)
 TEST(SceneIO, MoveItErrorsNameTheLine)
 {
     TempDir dir;
-    const auto write = [&](const std::string &name, const std::string &text) {
+    const auto write = [&](const std::string &name, const std::string &text)
+    {
         const fs::path p = dir.path() / name;
         writeFile(p, text);
         return p;
@@ -579,7 +595,8 @@ TEST(SceneIO, MoveItErrorsNameTheLine)
     // nan and negative sizes.
     bad = good;
     bad.replace(bad.find("0.05\n"), 4, "nan");
-    EXPECT_ERROR(importError(write("nan.scene", bad)), (dir.path() / "nan.scene").string() + ":12:1: ball.shapes[0].sphere: ");
+    EXPECT_ERROR(importError(write("nan.scene", bad)),
+                 (dir.path() / "nan.scene").string() + ":12:1: ball.shapes[0].sphere: ");
     bad = good;
     bad.replace(bad.find("0.02 0.3"), 8, "0.02 -0.3");
     EXPECT_CONTAINS(importError(write("neg.scene", bad)), "positive");
@@ -648,7 +665,8 @@ TEST(SceneIO, CollisionObstaclesAndWallBoxes)
 
 TEST(SceneBadInput, MissingFile)
 {
-    EXPECT_ERROR(loadError("/nonexistent/dir/scene.yaml"), "/nonexistent/dir/scene.yaml: cannot open scene file: no such file");
+    EXPECT_ERROR(loadError("/nonexistent/dir/scene.yaml"),
+                 "/nonexistent/dir/scene.yaml: cannot open scene file: no such file");
 }
 
 TEST(SceneBadInput, UnreadableFile)
@@ -711,23 +729,29 @@ TEST(SceneBadInput, UnknownNestedKey)
                  "bad.yaml:1:23: robot: unknown key 'tool_lnk' (did you mean 'tool_link'?)");
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: 1}, positon: [0, 0, 0]}\n"),
                  "bad.yaml:5:36: obstacles[0]: unknown key 'positon' (did you mean 'position'?)");
-    EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: 1, size: 2}, position: [0, 0, 0]}\n"),
-                 "bad.yaml:5:35: obstacles[0].sphere: unknown key 'size'");
-    EXPECT_ERROR(parseError(kArmHead + "units: {length: mm}\n"), "bad.yaml:4:1: duplicate key 'units' (first at line 2)");
+    EXPECT_ERROR(
+        parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: 1, size: 2}, position: [0, 0, 0]}\n"),
+        "bad.yaml:5:35: obstacles[0].sphere: unknown key 'size'");
+    EXPECT_ERROR(parseError(kArmHead + "units: {length: mm}\n"),
+                 "bad.yaml:4:1: duplicate key 'units' (first at line 2)");
     EXPECT_ERROR(parseError(kArmHead + "start: {tool: {position: [1, 2, 3], pitch: 1, yaw: 2}}\n"),
                  "bad.yaml:4:47: start.tool: unknown key 'yaw'");
 }
 
 TEST(SceneBadInput, UnknownObstacleType)
 {
-    EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, cone: {radius: 1, length: 2}, position: [0, 0, 0]}\n"),
-                 "bad.yaml:5:15: obstacles[0]: unknown obstacle type 'cone' (expected box, sphere, cylinder or wall)");
-    EXPECT_CONTAINS(parseError(kArmHead + "obstacles:\n  - {name: a, cylindre: {radius: 1, length: 2}, position: [0, 0, 0]}\n"),
-                    "(did you mean 'cylinder'?)");
+    EXPECT_ERROR(
+        parseError(kArmHead + "obstacles:\n  - {name: a, cone: {radius: 1, length: 2}, position: [0, 0, 0]}\n"),
+        "bad.yaml:5:15: obstacles[0]: unknown obstacle type 'cone' (expected box, sphere, cylinder or wall)");
+    EXPECT_CONTAINS(
+        parseError(kArmHead + "obstacles:\n  - {name: a, cylindre: {radius: 1, length: 2}, position: [0, 0, 0]}\n"),
+        "(did you mean 'cylinder'?)");
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, position: [0, 0, 0]}\n"),
                  "bad.yaml:5:5: obstacles[0]: expected one shape: box, sphere, cylinder or wall");
-    EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, sphere: {radius: 1}, position: [0, 0, 0]}\n"),
-                 "bad.yaml:5:47: obstacles[0].sphere: an obstacle has one shape; it already has box");
+    EXPECT_ERROR(
+        parseError(kArmHead +
+                   "obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, sphere: {radius: 1}, position: [0, 0, 0]}\n"),
+        "bad.yaml:5:47: obstacles[0].sphere: an obstacle has one shape; it already has box");
 }
 
 TEST(SceneBadInput, WrongTypes)
@@ -736,7 +760,8 @@ TEST(SceneBadInput, WrongTypes)
                  "bad.yaml:5:32: obstacles[0].sphere.radius: expected a number, got 'big'");
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, box: {size: 40}, position: [0, 0, 0]}\n"),
                  "bad.yaml:5:27: obstacles[0].box.size: expected 3 positive numbers, got '40'");
-    EXPECT_ERROR(parseError(kArmHead + "obstacles: {name: a}\n"), "bad.yaml:4:12: obstacles: expected a list of obstacles, got a mapping");
+    EXPECT_ERROR(parseError(kArmHead + "obstacles: {name: a}\n"),
+                 "bad.yaml:4:12: obstacles: expected a list of obstacles, got a mapping");
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: [a, b], sphere: {radius: 1}, position: [0, 0, 0]}\n"),
                  "bad.yaml:5:12: obstacles[0].name: expected a string, got [a, b]");
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: '1'}, position: [0, 0, 0]}\n"),
@@ -745,12 +770,17 @@ TEST(SceneBadInput, WrongTypes)
                  "bad.yaml:5:50: obstacles[0].position[1]: expected a number, got 'x'");
     EXPECT_ERROR(parseError("robot: arm.urdf\n"), "bad.yaml:1:8: robot: expected a mapping, got 'arm.urdf'");
     EXPECT_ERROR(parseError("robot:\n"), "bad.yaml:1:1: robot: expected a mapping, got nothing");
-    EXPECT_ERROR(parseError("robot: {point: 2.5}\n"), "bad.yaml:1:16: robot.point: expected an integer from 2 to 3, got '2.5'");
-    EXPECT_ERROR(parseError("robot: {point: 4}\n"), "bad.yaml:1:16: robot.point: expected an integer from 2 to 3, got '4'");
-    EXPECT_ERROR(parseError(kArmHead + "planning: {seed: -1}\n"), "bad.yaml:4:18: planning.seed: expected an integer from 0 to 4294967295");
-    EXPECT_ERROR(parseError(kArmHead + "planning: {motion_resolution: 2}\n"),
-                 "bad.yaml:4:31: planning.motion_resolution: is a fraction of the state space's extent, in (0, 1]; got 2");
-    EXPECT_ERROR(parseError(kArmHead + "start: {joints: 5}\n"), "bad.yaml:4:17: start.joints: expected a list of 1 to 64 joint values");
+    EXPECT_ERROR(parseError("robot: {point: 2.5}\n"),
+                 "bad.yaml:1:16: robot.point: expected an integer from 2 to 3, got '2.5'");
+    EXPECT_ERROR(parseError("robot: {point: 4}\n"),
+                 "bad.yaml:1:16: robot.point: expected an integer from 2 to 3, got '4'");
+    EXPECT_ERROR(parseError(kArmHead + "planning: {seed: -1}\n"),
+                 "bad.yaml:4:18: planning.seed: expected an integer from 0 to 4294967295");
+    EXPECT_ERROR(
+        parseError(kArmHead + "planning: {motion_resolution: 2}\n"),
+        "bad.yaml:4:31: planning.motion_resolution: is a fraction of the state space's extent, in (0, 1]; got 2");
+    EXPECT_ERROR(parseError(kArmHead + "start: {joints: 5}\n"),
+                 "bad.yaml:4:17: start.joints: expected a list of 1 to 64 joint values");
 }
 
 TEST(SceneBadInput, WrongVectorLengths)
@@ -759,8 +789,9 @@ TEST(SceneBadInput, WrongVectorLengths)
                  "bad.yaml:5:46: obstacles[0].position: expected 3 numbers (x, y, z), got [0, 0]");
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, box: {size: [1, 1]}, position: [0, 0, 0]}\n"),
                  "bad.yaml:5:27: obstacles[0].box.size: expected 3 positive numbers, got [1, 1]");
-    EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: 1}, position: [0, 0, 0], rpy: [0, 0]}\n"),
-                 "bad.yaml:5:62: obstacles[0].rpy: expected 3 numbers (roll, pitch, yaw), got [0, 0]");
+    EXPECT_ERROR(
+        parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: 1}, position: [0, 0, 0], rpy: [0, 0]}\n"),
+        "bad.yaml:5:62: obstacles[0].rpy: expected 3 numbers (roll, pitch, yaw), got [0, 0]");
     EXPECT_ERROR(parseError("robot: {point: 2}\nbounds: {min: [0, 0, 0], max: [1, 1]}\n"),
                  "bad.yaml:2:15: bounds.min: expected 2 numbers (x, y), got [0, 0, 0]");
     EXPECT_ERROR(parseError("robot: {point: 3}\nbounds: {min: [0, 0, 0], max: [1, 1, 1]}\nstart: {position: [1, 1]}\n"),
@@ -769,31 +800,38 @@ TEST(SceneBadInput, WrongVectorLengths)
                  "bad.yaml:4:26: bezier.control_points: expected a list of 2 to 10000 points, got a list of 1 items");
     EXPECT_ERROR(parseError(kArmHead + "bezier: {control_points: [[0, 0, 0], [1, 2]]}\n"),
                  "bad.yaml:4:38: bezier.control_points[1]: expected 3 numbers (x, y, z), got [1, 2]");
-    EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: 1}, position: [0, 0, 0], color: [1, 0]}\n"),
-                 "bad.yaml:5:64: obstacles[0].color: expected 3 or 4 non-negative numbers (r, g, b[, a] in 0..1), got [1, 0]");
+    EXPECT_ERROR(
+        parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: 1}, position: [0, 0, 0], color: [1, 0]}\n"),
+        "bad.yaml:5:64: obstacles[0].color: expected 3 or 4 non-negative numbers (r, g, b[, a] in 0..1), got [1, 0]");
 }
 
 TEST(SceneBadInput, NonPositiveSizes)
 {
     // The issue's example message, at the offending number.
-    const std::string yaml = kArmHead + "obstacles:\n"
-                                        "  - {name: a, sphere: {radius: 1}, position: [0, 0, 0]}\n"
-                                        "  - {name: b, sphere: {radius: 1}, position: [0, 0, 0]}\n"
-                                        "  - {name: c, box: {size: [40, 0, 40]}, position: [0, 0, 0]}\n";
-    EXPECT_ERROR(parseError(yaml), "bad.yaml:7:32: obstacles[2].box.size: expected 3 positive numbers, got [40, 0, 40]");
+    const std::string yaml = kArmHead +
+                             "obstacles:\n"
+                             "  - {name: a, sphere: {radius: 1}, position: [0, 0, 0]}\n"
+                             "  - {name: b, sphere: {radius: 1}, position: [0, 0, 0]}\n"
+                             "  - {name: c, box: {size: [40, 0, 40]}, position: [0, 0, 0]}\n";
+    EXPECT_ERROR(parseError(yaml),
+                 "bad.yaml:7:32: obstacles[2].box.size: expected 3 positive numbers, got [40, 0, 40]");
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: -1}, position: [0, 0, 0]}\n"),
                  "bad.yaml:5:32: obstacles[0].sphere.radius: expected a positive number, got -1");
-    EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, cylinder: {radius: 1, length: 0}, position: [0, 0, 0]}\n"),
-                 "bad.yaml:5:45: obstacles[0].cylinder.length: expected a positive number, got 0");
+    EXPECT_ERROR(
+        parseError(kArmHead + "obstacles:\n  - {name: a, cylinder: {radius: 1, length: 0}, position: [0, 0, 0]}\n"),
+        "bad.yaml:5:45: obstacles[0].cylinder.length: expected a positive number, got 0");
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, wall: {from: [0, 0], to: [1, 1], thickness: 0}}\n"),
                  "bad.yaml:5:59: obstacles[0].wall.thickness: expected a positive number, got 0");
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, wall: {from: [1, 1], to: [1, 1], thickness: 1}}\n"),
                  "bad.yaml:5:28: obstacles[0].wall.from: from and to are the same point; a wall needs a length");
     EXPECT_ERROR(parseError("robot: {point: 2, radius: -1}\nbounds: {min: [0, 0], max: [1, 1]}\n"),
                  "bad.yaml:1:27: robot.radius: expected a non-negative number, got -1");
-    EXPECT_ERROR(parseError(kArmHead + "planning: {padding: -2}\n"), "bad.yaml:4:21: planning.padding: expected a non-negative number, got -2");
-    EXPECT_ERROR(parseError(kArmHead + "planning: {time_limit: 0}\n"), "bad.yaml:4:24: planning.time_limit: expected a positive number, got 0");
-    EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: 1}, position: [0, 0, 0], color: [2, 0, 0]}\n"),
+    EXPECT_ERROR(parseError(kArmHead + "planning: {padding: -2}\n"),
+                 "bad.yaml:4:21: planning.padding: expected a non-negative number, got -2");
+    EXPECT_ERROR(parseError(kArmHead + "planning: {time_limit: 0}\n"),
+                 "bad.yaml:4:24: planning.time_limit: expected a positive number, got 0");
+    EXPECT_ERROR(parseError(kArmHead +
+                            "obstacles:\n  - {name: a, sphere: {radius: 1}, position: [0, 0, 0], color: [2, 0, 0]}\n"),
                  "bad.yaml:5:65: obstacles[0].color: colour components are between 0 and 1, got 2");
 }
 
@@ -802,8 +840,9 @@ TEST(SceneBadInput, NanAndInfinity)
     for (const std::string word : {".nan", ".NaN", ".inf", "-.inf", "+.Inf", "nan", "inf", "-infinity"})
     {
         SCOPED_TRACE(word);
-        EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: 1}, position: [0, " + word + ", 0]}\n"),
-                     "bad.yaml:5:50: obstacles[0].position[1]: expected a finite number, got " + word);
+        EXPECT_ERROR(
+            parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: 1}, position: [0, " + word + ", 0]}\n"),
+            "bad.yaml:5:50: obstacles[0].position[1]: expected a finite number, got " + word);
     }
     EXPECT_ERROR(parseError(kArmHead + "start: {tool: {position: [1, 2, 3], pitch: .nan}}\n"),
                  "bad.yaml:4:44: start.tool.pitch: expected a finite number, got .nan");
@@ -815,9 +854,12 @@ TEST(SceneBadInput, HugeNumbers)
                  "bad.yaml:5:32: obstacles[0].sphere.radius: number '1e400' is out of range");
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: 1e20}, position: [0, 0, 0]}\n"),
                  "bad.yaml:5:32: obstacles[0].sphere.radius: length 1e20 mm is too large (limit 10 km)");
-    EXPECT_ERROR(parseError(kArmHead + "start: {joints: [0, 1e9, 0]}\n"), "bad.yaml:4:21: start.joints[1]: angle 1e9 deg is too large");
-    EXPECT_ERROR(parseError(kArmHead + "planning: {time_limit: 1e300}\n"), "bad.yaml:4:24: planning.time_limit: number 1e300 is too large");
-    EXPECT_ERROR(parseError(kArmHead + "planning: {seed: 99999999999999999999999}\n"), "bad.yaml:4:18: planning.seed: expected an integer");
+    EXPECT_ERROR(parseError(kArmHead + "start: {joints: [0, 1e9, 0]}\n"),
+                 "bad.yaml:4:21: start.joints[1]: angle 1e9 deg is too large");
+    EXPECT_ERROR(parseError(kArmHead + "planning: {time_limit: 1e300}\n"),
+                 "bad.yaml:4:24: planning.time_limit: number 1e300 is too large");
+    EXPECT_ERROR(parseError(kArmHead + "planning: {seed: 99999999999999999999999}\n"),
+                 "bad.yaml:4:18: planning.seed: expected an integer");
 }
 
 TEST(SceneBadInput, UnknownUnits)
@@ -826,7 +868,8 @@ TEST(SceneBadInput, UnknownUnits)
                  "bad.yaml:1:17: units.length: unknown length unit 'inch' (expected mm, cm or m)");
     EXPECT_ERROR(parseError("units: {length: mm, angle: degrees}\nrobot: {urdf: a.urdf}\n"),
                  "bad.yaml:1:28: units.angle: unknown angle unit 'degrees' (expected deg or rad)");
-    EXPECT_ERROR(parseError("units: {lenght: mm}\nrobot: {urdf: a.urdf}\n"), "bad.yaml:1:9: units: unknown key 'lenght' (did you mean 'length'?)");
+    EXPECT_ERROR(parseError("units: {lenght: mm}\nrobot: {urdf: a.urdf}\n"),
+                 "bad.yaml:1:9: units: unknown key 'lenght' (did you mean 'length'?)");
     EXPECT_ERROR(parseError("units: mm\nrobot: {urdf: a.urdf}\n"), "bad.yaml:1:8: units: expected a mapping, got 'mm'");
 }
 
@@ -846,7 +889,8 @@ TEST(SceneBadInput, DuplicateObstacleNames)
 TEST(SceneBadInput, MissingRequiredFields)
 {
     EXPECT_ERROR(parseError("name: x\n"), "bad.yaml:1:1: missing required key 'robot'");
-    EXPECT_ERROR(parseError("robot: {tool_link: tcp}\n"), "bad.yaml:1:8: robot: expected urdf (an arm) or point (a point robot)");
+    EXPECT_ERROR(parseError("robot: {tool_link: tcp}\n"),
+                 "bad.yaml:1:8: robot: expected urdf (an arm) or point (a point robot)");
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, box: {}, position: [0, 0, 0]}\n"),
                  "bad.yaml:5:20: obstacles[0].box: missing required key 'size'");
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, sphere: {radius: 1}}\n"),
@@ -856,9 +900,11 @@ TEST(SceneBadInput, MissingRequiredFields)
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, wall: {from: [0, 0], thickness: 1}}\n"),
                  "bad.yaml:5:21: obstacles[0].wall: missing required key 'to'");
     EXPECT_ERROR(parseError(kArmHead + "start: {}\n"), "bad.yaml:4:8: start: expected joints or tool");
-    EXPECT_ERROR(parseError(kArmHead + "goal: {tool: {pitch: 0}}\n"), "bad.yaml:4:14: goal.tool: missing required key 'position'");
+    EXPECT_ERROR(parseError(kArmHead + "goal: {tool: {pitch: 0}}\n"),
+                 "bad.yaml:4:14: goal.tool: missing required key 'position'");
     EXPECT_ERROR(parseError(kArmHead + "bezier: {}\n"), "bad.yaml:4:9: bezier: missing required key 'control_points'");
-    EXPECT_ERROR(parseError("robot: {point: 2}\nbounds: {min: [0, 0]}\n"), "bad.yaml:2:9: bounds: missing required key 'max'");
+    EXPECT_ERROR(parseError("robot: {point: 2}\nbounds: {min: [0, 0]}\n"),
+                 "bad.yaml:2:9: bounds: missing required key 'max'");
     EXPECT_ERROR(parseError("robot: {point: 2}\nbounds: {min: [0, 0], max: [1, 1]}\nstart: {}\n"),
                  "bad.yaml:3:8: start: missing required key 'position'");
     EXPECT_ERROR(parseError("robot: {urdf: ''}\n"), "bad.yaml:1:15: robot.urdf: must not be empty");
@@ -868,11 +914,14 @@ TEST(SceneBadInput, BothJointsAndTool)
 {
     EXPECT_ERROR(parseError(kArmHead + "start: {joints: [0, 0, 0, 0, 0], tool: {position: [1, 2, 3]}}\n"),
                  "bad.yaml:4:8: start: give either joints or tool, not both");
-    EXPECT_ERROR(parseError(kArmHead + "goal: {position: [1, 2, 3]}\n"), "bad.yaml:4:18: goal.position: an arm's target is");
+    EXPECT_ERROR(parseError(kArmHead + "goal: {position: [1, 2, 3]}\n"),
+                 "bad.yaml:4:18: goal.position: an arm's target is");
     EXPECT_ERROR(parseError("robot: {point: 2}\nbounds: {min: [0, 0], max: [1, 1]}\nstart: {joints: [0, 0]}\n"),
                  "bad.yaml:3:17: start.joints: a point robot's start and goal are {position: [...]}");
-    EXPECT_ERROR(parseError("robot: {urdf: a.urdf, point: 2}\n"), "bad.yaml:1:8: robot: give either urdf or point, not both");
-    EXPECT_ERROR(parseError("robot: {urdf: a.urdf, radius: 1}\n"), "bad.yaml:1:31: robot.radius: only point robots have a radius");
+    EXPECT_ERROR(parseError("robot: {urdf: a.urdf, point: 2}\n"),
+                 "bad.yaml:1:8: robot: give either urdf or point, not both");
+    EXPECT_ERROR(parseError("robot: {urdf: a.urdf, radius: 1}\n"),
+                 "bad.yaml:1:31: robot.radius: only point robots have a radius");
 }
 
 TEST(SceneBadInput, PointRobotWithoutBounds)
@@ -905,8 +954,9 @@ TEST(SceneBadInput, DeepNestingIsRefused)
     EXPECT_ERROR(m, "bad.yaml:2:");
     EXPECT_CONTAINS(m, "nesting deeper than");
     // Brackets inside quotes and comments do not count.
-    EXPECT_NO_THROW(parseScene("name: '" + std::string(100, '[') + "'\n# " + std::string(100, '{') + "\nrobot: {urdf: a.urdf}\n",
-                               "ok.yaml", "/"));
+    EXPECT_NO_THROW(
+        parseScene("name: '" + std::string(100, '[') + "'\n# " + std::string(100, '{') + "\nrobot: {urdf: a.urdf}\n",
+                   "ok.yaml", "/"));
 }
 
 TEST(SceneBadInput, HugeFilesAreRefused)

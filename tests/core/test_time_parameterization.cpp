@@ -16,7 +16,8 @@
 using namespace pathlab::core;
 using Path = std::vector<std::vector<double>>;
 
-namespace {
+namespace
+{
 
 JointLimits uniform(std::size_t dof, double v, double a)
 {

@@ -12,7 +12,8 @@
 
 #include "pathlab/core/Error.h"
 
-namespace pathlab::fuzz {
+namespace pathlab::fuzz
+{
 
 /// Runs @p read on the input. pathlab::core::Error is the readers' documented way to refuse bad input; any
 /// other exception escaping is a finding (abort, so libFuzzer saves the input), as are crashes, hangs
@@ -43,9 +44,10 @@ void expectOnlyErrors(Read &&read)
 /// The readers under test take a path: the input goes to a file of this process's own, rewritten per run.
 inline std::filesystem::path inputFile(const char *extension)
 {
-    static const std::filesystem::path dir = [] {
-        std::filesystem::path d = std::filesystem::temp_directory_path() /
-                                  ("pathlab-fuzz-" + std::to_string(static_cast<long>(::getpid())));
+    static const std::filesystem::path dir = []
+    {
+        std::filesystem::path d =
+            std::filesystem::temp_directory_path() / ("pathlab-fuzz-" + std::to_string(static_cast<long>(::getpid())));
         std::filesystem::create_directories(d);
         return d;
     }();

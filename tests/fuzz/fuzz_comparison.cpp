@@ -12,12 +12,14 @@ namespace core = pathlab::core;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     const auto file = pathlab::fuzz::writeInput(data, size, ".cfg");
-    pathlab::fuzz::expectOnlyErrors([&] {
-        const core::ComparisonSpec spec = core::readComparisonFile(file);
-        std::vector<std::string> names;
-        for (std::size_t i = 0; i < spec.scenes.size(); ++i)
-            names.push_back("scene" + std::to_string(i));
-        (void)core::runMatrix(spec, names);
-    });
+    pathlab::fuzz::expectOnlyErrors(
+        [&]
+        {
+            const core::ComparisonSpec spec = core::readComparisonFile(file);
+            std::vector<std::string> names;
+            for (std::size_t i = 0; i < spec.scenes.size(); ++i)
+                names.push_back("scene" + std::to_string(i));
+            (void)core::runMatrix(spec, names);
+        });
     return 0;
 }

@@ -17,11 +17,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     const auto file = pathlab::fuzz::writeInput(data, size, ".scene");
     core::Scene scene;
     bool imported = false;
-    pathlab::fuzz::expectOnlyErrors([&] {
-        scene = core::importMoveItScene(file);
-        (void)core::collisionObstacles(scene);
-        imported = true;
-    });
+    pathlab::fuzz::expectOnlyErrors(
+        [&]
+        {
+            scene = core::importMoveItScene(file);
+            (void)core::collisionObstacles(scene);
+            imported = true;
+        });
     if (!imported)
         return 0;
     core::UrdfRobot robot;

@@ -18,21 +18,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     const std::string text(reinterpret_cast<const char *>(data), size);
     // Relative URDF paths resolve as for the paper scenes, so the seeds' arm scenes load their robot.
     const std::string base = PATHLAB_FUZZ_SCENE_DIR;
-    pathlab::fuzz::expectOnlyErrors([&] {
-        const core::Scene scene = core::parseScene(text, "fuzz.yaml", base);
-        const std::string emitted = core::emitScene(scene);
-        const core::Scene again = core::parseScene(emitted, "fuzz.yaml", base);
-        if (!(again == scene))
+    pathlab::fuzz::expectOnlyErrors(
+        [&]
         {
-            std::fprintf(stderr, "pathlab fuzz: emitScene/parseScene round trip changed the scene:\n%s\n",
-                         emitted.c_str());
-            std::abort();
-        }
-        (void)core::collisionObstacles(scene);
-        // Point robots only: an arm's problem loads its URDF and solves IK (~70 ms a run under ASan), which
-        // would cut the fuzzer's speed a hundredfold; fuzz_urdf covers the robot path.
-        if (scene.pointRobot() != nullptr)
-            (void)core::PlanningProblem::fromScene(scene);
-    });
+            const core::Scene scene = core::parseScene(text, "fuzz.yaml", base);
+            const std::string emitted = core::emitScene(scene);
+            const core::Scene again = core::parseScene(emitted, "fuzz.yaml", base);
+            if (!(again == scene))
+            {
+                std::fprintf(stderr, "pathlab fuzz: emitScene/parseScene round trip changed the scene:\n%s\n",
+                             emitted.c_str());
+                std::abort();
+            }
+            (void)core::collisionObstacles(scene);
+            // Point robots only: an arm's problem loads its URDF and solves IK (~70 ms a run under ASan), which
+            // would cut the fuzzer's speed a hundredfold; fuzz_urdf covers the robot path.
+            if (scene.pointRobot() != nullptr)
+                (void)core::PlanningProblem::fromScene(scene);
+        });
     return 0;
 }

@@ -10,7 +10,8 @@
 
 #include "Viewport.h"
 
-namespace pathlab::gui::test {
+namespace pathlab::gui::test
+{
 
 inline std::filesystem::path paperScene(const std::string &name)
 {
@@ -39,12 +40,12 @@ inline void isolateSettings()
 }  // namespace pathlab::gui::test
 
 /// main() for a GUI test: the GL 3.3 core default format before the application, as pathlab-gui does.
-#define PATHLAB_GUI_TEST_MAIN(TestClass)                          \
-    int main(int argc, char **argv)                               \
-    {                                                             \
-        pathlab::gui::Viewport::installSurfaceFormat();           \
-        QApplication app(argc, argv);                             \
-        pathlab::gui::test::isolateSettings();                    \
-        TestClass test;                                           \
-        return QTest::qExec(&test, argc, argv);                   \
+#define PATHLAB_GUI_TEST_MAIN(TestClass)                \
+    int main(int argc, char **argv)                     \
+    {                                                   \
+        pathlab::gui::Viewport::installSurfaceFormat(); \
+        QApplication app(argc, argv);                   \
+        pathlab::gui::test::isolateSettings();          \
+        TestClass test;                                 \
+        return QTest::qExec(&test, argc, argv);         \
     }

@@ -125,7 +125,8 @@ private slots:
         // An obstacle drag rebuilds at once: the collision checker changes.
         doc.setObstaclePosition(0, Eigen::Vector3d(0.1, 0.1, 0.1), 78);
         QVERIFY(doc.problemCurrent());
-        QVERIFY((doc.problem()->collision().obstacles()[0].pose.translation() - Eigen::Vector3d(0.1, 0.1, 0.1)).norm() < 1e-12);
+        QVERIFY((doc.problem()->collision().obstacles()[0].pose.translation() - Eigen::Vector3d(0.1, 0.1, 0.1)).norm() <
+                1e-12);
     }
 
     void toolTargetIsSolvedWithIk()
@@ -221,7 +222,8 @@ private slots:
         doc.writeAutosave();
         QVERIFY(std::filesystem::exists(SceneDocument::autosavePath()));
         // Inside this test's own folder, not the user's.
-        QVERIFY(QString::fromStdString(SceneDocument::autosavePath().string()).startsWith(qEnvironmentVariable("XDG_DATA_HOME")));
+        QVERIFY(QString::fromStdString(SceneDocument::autosavePath().string())
+                    .startsWith(qEnvironmentVariable("XDG_DATA_HOME")));
         SceneDocument recovered;
         recovered.recover(SceneDocument::autosavePath(), doc.filePath());
         QVERIFY(recovered.scene() == doc.scene());

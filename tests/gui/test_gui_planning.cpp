@@ -31,7 +31,8 @@ using namespace pathlab;
 using namespace pathlab::gui;
 using Clock = std::chrono::steady_clock;
 
-namespace {
+namespace
+{
 
 bool waitFor(const std::function<bool()> &done, int ms)
 {
@@ -265,12 +266,13 @@ private slots:
         QVERIFY(QString::fromStdString(header).contains(QStringLiteral("planner")));
         // `pathlab merge` reads the export as one of its own comparisons and writes the same tables from it.
         QProcess merge;
-        merge.start(QStringLiteral(PATHLAB_CLI), {QStringLiteral("merge"), QString::fromStdString(out.string()),
-                                                  QStringLiteral("--out"), QString::fromStdString((out / "merged").string()),
-                                                  QStringLiteral("--no-pictures")});
+        merge.start(QStringLiteral(PATHLAB_CLI),
+                    {QStringLiteral("merge"), QString::fromStdString(out.string()), QStringLiteral("--out"),
+                     QString::fromStdString((out / "merged").string()), QStringLiteral("--no-pictures")});
         QVERIFY(merge.waitForFinished(120000));
         QVERIFY2(merge.exitCode() == 0, merge.readAllStandardError().constData());
-        auto read = [](const std::filesystem::path &file) {
+        auto read = [](const std::filesystem::path &file)
+        {
             std::ifstream in(file);
             std::stringstream text;
             text << in.rdbuf();

@@ -15,8 +15,8 @@ private slots:
     void rayThroughAProjectedPointHitsIt()
     {
         const render::Camera camera = render::Camera::orbit(Eigen::Vector3d(0.2, 0.1, 0.1), -60.0, 30.0, 1.5);
-        for (const Eigen::Vector3d &p : {Eigen::Vector3d(0.2, 0.1, 0.1), Eigen::Vector3d(0.35, -0.05, 0.3),
-                                         Eigen::Vector3d(0.0, 0.3, 0.0)})
+        for (const Eigen::Vector3d &p :
+             {Eigen::Vector3d(0.2, 0.1, 0.1), Eigen::Vector3d(0.35, -0.05, 0.3), Eigen::Vector3d(0.0, 0.3, 0.0)})
         {
             const auto pixel = camera.project(p, 800, 600);
             QVERIFY(pixel.has_value());

@@ -34,7 +34,8 @@
 using namespace pathlab;
 using namespace pathlab::gui;
 
-namespace {
+namespace
+{
 
 // Variance of the grey level over @p rect of @p image: a flat or gradient-only area stays far below the
 // threshold the tests use; a drawn robot, obstacles and a path are far above it.
@@ -103,7 +104,8 @@ private slots:
         const auto found = tree->findItems(QStringLiteral("obstacle1"), Qt::MatchStartsWith | Qt::MatchRecursive);
         QCOMPARE(found.size(), 1);
         const render::Scene &scene = window_->viewport()->renderScene();
-        QVERIFY(std::any_of(scene.primitives.begin(), scene.primitives.end(), [](const auto &p) { return p.name == "obstacle2"; }));
+        QVERIFY(std::any_of(scene.primitives.begin(), scene.primitives.end(),
+                            [](const auto &p) { return p.name == "obstacle2"; }));
         QVERIFY(countPolylines(scene, "Bezier control polygon") + static_cast<int>(scene.polylines.size()) >= 1);
     }
 
@@ -113,8 +115,11 @@ private slots:
         const int index = doc->addObstacle(ShapeKind::Box);
         window_->select({Selection::Kind::Obstacle, index});
         QVERIFY(window_->isWindowModified());
-        QCOMPARE(window_->sceneTree()->findItems(QStringLiteral("box1"), Qt::MatchStartsWith | Qt::MatchRecursive).size(), 1);
-        auto hasBox = [&]() {
+        QCOMPARE(
+            window_->sceneTree()->findItems(QStringLiteral("box1"), Qt::MatchStartsWith | Qt::MatchRecursive).size(),
+            1);
+        auto hasBox = [&]()
+        {
             const auto &prims = window_->viewport()->renderScene().primitives;
             return std::any_of(prims.begin(), prims.end(), [](const auto &p) { return p.name == "box1"; });
         };
@@ -132,12 +137,14 @@ private slots:
         QTreeWidget *tree = window_->sceneTree();
         const auto items = tree->findItems(QStringLiteral("obstacle2"), Qt::MatchStartsWith | Qt::MatchRecursive);
         QCOMPARE(items.size(), 1);
-        QTest::mouseClick(tree->viewport(), Qt::LeftButton, Qt::NoModifier, tree->visualItemRect(items.front()).center());
+        QTest::mouseClick(tree->viewport(), Qt::LeftButton, Qt::NoModifier,
+                          tree->visualItemRect(items.front()).center());
         QCOMPARE(window_->selection().kind, Selection::Kind::Obstacle);
         QCOMPARE(window_->selection().index, 1);
         const auto goal = tree->findItems(QStringLiteral("Goal"), Qt::MatchStartsWith | Qt::MatchRecursive);
         QCOMPARE(goal.size(), 1);
-        QTest::mouseClick(tree->viewport(), Qt::LeftButton, Qt::NoModifier, tree->visualItemRect(goal.front()).center());
+        QTest::mouseClick(tree->viewport(), Qt::LeftButton, Qt::NoModifier,
+                          tree->visualItemRect(goal.front()).center());
         QCOMPARE(window_->selection().kind, Selection::Kind::Goal);
         QCOMPARE(window_->properties()->jointSliders().size(), std::size_t(5));
         window_->select({});
@@ -156,7 +163,8 @@ private slots:
         QCOMPARE(window_->selection().index, 0);
         // The selected obstacle is drawn highlighted.
         const auto &prims = view->renderScene().primitives;
-        QVERIFY(std::any_of(prims.begin(), prims.end(), [](const auto &p) { return p.name == "obstacle1" && p.highlighted; }));
+        QVERIFY(std::any_of(prims.begin(), prims.end(),
+                            [](const auto &p) { return p.name == "obstacle1" && p.highlighted; }));
     }
 
     void ctrlDragMovesTheSelectedObstacle()
@@ -176,7 +184,7 @@ private slots:
         const Eigen::Vector3d after = doc->scene().obstacles[0].position;
         QVERIFY((after - before).norm() > 1e-3);
         QVERIFY(std::abs(after.z() - before.z()) < 1e-9);  // on the horizontal plane
-        QCOMPARE(doc->undoStack()->index(), steps + 1);     // one undo step for the whole drag
+        QCOMPARE(doc->undoStack()->index(), steps + 1);    // one undo step for the whole drag
         doc->undoStack()->undo();
         QVERIFY((doc->scene().obstacles[0].position - before).norm() < 1e-12);
     }
@@ -230,17 +238,19 @@ private slots:
         QCOMPARE(panel->jointSliders().size(), std::size_t(5));
         QVERIFY2(panel->collisionText().contains(QStringLiteral("In collision")), qPrintable(panel->collisionText()));
         QVERIFY(panel->collisionText().contains(QStringLiteral("sphere1")));
-        auto litObstacle = [&]() {
+        auto litObstacle = [&]()
+        {
             const auto &prims = window_->viewport()->renderScene().primitives;
-            return std::any_of(prims.begin(), prims.end(), [](const auto &p) { return p.name == "sphere1" && p.highlighted; });
+            return std::any_of(prims.begin(), prims.end(),
+                               [](const auto &p) { return p.name == "sphere1" && p.highlighted; });
         };
         QVERIFY(litObstacle());
         // The colliding link is drawn red, so it is seen even where the rim is small.
         const auto &prims = window_->viewport()->renderScene().primitives;
         const std::string link = doc->checkConfiguration(q).pairs.front().link;
-        QVERIFY(std::any_of(prims.begin(), prims.end(), [&](const auto &p) {
-            return p.name == link && !p.ghost && p.color == render::rgb(0xe53935);
-        }));
+        QVERIFY(std::any_of(prims.begin(), prims.end(),
+                            [&](const auto &p)
+                            { return p.name == link && !p.ghost && p.color == render::rgb(0xe53935); }));
         QTest::qWait(50);
         saveShot(window_->grab().toImage(), QStringLiteral("gui-collision.png"));
         // Turn the base: the arm swings away, the feedback turns free and the highlight goes.
@@ -283,7 +293,8 @@ private slots:
                 continue;
             }
             QVERIFY2(dock->width() >= 150 && dock->height() >= 150,
-                     qPrintable(QStringLiteral("%1: %2x%3").arg(dock->windowTitle()).arg(dock->width()).arg(dock->height())));
+                     qPrintable(
+                         QStringLiteral("%1: %2x%3").arg(dock->windowTitle()).arg(dock->width()).arg(dock->height())));
         }
         window_->select({});
     }
@@ -348,7 +359,8 @@ private slots:
             if (a->text() == QStringLiteral("&Paper"))
                 paper = a->menu();
         QVERIFY(paper != nullptr);
-        const QStringList files = QDir(QStringLiteral(PATHLAB_SOURCE_DIR "/scenes/paper")).entryList({QStringLiteral("*.yaml")}, QDir::Files);
+        const QStringList files =
+            QDir(QStringLiteral(PATHLAB_SOURCE_DIR "/scenes/paper")).entryList({QStringLiteral("*.yaml")}, QDir::Files);
         QCOMPARE(paper->actions().size(), files.size());
         QAction *astar = nullptr;
         for (QAction *a : paper->actions())
@@ -368,13 +380,15 @@ private slots:
         window_->setPromptsEnabled(true);
         window_->document()->addObstacle(ShapeKind::Box);
         bool asked = false;
-        QTimer::singleShot(200, [&asked]() {
-            if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget()))
-            {
-                asked = box->text().contains(QStringLiteral("unsaved changes"));
-                box->button(QMessageBox::Cancel)->click();
-            }
-        });
+        QTimer::singleShot(200,
+                           [&asked]()
+                           {
+                               if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget()))
+                               {
+                                   asked = box->text().contains(QStringLiteral("unsaved changes"));
+                                   box->button(QMessageBox::Cancel)->click();
+                               }
+                           });
         window_->close();
         QVERIFY(asked);
         QVERIFY(window_->isVisible());  // Cancel keeps the window open

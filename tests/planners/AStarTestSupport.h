@@ -25,7 +25,8 @@
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
-namespace pathlab::test {
+namespace pathlab::test
+{
 
 namespace ob = ompl::base;
 
@@ -40,7 +41,8 @@ inline bool segmentMeetsBox(const Eigen::Vector2d &p0, const Eigen::Vector2d &p1
     double t0 = 0.0;
     double t1 = 1.0;
     const Eigen::Vector2d d = p1 - p0;
-    auto clip = [&](double p, double q) {
+    auto clip = [&](double p, double q)
+    {
         if (p == 0.0)
             return q >= 0.0;
         const double r = q / p;
@@ -338,7 +340,8 @@ inline double visibilityGraphLength(const std::vector<OrientedRect> &rects, cons
             if (!inside)
                 nodes.push_back(c);
         }
-    auto visible = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
+    auto visible = [&](const Eigen::Vector2d &a, const Eigen::Vector2d &b)
+    {
         for (const OrientedRect &r : rects)
             if (r.meets(a, b, kShrink))
                 return false;
@@ -464,7 +467,8 @@ inline PlanarProblem makeChainProblem(unsigned int seed)
     p.si->setStateValidityChecker(checker);
     p.si->setStateValidityCheckingResolution(0.005 / space->getMaximumExtent());
     p.si->setup();
-    auto sample = [&] {
+    auto sample = [&]
+    {
         for (;;)
         {
             std::vector<double> q(ChainValidityChecker::kLinks);
@@ -474,7 +478,8 @@ inline PlanarProblem makeChainProblem(unsigned int seed)
                 return q;
         }
     };
-    auto toolDistance = [](const std::vector<double> &a, const std::vector<double> &b) {
+    auto toolDistance = [](const std::vector<double> &a, const std::vector<double> &b)
+    {
         return (ChainValidityChecker::joints(a.data()).back() - ChainValidityChecker::joints(b.data()).back()).norm();
     };
     ob::ScopedState<> start(space);
@@ -659,7 +664,8 @@ private:
         const int y1 = static_cast<int>(std::floor(std::max(a.y(), b.y())));
         for (int y = y0; y <= y1; ++y)
             for (int x = x0; x <= x1; ++x)
-                if (map_->isBlocked(x, y) && segmentMeetsBox(a, b, Eigen::Vector2d(x, y), Eigen::Vector2d(x + 1, y + 1)))
+                if (map_->isBlocked(x, y) &&
+                    segmentMeetsBox(a, b, Eigen::Vector2d(x, y), Eigen::Vector2d(x + 1, y + 1)))
                     return true;
         return false;
     }

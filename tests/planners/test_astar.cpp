@@ -35,7 +35,8 @@
 #include "pathlab/planners/AStar.h"
 #include "pathlab/planners/WorkspaceAStar.h"
 
-namespace {
+namespace
+{
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -45,7 +46,8 @@ using namespace pathlab::test;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Fixed seeds for everything random in this file (OMPL's RNG must be seeded before its first use).
-const bool kSeeded = [] {
+const bool kSeeded = []
+{
     ompl::RNG::setSeed(20240613);
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // thousands of solves: keep the log to errors
     return true;
@@ -157,14 +159,16 @@ double reactionTime(double after, Solve &&solve, int attempts = 3)
         const Clock::time_point deadline =
             Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(after));
         auto tripped = std::make_shared<Clock::time_point>(Clock::time_point::max());
-        const ob::PlannerTerminationCondition ptc([deadline, tripped] {
-            const Clock::time_point now = Clock::now();
-            if (now < deadline)
-                return false;
-            if (*tripped == Clock::time_point::max())
-                *tripped = now;
-            return true;
-        });
+        const ob::PlannerTerminationCondition ptc(
+            [deadline, tripped]
+            {
+                const Clock::time_point now = Clock::now();
+                if (now < deadline)
+                    return false;
+                if (*tripped == Clock::time_point::max())
+                    *tripped = now;
+                return true;
+            });
         solve(ptc);
         best = std::min(best, std::chrono::duration<double>(Clock::now() - *tripped).count());
     }
@@ -184,7 +188,10 @@ double gridDijkstra(const GridMap &m, GridCell s, GridCell g, bool eight, bool c
     std::vector<double> dist(static_cast<std::size_t>(m.width) * m.height, kInf);
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    auto id = [&](int x, int y) { return y * m.width + x; };
+    auto id = [&](int x, int y)
+    {
+        return y * m.width + x;
+    };
     dist[id(s.x, s.y)] = 0.0;
     queue.push({0.0, id(s.x, s.y)});
     while (!queue.empty())
@@ -407,8 +414,8 @@ TEST_F(MovingAi, ReaderReadsTheArenaMap)
     EXPECT_EQ(scenarios_.front().startY, 26);
     EXPECT_EQ(scenarios_.front().goalY, 29);
     EXPECT_DOUBLE_EQ(scenarios_.front().optimalLength, 3.0);
-    EXPECT_TRUE(map_->isBlocked(0, 0));     // 'T' tree
-    EXPECT_FALSE(map_->isBlocked(3, 1));    // '.'
+    EXPECT_TRUE(map_->isBlocked(0, 0));   // 'T' tree
+    EXPECT_FALSE(map_->isBlocked(3, 1));  // '.'
 }
 
 TEST_F(MovingAi, GridAStarReproducesAllOptimalOctileLengths)
@@ -419,7 +426,8 @@ TEST_F(MovingAi, GridAStarReproducesAllOptimalOctileLengths)
         const GridSearchResult r = astar.search({s.startX, s.startY}, {s.goalX, s.goalY});
         ASSERT_TRUE(r.found);
         // The .scen lengths are printed with 8 decimals.
-        EXPECT_NEAR(r.cost, s.optimalLength, 1e-7) << s.startX << "," << s.startY << " -> " << s.goalX << "," << s.goalY;
+        EXPECT_NEAR(r.cost, s.optimalLength, 1e-7)
+            << s.startX << "," << s.startY << " -> " << s.goalX << "," << s.goalY;
         expectGridPathLegal(*map_, r, {s.startX, s.startY}, {s.goalX, s.goalY}, true, false);
     }
 }
@@ -433,8 +441,8 @@ TEST_F(MovingAi, OmplAStarReproducesAllOptimalOctileLengths)
         auto planner = latticePlanner(si, pdef, 1.0, false);
         ASSERT_EQ(planner->solve(seconds(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
         const og::PathGeometric &path = solutionPath(pdef);
-        EXPECT_NEAR(path.length(), s.optimalLength, 1e-7) << s.startX << "," << s.startY << " -> " << s.goalX << ","
-                                                          << s.goalY;
+        EXPECT_NEAR(path.length(), s.optimalLength, 1e-7)
+            << s.startX << "," << s.startY << " -> " << s.goalX << "," << s.goalY;
         expectPathValid(si, path, 0.05);
     }
 }
@@ -480,9 +488,9 @@ TEST(PaperCases, AnyAngleWithinOnePercentOfShortestPath)
             ASSERT_EQ(planner->solve(seconds(10.0)), ob::PlannerStatus::EXACT_SOLUTION) << c.name;
             const og::PathGeometric &path = solutionPath(p.pdef);
             const double length = path.length();
-            std::cout << c.name << (exact ? " exact" : " discrete") << ": AStar " << length << ", shortest "
-                      << shortest << " (+" << 100.0 * (length / shortest - 1.0) << "%), "
-                      << planner->getExpansionCount() << " expansions, " << path.getStateCount() << " states\n";
+            std::cout << c.name << (exact ? " exact" : " discrete") << ": AStar " << length << ", shortest " << shortest
+                      << " (+" << 100.0 * (length / shortest - 1.0) << "%), " << planner->getExpansionCount()
+                      << " expansions, " << path.getStateCount() << " states\n";
             EXPECT_GE(length, shortest - 1e-9) << c.name;
             EXPECT_LE(length, 1.01 * shortest) << c.name;
             EXPECT_LT(goalGap(p, path), 1e-12);
@@ -571,8 +579,8 @@ TEST(PaperCases, LazyEdgesCheckOnlyTheNodesTheSearchReaches)
             ASSERT_GE(checker->calls, motionChecks);
             const std::size_t stateChecks = checker->calls - motionChecks;  // isValid() outside checkMotion()
             if (lazy)
-                EXPECT_LE(stateChecks, failedMotions + 2) << c.name << ": " << planner->getExpansionCount()
-                                                          << " expansions";
+                EXPECT_LE(stateChecks, failedMotions + 2)
+                    << c.name << ": " << planner->getExpansionCount() << " expansions";
             else
                 EXPECT_GT(stateChecks, planner->getExpansionCount()) << c.name;  // every node created: more
         }
@@ -931,13 +939,15 @@ SealedCube sealedCube()
     space->setBounds(0.0, 1000.0);
     SealedCube c;
     c.si = std::make_shared<ob::SpaceInformation>(space);
-    c.si->setStateValidityChecker([](const ob::State *s) {
-        const auto *v = s->as<ob::RealVectorStateSpace::StateType>();
-        double m = 0.0;
-        for (int i = 0; i < 3; ++i)
-            m = std::max(m, std::abs(v->values[i] - 900.0));
-        return m < 2.0 || m > 3.0;  // a closed shell around (900, 900, 900)
-    });
+    c.si->setStateValidityChecker(
+        [](const ob::State *s)
+        {
+            const auto *v = s->as<ob::RealVectorStateSpace::StateType>();
+            double m = 0.0;
+            for (int i = 0; i < 3; ++i)
+                m = std::max(m, std::abs(v->values[i] - 900.0));
+            return m < 2.0 || m > 3.0;  // a closed shell around (900, 900, 900)
+        });
     c.si->setup();
     c.pdef = std::make_shared<ob::ProblemDefinition>(c.si);
     ob::ScopedState<> start(space);
@@ -961,11 +971,14 @@ TEST(AStar, HonoursTheTerminationCondition)
         ob::PlannerStatus status;
         // The deadline scales with the build: an ASan tree on a loaded 2-core machine expanded only 559 nodes in
         // 50 ms, and the expansion count below is what shows the search really ran before it was stopped.
-        const double reaction = reactionTime(0.05 * PATHLAB_TEST_TIME_SCALE, [&](const ob::PlannerTerminationCondition &ptc) {
-            c.pdef->clearSolutionPaths();
-            status = planner->solve(ptc);
-        });
-        EXPECT_LT(reaction, 0.01 * PATHLAB_TEST_TIME_SCALE) << "returned " << 1000.0 * reaction << " ms after the condition fired";
+        const double reaction = reactionTime(0.05 * PATHLAB_TEST_TIME_SCALE,
+                                             [&](const ob::PlannerTerminationCondition &ptc)
+                                             {
+                                                 c.pdef->clearSolutionPaths();
+                                                 status = planner->solve(ptc);
+                                             });
+        EXPECT_LT(reaction, 0.01 * PATHLAB_TEST_TIME_SCALE)
+            << "returned " << 1000.0 * reaction << " ms after the condition fired";
         std::cout << "AStar returned " << 1000.0 * reaction << " ms after the termination condition fired\n";
         EXPECT_GT(planner->getExpansionCount(), 1000U);
         if (approximate)
@@ -988,10 +1001,12 @@ TEST(AStar, ReturnsPromptlyWhenOnlyStartAndGoalAreValid)
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
     space->setBounds(0.0, 1.0);
     auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker([](const ob::State *s) {
-        const auto *v = s->as<ob::RealVectorStateSpace::StateType>();
-        return (v->values[0] == 0.1 && v->values[1] == 0.1) || (v->values[0] == 0.9 && v->values[1] == 0.9);
-    });
+    si->setStateValidityChecker(
+        [](const ob::State *s)
+        {
+            const auto *v = s->as<ob::RealVectorStateSpace::StateType>();
+            return (v->values[0] == 0.1 && v->values[1] == 0.1) || (v->values[0] == 0.9 && v->values[1] == 0.9);
+        });
     si->setup();
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     pdef->setStartAndGoalStates(point(space, {0.1, 0.1}), point(space, {0.9, 0.9}));
@@ -1000,7 +1015,8 @@ TEST(AStar, ReturnsPromptlyWhenOnlyStartAndGoalAreValid)
     planner->setup();
     const auto t0 = std::chrono::steady_clock::now();
     const ob::PlannerStatus status = planner->solve(seconds(0.1));
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 0.2 * PATHLAB_TEST_TIME_SCALE);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+              0.2 * PATHLAB_TEST_TIME_SCALE);
     EXPECT_EQ(status, ob::PlannerStatus::ABORT);
     EXPECT_EQ(planner->getLastOutcome(), AStarOutcome::NoPathAtResolution);
 }
@@ -1038,11 +1054,13 @@ TEST(AStar, NeverThrowsOutOfSolve)
     PlanarProblem p = makePlanarProblem(paperCases()[0]);
     auto si = std::make_shared<ob::SpaceInformation>(p.si->getStateSpace());
     int calls = 0;
-    si->setStateValidityChecker([&calls](const ob::State *) -> bool {
-        if (++calls > 100)
-            throw std::runtime_error("checker failure");
-        return true;
-    });
+    si->setStateValidityChecker(
+        [&calls](const ob::State *) -> bool
+        {
+            if (++calls > 100)
+                throw std::runtime_error("checker failure");
+            return true;
+        });
     si->setup();
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     pdef->setStartAndGoalStates(point(si->getStateSpace(), {0.0, 0.0}), point(si->getStateSpace(), {70.0, 60.0}));
@@ -1072,9 +1090,9 @@ TEST(AStar, So2WrapsAroundPi)
         for (const bool anyAngle : {true, false})
         {
             auto si = std::make_shared<ob::SpaceInformation>(space);
-            si->setStateValidityChecker([blockPi](const ob::State *s) {
-                return !blockPi || std::abs(s->as<ob::SO2StateSpace::StateType>()->value) < 3.1;
-            });
+            si->setStateValidityChecker(
+                [blockPi](const ob::State *s)
+                { return !blockPi || std::abs(s->as<ob::SO2StateSpace::StateType>()->value) < 3.1; });
             si->setup();
             auto pdef = std::make_shared<ob::ProblemDefinition>(si);
             ob::ScopedState<ob::SO2StateSpace> start(space);
@@ -1104,7 +1122,8 @@ TEST(AStar, Se2PathCrossesPiTheShortWay)
     auto si = std::make_shared<ob::SpaceInformation>(space);
     // A post to go around, x in (18, 22), y < 12. Motions are checked every 0.14; the planner's post is grown
     // by 0.1 (over half that step) and paths are re-checked against the true post every 0.01.
-    auto post = [](const ob::State *s, double margin) {
+    auto post = [](const ob::State *s, double margin)
+    {
         const auto *st = s->as<ob::SE2StateSpace::StateType>();
         return !(st->getX() > 18.0 - margin && st->getX() < 22.0 + margin && st->getY() < 12.0 + margin);
     };
@@ -1190,9 +1209,7 @@ private:
 class HalfPlaneGoal : public ob::GoalRegion
 {
 public:
-    explicit HalfPlaneGoal(const ob::SpaceInformationPtr &si) : ob::GoalRegion(si)
-    {
-    }
+    explicit HalfPlaneGoal(const ob::SpaceInformationPtr &si) : ob::GoalRegion(si) {}
 
     double distanceGoal(const ob::State *s) const override
     {
@@ -1204,9 +1221,7 @@ public:
 class QuadrantGoal : public ob::Goal
 {
 public:
-    explicit QuadrantGoal(const ob::SpaceInformationPtr &si) : ob::Goal(si)
-    {
-    }
+    explicit QuadrantGoal(const ob::SpaceInformationPtr &si) : ob::Goal(si) {}
 
     bool isSatisfied(const ob::State *s) const override
     {
@@ -1218,7 +1233,8 @@ TEST(AStar, GoalTypes)
 {
     PlanarCase open{"open", {}, {0, 0}, {0, 0}};
     PlanarProblem p = makePlanarProblem(open);
-    auto solve = [&](const ob::GoalPtr &goal) -> const og::PathGeometric & {
+    auto solve = [&](const ob::GoalPtr &goal) -> const og::PathGeometric &
+    {
         const ob::Goal &goalRef = *goal;  // typeid of a plain reference: no side effect to warn about
         SCOPED_TRACE(typeid(goalRef).name());
         p.pdef = std::make_shared<ob::ProblemDefinition>(p.si);
@@ -1335,9 +1351,7 @@ TEST(AStar, ParametersRoundTrip)
 class IdentityKinematics : public ToolKinematics
 {
 public:
-    explicit IdentityKinematics(ob::SpaceInformation *si) : si_(si)
-    {
-    }
+    explicit IdentityKinematics(ob::SpaceInformation *si) : si_(si) {}
 
     unsigned int workspaceDimension() const override
     {
@@ -1403,9 +1417,8 @@ public:
         for (const double sign : {1.0, -1.0})
         {
             const double q2 = sign * std::acos(c2);
-            const double q1 =
-                std::remainder(std::atan2(p.y(), p.x()) - std::atan2(kL2 * std::sin(q2), kL1 + kL2 * std::cos(q2)),
-                               2.0 * M_PI);
+            const double q1 = std::remainder(
+                std::atan2(p.y(), p.x()) - std::atan2(kL2 * std::sin(q2), kL1 + kL2 * std::cos(q2)), 2.0 * M_PI);
             double d = sign > 0.0 ? 0.0 : 1.0;  // without a seed: elbow branch q2 >= 0
             if (seed != nullptr)
             {
@@ -1461,7 +1474,8 @@ TEST(WorkspaceAStar, TwoLinkArmAroundADisc)
     // Links against the disc grown by a margin; motions checked every 0.009 rad, over which a link point moves at
     // most 0.018, so it can clip the grown disc by well under the 0.01 margin between samples. Paths are
     // re-checked against the true disc 20 times finer.
-    auto clear = [centre, radius](const ob::State *s, double margin) {
+    auto clear = [centre, radius](const ob::State *s, double margin)
+    {
         const Eigen::Vector2d e = TwoLinkArm::elbow(s);
         const Eigen::Vector2d t = TwoLinkArm::tool(s);
         return segmentPointDistance({0.0, 0.0}, e, centre) > radius + margin &&
@@ -1504,7 +1518,8 @@ TEST(WorkspaceAStar, TwoLinkArmAroundADisc)
         // Branch continuity: consecutive configurations stay close (no elbow flips).
         EXPECT_LT(si->distance(path.getState(i), path.getState(i + 1)), 0.5) << i;
         // The tool moves one grid step (or the final join) at a time.
-        EXPECT_LT((arm->forward(path.getState(i + 1)) - arm->forward(path.getState(i))).norm(), 0.05 * std::sqrt(2.0) + 1e-9);
+        EXPECT_LT((arm->forward(path.getState(i + 1)) - arm->forward(path.getState(i))).norm(),
+                  0.05 * std::sqrt(2.0) + 1e-9);
     }
 }
 
@@ -1573,7 +1588,8 @@ TEST(WorkspaceAStar, NoPathTimeoutAndParameters)
     const double reaction =
         reactionTime(0.05, [&](const ob::PlannerTerminationCondition &ptc) { status = cube.solve(ptc); });
     EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
-    EXPECT_LT(reaction, 0.01 * PATHLAB_TEST_TIME_SCALE) << "returned " << 1000.0 * reaction << " ms after the condition fired";
+    EXPECT_LT(reaction, 0.01 * PATHLAB_TEST_TIME_SCALE)
+        << "returned " << 1000.0 * reaction << " ms after the condition fired";
 }
 
 }  // namespace

@@ -14,7 +14,8 @@ using pathlab::planners::binomial;
 using pathlab::planners::BSpline;
 using pathlab::planners::PiecewiseBezier;
 
-namespace {
+namespace
+{
 
 Eigen::VectorXd v3(double x, double y, double z)
 {
@@ -94,8 +95,8 @@ TEST(BezierBasis, BernsteinSumsToOneAndIsNonNegative)
 TEST(BezierBasis, QuadraticBasisMatchesEquations5To10)
 {
     const Eigen::Matrix3d m = (Eigen::Matrix3d() << 1, -2, 1, -2, 2, 0, 1, 0, 0).finished();  // Eq. 10
-    const BezierCurve c(std::vector<Eigen::VectorXd>{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 2),
-                                                     Eigen::Vector2d(3, 1)});
+    const BezierCurve c(
+        std::vector<Eigen::VectorXd>{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 2), Eigen::Vector2d(3, 1)});
     for (int k = 0; k <= 10; ++k)
     {
         const double l = k / 10.0;
@@ -196,8 +197,8 @@ TEST(BezierCurveTest, ArcLengthCurvatureAndPartitions)
 
     // The parabola y = x² as a quadratic: P0 (−1, 1), P1 (0, −1), P2 (1, 1) gives x = 2λ − 1, y = x².
     // Curvature at the vertex is 2; arc length from x = −1 to 1 is √5 + asinh(2)/2.
-    const BezierCurve parabola(std::vector<Eigen::VectorXd>{Eigen::Vector2d(-1, 1), Eigen::Vector2d(0, -1),
-                                                            Eigen::Vector2d(1, 1)});
+    const BezierCurve parabola(
+        std::vector<Eigen::VectorXd>{Eigen::Vector2d(-1, 1), Eigen::Vector2d(0, -1), Eigen::Vector2d(1, 1)});
     EXPECT_NEAR(parabola.curvature(0.5), 2.0, 1e-12);
     EXPECT_NEAR(parabola.arcLength(), std::sqrt(5.0) + 0.5 * std::asinh(2.0), 1e-11);
     EXPECT_NEAR(parabola.parameterAtArcLength(0.5 * parabola.arcLength()), 0.5, 1e-10);

@@ -36,11 +36,13 @@ using pathlab::planners::BezierMethod;
 using pathlab::planners::CollisionDescriber;
 using pathlab::planners::ToolKinematics;
 
-namespace {
+namespace
+{
 
 // Fixed seed before any OMPL random generator exists (static initialisation runs before main());
 // PATHLAB_TEST_SEED overrides it to try other seeds.
-const bool kSeeded = [] {
+const bool kSeeded = []
+{
     const char *seed = std::getenv("PATHLAB_TEST_SEED");
     ompl::RNG::setSeed(seed ? static_cast<std::uint_fast32_t>(std::stoul(seed)) : 20240611u);
     return true;
@@ -73,7 +75,9 @@ class SceneChecker : public ob::StateValidityChecker, public CollisionDescriber
 {
 public:
     SceneChecker(const ob::SpaceInformationPtr &si, std::vector<Sphere> spheres, std::vector<Box> boxes)
-      : ob::StateValidityChecker(si), spheres_(std::move(spheres)), boxes_(std::move(boxes))
+      : ob::StateValidityChecker(si)
+      , spheres_(std::move(spheres))
+      , boxes_(std::move(boxes))
       , dim_(si->getStateDimension())
     {
     }
@@ -252,7 +256,8 @@ Problem randomScene(unsigned int seed)
             boxes.push_back({c - h, c + h, "box " + std::to_string(i)});
         }
     }
-    auto freePoint = [&](bool nearOrigin) {
+    auto freePoint = [&](bool nearOrigin)
+    {
         for (;;)
         {
             Eigen::VectorXd q(dim);
@@ -443,11 +448,10 @@ TEST(BezierPlanner, RandomClutteredScenesGiveValidPaths)
         planner.setProblemDefinition(p.pdef);
         planner.setup();
         const ob::PlannerStatus status = solveFor(planner, 2.0);
-        ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << "scene " << seed << ": "
-                                                             << planner.lastFailure().message;
+        ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION)
+            << "scene " << seed << ": " << planner.lastFailure().message;
         const og::PathGeometric path = solutionOf(p);
-        EXPECT_TRUE(recheck(p, path)) << "scene " << seed << " method "
-                                      << static_cast<int>(planner.lastStats().method);
+        EXPECT_TRUE(recheck(p, path)) << "scene " << seed << " method " << static_cast<int>(planner.lastStats().method);
         // Densified: every segment is one validity check of checkMotion().
         for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
             ASSERT_LE(p.si->distance(path.getState(i), path.getState(i + 1)),
@@ -521,8 +525,8 @@ TEST(BezierPlanner, CertifiedNodesLeaveFineChecksToTheStepsNearContacts)
             }
         }
     }
-    std::cout << "fine checks: " << fineCertified << " with certificates (" << statesCertified
-              << " path states), " << fineNever << " without\n";
+    std::cout << "fine checks: " << fineCertified << " with certificates (" << statesCertified << " path states), "
+              << fineNever << " without\n";
     EXPECT_LT(fineCertified * 4, fineNever);
 
     // certify=0: the certifier is never asked.
@@ -552,8 +556,8 @@ TEST(BezierPlanner, CoarseCertificatesSkipWholeStretches)
             const auto *plain = dynamic_cast<const SceneChecker *>(p.si->getStateValidityChecker().get());
             ASSERT_NE(plain, nullptr);
             const double segment = p.si->getStateSpace()->getLongestValidSegmentLength();
-            auto certifying = std::make_shared<CertifyingSceneChecker>(p.si, plain->spheres(), plain->boxes(),
-                                                                       0.5 * segment, false, coarse ? 2.0 * segment : 0.0);
+            auto certifying = std::make_shared<CertifyingSceneChecker>(
+                p.si, plain->spheres(), plain->boxes(), 0.5 * segment, false, coarse ? 2.0 * segment : 0.0);
             p.si->setStateValidityChecker(certifying);
             Bezier planner(p.si);
             planner.setProblemDefinition(p.pdef);
@@ -576,8 +580,8 @@ TEST(BezierPlanner, CoarseCertificatesSkipWholeStretches)
     for (const bool coarse : {false, true})
     {
         ompl::RNG::setSeed(77);
-        Problem p = makeProblem(2, 0.0, 1.0, {{Eigen::Vector2d(0.5, 0.5), 0.15, "ball"}}, {}, Eigen::Vector2d(0.05, 0.45),
-                                Eigen::Vector2d(0.95, 0.55));
+        Problem p = makeProblem(2, 0.0, 1.0, {{Eigen::Vector2d(0.5, 0.5), 0.15, "ball"}}, {},
+                                Eigen::Vector2d(0.05, 0.45), Eigen::Vector2d(0.95, 0.55));
         const double segment = p.si->getStateSpace()->getLongestValidSegmentLength();
         p.si->setStateValidityChecker(std::make_shared<CertifyingSceneChecker>(
             p.si, std::vector<Sphere>{{Eigen::Vector2d(0.5, 0.5), 0.15, "ball"}}, std::vector<Box>{}, 0.5 * segment,
@@ -632,8 +636,9 @@ TEST(BezierPlanner, PaperAStarLayoutsAreSolved)
 {
     // The paper's planar A* cases: start (0, 0), bounds [0, 100]², walls 2 units thick.
     // A wall of thickness 2 as a chain of radius-1 spheres (a capsule), which also covers the diagonal ones.
-    auto wall = [](std::vector<Sphere> &out, const Eigen::Vector2d &a, const Eigen::Vector2d &b,
-                   const std::string &name) {
+    auto wall =
+        [](std::vector<Sphere> &out, const Eigen::Vector2d &a, const Eigen::Vector2d &b, const std::string &name)
+    {
         const int n = static_cast<int>(std::ceil((b - a).norm() / 0.5));
         for (int i = 0; i <= n; ++i)
             out.push_back({a + (b - a) * (static_cast<double>(i) / n), 1.0, name});
@@ -668,8 +673,9 @@ TEST(BezierPaperMode, CurveCrossingAnObstacleIsReportedWithItsInterval)
 {
     // P(λ) = (0.1 + 0.8λ)(1, 1): a straight quadratic through the box [0.4, 0.6]², which it enters at
     // 0.1 + 0.8λ = 0.4 (λ = 0.375) and leaves at 0.1 + 0.8λ = 0.6 (λ = 0.625).
-    const Problem p = makeProblem(2, 0.0, 1.0, {}, {{Eigen::Vector2d(0.4, 0.4), Eigen::Vector2d(0.6, 0.6), "box 'center'"}},
-                                  Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.9, 0.9));
+    const Problem p =
+        makeProblem(2, 0.0, 1.0, {}, {{Eigen::Vector2d(0.4, 0.4), Eigen::Vector2d(0.6, 0.6), "box 'center'"}},
+                    Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.9, 0.9));
     Bezier planner(p.si);
     planner.setProblemDefinition(p.pdef);
     planner.setControlPoints({Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.9, 0.9)});
@@ -960,8 +966,9 @@ TEST(BezierPlanner, ParametersRoundTrip)
     const Problem p = randomScene(0);
     Bezier planner(p.si);
     const auto &params = planner.params().getParams();
-    for (const char *name : {"nodes", "arc_length_nodes", "resolution", "max_degree", "max_iterations",
-                             "segment_degree", "use_workspace", "range", "shortcut", "endpoint_tolerance", "check_substeps"})
+    for (const char *name :
+         {"nodes", "arc_length_nodes", "resolution", "max_degree", "max_iterations", "segment_degree", "use_workspace",
+          "range", "shortcut", "endpoint_tolerance", "check_substeps"})
         EXPECT_TRUE(params.count(name)) << name;
     for (const auto &[name, param] : params)
     {
@@ -1013,7 +1020,8 @@ TEST(BezierPlanner, DeterministicForASeed)
 // have the same shape without PathLab's core: a planar 5-link chain with tool kinematics (more joints than
 // tool coordinates) among discs, and a 5-D box with a wall that leaves one narrow window.
 
-namespace {
+namespace
+{
 
 /// Counts validity checks, to compare the planners' work independently of the machine's load.
 class CountingChecker : public ob::StateValidityChecker
@@ -1153,12 +1161,14 @@ FiveDofProblem chainAmongDiscs(unsigned int seed)
         const double d = dist(gen);
         discs.push_back({Eigen::Vector2d(d * std::cos(a), d * std::sin(a)), rad(gen)});
     }
-    auto segmentDistance = [](const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p) {
+    auto segmentDistance = [](const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p)
+    {
         const Eigen::Vector2d ab = b - a;
         const double t = std::min(1.0, std::max(0.0, (p - a).dot(ab) / ab.squaredNorm()));
         return (a + t * ab - p).norm();
     };
-    auto free = [discs, segmentDistance](const double *q) {
+    auto free = [discs, segmentDistance](const double *q)
+    {
         std::vector<Eigen::Vector2d> j;
         FiveLinkChain::tip(q, &j);
         for (std::size_t i = 0; i + 1 < j.size(); ++i)
@@ -1167,7 +1177,8 @@ FiveDofProblem chainAmongDiscs(unsigned int seed)
                     return false;
         return true;
     };
-    auto sample = [&] {
+    auto sample = [&]
+    {
         for (;;)
         {
             Eigen::VectorXd q(5);
@@ -1191,7 +1202,8 @@ FiveDofProblem chainAmongDiscs(unsigned int seed)
 /// straight start–goal line: every path threads the window.
 FiveDofProblem wallWithWindow()
 {
-    auto free = [](const double *q) {
+    auto free = [](const double *q)
+    {
         if (q[0] < 0.45 || q[0] > 0.55)
             return true;
         for (int i = 1; i < 5; ++i)
@@ -1248,7 +1260,8 @@ TEST(BezierFiveDof, ADerivedDiscreteValidatorCostsNoExtraChecks)
     std::size_t checks[2] = {0, 0};
     for (const bool derived : {false, true})
     {
-        FiveDofProblem p = makeFiveDof("free", lo, hi, [](const double *) { return true; }, start, goal, 0.005);
+        FiveDofProblem p = makeFiveDof(
+            "free", lo, hi, [](const double *) { return true; }, start, goal, 0.005);
         if (derived)
         {
             p.si->setMotionValidator(std::make_shared<DerivedMotionValidator>(p.si.get()));
@@ -1318,7 +1331,8 @@ TEST(BezierFiveDof, SolvedWithinAFewTimesRrtConnectsChecks)
                 EXPECT_FALSE(bezier->lastCurveInWorkspace()) << p.name;
             }
         }
-        auto median = [](std::vector<double> v) {
+        auto median = [](std::vector<double> v)
+        {
             std::sort(v.begin(), v.end());
             return v[v.size() / 2];
         };
@@ -1329,7 +1343,8 @@ TEST(BezierFiveDof, SolvedWithinAFewTimesRrtConnectsChecks)
     }
 }
 
-namespace {
+namespace
+{
 
 /// Runs @p solve with a termination condition that turns true @p after seconds and returns how long solve()
 /// took to return after that moment: the time to notice (the planner polls the condition between checks) and
@@ -1368,13 +1383,16 @@ TEST(BezierPlanner, ReturnsWithinMillisecondsOfTheTermination)
         for (bool chain : {true, false})
         {
             FiveDofProblem p = chain ? chainAmongDiscs(2) : wallWithWindow();
-            auto slow = std::make_shared<CountingChecker>(p.si, [checker = p.checker](const double *q) {
-                const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(20);
-                while (std::chrono::steady_clock::now() < until)
-                {
-                }
-                return checker->isFree(q);
-            });
+            auto slow = std::make_shared<CountingChecker>(p.si,
+                                                          [checker = p.checker](const double *q)
+                                                          {
+                                                              const auto until = std::chrono::steady_clock::now() +
+                                                                                 std::chrono::microseconds(20);
+                                                              while (std::chrono::steady_clock::now() < until)
+                                                              {
+                                                              }
+                                                              return checker->isFree(q);
+                                                          });
             p.si->setStateValidityChecker(slow);
             Bezier planner(p.si);
             planner.setToolKinematics(p.kinematics);
@@ -1383,7 +1401,8 @@ TEST(BezierPlanner, ReturnsWithinMillisecondsOfTheTermination)
             double worst = 0.0;
             const double reaction = reactionTime(
                 after,
-                [&](const ob::PlannerTerminationCondition &ptc) {
+                [&](const ob::PlannerTerminationCondition &ptc)
+                {
                     planner.clear();
                     p.pdef->clearSolutionPaths();
                     planner.solve(ptc);
@@ -1391,8 +1410,9 @@ TEST(BezierPlanner, ReturnsWithinMillisecondsOfTheTermination)
                 3, &worst);
             std::cout << p.name << ", condition at " << 1000.0 * after << " ms: returned " << 1000.0 * reaction
                       << " ms after it fired (worst of 3: " << 1000.0 * worst << " ms)\n";
-            EXPECT_LT(reaction, 0.010 * PATHLAB_TEST_TIME_SCALE) << p.name << ": returned " << 1000.0 * reaction << " ms after the condition fired at "
-                                       << 1000.0 * after << " ms";
+            EXPECT_LT(reaction, 0.010 * PATHLAB_TEST_TIME_SCALE)
+                << p.name << ": returned " << 1000.0 * reaction << " ms after the condition fired at " << 1000.0 * after
+                << " ms";
         }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 }

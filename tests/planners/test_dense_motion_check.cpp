@@ -22,7 +22,8 @@ namespace ob = ompl::base;
 using pathlab::planners::ValidityCertifier;
 using pathlab::planners::search::DenseMotionCheck;
 
-namespace {
+namespace
+{
 
 struct Disc
 {

@@ -16,7 +16,8 @@
 namespace ob = ompl::base;
 using pathlab::planners::search::StateArena;
 
-namespace {
+namespace
+{
 
 /// Like PathLab's joint space: a subclass that changes nothing about its states.
 class ProjectionOnlySpace : public ob::RealVectorStateSpace

@@ -12,7 +12,8 @@
 
 #include "pathlab/planners/Plugin.h"
 
-namespace {
+namespace
+{
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -32,8 +33,8 @@ public:
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = false;
         specs_.directed = false;
-        declareParam<unsigned int>("goal_samples", this, &StraightLine::setGoalSamples,
-                                   &StraightLine::getGoalSamples, "1:1:100");
+        declareParam<unsigned int>("goal_samples", this, &StraightLine::setGoalSamples, &StraightLine::getGoalSamples,
+                                   "1:1:100");
     }
 
     ~StraightLine() override

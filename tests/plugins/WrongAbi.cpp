@@ -2,7 +2,8 @@
 // must reject it from abiVersion alone, before it reads any other field (which may mean something else).
 #include "pathlab/planners/Plugin.h"
 
-namespace {
+namespace
+{
 
 ompl::base::PlannerPtr allocateNothing(const ompl::base::SpaceInformationPtr &)
 {

@@ -14,7 +14,8 @@
 #include "pathlab/offscreen/OffscreenContext.h"
 #include "pathlab/render/Renderer.h"
 
-namespace pathlab::render::test {
+namespace pathlab::render::test
+{
 
 constexpr int kWidth = 320;
 constexpr int kHeight = 240;
@@ -51,8 +52,9 @@ struct OffscreenRig
 /// Compares with tests/render/baselines/<name>.png (see render::checkBaseline) and prints what happened.
 inline void expectMatchesBaseline(const Image &actual, const std::string &name, const CompareOptions &options = {})
 {
-    const BaselineResult result = checkBaseline(actual, std::filesystem::path(PATHLAB_RENDER_BASELINE_DIR) / (name + ".png"),
-                                                PATHLAB_RENDER_OUTPUT_DIR, options);
+    const BaselineResult result =
+        checkBaseline(actual, std::filesystem::path(PATHLAB_RENDER_BASELINE_DIR) / (name + ".png"),
+                      PATHLAB_RENDER_OUTPUT_DIR, options);
     std::cout << "[render] " << name << ": " << result.message << "\n";
     EXPECT_TRUE(result.passed) << result.message;
 }
@@ -73,7 +75,8 @@ inline std::vector<Primitive> armPrimitives(double waist, double shoulder, doubl
     const Rgba joint = ghost ? ghostColor : rgb(0x4a5261);  // dark grey joints
     const Rgba metal = ghost ? ghostColor : rgb(0xb8bfc9);
     std::vector<Primitive> out;
-    auto add = [&](Primitive p) {
+    auto add = [&](Primitive p)
+    {
         p.ghost = ghost;
         if (ghost)
             p.color.a = 0.3F;

@@ -10,8 +10,10 @@
 
 #include "RenderTestSupport.h"
 
-namespace pathlab::render::test {
-namespace {
+namespace pathlab::render::test
+{
+namespace
+{
 
 // Deterministic pseudo-random numbers in [0, 1) (a fixed LCG: the same on every platform and library).
 struct Lcg
@@ -88,10 +90,26 @@ TEST(RenderBaseline, PathsWithLegend)
     // Three paths around the walls, as three planners might find them.
     const std::vector<std::vector<Eigen::Vector3d>> paths = {
         {{0.1, 0.1, 0}, {0.1, 0.65, 0}, {0.5, 0.65, 0}, {0.5, 0.32, 0}, {0.8, 0.32, 0}, {0.8, 0.9, 0}, {0.9, 0.9, 0}},
-        {{0.1, 0.1, 0}, {0.18, 0.42, 0}, {0.27, 0.71, 0}, {0.48, 0.76, 0}, {0.58, 0.55, 0}, {0.55, 0.36, 0},
-         {0.74, 0.33, 0}, {0.86, 0.52, 0}, {0.84, 0.78, 0}, {0.9, 0.9, 0}},
-        {{0.1, 0.1, 0}, {0.2, 0.55, 0}, {0.32, 0.66, 0}, {0.45, 0.66, 0}, {0.52, 0.5, 0}, {0.6, 0.36, 0},
-         {0.7, 0.35, 0}, {0.76, 0.45, 0}, {0.78, 0.7, 0}, {0.9, 0.9, 0}},
+        {{0.1, 0.1, 0},
+         {0.18, 0.42, 0},
+         {0.27, 0.71, 0},
+         {0.48, 0.76, 0},
+         {0.58, 0.55, 0},
+         {0.55, 0.36, 0},
+         {0.74, 0.33, 0},
+         {0.86, 0.52, 0},
+         {0.84, 0.78, 0},
+         {0.9, 0.9, 0}},
+        {{0.1, 0.1, 0},
+         {0.2, 0.55, 0},
+         {0.32, 0.66, 0},
+         {0.45, 0.66, 0},
+         {0.52, 0.5, 0},
+         {0.6, 0.36, 0},
+         {0.7, 0.35, 0},
+         {0.76, 0.45, 0},
+         {0.78, 0.7, 0},
+         {0.9, 0.9, 0}},
     };
     const char *names[] = {"AStar", "RRTConnect", "BITstar"};
     for (std::size_t i = 0; i < paths.size(); ++i)
@@ -114,7 +132,7 @@ TEST(RenderBaseline, BezierControlPolygon)
 {
     OffscreenRig rig;
     Scene scene = planarScene();
-    const std::vector<Eigen::Vector3d> control = {{0.1, 0.1, 0},  {0.55, 0.05, 0}, {0.5, 0.5, 0},
+    const std::vector<Eigen::Vector3d> control = {{0.1, 0.1, 0},   {0.55, 0.05, 0}, {0.5, 0.5, 0},
                                                   {0.45, 0.95, 0}, {0.95, 0.55, 0}, {0.9, 0.9, 0}};
     Polyline curve;
     curve.points = bezier(control, 80);
@@ -195,7 +213,8 @@ TEST(RenderBaseline, BitmapFont)
     for (char c = ' '; c <= '~'; ++c)
         all += c;
     const Rgba swatches[] = {paletteColor(0), paletteColor(1), paletteColor(2), paletteColor(3), paletteColor(4)};
-    const LegendSwatch kinds[] = {LegendSwatch::Line, LegendSwatch::DashedLine, LegendSwatch::Square, LegendSwatch::Point};
+    const LegendSwatch kinds[] = {LegendSwatch::Line, LegendSwatch::DashedLine, LegendSwatch::Square,
+                                  LegendSwatch::Point};
     for (std::size_t i = 0, row = 0; i < all.size(); i += 24, ++row)
         scene.legend.entries.push_back({all.substr(i, 24), swatches[row % 5], kinds[row % 4]});
     scene.legend.entries.push_back({"The quick brown fox jumps", rgb(0x333333), LegendSwatch::Line});

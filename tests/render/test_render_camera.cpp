@@ -9,8 +9,10 @@
 #include "pathlab/render/Camera.h"
 #include "pathlab/render/Scene.h"
 
-namespace pathlab::render {
-namespace {
+namespace pathlab::render
+{
+namespace
+{
 
 Bounds unitBox()
 {
@@ -45,8 +47,8 @@ TEST(Camera, PresetsLookAlongTheDocumentedAxes)
     EXPECT_TRUE(viewFrom(Camera::preset(CameraPreset::Top, b, 4.0 / 3)).isApprox(Eigen::Vector3d::UnitZ(), eps));
     EXPECT_TRUE(viewFrom(Camera::preset(CameraPreset::Front, b, 4.0 / 3)).isApprox(-Eigen::Vector3d::UnitY(), eps));
     EXPECT_TRUE(viewFrom(Camera::preset(CameraPreset::Side, b, 4.0 / 3)).isApprox(Eigen::Vector3d::UnitX(), eps));
-    EXPECT_TRUE(viewFrom(Camera::preset(CameraPreset::Iso, b, 4.0 / 3))
-                    .isApprox(Eigen::Vector3d(1, -1, 1).normalized(), 1e-9));
+    EXPECT_TRUE(
+        viewFrom(Camera::preset(CameraPreset::Iso, b, 4.0 / 3)).isApprox(Eigen::Vector3d(1, -1, 1).normalized(), 1e-9));
 }
 
 TEST(Camera, ImageAxesOfThePresets)
@@ -54,7 +56,8 @@ TEST(Camera, ImageAxesOfThePresets)
     // +x to the right in front and top views, +y up in the top view, +z up in front and side views,
     // +y to the right in the side view.
     const Bounds b = unitBox();
-    const auto screenDelta = [](const Camera &c, const Eigen::Vector3d &d) {
+    const auto screenDelta = [](const Camera &c, const Eigen::Vector3d &d)
+    {
         const Eigen::Vector3d a = *c.project(c.target, 320, 240);
         const Eigen::Vector3d e = *c.project(c.target + 0.1 * d, 320, 240);
         return Eigen::Vector2d(e.x() - a.x(), e.y() - a.y());

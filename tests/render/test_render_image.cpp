@@ -10,8 +10,10 @@
 
 #include "pathlab/render/Image.h"
 
-namespace pathlab::render {
-namespace {
+namespace pathlab::render
+{
+namespace
+{
 
 namespace fs = std::filesystem;
 
@@ -21,8 +23,9 @@ Image pattern(int width = 32, int height = 24)
     Image image = Image::filled(width, height, {0, 0, 0, 255});
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
-            image.setPixel(x, y, {static_cast<std::uint8_t>(x * 7), static_cast<std::uint8_t>(y * 9),
-                                  static_cast<std::uint8_t>(100 + (x ^ y)), 255});
+            image.setPixel(x, y,
+                           {static_cast<std::uint8_t>(x * 7), static_cast<std::uint8_t>(y * 9),
+                            static_cast<std::uint8_t>(100 + (x ^ y)), 255});
     return image;
 }
 

@@ -9,8 +9,10 @@
 
 #include "RenderTestSupport.h"
 
-namespace pathlab::render::test {
-namespace {
+namespace pathlab::render::test
+{
+namespace
+{
 
 using Pixel = std::array<std::uint8_t, 4>;
 
@@ -93,7 +95,7 @@ TEST(Render, RowOrderIsTopFirst)
     EXPECT_EQ(countIf(image, w / 2, h / 2, w, h, isRed), 0);
     EXPECT_EQ(countIf(image, 0, h / 2, w / 2, h, isRed), 0);  // not mirrored vertically
     EXPECT_EQ(countIf(image, w / 2, 0, w, h / 2, isRed), 0);  // not mirrored horizontally
-    EXPECT_TRUE(isRed(image.pixel(64, 60)));  // the box covers x 40..88, y 36..84 in pixels
+    EXPECT_TRUE(isRed(image.pixel(64, 60)));                  // the box covers x 40..88, y 36..84 in pixels
 
     // Both read-back paths flip exactly once: the renderer's glReadPixels and the context's buffer copy.
     EXPECT_EQ(rig.renderer.readPixels(0, w, h), image);
@@ -198,7 +200,8 @@ TEST(Render, PixelRatioScalesLineWidths)
     line.color = rgb(0xff0000);
     line.widthPx = 3.0F;
     scene.polylines.push_back(line);
-    const auto redInColumn = [&](float ratio) {
+    const auto redInColumn = [&](float ratio)
+    {
         rig.renderer.setPixelRatio(ratio);
         const Image image = rig.draw(scene, frontOrtho());
         return countIf(image, kWidth / 2, 0, kWidth / 2 + 1, kHeight, isRed);

@@ -6,7 +6,8 @@
 #include <string>
 #include <vector>
 
-namespace pathlab::test {
+namespace pathlab::test
+{
 
 /// scenes/paper/@p name.yaml.
 inline std::filesystem::path paperScene(const std::string &name)
@@ -18,7 +19,8 @@ inline std::filesystem::path paperScene(const std::string &name)
 inline std::vector<std::filesystem::path> paperScenes()
 {
     std::vector<std::filesystem::path> out;
-    for (const auto &entry : std::filesystem::directory_iterator(std::filesystem::path(PATHLAB_SOURCE_DIR) / "scenes/paper"))
+    for (const auto &entry :
+         std::filesystem::directory_iterator(std::filesystem::path(PATHLAB_SOURCE_DIR) / "scenes/paper"))
         if (entry.path().extension() == ".yaml")
             out.push_back(entry.path());
     std::sort(out.begin(), out.end());

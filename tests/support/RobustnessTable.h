@@ -7,7 +7,8 @@
 #include <string>
 #include <vector>
 
-namespace pathlab::test {
+namespace pathlab::test
+{
 
 /// One row: | `id` | input | what is wrong | `command` | exit | `message` |.
 struct RobustnessRow
@@ -62,8 +63,8 @@ inline std::vector<RobustnessRow> robustnessRows(const std::string &file)
         }
         if (cells.size() < 6)
             continue;
-        rows.push_back({unquoted(cells[0]), trimmed(cells[1]), trimmed(cells[2]), unquoted(cells[3]),
-                        trimmed(cells[4]), unquoted(cells[5]), number});
+        rows.push_back({unquoted(cells[0]), trimmed(cells[1]), trimmed(cells[2]), unquoted(cells[3]), trimmed(cells[4]),
+                        unquoted(cells[5]), number});
     }
     return rows;
 }

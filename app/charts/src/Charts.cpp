@@ -20,11 +20,13 @@
 
 #include "pathlab/charts/Export.h"
 
-namespace pathlab::charts {
+namespace pathlab::charts
+{
 
-namespace {
+namespace
+{
 
-constexpr int kDefaultWidthPx = 900;  // label angles until the real size is known (renderChart refits)
+constexpr int kDefaultWidthPx = 900;    // label angles until the real size is known (renderChart refits)
 constexpr double kBoxFillAlpha = 0.45;  // fill light enough that the median line stays visible
 
 QString qs(const std::string &s)
@@ -62,7 +64,8 @@ QStringList uniqueNames(const std::vector<Item> &items)
 {
     QStringList out;
     std::set<QString> seen;
-    for (const auto &item : items) {
+    for (const auto &item : items)
+    {
         const QString name = qs(item.label);
         QString l = name;
         for (int k = 2; seen.count(l) != 0; ++k)
@@ -141,10 +144,12 @@ std::vector<double> logTicks(double lo, double hi)
 {
     const int firstDecade = static_cast<int>(std::floor(std::log10(lo))) - 1;
     const int lastDecade = static_cast<int>(std::ceil(std::log10(hi))) + 1;
-    const auto collect = [&](std::initializer_list<double> mantissas, int decadeStep) {
+    const auto collect = [&](std::initializer_list<double> mantissas, int decadeStep)
+    {
         std::vector<double> ticks;
         for (int d = firstDecade; d <= lastDecade; d += decadeStep)
-            for (const double m : mantissas) {
+            for (const double m : mantissas)
+            {
                 // Round so that labels read 0.002, not 0.0020000000000000000416.
                 const double v = std::stod(QString::number(m * std::pow(10.0, d), 'g', 6).toStdString());
                 if (v >= lo && v <= hi)
@@ -169,16 +174,21 @@ struct ValueAxis
     bool log = false;
     double min = 0.0;  ///< axis bottom, in axis coordinates
 
-    double map(double v) const { return log ? std::log10(v) : v; }
+    double map(double v) const
+    {
+        return log ? std::log10(v) : v;
+    }
 };
 
 ValueAxis makeValueAxis(double lo, double hi, bool logScale, bool fromZero)
 {
-    if (logScale) {
+    if (logScale)
+    {
         // QLogValueAxis labels powers of ten only, so a box spanning 0.004-0.006 s would sit between
         // unlabelled grid lines. Instead the values go in as log10(v) on a linear axis whose ticks are
         // labelled in the original unit at 1-2-5 steps: the same picture, readable.
-        if (!(lo > 0.0 && hi >= lo)) {
+        if (!(lo > 0.0 && hi >= lo))
+        {
             lo = 1.0;
             hi = 10.0;
         }
@@ -193,12 +203,14 @@ ValueAxis makeValueAxis(double lo, double hi, bool logScale, bool fromZero)
         return {axis, true, std::log10(aMin)};
     }
     auto *axis = new QValueAxis;
-    if (!(hi >= lo)) {  // no data at all
+    if (!(hi >= lo))
+    {  // no data at all
         lo = 0.0;
         hi = 1.0;
     }
     double span = hi - lo;
-    if (span <= 0.0) {  // one value, or all equal: give the box some room
+    if (span <= 0.0)
+    {  // one value, or all equal: give the box some room
         span = std::max(std::abs(hi) * 0.2, 1.0);
         lo -= span / 2.0;
         hi += span / 2.0;
@@ -220,7 +232,8 @@ void fitCategoryLabels(QChart *chart, int widthPx)
 {
     if (chart == nullptr)
         return;
-    for (QAbstractAxis *a : chart->axes(Qt::Horizontal)) {
+    for (QAbstractAxis *a : chart->axes(Qt::Horizontal))
+    {
         auto *axis = qobject_cast<QBarCategoryAxis *>(a);
         if (axis == nullptr || axis->count() == 0)
             continue;
@@ -268,10 +281,12 @@ QChart *makeBoxPlotChart(const BoxPlotSpec &spec)
     double hi = -std::numeric_limits<double>::infinity();
     const QStringList names = uniqueNames(spec.series);
     QStringList labels;
-    for (const auto &s : spec.series) {
+    for (const auto &s : spec.series)
+    {
         stats.push_back(boxStatsFor(spec, s));
         const BoxStats &b = stats.back();
-        if (!b.empty()) {
+        if (!b.empty())
+        {
             lo = std::min(lo, b.min);
             hi = std::max(hi, b.max);
         }
@@ -296,19 +311,23 @@ QChart *makeBoxPlotChart(const BoxPlotSpec &spec)
     boxes->setName(qs(spec.title));
     boxes->setBoxWidth(0.55);
     std::vector<QScatterSeries *> outlierSeries;
-    for (std::size_t i = 0; i < stats.size(); ++i) {
+    for (std::size_t i = 0; i < stats.size(); ++i)
+    {
         const BoxStats &b = stats[i];
         QBoxSet *set = nullptr;
-        if (b.empty()) {
+        if (b.empty())
+        {
             // A placeholder keeps later boxes in their categories; drawn with no pen and no brush.
             set = new QBoxSet(floorValue, floorValue, floorValue, floorValue, floorValue, labels[i]);
             // Transparent rather than Qt::NoPen: the box plot item draws its whiskers with the theme pen
             // when a set has no pen.
             set->setPen(QPen(Qt::transparent));
             set->setBrush(Qt::NoBrush);
-        } else {
-            set = new QBoxSet(y.map(b.lowerExtreme), y.map(b.lowerQuartile), y.map(b.median),
-                              y.map(b.upperQuartile), y.map(b.upperExtreme), labels[i]);
+        }
+        else
+        {
+            set = new QBoxSet(y.map(b.lowerExtreme), y.map(b.lowerQuartile), y.map(b.median), y.map(b.upperQuartile),
+                              y.map(b.upperExtreme), labels[i]);
             QColor fill = colors[i];
             fill.setAlphaF(static_cast<float>(kBoxFillAlpha * fill.alphaF()));
             QPen pen(colors[i].darker(130));
@@ -321,7 +340,8 @@ QChart *makeBoxPlotChart(const BoxPlotSpec &spec)
         std::vector<double> dotValues = b.outliers;
         if (b.count == 1)
             dotValues.push_back(b.median);
-        if (!dotValues.empty()) {
+        if (!dotValues.empty())
+        {
             auto *dots = new QScatterSeries;
             dots->setName(labels[i] + (b.count == 1 ? QStringLiteral(" value") : QStringLiteral(" outliers")));
             dots->setMarkerShape(QScatterSeries::MarkerShapeCircle);
@@ -344,7 +364,8 @@ QChart *makeBoxPlotChart(const BoxPlotSpec &spec)
     fitCategoryLabels(chart, kDefaultWidthPx);
     boxes->attachAxis(xAxis);
     boxes->attachAxis(yAxis);
-    for (auto *dots : outlierSeries) {
+    for (auto *dots : outlierSeries)
+    {
         // The category axis spans -0.5 .. n-0.5, so category i sits at x = i for an xy series too.
         dots->attachAxis(xAxis);
         dots->attachAxis(yAxis);
@@ -362,11 +383,15 @@ QChart *makeBarChart(const BarChartSpec &spec)
     QStringList labels;
     double hi = 0.0;
     double lo = 0.0;
-    for (const auto &bar : spec.bars) {
+    for (const auto &bar : spec.bars)
+    {
         QString detail;
-        if (!std::isfinite(bar.value)) {
+        if (!std::isfinite(bar.value))
+        {
             detail = QStringLiteral("no data");
-        } else {
+        }
+        else
+        {
             hi = std::max(hi, bar.value);
             lo = std::min(lo, bar.value);
             if (!spec.valueFormat.empty())
@@ -380,7 +405,8 @@ QChart *makeBarChart(const BarChartSpec &spec)
     styleChart(chart, spec.title);
     auto *series = new QStackedBarSeries;
     series->setBarWidth(0.6);
-    for (qsizetype i = 0; i < n; ++i) {
+    for (qsizetype i = 0; i < n; ++i)
+    {
         const auto &bar = spec.bars[static_cast<std::size_t>(i)];
         // One set per bar, zero outside its own category: stacked, that gives centred bars in their own colours.
         auto *set = new QBarSet(labels[i]);
@@ -394,13 +420,16 @@ QChart *makeBarChart(const BarChartSpec &spec)
 
     QBarCategoryAxis *xAxis = makeCategoryAxis(labels);
     QAbstractAxis *yAxis = nullptr;
-    if (spec.maxValue) {
+    if (spec.maxValue)
+    {
         auto *axis = new QValueAxis;
         axis->setRange(std::min(0.0, lo), *spec.maxValue);
         axis->setTickCount(6);
         axis->setLabelFormat(linearLabelFormat(axis->min(), axis->max(), axis->tickCount()));
         yAxis = axis;
-    } else {
+    }
+    else
+    {
         yAxis = makeValueAxis(lo, hi, false, true).axis;
     }
     styleAxisTitle(yAxis, axisTitle(spec.valueLabel, spec.title, spec.unit));

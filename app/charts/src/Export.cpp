@@ -13,9 +13,11 @@
 #include <QtWidgets/QGraphicsScene>
 #include <QtWidgets/QGraphicsLayout>
 
-namespace pathlab::charts {
+namespace pathlab::charts
+{
 
-namespace {
+namespace
+{
 
 // argc/argv must outlive the QApplication (Qt keeps references to them).
 int gArgc = 1;
@@ -37,19 +39,22 @@ void quietStartupHandler(QtMsgType type, const QMessageLogContext &context, cons
 void requireAppThread(const QCoreApplication &app)
 {
     if (QThread::currentThread() != app.thread())
-        throw ChartError("pathlab::charts: called on a thread other than the QApplication's; Qt widgets and charts "
-                         "are single-threaded");
+        throw ChartError(
+            "pathlab::charts: called on a thread other than the QApplication's; Qt widgets and charts "
+            "are single-threaded");
 }
 
 }  // namespace
 
 QApplication &ensureApplication()
 {
-    if (QCoreApplication *core = QCoreApplication::instance()) {
+    if (QCoreApplication *core = QCoreApplication::instance())
+    {
         auto *app = qobject_cast<QApplication *>(core);
         if (app == nullptr)
-            throw ChartError("pathlab::charts: a QCoreApplication or QGuiApplication exists, but Qt Charts needs a "
-                             "QApplication");
+            throw ChartError(
+                "pathlab::charts: a QCoreApplication or QGuiApplication exists, but Qt Charts needs a "
+                "QApplication");
         requireAppThread(*app);
         return *app;
     }
@@ -80,7 +85,8 @@ QImage renderChart(QChart *chart, QSize size)
     painter.setRenderHint(QPainter::SmoothPixmapTransform);
     const QRectF target(QPointF(0, 0), QSizeF(size));
 
-    if (QGraphicsScene *shown = chart->scene()) {
+    if (QGraphicsScene *shown = chart->scene())
+    {
         // In someone's view: draw it as laid out there, without moving or resizing it.
         shown->render(&painter, target, chart->sceneBoundingRect());
         return image;
@@ -112,7 +118,8 @@ void renderChartToPng(QChart *chart, const std::filesystem::path &path, QSize si
     QSaveFile file(QFile::decodeName(path.c_str()));
     if (!file.open(QIODevice::WriteOnly))
         throw ChartError("cannot write " + path.string() + ": " + file.errorString().toStdString());
-    if (!image.save(&file, "PNG")) {
+    if (!image.save(&file, "PNG"))
+    {
         file.cancelWriting();
         throw ChartError("cannot encode PNG for " + path.string());
     }

@@ -4,9 +4,11 @@
 #include <array>
 #include <utility>
 
-namespace pathlab::charts {
+namespace pathlab::charts
+{
 
-namespace {
+namespace
+{
 
 // Tableau 10: distinct hues that stay readable on a light background; same order as render::paletteColor.
 constexpr std::array<std::uint32_t, kPaletteSize> kPalette = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd,
@@ -34,7 +36,8 @@ std::size_t paletteSlot(std::string_view label)
             return slot;
     // FNV-1a 64: std::hash is not guaranteed to agree between standard libraries or builds.
     std::uint64_t h = 0xcbf29ce484222325ULL;
-    for (const char c : label) {
+    for (const char c : label)
+    {
         h ^= static_cast<unsigned char>(c);
         h *= 0x100000001b3ULL;
     }
@@ -58,10 +61,12 @@ std::vector<Rgba> plannerColors(const std::vector<std::string> &labels)
     std::vector<Rgba> colors;
     colors.reserve(labels.size());
     std::array<std::size_t, kPaletteSize> uses{};  // how often each slot is taken
-    for (const auto &label : labels) {
+    for (const auto &label : labels)
+    {
         std::size_t slot = paletteSlot(label);
         const auto leastUsed = std::min_element(uses.begin(), uses.end());
-        if (uses[slot] > *leastUsed) {
+        if (uses[slot] > *leastUsed)
+        {
             // Taken: the least used slot, lowest index first, so colours repeat only after all ten are used.
             slot = static_cast<std::size_t>(leastUsed - uses.begin());
         }

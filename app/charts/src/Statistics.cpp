@@ -5,7 +5,8 @@
 #include <numeric>
 #include <stdexcept>
 
-namespace pathlab::charts {
+namespace pathlab::charts
+{
 
 double quantileSorted(const std::vector<double> &sorted, double p)
 {
@@ -34,7 +35,8 @@ BoxStats computeBoxStats(std::vector<double> values, WhiskerRule rule)
     s.lowerQuartile = quantileSorted(values, 0.25);
     s.median = quantileSorted(values, 0.5);
     s.upperQuartile = quantileSorted(values, 0.75);
-    if (rule == WhiskerRule::MinMax) {
+    if (rule == WhiskerRule::MinMax)
+    {
         s.lowerExtreme = s.min;
         s.upperExtreme = s.max;
         return s;

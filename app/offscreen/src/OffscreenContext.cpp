@@ -5,9 +5,11 @@
 #include <cstring>
 #include <utility>
 
-namespace pathlab::offscreen {
+namespace pathlab::offscreen
+{
 
-namespace {
+namespace
+{
 
 // OSMesa 22 caps the buffer at 16384 (SWRAST_MAX_WIDTH); checked here for a clearer message.
 constexpr int kMaxSize = 16384;
@@ -30,8 +32,8 @@ std::string glString(GLenum name)
 
 std::string ContextInfo::describe() const
 {
-    return "GL_RENDERER=" + renderer + "; GL_VERSION=" + version + "; GL_VENDOR=" + vendor +
-           "; GLSL=" + glslVersion + (coreProfile ? "; core profile" : "; compatibility profile");
+    return "GL_RENDERER=" + renderer + "; GL_VERSION=" + version + "; GL_VENDOR=" + vendor + "; GLSL=" + glslVersion +
+           (coreProfile ? "; core profile" : "; compatibility profile");
 }
 
 struct OffscreenContext::Impl
@@ -63,17 +65,37 @@ OffscreenContext::OffscreenContext(int width, int height) : impl_(std::make_uniq
     impl_->buffer.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
 
     // 1. The renderer's target: a 3.3 core profile (Mesa gives the highest core version it has).
-    const int core[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
-                        OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                        OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const int core[] = {OSMESA_FORMAT,
+                        OSMESA_RGBA,
+                        OSMESA_DEPTH_BITS,
+                        24,
+                        OSMESA_STENCIL_BITS,
+                        8,
+                        OSMESA_PROFILE,
+                        OSMESA_CORE_PROFILE,
+                        OSMESA_CONTEXT_MAJOR_VERSION,
+                        3,
+                        OSMESA_CONTEXT_MINOR_VERSION,
+                        3,
+                        0};
     impl_->context = OSMesaCreateContextAttribs(core, nullptr);
     impl_->info.coreProfile = impl_->context != nullptr;
     // 2. Builds whose OSMesa lacks core profiles (classic swrast) may still offer a 3.3 compatibility one.
     if (impl_->context == nullptr)
     {
-        const int compat[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
-                              OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                              OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+        const int compat[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_STENCIL_BITS,
+                              8,
+                              OSMESA_PROFILE,
+                              OSMESA_COMPAT_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
+                              0};
         impl_->context = OSMesaCreateContextAttribs(compat, nullptr);
     }
     // 3. Very old OSMesa without the attribute entry point; the renderer then checks the version it got.
@@ -97,8 +119,8 @@ void OffscreenContext::makeCurrent()
 {
     if (OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, impl_->width, impl_->height) ==
         GL_FALSE)
-        throw OffscreenError("offscreen context: OSMesaMakeCurrent failed for " + std::to_string(impl_->width) +
-                             "x" + std::to_string(impl_->height));
+        throw OffscreenError("offscreen context: OSMesaMakeCurrent failed for " + std::to_string(impl_->width) + "x" +
+                             std::to_string(impl_->height));
 }
 
 GlProc OffscreenContext::getProcAddress(const char *name)

@@ -2,9 +2,11 @@
 
 #include <cstddef>
 
-namespace pathlab::render::font {
+namespace pathlab::render::font
+{
 
-namespace {
+namespace
+{
 
 // One entry per character from ' ' to '~', drawn as text so the table can be read and corrected by eye: eight
 // rows of five columns, top row first, '#' ink and '.' paper, rows separated by one space. In the style of
@@ -179,8 +181,8 @@ std::vector<std::uint8_t> atlas()
     for (int g = 0; g < kGlyphCount; ++g)
         for (int row = 0; row < kGlyphHeight; ++row)
             for (int col = 0; col < kGlyphWidth; ++col)
-                if ((kGlyphs[static_cast<std::size_t>(g)][static_cast<std::size_t>(row)] >>
-                     (kGlyphWidth - 1 - col)) & 1U)
+                if ((kGlyphs[static_cast<std::size_t>(g)][static_cast<std::size_t>(row)] >> (kGlyphWidth - 1 - col)) &
+                    1U)
                     pixels[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
                            static_cast<std::size_t>(g) * kAdvance + static_cast<std::size_t>(col)] = 255;
     return pixels;

@@ -8,7 +8,8 @@
 #include <string_view>
 #include <vector>
 
-namespace pathlab::render::font {
+namespace pathlab::render::font
+{
 
 constexpr int kGlyphWidth = 5;
 constexpr int kGlyphHeight = 8;

@@ -6,12 +6,17 @@
 
 #include "pathlab/render/Scene.h"
 
-namespace pathlab::render {
+namespace pathlab::render
+{
 
-namespace {
+namespace
+{
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double degToRad(double deg) { return deg * kPi / 180.0; }
+constexpr double degToRad(double deg)
+{
+    return deg * kPi / 180.0;
+}
 
 // True isometric elevation: the view direction makes equal angles with the three axes.
 const double kIsoPitchDeg = std::atan(1.0 / std::sqrt(2.0)) * 180.0 / kPi;
@@ -53,16 +58,16 @@ Bounds sceneBounds(const Scene &scene, bool includeGrid)
     {
         switch (p.shape)
         {
-        case Shape::Box:
-            extendByBox(bounds, p.pose, 0.5 * p.size);
-            break;
-        case Shape::Sphere:
-            bounds.extend(p.pose.translation() - Eigen::Vector3d::Constant(p.radius));
-            bounds.extend(p.pose.translation() + Eigen::Vector3d::Constant(p.radius));
-            break;
-        case Shape::Cylinder:
-            extendByBox(bounds, p.pose, Eigen::Vector3d(p.radius, p.radius, 0.5 * p.length));
-            break;
+            case Shape::Box:
+                extendByBox(bounds, p.pose, 0.5 * p.size);
+                break;
+            case Shape::Sphere:
+                bounds.extend(p.pose.translation() - Eigen::Vector3d::Constant(p.radius));
+                bounds.extend(p.pose.translation() + Eigen::Vector3d::Constant(p.radius));
+                break;
+            case Shape::Cylinder:
+                extendByBox(bounds, p.pose, Eigen::Vector3d(p.radius, p.radius, 0.5 * p.length));
+                break;
         }
     }
     for (const Polyline &line : scene.polylines)
@@ -101,29 +106,27 @@ std::string_view toString(CameraPreset preset)
 {
     switch (preset)
     {
-    case CameraPreset::Iso:
-        return "iso";
-    case CameraPreset::Top:
-        return "top";
-    case CameraPreset::Front:
-        return "front";
-    case CameraPreset::Side:
-        return "side";
+        case CameraPreset::Iso:
+            return "iso";
+        case CameraPreset::Top:
+            return "top";
+        case CameraPreset::Front:
+            return "front";
+        case CameraPreset::Side:
+            return "side";
     }
     return "iso";
 }
 
-Camera Camera::orbit(const Eigen::Vector3d &target, double yawDeg, double pitchDeg, double distance,
-                     double fovYDeg)
+Camera Camera::orbit(const Eigen::Vector3d &target, double yawDeg, double pitchDeg, double distance, double fovYDeg)
 {
     const double yaw = degToRad(yawDeg);
     const double pitch = degToRad(pitchDeg);
     Camera camera;
     camera.target = target;
-    camera.eye = target + distance * Eigen::Vector3d(std::cos(pitch) * std::cos(yaw),
-                                                     std::cos(pitch) * std::sin(yaw), std::sin(pitch));
-    camera.up = Eigen::Vector3d(-std::sin(pitch) * std::cos(yaw), -std::sin(pitch) * std::sin(yaw),
-                                std::cos(pitch));
+    camera.eye = target + distance * Eigen::Vector3d(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                                                     std::sin(pitch));
+    camera.up = Eigen::Vector3d(-std::sin(pitch) * std::cos(yaw), -std::sin(pitch) * std::sin(yaw), std::cos(pitch));
     camera.fovYDeg = fovYDeg;
     camera.nearClip = std::max(distance * 0.01, 1e-4);
     camera.farClip = std::max(distance * 10.0, 1.0);
@@ -136,20 +139,20 @@ Camera Camera::preset(CameraPreset preset, const Bounds &bounds, double aspect, 
     double pitch = kIsoPitchDeg;
     switch (preset)
     {
-    case CameraPreset::Iso:
-        break;
-    case CameraPreset::Top:
-        yaw = -90.0;
-        pitch = 90.0;
-        break;
-    case CameraPreset::Front:
-        yaw = -90.0;
-        pitch = 0.0;
-        break;
-    case CameraPreset::Side:
-        yaw = 0.0;
-        pitch = 0.0;
-        break;
+        case CameraPreset::Iso:
+            break;
+        case CameraPreset::Top:
+            yaw = -90.0;
+            pitch = 90.0;
+            break;
+        case CameraPreset::Front:
+            yaw = -90.0;
+            pitch = 0.0;
+            break;
+        case CameraPreset::Side:
+            yaw = 0.0;
+            pitch = 0.0;
+            break;
     }
     Camera camera = orbit(bounds.isEmpty() ? Eigen::Vector3d::Zero() : bounds.center(), yaw, pitch, 2.0);
     camera.fitToBounds(bounds, aspect, margin);
@@ -170,9 +173,9 @@ void Camera::fitToBounds(const Bounds &bounds, double aspect, double margin)
 
     std::array<Eigen::Vector3d, 8> corners;
     for (int c = 0; c < 8; ++c)
-        corners[static_cast<std::size_t>(c)] = Eigen::Vector3d((c & 1) != 0 ? half.x() : -half.x(),
-                                                               (c & 2) != 0 ? half.y() : -half.y(),
-                                                               (c & 4) != 0 ? half.z() : -half.z());
+        corners[static_cast<std::size_t>(c)] =
+            Eigen::Vector3d((c & 1) != 0 ? half.x() : -half.x(), (c & 2) != 0 ? half.y() : -half.y(),
+                            (c & 4) != 0 ? half.z() : -half.z());
     margin = std::max(margin, 1e-3);
     aspect = std::max(aspect, 1e-6);
     target = center;
@@ -181,7 +184,8 @@ void Camera::fitToBounds(const Bounds &bounds, double aspect, double margin)
     {
         double height = 0.0;
         for (const Eigen::Vector3d &rel : corners)
-            height = std::max({height, 2.0 * std::abs(rel.dot(basis.up)), 2.0 * std::abs(rel.dot(basis.right)) / aspect});
+            height =
+                std::max({height, 2.0 * std::abs(rel.dot(basis.up)), 2.0 * std::abs(rel.dot(basis.right)) / aspect});
         orthoHeight = height * margin;
         const double distance = 3.0 * radius;
         eye = center + distance * basis.back;
@@ -198,7 +202,8 @@ void Camera::fitToBounds(const Bounds &bounds, double aspect, double margin)
     for (const Eigen::Vector3d &rel : corners)
     {
         const double z = rel.dot(basis.back);
-        distance = std::max({distance, z + std::abs(rel.dot(basis.right)) / tanX, z + std::abs(rel.dot(basis.up)) / tanY});
+        distance =
+            std::max({distance, z + std::abs(rel.dot(basis.right)) / tanX, z + std::abs(rel.dot(basis.up)) / tanY});
     }
     eye = center + distance * basis.back;
     // Near just in front of the nearest corner; far well beyond the box so a floor grid larger than the

@@ -8,7 +8,8 @@
 #include <cstring>
 #include <system_error>
 
-namespace pathlab::render {
+namespace pathlab::render
+{
 
 Image Image::filled(int width, int height, std::array<std::uint8_t, 4> color)
 {
@@ -139,10 +140,11 @@ CompareResult compareImages(const Image &actual, const Image &expected, const Co
             ++result.differingBlocks;
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx)
-                    inBadBlock[static_cast<std::size_t>(y + dy) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x + dx)] = 1;
+                    inBadBlock[static_cast<std::size_t>(y + dy) * static_cast<std::size_t>(w) +
+                               static_cast<std::size_t>(x + dx)] = 1;
         }
-    result.share = result.blocks == 0 ? 0.0
-                                       : static_cast<double>(result.differingBlocks) / static_cast<double>(result.blocks);
+    result.share =
+        result.blocks == 0 ? 0.0 : static_cast<double>(result.differingBlocks) / static_cast<double>(result.blocks);
     result.passed = result.share <= options.threshold;
     if (result.blocks == 0)  // smaller than 3x3: no block rule to apply, so any real difference fails
         result.passed = std::none_of(sign.begin(), sign.end(), [](std::int8_t s) { return s != 0; });
@@ -154,14 +156,16 @@ CompareResult compareImages(const Image &actual, const Image &expected, const Co
             const std::size_t o = expected.offset(x, y);
             const bool beyondTolerance = sign[o] != 0 || sign[o + 1] != 0 || sign[o + 2] != 0 || sign[o + 3] != 0;
             std::array<std::uint8_t, 4> out{};
-            if (inBadBlock[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] != 0)
+            if (inBadBlock[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)] !=
+                0)
                 out = {255, 40, 40, 255};
             else if (beyondTolerance)
                 out = {255, 170, 0, 255};
             else
             {
                 // Dimmed grey of the expected image keeps the picture recognisable under the marks.
-                const int luma = (299 * expected.rgba[o] + 587 * expected.rgba[o + 1] + 114 * expected.rgba[o + 2]) / 1000;
+                const int luma =
+                    (299 * expected.rgba[o] + 587 * expected.rgba[o + 1] + 114 * expected.rgba[o + 2]) / 1000;
                 const auto grey = static_cast<std::uint8_t>(64 + luma / 2);
                 out = {grey, grey, grey, 255};
             }
@@ -192,8 +196,8 @@ BaselineResult checkBaseline(const Image &actual, const std::filesystem::path &b
         }
         actual.writePng(baseline);
         result.updated = true;
-        result.message = "PATHLAB_UPDATE_BASELINES=1: wrote baseline " + baseline.string() +
-                         " (look at it before committing)";
+        result.message =
+            "PATHLAB_UPDATE_BASELINES=1: wrote baseline " + baseline.string() + " (look at it before committing)";
         return result;
     }
 

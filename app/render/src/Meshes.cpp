@@ -3,9 +3,11 @@
 #include <array>
 #include <cmath>
 
-namespace pathlab::render::mesh {
+namespace pathlab::render::mesh
+{
 
-namespace {
+namespace
+{
 
 constexpr double kPi = 3.14159265358979323846;
 

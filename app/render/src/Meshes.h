@@ -5,7 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-namespace pathlab::render::mesh {
+namespace pathlab::render::mesh
+{
 
 struct MeshData
 {

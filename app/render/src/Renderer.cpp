@@ -13,9 +13,11 @@
 #include "Meshes.h"
 #include "Shaders.h"
 
-namespace pathlab::render {
+namespace pathlab::render
+{
 
-namespace {
+namespace
+{
 
 // glad's user-pointer loader: forwards to the std::function the context owner handed in.
 GLADapiproc loadThrough(void *userptr, const char *name)
@@ -67,7 +69,10 @@ struct OverlayBuilder
         for (const auto &k : corners)
             vertices.insert(vertices.end(), {k[0], k[1], depth, k[2], k[3], c.r, c.g, c.b, c.a});
     }
-    void rect(float x, float y, float w, float h, Rgba c) { quad(x, y, x + w, y + h, -1, -1, -1, -1, c); }
+    void rect(float x, float y, float w, float h, Rgba c)
+    {
+        quad(x, y, x + w, y + h, -1, -1, -1, -1, c);
+    }
     void frame(float x, float y, float w, float h, float t, Rgba c)
     {
         rect(x, y, w, t, c);
@@ -360,7 +365,7 @@ struct Renderer::Impl
             if (line.points.size() < 2)
                 continue;
             LineBatch batch{GL_LINE_STRIP, vertexCount(lineXyz), static_cast<GLsizei>(line.points.size()),
-                            line.color, line.widthPx, line.dashPx};
+                            line.color,    line.widthPx,         line.dashPx};
             for (const Eigen::Vector3d &p : line.points)
                 appendPoint(lineXyz, p);
             lineBatches.push_back(batch);
@@ -379,7 +384,8 @@ struct Renderer::Impl
         {
             if (set.points.empty())
                 continue;
-            PointBatch batch{vertexCount(pointXyz), static_cast<GLsizei>(set.points.size()), set.color, set.sizePx, 0.0F};
+            PointBatch batch{vertexCount(pointXyz), static_cast<GLsizei>(set.points.size()), set.color, set.sizePx,
+                             0.0F};
             for (const Eigen::Vector3d &p : set.points)
                 appendPoint(pointXyz, p);
             pointBatches.push_back(batch);
@@ -408,8 +414,14 @@ struct Renderer::Impl
 
     // --- drawing --------------------------------------------------------------------------------------
 
-    GLint uniform(GLuint program, const char *name) { return gl.GetUniformLocation(program, name); }
-    void setColor(GLuint program, const char *name, Rgba c) { gl.Uniform4f(uniform(program, name), c.r, c.g, c.b, c.a); }
+    GLint uniform(GLuint program, const char *name)
+    {
+        return gl.GetUniformLocation(program, name);
+    }
+    void setColor(GLuint program, const char *name, Rgba c)
+    {
+        gl.Uniform4f(uniform(program, name), c.r, c.g, c.b, c.a);
+    }
     void setMatrix(GLuint program, const char *name, const Eigen::Matrix4d &m)
     {
         const Eigen::Matrix4f f = m.cast<float>();
@@ -431,12 +443,12 @@ struct Renderer::Impl
     {
         switch (shape)
         {
-        case Shape::Sphere:
-            return sphere;
-        case Shape::Cylinder:
-            return cylinder;
-        case Shape::Box:
-            break;
+            case Shape::Sphere:
+                return sphere;
+            case Shape::Cylinder:
+                return cylinder;
+            case Shape::Box:
+                break;
         }
         return cube;
     }
@@ -445,17 +457,20 @@ struct Renderer::Impl
     {
         switch (p.shape)
         {
-        case Shape::Sphere:
-            return Eigen::Vector3d::Constant(p.radius);
-        case Shape::Cylinder:
-            return Eigen::Vector3d(p.radius, p.radius, p.length);
-        case Shape::Box:
-            break;
+            case Shape::Sphere:
+                return Eigen::Vector3d::Constant(p.radius);
+            case Shape::Cylinder:
+                return Eigen::Vector3d(p.radius, p.radius, p.length);
+            case Shape::Box:
+                break;
         }
         return p.size;
     }
 
-    static bool isTranslucent(const Primitive &p) { return p.ghost || p.color.a < 1.0F; }
+    static bool isTranslucent(const Primitive &p)
+    {
+        return p.ghost || p.color.a < 1.0F;
+    }
 
     void drawPrimitive(const Primitive &p)
     {
@@ -463,8 +478,7 @@ struct Renderer::Impl
         Eigen::Matrix4d model = p.pose.matrix();
         model.block<3, 3>(0, 0) = p.pose.linear() * scale.asDiagonal();
         // Normals transform by the inverse transpose: rotation times the inverse scale.
-        const Eigen::Matrix3f normalMatrix =
-            (p.pose.linear() * scale.cwiseInverse().asDiagonal()).cast<float>();
+        const Eigen::Matrix3f normalMatrix = (p.pose.linear() * scale.cwiseInverse().asDiagonal()).cast<float>();
         Rgba color = p.color;
         if (p.ghost && color.a >= 1.0F)
             color.a = Primitive::kGhostAlpha;
@@ -535,7 +549,10 @@ struct Renderer::Impl
         }
     }
 
-    static float automaticPixelRatio(int height) { return static_cast<float>(std::max(1, (height + 399) / 400)); }
+    static float automaticPixelRatio(int height)
+    {
+        return static_cast<float>(std::max(1, (height + 399) / 400));
+    }
 
     int overlayScale() const
     {
@@ -600,19 +617,19 @@ struct Renderer::Impl
                 const float sx = x0 + pad;
                 switch (e.swatch)
                 {
-                case LegendSwatch::Line:
-                    out.rect(sx, mid - s, swatch, 3.0F * s, e.color);
-                    break;
-                case LegendSwatch::DashedLine:
-                    for (float dx = 0; dx < swatch; dx += 6.0F * s)
-                        out.rect(sx + dx, mid - s, std::min(4.0F * s, swatch - dx), 2.0F * s, e.color);
-                    break;
-                case LegendSwatch::Square:
-                    out.rect(sx + 4.0F * s, top - 0.5F * s, swatch - 8.0F * s, 8.0F * s, e.color);
-                    break;
-                case LegendSwatch::Point:
-                    out.rect(sx + swatch * 0.5F - 2.0F * s, mid - 1.5F * s, 5.0F * s, 5.0F * s, e.color);
-                    break;
+                    case LegendSwatch::Line:
+                        out.rect(sx, mid - s, swatch, 3.0F * s, e.color);
+                        break;
+                    case LegendSwatch::DashedLine:
+                        for (float dx = 0; dx < swatch; dx += 6.0F * s)
+                            out.rect(sx + dx, mid - s, std::min(4.0F * s, swatch - dx), 2.0F * s, e.color);
+                        break;
+                    case LegendSwatch::Square:
+                        out.rect(sx + 4.0F * s, top - 0.5F * s, swatch - 8.0F * s, 8.0F * s, e.color);
+                        break;
+                    case LegendSwatch::Point:
+                        out.rect(sx + swatch * 0.5F - 2.0F * s, mid - 1.5F * s, 5.0F * s, 5.0F * s, e.color);
+                        break;
                 }
                 out.text(e.label, sx + swatch + gap, top, scale, kTextColor);
             }
@@ -713,9 +730,11 @@ struct Renderer::Impl
         for (const Primitive &p : scene.primitives)
             if (isTranslucent(p))
                 translucent.push_back(&p);
-        std::stable_sort(translucent.begin(), translucent.end(), [&view](const Primitive *a, const Primitive *b) {
-            return (view * a->pose.translation().homogeneous()).z() < (view * b->pose.translation().homogeneous()).z();
-        });
+        std::stable_sort(translucent.begin(), translucent.end(),
+                         [&view](const Primitive *a, const Primitive *b) {
+                             return (view * a->pose.translation().homogeneous()).z() <
+                                    (view * b->pose.translation().homogeneous()).z();
+                         });
         if (!translucent.empty())
         {
             gl.Enable(GL_CULL_FACE);
@@ -747,7 +766,7 @@ struct Renderer::Impl
 // --- Framebuffer -------------------------------------------------------------------------------------------
 
 Framebuffer::Framebuffer(Renderer &renderer, int width, int height)
-    : renderer_(renderer), width_(width), height_(height)
+  : renderer_(renderer), width_(width), height_(height)
 {
     if (!renderer.isInitialized())
         throw RenderError("framebuffer: the renderer is not initialised");
@@ -811,7 +830,8 @@ void Renderer::initialize(const GetProcAddress &loader)
         throw RenderError("renderer: no OpenGL functions could be loaded (is a context current?)");
     d.info.major = GLAD_VERSION_MAJOR(version);
     d.info.minor = GLAD_VERSION_MINOR(version);
-    const auto text = [&d](GLenum name) {
+    const auto text = [&d](GLenum name)
+    {
         const GLubyte *s = d.gl.GetString != nullptr ? d.gl.GetString(name) : nullptr;
         return s != nullptr ? std::string(reinterpret_cast<const char *>(s)) : std::string{};
     };

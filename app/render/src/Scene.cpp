@@ -2,7 +2,8 @@
 
 #include <utility>
 
-namespace pathlab::render {
+namespace pathlab::render
+{
 
 Rgba paletteColor(std::size_t index)
 {
@@ -63,7 +64,8 @@ std::vector<LegendEntry> legendEntries(const Scene &scene)
         return entries;
     for (const Polyline &line : scene.polylines)
         if (!line.label.empty())
-            entries.push_back({line.label, line.color, line.dashPx > 0 ? LegendSwatch::DashedLine : LegendSwatch::Line});
+            entries.push_back(
+                {line.label, line.color, line.dashPx > 0 ? LegendSwatch::DashedLine : LegendSwatch::Line});
     for (const PointSet &points : scene.pointSets)
         if (!points.label.empty())
             entries.push_back({points.label, points.color, LegendSwatch::Point});

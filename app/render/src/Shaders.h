@@ -1,7 +1,8 @@
 #pragma once
 // GLSL 3.30 core shaders, embedded so the library needs no files at run time.
 
-namespace pathlab::render::shaders {
+namespace pathlab::render::shaders
+{
 
 // Primitives: one directional key light (Lambert + Blinn-Phong), a weak headlight so faces turned from the
 // key light are not flat, and a hemisphere term (brighter facing up) so the sides of a box read apart. A

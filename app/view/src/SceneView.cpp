@@ -7,17 +7,22 @@
 #include "pathlab/core/SceneIO.h"
 #include "pathlab/charts/Palette.h"
 
-namespace pathlab::view {
+namespace pathlab::view
+{
 
-namespace {
+namespace
+{
 
 render::Primitive primitive(const core::Shape &shape, const Eigen::Isometry3d &pose, render::Rgba color)
 {
     switch (shape.type)
     {
-        case core::ShapeType::Box: return render::makeBox(shape.size, pose, color);
-        case core::ShapeType::Sphere: return render::makeSphere(shape.radius, pose, color);
-        case core::ShapeType::Cylinder: break;
+        case core::ShapeType::Box:
+            return render::makeBox(shape.size, pose, color);
+        case core::ShapeType::Sphere:
+            return render::makeSphere(shape.radius, pose, color);
+        case core::ShapeType::Cylinder:
+            break;
     }
     return render::makeCylinder(shape.radius, shape.length, pose, color);
 }
@@ -97,12 +102,11 @@ render::Scene makeRenderScene(const core::PlanningProblem &problem, const std::v
     const render::Rgba obstacleColor = render::rgb(0xc8553d);
     for (const core::SceneObstacle &o : coreScene.obstacles)
     {
-        const bool lit =
-            std::find(options.highlightObstacles.begin(), options.highlightObstacles.end(), o.name) !=
-            options.highlightObstacles.end();
-        render::Rgba color = o.color ? render::Rgba{float((*o.color)[0]), float((*o.color)[1]),
-                                                    float((*o.color)[2]), float((*o.color)[3])}
-                                     : obstacleColor;
+        const bool lit = std::find(options.highlightObstacles.begin(), options.highlightObstacles.end(), o.name) !=
+                         options.highlightObstacles.end();
+        render::Rgba color = o.color ? render::Rgba{float((*o.color)[0]), float((*o.color)[1]), float((*o.color)[2]),
+                                                    float((*o.color)[3])} :
+                                       obstacleColor;
         const Eigen::Isometry3d pose = core::obstaclePose(o);
         render::Primitive p;
         if (const auto *box = std::get_if<core::BoxShape>(&o.geometry))
@@ -130,13 +134,14 @@ render::Scene makeRenderScene(const core::PlanningProblem &problem, const std::v
     // Robot, start and goal.
     if (problem.pointRobot())
     {
-        auto marker = [&](const std::vector<double> &q, render::Rgba color, const std::string &label) {
+        auto marker = [&](const std::vector<double> &q, render::Rgba color, const std::string &label)
+        {
             Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
             pose.translation() = problem.toolPoint(q.data());
-            const double r = std::max(0.006, 0.012 * (coreScene.bounds ? (coreScene.bounds->max - coreScene.bounds->min)
-                                                                               .head<2>()
-                                                                               .maxCoeff()
-                                                                         : 1.0));
+            const double r =
+                std::max(0.006, 0.012 * (coreScene.bounds ?
+                                             (coreScene.bounds->max - coreScene.bounds->min).head<2>().maxCoeff() :
+                                             1.0));
             render::Primitive p = render::makeSphere(r, pose, color);
             p.name = label;
             scene.primitives.push_back(p);

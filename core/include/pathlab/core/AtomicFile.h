@@ -6,7 +6,8 @@
 #include <functional>
 #include <string_view>
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// Writes @p bytes to the open file descriptor @p fd; throws on failure. Replaceable for tests.
 using FileWriter = std::function<void(int fd, std::string_view bytes)>;
@@ -21,9 +22,9 @@ enum class AtomicStep
 {
     Create,  ///< mkstemp() of the temporary file
     Write,
-    Sync,    ///< fsync() of the temporary file
+    Sync,  ///< fsync() of the temporary file
     Close,
-    Rename   ///< rename() over the target
+    Rename  ///< rename() over the target
 };
 /// Called before each step; throwing from it fails the save at that step as a failing system call would
 /// (tests prove the previous file survives a failure at every point).

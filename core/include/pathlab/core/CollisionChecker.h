@@ -12,7 +12,8 @@
 
 #include "pathlab/core/RobotModel.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// A static obstacle in the robot's root frame (metres).
 struct Obstacle
@@ -42,10 +43,10 @@ struct DisabledPair
 /// How the checker is built.
 struct CollisionSettings
 {
-    double padding = 0.0;                  ///< m added around every robot collision primitive
-    bool selfCollision = true;             ///< check non-adjacent link pairs
-    int selfCollisionSamples = 10000;      ///< configurations sampled to find never/always pairs
-    unsigned int selfCollisionSeed = 1;    ///< fixed, so the matrix is the same on every run
+    double padding = 0.0;                ///< m added around every robot collision primitive
+    bool selfCollision = true;           ///< check non-adjacent link pairs
+    int selfCollisionSamples = 10000;    ///< configurations sampled to find never/always pairs
+    unsigned int selfCollisionSeed = 1;  ///< fixed, so the matrix is the same on every run
     std::vector<std::pair<std::string, std::string>> disabledPairs;  ///< declared by the user
 };
 
@@ -96,10 +97,22 @@ public:
     CollisionChecker(const CollisionChecker &) = delete;
     CollisionChecker &operator=(const CollisionChecker &) = delete;
 
-    const RobotModel &robot() const { return *robot_; }
-    const std::shared_ptr<const RobotModel> &robotPtr() const { return robot_; }
-    const std::vector<Obstacle> &obstacles() const { return obstacles_; }
-    const CollisionSettings &settings() const { return settings_; }
+    const RobotModel &robot() const
+    {
+        return *robot_;
+    }
+    const std::shared_ptr<const RobotModel> &robotPtr() const
+    {
+        return robot_;
+    }
+    const std::vector<Obstacle> &obstacles() const
+    {
+        return obstacles_;
+    }
+    const CollisionSettings &settings() const
+    {
+        return settings_;
+    }
 
     /// True when the configuration @p q (dof() values) touches an obstacle or itself. The fast path.
     bool inCollision(const double *q) const;
@@ -145,9 +158,15 @@ public:
     Certification certify(const double *q) const;
 
     /// Link pairs excluded from self-collision, and why.
-    const std::vector<DisabledPair> &disabledPairs() const { return disabledPairs_; }
+    const std::vector<DisabledPair> &disabledPairs() const
+    {
+        return disabledPairs_;
+    }
     /// Link pairs that are checked (indices into robot().links()).
-    const std::vector<std::pair<int, int>> &selfCheckedPairs() const { return selfPairs_; }
+    const std::vector<std::pair<int, int>> &selfCheckedPairs() const
+    {
+        return selfPairs_;
+    }
 
 private:
     struct Element;
@@ -166,10 +185,10 @@ private:
     CollisionSettings settings_;
 
     struct Fcl;
-    std::unique_ptr<Fcl> fcl_;  ///< obstacle objects and their broadphase manager (read-only after build)
-    std::vector<Element> elements_;                 ///< robot collision primitives
-    std::vector<Element> baseElements_;             ///< grownForMotion(): the base checker's primitives
-    std::vector<std::vector<int>> linkElements_;    ///< per link, indices into elements_
+    std::unique_ptr<Fcl> fcl_;           ///< obstacle objects and their broadphase manager (read-only after build)
+    std::vector<Element> elements_;      ///< robot collision primitives
+    std::vector<Element> baseElements_;  ///< grownForMotion(): the base checker's primitives
+    std::vector<std::vector<int>> linkElements_;  ///< per link, indices into elements_
     std::vector<std::pair<int, int>> selfPairs_;
     std::vector<DisabledPair> disabledPairs_;
 

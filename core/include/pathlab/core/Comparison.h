@@ -16,7 +16,8 @@
 
 #include "pathlab/core/Problem.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// One planner under one name with its parameters (OMPL.app's `[planner]` section entries).
 struct PlannerConfig
@@ -45,10 +46,10 @@ struct ComparisonSpec
     std::vector<std::string> scenes;  ///< scene files
     std::vector<PlannerConfig> planners;
     unsigned int runs = 20;
-    double timeLimit = 1.0;        ///< s per run
-    double memoryLimitMb = 4096;   ///< per run, as OMPL's Benchmark measures it
-    unsigned int seed = 1;         ///< base seed; every run's seed derives from it (runSeed())
-    bool simplify = false;         ///< OMPL Benchmark's simplification step (off: paths as planned)
+    double timeLimit = 1.0;       ///< s per run
+    double memoryLimitMb = 4096;  ///< per run, as OMPL's Benchmark measures it
+    unsigned int seed = 1;        ///< base seed; every run's seed derives from it (runSeed())
+    bool simplify = false;        ///< OMPL Benchmark's simplification step (off: paths as planned)
 };
 
 /// PathLab's default comparison planners: ours and a set of OMPL's.
@@ -75,7 +76,7 @@ ComparisonSpec readComparisonFile(const std::filesystem::path &file);
 /// One cell of the run matrix.
 struct RunCell
 {
-    std::size_t index = 0;    ///< position in the full matrix (scene-major, then planner, then run)
+    std::size_t index = 0;  ///< position in the full matrix (scene-major, then planner, then run)
     std::size_t scene = 0;
     std::size_t planner = 0;
     unsigned int run = 0;
@@ -95,9 +96,9 @@ std::uint32_t runSeed(unsigned int baseSeed, const std::string &scene, const std
 struct RunRecord
 {
     std::size_t cell = 0;
-    std::string scene;        ///< scene name
-    std::string label;        ///< planner configuration label
-    std::string planner;      ///< registry planner name
+    std::string scene;    ///< scene name
+    std::string label;    ///< planner configuration label
+    std::string planner;  ///< registry planner name
     unsigned int run = 0;
     std::uint32_t seed = 0;
     /// OMPL Benchmark's run properties ("time REAL" -> "0.012") plus PathLab's metrics (metricProperties()).
@@ -137,8 +138,8 @@ std::vector<RunRecord> readRunRecords(const std::filesystem::path &dir);
 
 /// Writes the per-scene OMPL benchmark log (what `ompl_benchmark_statistics` reads) for the records of
 /// @p sceneName, through OMPL's own log writer.
-void writeOmplLog(const PlanningProblem &problem, const ComparisonSpec &spec,
-                  const std::vector<RunRecord> &records, const std::filesystem::path &file);
+void writeOmplLog(const PlanningProblem &problem, const ComparisonSpec &spec, const std::vector<RunRecord> &records,
+                  const std::filesystem::path &file);
 /// One row per run, every metric.
 void writeResultsCsv(const std::vector<RunRecord> &records, const std::filesystem::path &file);
 /// Per scene and planner: success rate, median and quartiles of each metric; then the paper's Table 4

@@ -6,7 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// Error with a user-facing, one-line message that says what and where.
 class Error : public std::runtime_error

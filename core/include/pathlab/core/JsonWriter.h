@@ -6,7 +6,8 @@
 #include <string_view>
 #include <vector>
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// Writes compact, valid JSON; numbers are written in their shortest round-trip form, NaN and infinities become null.
 class JsonWriter
@@ -20,16 +21,28 @@ public:
     JsonWriter &key(std::string_view name);
     JsonWriter &value(double number);
     JsonWriter &value(long long number);
-    JsonWriter &value(int number) { return value(static_cast<long long>(number)); }
-    JsonWriter &value(unsigned long long number) { return value(static_cast<long long>(number)); }
+    JsonWriter &value(int number)
+    {
+        return value(static_cast<long long>(number));
+    }
+    JsonWriter &value(unsigned long long number)
+    {
+        return value(static_cast<long long>(number));
+    }
     JsonWriter &value(bool flag);
     JsonWriter &value(std::string_view text);
-    JsonWriter &value(const char *text) { return value(std::string_view(text)); }
+    JsonWriter &value(const char *text)
+    {
+        return value(std::string_view(text));
+    }
     JsonWriter &null();
     /// An array of numbers.
     JsonWriter &array(const std::vector<double> &numbers);
 
-    const std::string &str() const { return out_; }
+    const std::string &str() const
+    {
+        return out_;
+    }
 
 private:
     void separate();

@@ -13,7 +13,8 @@
 
 #include "pathlab/core/RobotModel.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// Why an inverse-kinematics request has no solution.
 enum class IkFailure
@@ -83,12 +84,30 @@ public:
         IkFailure failure = IkFailure::None;
         std::string message;  ///< why there is no solution (empty on success)
 
-        bool ok() const { return count > 0; }
-        std::size_t size() const { return count; }
-        bool empty() const { return count == 0; }
-        const Solution &operator[](std::size_t i) const { return solutions[i]; }
-        const Solution *begin() const { return solutions.data(); }
-        const Solution *end() const { return solutions.data() + count; }
+        bool ok() const
+        {
+            return count > 0;
+        }
+        std::size_t size() const
+        {
+            return count;
+        }
+        bool empty() const
+        {
+            return count == 0;
+        }
+        const Solution &operator[](std::size_t i) const
+        {
+            return solutions[i];
+        }
+        const Solution *begin() const
+        {
+            return solutions.data();
+        }
+        const Solution *end() const
+        {
+            return solutions.data() + count;
+        }
     };
 
     /// Options of position-only inverse kinematics (the pitch is searched).
@@ -99,8 +118,8 @@ public:
         /// Optional kJoints values (chain order). With a seed, solutions are ordered by joint-space
         /// distance to it (joints 1–4; the roll, which does not move the tool point, is copied from it).
         const double *seed = nullptr;
-        double roll = 0.0;        ///< wrist roll of every solution when there is no seed
-        int samples = 120;        ///< coarse pitch sweep over [−π, π): 3° steps
+        double roll = 0.0;             ///< wrist roll of every solution when there is no seed
+        int samples = 120;             ///< coarse pitch sweep over [−π, π): 3° steps
         double pitchTolerance = 1e-6;  ///< rad, end of the per-branch refinement
         /// true: the best solution of every branch (coarse sweep, then each branch refined).
         /// false: only the best one. Without a seed: the preferred pitch when it has a solution. With a
@@ -114,15 +133,15 @@ public:
     /// Dimensions and conventions read from the model.
     struct Parameters
     {
-        double d1 = 0.0;  ///< m, shoulder axis height above the root origin
-        double a1 = 0.0;  ///< m, shoulder axis distance from the base axis (radial)
-        double a2 = 0.0;  ///< m, shoulder axis to elbow axis
-        double a3 = 0.0;  ///< m, elbow axis to wrist-pitch axis
-        double d5 = 0.0;  ///< m, wrist-pitch axis to tool point, along the tool axis
-        double baseZero = 0.0;      ///< rad, azimuth of the arm's plane at q = 0
-        double shoulderZero = 0.0;  ///< rad, upper-arm elevation at q = 0
-        double elbowZero = 0.0;     ///< rad, forearm elevation at q = 0
-        double pitchZero = 0.0;     ///< rad, tool-axis elevation at q = 0
+        double d1 = 0.0;                                  ///< m, shoulder axis height above the root origin
+        double a1 = 0.0;                                  ///< m, shoulder axis distance from the base axis (radial)
+        double a2 = 0.0;                                  ///< m, shoulder axis to elbow axis
+        double a3 = 0.0;                                  ///< m, elbow axis to wrist-pitch axis
+        double d5 = 0.0;                                  ///< m, wrist-pitch axis to tool point, along the tool axis
+        double baseZero = 0.0;                            ///< rad, azimuth of the arm's plane at q = 0
+        double shoulderZero = 0.0;                        ///< rad, upper-arm elevation at q = 0
+        double elbowZero = 0.0;                           ///< rad, forearm elevation at q = 0
+        double pitchZero = 0.0;                           ///< rad, tool-axis elevation at q = 0
         std::array<double, kJoints> sign{1, 1, 1, 1, 1};  ///< +1 when a positive joint value turns the
                                                           ///< arm up (joints 2–4) or counter-clockwise (1)
     };
@@ -153,11 +172,23 @@ public:
     /// Closed-form forward kinematics: the tool pose (equal to RobotModel::toolPose()).
     Eigen::Isometry3d toolPose(const Joints &q) const;
 
-    const Parameters &parameters() const { return p_; }
+    const Parameters &parameters() const
+    {
+        return p_;
+    }
     /// For each chain joint, its index in RobotModel::joints() (the OMPL state's order).
-    const std::array<int, kJoints> &jointIndices() const { return jointIndex_; }
-    const Joints &lowerLimits() const { return lower_; }
-    const Joints &upperLimits() const { return upper_; }
+    const std::array<int, kJoints> &jointIndices() const
+    {
+        return jointIndex_;
+    }
+    const Joints &lowerLimits() const
+    {
+        return lower_;
+    }
+    const Joints &upperLimits() const
+    {
+        return upper_;
+    }
     /// Chain-order values from a full RobotModel configuration, and back (other joints untouched).
     Joints fromModel(const double *q) const;
     void toModel(const Joints &joints, double *q) const;
@@ -173,7 +204,7 @@ private:
     /// Failure bookkeeping across branches and pitch samples (cheap; the message is built only at the end).
     struct Diagnosis
     {
-        bool reachable = false;   ///< some branch put the wrist centre within the links' reach
+        bool reachable = false;  ///< some branch put the wrist centre within the links' reach
         LimitMiss limit;
         double wristDistance = 0.0;
         double pitch = 0.0;
@@ -183,8 +214,8 @@ private:
     /// the target seen from the base axis.
     Result solveAt(double azimuth, const Target &target) const;
     /// @p branches: bit (back ? 2 : 0) + (elbowUp ? 0 : 1) set for each branch wanted.
-    std::size_t solveArm(double azimuth, double radius, double z, double pitch, Solution *out,
-                         Diagnosis &diagnosis, unsigned branches = 0xFu) const;
+    std::size_t solveArm(double azimuth, double radius, double z, double pitch, Solution *out, Diagnosis &diagnosis,
+                         unsigned branches = 0xFu) const;
     /// Wraps a value into the joint's limits when a 2π shift does it; false when nothing does.
     bool fitLimits(std::size_t joint, double &value) const;
     void fail(Result &result, const Diagnosis &diagnosis, const Eigen::Vector3d &position) const;
@@ -196,9 +227,9 @@ private:
     Joints upper_{};
     std::array<bool, kJoints> continuous_{};
     std::array<std::string, kJoints> names_;
-    Eigen::Vector3d lateral_ = Eigen::Vector3d::UnitY();     ///< w: joint 2–4 axis at q = 0 (world)
-    Eigen::Vector3d toolAxis_ = Eigen::Vector3d::UnitX();    ///< u0: roll axis at q = 0 (world)
-    Eigen::Matrix3d toolZero_ = Eigen::Matrix3d::Identity(); ///< tool link rotation at q = 0
+    Eigen::Vector3d lateral_ = Eigen::Vector3d::UnitY();         ///< w: joint 2–4 axis at q = 0 (world)
+    Eigen::Vector3d toolAxis_ = Eigen::Vector3d::UnitX();        ///< u0: roll axis at q = 0 (world)
+    Eigen::Matrix3d toolZero_ = Eigen::Matrix3d::Identity();     ///< tool link rotation at q = 0
     Eigen::Vector3d toolAxisInTool_ = Eigen::Vector3d::UnitX();  ///< u0 in the tool frame
     Eigen::Vector3d lateralInTool_ = Eigen::Vector3d::UnitY();   ///< w in the tool frame
 };
@@ -221,10 +252,10 @@ struct NumericalIkSettings
 struct NumericalIkResult
 {
     bool converged = false;
-    Eigen::VectorXd q;                 ///< best configuration found (within limits)
-    double positionError = 0.0;        ///< m, |target − tool point|
-    double orientationError = 0.0;     ///< rad (0 for position-only targets)
-    int iterations = 0;                ///< total over all attempts
+    Eigen::VectorXd q;              ///< best configuration found (within limits)
+    double positionError = 0.0;     ///< m, |target − tool point|
+    double orientationError = 0.0;  ///< rad (0 for position-only targets)
+    int iterations = 0;             ///< total over all attempts
     int attempts = 0;
 };
 
@@ -245,8 +276,14 @@ public:
     /// (root frame), one column per joint of RobotModel::joints() (zero for joints off the tool chain).
     Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(const Eigen::VectorXd &q) const;
 
-    const NumericalIkSettings &settings() const { return settings_; }
-    const RobotModel &model() const { return *model_; }
+    const NumericalIkSettings &settings() const
+    {
+        return settings_;
+    }
+    const RobotModel &model() const
+    {
+        return *model_;
+    }
 
 private:
     NumericalIkResult solve(const Eigen::Isometry3d &target, bool withOrientation, const Eigen::VectorXd &start) const;

@@ -6,7 +6,8 @@
 #include <functional>
 #include <string>
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 enum class LogLevel
 {

@@ -20,7 +20,8 @@
 #include "pathlab/core/Problem.h"
 #include "pathlab/core/TimeParameterization.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// What computeMetrics() measures and how.
 struct MetricsSettings
@@ -80,7 +81,7 @@ struct PathMetrics
     double traversalTime = kUnmeasured;
     double traversalTimeTrapezoidal = kUnmeasured;  ///< s, TimingMode::Trapezoidal
     double traversalTimeSmooth = kUnmeasured;       ///< s, TimingMode::Smooth
-    std::size_t stops = 0;  ///< interior rests of the traversalTime trajectory
+    std::size_t stops = 0;                          ///< interior rests of the traversalTime trajectory
     /// Independent collision re-check at recheckSubdivisions × the motion resolution (recheckPath()).
     bool recheckValid = false;
     std::string recheckMessage;  ///< what failed where; empty when valid (or not run)

@@ -17,7 +17,8 @@
 #include "pathlab/planners/Bezier.h"
 #include "pathlab/planners/ValidityCertifier.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// Joint state space of @p robot: one real dimension per actuated joint, bounded by the URDF limits
 /// (continuous joints by [-pi, pi]), with dimension names set to the joint names.
@@ -34,14 +35,19 @@ class FclStateValidityChecker : public ompl::base::StateValidityChecker,
                                 public planners::ValidityCertifier
 {
 public:
-    FclStateValidityChecker(const ompl::base::SpaceInformationPtr &si,
-                            std::shared_ptr<const CollisionChecker> checker);
+    FclStateValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const CollisionChecker> checker);
 
     /// Makes certify() vouch for joint-space balls of @p radius and certifyCoarse() for balls of
     /// @p coarseRadius (0 turns either off): builds the checker's grownForMotion() twins.
     void enableCertification(double radius, double coarseRadius = 0.0);
-    double certifiedRadius() const override { return certifiedRadius_; }
-    double coarseRadius() const override { return coarseRadius_; }
+    double certifiedRadius() const override
+    {
+        return certifiedRadius_;
+    }
+    double coarseRadius() const override
+    {
+        return coarseRadius_;
+    }
     /// Within bounds and free with the robot grown for coarseRadius(). Counts as a check.
     bool certifyCoarse(const ompl::base::State *state) const override;
     /// The coarse twin's certify(): the grown check, and the robot's own check of just the pairs it touches.
@@ -50,18 +56,33 @@ public:
     /// CollisionChecker::certify(). Counts as a check.
     Certainty certify(const ompl::base::State *state) const override;
     /// The most any grown primitive reaches beyond the robot's (m): radius * motionBound(); 0 when off.
-    double certificationPadding() const { return certificationPadding_; }
+    double certificationPadding() const
+    {
+        return certificationPadding_;
+    }
 
     bool isValid(const ompl::base::State *state) const override;
     double clearance(const ompl::base::State *state) const override;
     /// "link 'forearm' hits obstacle 'box1'", "joint 'elbow' outside its limits", or empty when valid.
     std::string describeCollision(const ompl::base::State *state) const override;
 
-    const CollisionChecker &checker() const { return *checker_; }
-    std::uint64_t checkCount() const { return checks_.load(std::memory_order_relaxed); }
-    void resetCheckCount() { checks_.store(0, std::memory_order_relaxed); }
+    const CollisionChecker &checker() const
+    {
+        return *checker_;
+    }
+    std::uint64_t checkCount() const
+    {
+        return checks_.load(std::memory_order_relaxed);
+    }
+    void resetCheckCount()
+    {
+        checks_.store(0, std::memory_order_relaxed);
+    }
     /// Counts one check made without isValid() (a swept-volume motion check).
-    void countCheck() const { checks_.fetch_add(1, std::memory_order_relaxed); }
+    void countCheck() const
+    {
+        checks_.fetch_add(1, std::memory_order_relaxed);
+    }
 
 private:
     /// certify() and certifyCoarseOrCheck(): @p grown's one-pass certify(), or isValid() without a twin.

@@ -11,7 +11,8 @@
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// The paper's Bézier method on a scene's own control points: PathLab's Bezier planner under this name
 /// gets the scene's `bezier.control_points` (configurePlanner() in Planning.h).
@@ -28,10 +29,10 @@ enum class PlannerOrigin
 /// How to make one planner.
 struct PlannerFactory
 {
-    std::string name;         ///< OMPL's planner name ("RRTConnect") or the plugin's
+    std::string name;  ///< OMPL's planner name ("RRTConnect") or the plugin's
     std::string description;
     PlannerOrigin origin = PlannerOrigin::Ompl;
-    std::string library;      ///< plugin library path (Plugin and PathLab origins)
+    std::string library;  ///< plugin library path (Plugin and PathLab origins)
     std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &)> allocate;
 };
 
@@ -52,7 +53,10 @@ public:
     /// The registry with plugins discovered from PathLab's library folder and PATHLAB_PLUGIN_PATH; built once.
     static const PlannerRegistry &global();
 
-    const std::vector<PlannerFactory> &planners() const { return planners_; }
+    const std::vector<PlannerFactory> &planners() const
+    {
+        return planners_;
+    }
     /// nullptr when no planner has that name.
     const PlannerFactory *find(const std::string &name) const;
     /// Allocates @p name for @p si. @throws Error "unknown planner 'X'" listing the known names.
@@ -66,7 +70,10 @@ public:
     /// Never the current directory, never a scene file's folder: empty entries are ignored and relative
     /// entries are not searched but reported in loadErrors().
     void discoverPlugins();
-    const std::vector<PluginLoadError> &loadErrors() const { return errors_; }
+    const std::vector<PluginLoadError> &loadErrors() const
+    {
+        return errors_;
+    }
 
     /// Folders discoverPlugins() searches, in order.
     static std::vector<std::filesystem::path> pluginSearchPath();

@@ -16,20 +16,21 @@
 
 #include "pathlab/core/Problem.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// What to plan with.
 struct PlanRequest
 {
     std::string planner = "RRTConnect";
-    double timeLimit = 1.0;                 ///< s
+    double timeLimit = 1.0;  ///< s
     /// OMPL's process-wide seed. It only takes effect before the first random sample in the process (loading
     /// a problem already draws some), so programs set it at start-up; plan() sets it when given.
     std::optional<unsigned int> seed;
-    bool simplify = false;                  ///< OMPL PathSimplifier after solving
+    bool simplify = false;  ///< OMPL PathSimplifier after solving
     /// Planner parameters by name, as OMPL's ParamSet takes them ("range" = "0.5").
     std::vector<std::pair<std::string, std::string>> params;
-    bool keepPlannerData = false;           ///< copy the planner's graph into PlanResult
+    bool keepPlannerData = false;  ///< copy the planner's graph into PlanResult
     /// Set to true from any thread to stop solve() (and simplification) early, as the time limit would: the
     /// planner returns within its reaction time to OMPL's termination condition. Not owned; may be null.
     const std::atomic<bool> *cancel = nullptr;
@@ -44,18 +45,18 @@ struct PlanRequest
 struct PlanResult
 {
     std::string planner;
-    std::string status;                    ///< OMPL's PlannerStatus as text ("Exact solution", "Timeout", ...)
-    bool solved = false;                   ///< an exact solution was found
+    std::string status;   ///< OMPL's PlannerStatus as text ("Exact solution", "Timeout", ...)
+    bool solved = false;  ///< an exact solution was found
     bool approximate = false;
-    bool cancelled = false;                ///< PlanRequest::cancel was set before solve() returned
-    double planningTime = 0.0;             ///< s, OMPL's measured solve time
-    double simplifyTime = 0.0;             ///< s
+    bool cancelled = false;                      ///< PlanRequest::cancel was set before solve() returned
+    double planningTime = 0.0;                   ///< s, OMPL's measured solve time
+    double simplifyTime = 0.0;                   ///< s
     std::vector<std::vector<double>> jointPath;  ///< rad (point robots: m)
     std::vector<Eigen::Vector3d> toolPath;       ///< m, tool point of every waypoint
-    double length = 0.0;                   ///< joint-space path length (rad; point robots m)
-    double toolPathLength = 0.0;           ///< m, polyline through the tool points of the densified path
-    bool recheckValid = false;             ///< independent re-check at 10x the planning resolution
-    std::string recheckMessage;            ///< the first invalid point when the re-check fails
+    double length = 0.0;                         ///< joint-space path length (rad; point robots m)
+    double toolPathLength = 0.0;                 ///< m, polyline through the tool points of the densified path
+    bool recheckValid = false;                   ///< independent re-check at 10x the planning resolution
+    std::string recheckMessage;                  ///< the first invalid point when the re-check fails
     /// State validity checks during solve(), counted on the problem's checker: plans running at the same time
     /// on one PlanningProblem count each other's too (the checker cannot tell which plan asked, and OMPL's
     /// PRM checks from a thread of its own). Plan on separate problems for exact per-plan counts.

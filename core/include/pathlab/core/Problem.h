@@ -17,7 +17,8 @@
 #include "pathlab/core/Scene.h"
 #include "pathlab/planners/ToolKinematics.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// Default motion-check resolution for arms: the longest joint-space step (rad, Euclidean over all joints)
 /// assumed valid between two checked states. 0.005 rad moves the 5250's tool at most ~4 mm at full reach,
@@ -48,36 +49,84 @@ public:
     /// loadScene() then fromScene().
     static PlanningProblem load(const std::filesystem::path &sceneFile);
 
-    const Scene &scene() const { return *scene_; }
-    const RobotModel &robot() const { return *robot_; }
-    std::shared_ptr<const RobotModel> robotPtr() const { return robot_; }
-    const CollisionChecker &collision() const { return *collision_; }
-    std::shared_ptr<const CollisionChecker> collisionPtr() const { return collision_; }
+    const Scene &scene() const
+    {
+        return *scene_;
+    }
+    const RobotModel &robot() const
+    {
+        return *robot_;
+    }
+    std::shared_ptr<const RobotModel> robotPtr() const
+    {
+        return robot_;
+    }
+    const CollisionChecker &collision() const
+    {
+        return *collision_;
+    }
+    std::shared_ptr<const CollisionChecker> collisionPtr() const
+    {
+        return collision_;
+    }
     /// A fresh SimpleSetup for this problem (its own planner slot; shares space, checker and endpoints).
     ompl::geometric::SimpleSetupPtr makeSetup() const;
-    const ompl::base::SpaceInformationPtr &spaceInformation() const { return si_; }
-    const std::shared_ptr<FclStateValidityChecker> &validityChecker() const { return validity_; }
+    const ompl::base::SpaceInformationPtr &spaceInformation() const
+    {
+        return si_;
+    }
+    const std::shared_ptr<FclStateValidityChecker> &validityChecker() const
+    {
+        return validity_;
+    }
 
-    const std::vector<double> &start() const { return start_; }
-    const std::vector<double> &goal() const { return goal_; }
-    const EndpointStatus &startStatus() const { return startStatus_; }
-    const EndpointStatus &goalStatus() const { return goalStatus_; }
+    const std::vector<double> &start() const
+    {
+        return start_;
+    }
+    const std::vector<double> &goal() const
+    {
+        return goal_;
+    }
+    const EndpointStatus &startStatus() const
+    {
+        return startStatus_;
+    }
+    const EndpointStatus &goalStatus() const
+    {
+        return goalStatus_;
+    }
     /// True when both endpoints are valid: the problem can be planned.
-    bool usable() const { return startStatus_.valid && goalStatus_.valid; }
+    bool usable() const
+    {
+        return startStatus_.valid && goalStatus_.valid;
+    }
 
     /// True for point robots (state = position).
-    bool pointRobot() const { return pointRobot_; }
+    bool pointRobot() const
+    {
+        return pointRobot_;
+    }
     /// 2 for planar scenes, 3 otherwise.
-    unsigned int workspaceDimension() const { return workspaceDimension_; }
+    unsigned int workspaceDimension() const
+    {
+        return workspaceDimension_;
+    }
     /// Tool point (m) of a joint configuration.
     Eigen::Vector3d toolPoint(const double *q) const;
     /// The tool-point kinematics workspace planners use (closed-form IK for the 5250; identity for point
     /// robots; damped least squares for other URDF arms).
-    const planners::ToolKinematicsPtr &toolKinematics() const { return toolKinematics_; }
+    const planners::ToolKinematicsPtr &toolKinematics() const
+    {
+        return toolKinematics_;
+    }
 
     /// Longest valid segment fraction in effect (OMPL's setLongestValidSegmentFraction), and the same as a
     /// state-space distance.
-    double motionFraction() const { return motionFraction_; }
+    double motionFraction() const
+    {
+        return motionFraction_;
+    }
     double motionStep() const;
 
     /// Length in the scene's units, for output ("mm", "cm", "m").

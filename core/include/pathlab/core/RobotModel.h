@@ -10,7 +10,8 @@
 
 #include <Eigen/Geometry>
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// URDF files and strings larger than this are refused before parsing (robots are tens of kilobytes).
 inline constexpr std::size_t kMaxUrdfBytes = 8u * 1024u * 1024u;
@@ -54,9 +55,9 @@ struct JointInfo
     std::string name;
     std::string childLink;
     bool continuous = false;
-    double lower = 0.0;          ///< rad (or m); -pi for continuous joints
-    double upper = 0.0;          ///< rad (or m); +pi for continuous joints
-    double velocity = 0.0;       ///< rad/s (or m/s), from the URDF `<limit velocity>`
+    double lower = 0.0;     ///< rad (or m); -pi for continuous joints
+    double upper = 0.0;     ///< rad (or m); +pi for continuous joints
+    double velocity = 0.0;  ///< rad/s (or m/s), from the URDF `<limit velocity>`
     /// rad/s² (or m/s²). URDF has no such field, so PathLab reads the extension attribute
     /// `pathlab:acceleration` of `<limit>` (`<robot xmlns:pathlab="urn:pathlab:urdf">`; other URDF readers
     /// ignore it). Without it: kDefaultAccelerationPerVelocity × velocity (0 when the velocity is 0).
@@ -68,9 +69,9 @@ struct JointInfo
 struct Link
 {
     std::string name;
-    int parent = -1;              ///< index in RobotModel::links(); -1 for the root
-    int joint = -1;               ///< index in RobotModel::joints(); -1 for fixed (or root)
-    std::string jointName;        ///< URDF joint name (fixed joints too); empty for the root
+    int parent = -1;        ///< index in RobotModel::links(); -1 for the root
+    int joint = -1;         ///< index in RobotModel::joints(); -1 for fixed (or root)
+    std::string jointName;  ///< URDF joint name (fixed joints too); empty for the root
     Eigen::Isometry3d jointOrigin = Eigen::Isometry3d::Identity();  ///< parent frame to joint frame
     Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();                ///< unit axis in the joint frame
     bool prismatic = false;
@@ -95,27 +96,54 @@ public:
     static RobotModel loadUrdfString(const std::string &xml, const std::string &toolLink,
                                      const std::string &sourceName = "<urdf>");
 
-    const std::string &name() const { return name_; }
-    const std::filesystem::path &urdfPath() const { return urdfPath_; }
+    const std::string &name() const
+    {
+        return name_;
+    }
+    const std::filesystem::path &urdfPath() const
+    {
+        return urdfPath_;
+    }
     /// The file path, or loadUrdfString()'s sourceName: what error messages about this model cite.
-    const std::string &sourceName() const { return sourceName_; }
-    std::size_t dof() const { return joints_.size(); }
-    const std::vector<JointInfo> &joints() const { return joints_; }
-    const std::vector<Link> &links() const { return links_; }
-    int toolLink() const { return toolLink_; }
+    const std::string &sourceName() const
+    {
+        return sourceName_;
+    }
+    std::size_t dof() const
+    {
+        return joints_.size();
+    }
+    const std::vector<JointInfo> &joints() const
+    {
+        return joints_;
+    }
+    const std::vector<Link> &links() const
+    {
+        return links_;
+    }
+    int toolLink() const
+    {
+        return toolLink_;
+    }
     /// Index of the link called @p name, or -1.
     int linkIndex(const std::string &name) const;
     /// Index (in joints()) of the actuated joint called @p name, or -1.
     int jointIndex(const std::string &name) const;
     /// Link indices from the root to the tool link, both included.
-    const std::vector<int> &toolChain() const { return toolChain_; }
+    const std::vector<int> &toolChain() const
+    {
+        return toolChain_;
+    }
 
     /// Pose of every link in the root frame: @p poses gets links().size() entries. @p q holds dof() values.
     void linkPoses(const double *q, Eigen::Isometry3d *poses) const;
     std::vector<Eigen::Isometry3d> linkPoses(const Eigen::VectorXd &q) const;
     /// Pose of the tool link in the root frame.
     Eigen::Isometry3d toolPose(const double *q) const;
-    Eigen::Isometry3d toolPose(const Eigen::VectorXd &q) const { return toolPose(q.data()); }
+    Eigen::Isometry3d toolPose(const Eigen::VectorXd &q) const
+    {
+        return toolPose(q.data());
+    }
     /// Position of the tool link in the root frame: toolPose(q).translation(), without the rotations when the
     /// tool chain only translates (a point robot's prismatic joints: one add per joint).
     Eigen::Vector3d toolPosition(const double *q) const;
@@ -143,14 +171,13 @@ private:
         Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
         bool pureTranslation = true;  ///< rotation is the identity
         Motion motion = Motion::Fixed;
-        double sign = 1.0;            ///< for RotX/Y/Z: +1 or -1 (axis points along -x, -y or -z)
-        int joint = -1;               ///< index into q; -1 when fixed
-        int parent = -1;              ///< linkPoses(): parent link index
+        double sign = 1.0;  ///< for RotX/Y/Z: +1 or -1 (axis points along -x, -y or -z)
+        int joint = -1;     ///< index into q; -1 when fixed
+        int parent = -1;    ///< linkPoses(): parent link index
     };
 
     void buildKinematics();
-    static void applyStep(const FkStep &step, const double *q, Eigen::Matrix3d &rotation,
-                          Eigen::Vector3d &translation);
+    static void applyStep(const FkStep &step, const double *q, Eigen::Matrix3d &rotation, Eigen::Vector3d &translation);
 
     std::string name_;
     std::filesystem::path urdfPath_;

@@ -18,7 +18,8 @@
 
 #include <Eigen/Core>
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// Length unit of a scene file. The core always works in metres.
 enum class LengthUnit
@@ -53,16 +54,22 @@ struct SourceMark
     int line = 0;
     int column = 0;
 
-    bool known() const { return line > 0; }
-    bool operator==(const SourceMark &) const { return true; }
+    bool known() const
+    {
+        return line > 0;
+    }
+    bool operator==(const SourceMark &) const
+    {
+        return true;
+    }
 };
 
 /// A robot described by a URDF file (`robot: {urdf: ..., tool_link: tcp}`).
 struct UrdfRobot
 {
-    std::string urdf;                 ///< the path as written in the file (relative to the scene file, or absolute)
-    std::filesystem::path urdfPath;   ///< @ref urdf resolved against the scene file's folder, absolute and normal
-    std::string toolLink = "tcp";     ///< link whose origin is the tool point
+    std::string urdf;                ///< the path as written in the file (relative to the scene file, or absolute)
+    std::filesystem::path urdfPath;  ///< @ref urdf resolved against the scene file's folder, absolute and normal
+    std::string toolLink = "tcp";    ///< link whose origin is the tool point
 
     bool operator==(const UrdfRobot &) const = default;
 };
@@ -233,16 +240,21 @@ struct Scene
         const auto *point = std::get_if<PointRobot>(&robot.model);
         return point != nullptr && point->dimension == 2;
     }
-    const UrdfRobot *urdfRobot() const { return std::get_if<UrdfRobot>(&robot.model); }
-    const PointRobot *pointRobot() const { return std::get_if<PointRobot>(&robot.model); }
+    const UrdfRobot *urdfRobot() const
+    {
+        return std::get_if<UrdfRobot>(&robot.model);
+    }
+    const PointRobot *pointRobot() const
+    {
+        return std::get_if<PointRobot>(&robot.model);
+    }
 
     /// Content equality; ignores sourceName, baseDir and every SourceMark.
     bool operator==(const Scene &other) const
     {
-        return name == other.name && description == other.description && units == other.units &&
-               robot == other.robot && bounds == other.bounds && obstacles == other.obstacles &&
-               start == other.start && goal == other.goal && bezier == other.bezier &&
-               planning == other.planning;
+        return name == other.name && description == other.description && units == other.units && robot == other.robot &&
+               bounds == other.bounds && obstacles == other.obstacles && start == other.start && goal == other.goal &&
+               bezier == other.bezier && planning == other.planning;
     }
 };
 

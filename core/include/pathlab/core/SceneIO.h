@@ -19,7 +19,8 @@
 #include "pathlab/core/CollisionChecker.h"
 #include "pathlab/core/Scene.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// Scene and MoveIt files larger than this are refused before parsing (scenes are a few kilobytes).
 inline constexpr std::size_t kMaxSceneFileBytes = 8u * 1024u * 1024u;
@@ -44,8 +45,7 @@ Scene loadScene(const std::filesystem::path &file);
 /// @p baseDir is the folder relative URDF paths are resolved against. When the text has no `name`, the
 /// stem of @p sourceName is used.
 /// @throws Error as loadScene() does.
-Scene parseScene(const std::string &yamlText, const std::string &sourceName,
-                 const std::filesystem::path &baseDir);
+Scene parseScene(const std::string &yamlText, const std::string &sourceName, const std::filesystem::path &baseDir);
 
 /// Writes a scene as YAML in its own units, keys in the documented order, vectors in flow style; numbers in
 /// the shortest form (at most 17 significant digits, usually the digits originally written) that reads

@@ -18,7 +18,8 @@
 #include <cstddef>
 #include <vector>
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 class RobotModel;
 
@@ -63,16 +64,16 @@ struct TimingSettings
 /// A timed path, sampled uniformly in time.
 struct Trajectory
 {
-    std::vector<double> t;                 ///< s, from 0 to duration
-    std::vector<std::vector<double>> q;    ///< rad (point robots m), one vector per sample
-    std::vector<std::vector<double>> qd;   ///< rad/s (m/s)
+    std::vector<double> t;                ///< s, from 0 to duration
+    std::vector<std::vector<double>> q;   ///< rad (point robots m), one vector per sample
+    std::vector<std::vector<double>> qd;  ///< rad/s (m/s)
     /// rad/s² (m/s²). Smooth mode includes the path-curvature term q''·ṡ², spread over the half-steps
     /// around each resampled point as the profile assumed; Trapezoidal mode has none (its only turns are
     /// stops, or passed turns below stopAngle).
     std::vector<std::vector<double>> qdd;
-    double duration = 0.0;                 ///< s, exact (not rounded to the sample period)
-    double dt = 0.0;                       ///< s, actual sample period (0 for a path that does not move)
-    std::size_t stops = 0;                 ///< waypoints other than start and goal where the robot is at rest
+    double duration = 0.0;  ///< s, exact (not rounded to the sample period)
+    double dt = 0.0;        ///< s, actual sample period (0 for a path that does not move)
+    std::size_t stops = 0;  ///< waypoints other than start and goal where the robot is at rest
 };
 
 /// Times @p path (waypoints of limits.velocity.size() values each) under @p limits.

@@ -9,7 +9,8 @@
 #include "pathlab/core/RobotModel.h"
 #include "pathlab/planners/ToolKinematics.h"
 
-namespace pathlab::core {
+namespace pathlab::core
+{
 
 /// Settings of LabVolt5250ToolKinematics.
 struct ToolKinematics5250Settings
@@ -37,14 +38,25 @@ public:
     explicit LabVolt5250ToolKinematics(std::shared_ptr<const RobotModel> model,
                                        ToolKinematics5250Settings settings = ToolKinematics5250Settings());
 
-    unsigned int workspaceDimension() const override { return 3; }
+    unsigned int workspaceDimension() const override
+    {
+        return 3;
+    }
     Eigen::Vector3d forward(const ompl::base::State *state) const override;
-    bool inverse(const Eigen::Vector3d &point, const ompl::base::State *seed,
-                 ompl::base::State *result) const override;
+    bool inverse(const Eigen::Vector3d &point, const ompl::base::State *seed, ompl::base::State *result) const override;
 
-    const LabVolt5250Kinematics &kinematics() const { return kinematics_; }
-    const RobotModel &model() const { return *model_; }
-    const ToolKinematics5250Settings &settings() const { return settings_; }
+    const LabVolt5250Kinematics &kinematics() const
+    {
+        return kinematics_;
+    }
+    const RobotModel &model() const
+    {
+        return *model_;
+    }
+    const ToolKinematics5250Settings &settings() const
+    {
+        return settings_;
+    }
 
 private:
     std::shared_ptr<const RobotModel> model_;

@@ -12,7 +12,8 @@
 
 #include "pathlab/planners/Export.h"
 
-namespace pathlab::planners {
+namespace pathlab::planners
+{
 
 // ---------------------------------------------------------------------------------------------------------
 // GridAStar: A* on a 2D occupancy grid, without OMPL states (Moving AI style benchmarks, speed tests).
@@ -55,10 +56,10 @@ struct GridAStarSettings
 struct GridSearchResult
 {
     bool found{false};
-    double cost{0.0};               ///< Path cost in world units (cellSize per cardinal move), when found.
-    std::vector<GridCell> path;     ///< Start to goal inclusive, when found.
-    std::size_t expansions{0};      ///< Nodes taken off the open list and expanded.
-    std::size_t generated{0};       ///< Distinct nodes created (reached at least once).
+    double cost{0.0};            ///< Path cost in world units (cellSize per cardinal move), when found.
+    std::vector<GridCell> path;  ///< Start to goal inclusive, when found.
+    std::size_t expansions{0};   ///< Nodes taken off the open list and expanded.
+    std::size_t generated{0};    ///< Distinct nodes created (reached at least once).
 };
 
 /**
@@ -176,16 +177,16 @@ struct AStarSettings
 /// How the last AStar::solve() ended, finer than PlannerStatus.
 enum class AStarOutcome
 {
-    None,                ///< No solve yet, or cleared.
-    ExactSolution,       ///< EXACT_SOLUTION.
-    ApproximateSolution, ///< APPROXIMATE_SOLUTION (approximate_solutions on).
-    NoPathAtResolution,  ///< ABORT: the open list emptied; no path exists on this lattice.
-    Timeout,             ///< TIMEOUT: the termination condition fired first.
-    InvalidStart,        ///< INVALID_START: no valid start state within the bounds.
-    InvalidGoal,         ///< INVALID_GOAL: every goal state is invalid.
-    UnsupportedSpace,    ///< ABORT: the space is not made of real vectors and SO2, or the lattice is too large.
-    MissingKinematics,   ///< ABORT: WorkspaceAStar without ToolKinematics (or with an unusable one).
-    UnrecognizedGoal,    ///< UNRECOGNIZED_GOAL_TYPE: WorkspaceAStar needs goal states (a sampleable goal).
+    None,                 ///< No solve yet, or cleared.
+    ExactSolution,        ///< EXACT_SOLUTION.
+    ApproximateSolution,  ///< APPROXIMATE_SOLUTION (approximate_solutions on).
+    NoPathAtResolution,   ///< ABORT: the open list emptied; no path exists on this lattice.
+    Timeout,              ///< TIMEOUT: the termination condition fired first.
+    InvalidStart,         ///< INVALID_START: no valid start state within the bounds.
+    InvalidGoal,          ///< INVALID_GOAL: every goal state is invalid.
+    UnsupportedSpace,     ///< ABORT: the space is not made of real vectors and SO2, or the lattice is too large.
+    MissingKinematics,    ///< ABORT: WorkspaceAStar without ToolKinematics (or with an unusable one).
+    UnrecognizedGoal,     ///< UNRECOGNIZED_GOAL_TYPE: WorkspaceAStar needs goal states (a sampleable goal).
 };
 
 /**

@@ -16,7 +16,8 @@
 #include "pathlab/planners/Export.h"
 #include "pathlab/planners/ToolKinematics.h"
 
-namespace pathlab::planners {
+namespace pathlab::planners
+{
 
 /// Why a Bézier curve was not returned as a solution.
 enum class BezierFailureKind

@@ -13,7 +13,8 @@
 
 #include "pathlab/planners/Export.h"
 
-namespace pathlab::planners {
+namespace pathlab::planners
+{
 
 /// Binomial coefficient C(n, k) = n! / (k! (n−k)!) (Eq. 4); 0 when k > n. Exact in double while the result is
 /// below 2^53 (n ≤ 56 for every k), because each partial product is itself a binomial coefficient.

@@ -8,7 +8,8 @@
 #include <Eigen/Core>
 #include <ompl/base/State.h>
 
-namespace pathlab::planners {
+namespace pathlab::planners
+{
 
 /// Forward and inverse kinematics of a robot's tool point, in the planner's state space.
 ///

@@ -6,7 +6,8 @@
 
 #include "pathlab/planners/Export.h"
 
-namespace pathlab::planners {
+namespace pathlab::planners
+{
 
 /**
    A StateValidityChecker that also derives from this class can prove states near a checked one valid.

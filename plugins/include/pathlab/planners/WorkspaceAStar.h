@@ -12,7 +12,8 @@
 #include "pathlab/planners/Export.h"
 #include "pathlab/planners/ToolKinematics.h"
 
-namespace pathlab::planners {
+namespace pathlab::planners
+{
 
 /// Tunables of WorkspaceAStar; each is also an OMPL parameter (name in brackets).
 struct WorkspaceAStarSettings

@@ -22,7 +22,8 @@
 
 QT_FORWARD_DECLARE_CLASS(QChart)
 
-namespace pathlab::charts {
+namespace pathlab::charts
+{
 
 /// One planner's values of one metric: one box in a box plot.
 struct MetricSamples
@@ -61,7 +62,7 @@ struct BarChartSpec
     std::string valueLabel;  ///< y axis quantity; empty: the title
     std::string unit;        ///< y axis unit, e.g. "%"
     std::vector<BarValue> bars;
-    std::optional<double> maxValue;  ///< fixed top of the y axis (e.g. 100 for a percentage); else from data
+    std::optional<double> maxValue;    ///< fixed top of the y axis (e.g. 100 for a percentage); else from data
     std::string valueFormat = "%.3g";  ///< printf format of the value shown under each label; empty: none
 };
 

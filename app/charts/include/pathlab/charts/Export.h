@@ -20,7 +20,8 @@ QT_FORWARD_DECLARE_CLASS(QApplication)
 QT_FORWARD_DECLARE_CLASS(QChart)
 QT_FORWARD_DECLARE_CLASS(QImage)
 
-namespace pathlab::charts {
+namespace pathlab::charts
+{
 
 /// Everything this module reports goes through this exception; the message names the file concerned.
 class ChartError : public std::runtime_error

@@ -12,7 +12,8 @@
 #include <string_view>
 #include <vector>
 
-namespace pathlab::charts {
+namespace pathlab::charts
+{
 
 /// A colour with straight (not premultiplied) alpha, each channel in [0, 1], sRGB.
 struct Rgba

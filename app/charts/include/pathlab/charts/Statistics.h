@@ -15,7 +15,8 @@
 #include <cstddef>
 #include <vector>
 
-namespace pathlab::charts {
+namespace pathlab::charts
+{
 
 /// Where the whiskers end.
 enum class WhiskerRule
@@ -38,7 +39,10 @@ struct BoxStats
     double mean = 0.0;
     std::vector<double> outliers;  ///< ascending; empty for WhiskerRule::MinMax
 
-    bool empty() const { return count == 0; }
+    bool empty() const
+    {
+        return count == 0;
+    }
 };
 
 /// The p-quantile (0 <= p <= 1) of ascending, finite @p sorted by linear interpolation (R type 7).

@@ -23,7 +23,8 @@
 #include <string>
 #include <vector>
 
-namespace pathlab::offscreen {
+namespace pathlab::offscreen
+{
 
 /// A GL function pointer as getProcAddress returns it (same type as QFunctionPointer and OSMESAproc).
 using GlProc = void (*)();

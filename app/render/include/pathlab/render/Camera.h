@@ -13,7 +13,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace pathlab::render {
+namespace pathlab::render
+{
 
 struct Scene;
 
@@ -23,7 +24,10 @@ struct Bounds
     Eigen::Vector3d min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector3d max = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
 
-    bool isEmpty() const { return (min.array() > max.array()).any(); }
+    bool isEmpty() const
+    {
+        return (min.array() > max.array()).any();
+    }
     void extend(const Eigen::Vector3d &point)
     {
         min = min.cwiseMin(point);
@@ -37,9 +41,15 @@ struct Bounds
             extend(other.max);
         }
     }
-    Eigen::Vector3d center() const { return 0.5 * (min + max); }
+    Eigen::Vector3d center() const
+    {
+        return 0.5 * (min + max);
+    }
     /// Half the diagonal (0 for an empty box).
-    double radius() const { return isEmpty() ? 0.0 : 0.5 * (max - min).norm(); }
+    double radius() const
+    {
+        return isEmpty() ? 0.0 : 0.5 * (max - min).norm();
+    }
 };
 
 /// Bounds of everything drawn in the scene's world: primitives (exactly, through their poses), polylines,
@@ -75,8 +85,8 @@ struct Camera
     Eigen::Vector3d target = Eigen::Vector3d::Zero();
     Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  ///< need not be orthogonal to the view direction
     Projection projection = Projection::Perspective;
-    double fovYDeg = 35.0;      ///< perspective: vertical field of view
-    double orthoHeight = 1.0;   ///< orthographic: visible height in world units
+    double fovYDeg = 35.0;     ///< perspective: vertical field of view
+    double orthoHeight = 1.0;  ///< orthographic: visible height in world units
     double nearClip = 0.01;
     double farClip = 100.0;
 

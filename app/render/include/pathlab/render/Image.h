@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-namespace pathlab::render {
+namespace pathlab::render
+{
 
 /// Thrown by the renderer and by PNG input/output, with a message naming what failed.
 class RenderError : public std::runtime_error
@@ -30,7 +31,10 @@ struct Image
     /// A width x height image filled with one colour.
     static Image filled(int width, int height, std::array<std::uint8_t, 4> color);
 
-    bool empty() const { return width <= 0 || height <= 0; }
+    bool empty() const
+    {
+        return width <= 0 || height <= 0;
+    }
     /// True when the buffer holds exactly width * height * 4 bytes.
     bool valid() const;
     /// Byte offset of pixel (x, y), x from the left, y from the top.
@@ -86,11 +90,11 @@ CompareResult compareImages(const Image &actual, const Image &expected, const Co
 struct BaselineResult
 {
     bool passed = false;
-    bool updated = false;               ///< PATHLAB_UPDATE_BASELINES=1 wrote the baseline
-    std::filesystem::path actualPath;   ///< written when the check failed
-    std::filesystem::path diffPath;     ///< written when the images differ
+    bool updated = false;              ///< PATHLAB_UPDATE_BASELINES=1 wrote the baseline
+    std::filesystem::path actualPath;  ///< written when the check failed
+    std::filesystem::path diffPath;    ///< written when the images differ
     CompareResult comparison;
-    std::string message;                ///< what happened, with the paths written; print it
+    std::string message;  ///< what happened, with the paths written; print it
 };
 
 /// The baseline workflow of the image tests and of any CLI rendering test:

@@ -28,7 +28,8 @@
 #include "pathlab/render/Image.h"
 #include "pathlab/render/Scene.h"
 
-namespace pathlab::render {
+namespace pathlab::render
+{
 
 /// A GL function pointer (same type as QFunctionPointer and OSMESAproc).
 using GlProc = void (*)();
@@ -59,9 +60,18 @@ public:
     Framebuffer &operator=(const Framebuffer &) = delete;
 
     /// The GL name, for Renderer::render() and Renderer::readPixels().
-    int id() const { return static_cast<int>(framebuffer_); }
-    int width() const { return width_; }
-    int height() const { return height_; }
+    int id() const
+    {
+        return static_cast<int>(framebuffer_);
+    }
+    int width() const
+    {
+        return width_;
+    }
+    int height() const
+    {
+        return height_;
+    }
 
 private:
     Renderer &renderer_;

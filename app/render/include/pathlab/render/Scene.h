@@ -17,7 +17,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace pathlab::render {
+namespace pathlab::render
+{
 
 /// A colour with straight (not premultiplied) alpha, each channel in [0, 1], sRGB as written.
 struct Rgba
@@ -61,8 +62,8 @@ struct Primitive
 {
     Shape shape = Shape::Box;
     Eigen::Vector3d size = Eigen::Vector3d::Constant(0.1);  ///< Box: full edge lengths along local x, y, z
-    double radius = 0.05;                                  ///< Sphere and Cylinder
-    double length = 0.1;                                   ///< Cylinder: along local z
+    double radius = 0.05;                                   ///< Sphere and Cylinder
+    double length = 0.1;                                    ///< Cylinder: along local z
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     Rgba color = rgb(0xb0b4bc);
     /// Translucent ghost (start and goal poses): drawn after all opaque geometry, back to front, without
@@ -93,7 +94,7 @@ struct Polyline
     float dashPx = 0.0F;        ///< > 0: dashes and gaps of this many pixels (restarting at each vertex)
     float markerSizePx = 0.0F;  ///< > 0: a round marker of this diameter on every point
     Rgba markerColor = rgb(0x1f77b4);
-    std::string label;          ///< non-empty: an entry in the automatic legend
+    std::string label;  ///< non-empty: an entry in the automatic legend
 };
 
 /// The Bézier control polygon: thin dashed lines between the control points, a marker on each.

@@ -11,23 +11,24 @@
 #include "pathlab/render/Camera.h"
 #include "pathlab/render/Scene.h"
 
-namespace pathlab::view {
+namespace pathlab::view
+{
 
 /// A joint path to draw, as the tool point's trace.
 struct PathView
 {
-    std::string label;                            ///< legend text (planner name)
-    std::vector<std::vector<double>> jointPath;   ///< configurations (rad; point robots m)
-    std::optional<render::Rgba> color;            ///< default: the planner's palette colour
+    std::string label;                           ///< legend text (planner name)
+    std::vector<std::vector<double>> jointPath;  ///< configurations (rad; point robots m)
+    std::optional<render::Rgba> color;           ///< default: the planner's palette colour
 };
 
 /// What to put in the picture.
 struct ViewOptions
 {
-    bool robotAtStart = true;         ///< the arm drawn solid at the start configuration
+    bool robotAtStart = true;                    ///< the arm drawn solid at the start configuration
     std::optional<std::vector<double>> robotAt;  ///< or at this configuration (animation, scrubbing)
-    bool ghosts = true;               ///< translucent start and goal poses
-    bool controlPolygon = true;       ///< the scene's Bézier control points
+    bool ghosts = true;                          ///< translucent start and goal poses
+    bool controlPolygon = true;                  ///< the scene's Bézier control points
     bool grid = true;
     bool axes = true;
     std::vector<std::string> highlightObstacles;  ///< drawn highlighted (e.g. colliding)
@@ -37,7 +38,7 @@ struct ViewOptions
     std::vector<std::vector<double>> graphVertices;
     std::vector<std::pair<unsigned int, unsigned int>> graphEdges;
     std::string graphLabel = "planner graph";
-    std::string caption;              ///< default: the scene name
+    std::string caption;  ///< default: the scene name
 };
 
 /// The colour every picture, plot and GUI view gives planner @p label (pathlab::charts palette).
