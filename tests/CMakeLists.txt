@@ -72,6 +72,7 @@ foreach(t ${CLI_TESTS})
 endforeach()
 
 add_subdirectory(architecture)
+add_subdirectory(format)
 add_subdirectory(package)
 
 # Plugin fixtures (issue 3): a third-party plugin, a library without the entry point and one with the wrong

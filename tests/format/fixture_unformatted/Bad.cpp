@@ -1,0 +1,1 @@
+int main(){if(true){return 0;}}
