@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Instructions spent in a planner's solve() on a scene, counted by callgrind (repeatable on a noisy machine,
+# unlike times). Usage: bench/callgrind_solve.sh PATHLAB_BINARY PLANNER SCENE [pathlab plan options...]
+# Prints "PLANNER SCENE INSTRUCTIONS". The count covers everything solve() calls (collision checks included).
+set -euo pipefail
+bin="$1" planner="$2" scene="$3"
+shift 3
+command -v valgrind >/dev/null || { echo "callgrind_solve: valgrind is not installed" >&2; exit 2; }
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+# The planner classes live in pathlab::planners; OMPL's own are ompl::geometric::NAME::solve.
+valgrind --tool=callgrind --callgrind-out-file="$out/cg" --collect-atstart=no \
+  "--toggle-collect=*::${planner}::solve(*" \
+  "$bin" plan "$scene" --planner "$planner" --seed 1 --time 30 "$@" >"$out/log" 2>&1 ||
+  { cat "$out/log" >&2; exit 1; }
+ir=$(grep -E '^(summary|totals):' "$out/cg" | head -1 | awk '{print $2}')
+echo "$planner $(basename "$scene" .yaml) $ir"
