@@ -18,18 +18,24 @@ option(PATHLAB_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(PATHLAB_WERROR "Treat compiler warnings as errors (CI)" OFF)
 
 include(GNUInstallDirs)
-# Everything lands in build/bin and build/lib so the CLI finds plugin libraries in its own library folder,
-# exactly as it does after installation.
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
-set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The build tree has the install tree's layout (build/bin, build/lib), and every binary is linked with its
+# install RUNPATH, relative to $ORIGIN, from the start: nothing is rewritten at install time, so CMake never pads
+# a RUNPATH with empty entries, which glibc reads as the current folder (a library planted where a user runs
+# build/bin/pathlab would load). tests/security/check_runpath.sh checks every built and installed binary.
+file(RELATIVE_PATH PATHLAB_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${PATHLAB_BIN_TO_LIB}")
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
 
 add_subdirectory(plugins)
+# The planners library needs no RUNPATH (OMPL and Eigen come from the system's folders).
+set_target_properties(pathlab_planners PROPERTIES INSTALL_RPATH "")
 add_subdirectory(core)
 add_subdirectory(app)
 

@@ -11,15 +11,10 @@ if(NOT TARGET ompl::ompl)
   target_link_libraries(ompl::ompl INTERFACE ${OMPL_LIBRARIES} Eigen3::Eigen)
 endif()
 
-if(PATHLAB_PLANNERS_ONLY)
-  return()
-endif()
-
 find_package(fcl 0.7 REQUIRED)          # exports the bare target `fcl`
 find_package(urdfdom REQUIRED)          # urdfdom::urdfdom_model
 find_package(yaml-cpp REQUIRED)         # yaml-cpp
 find_package(CLI11 REQUIRED)            # CLI11::CLI11
-find_package(Boost REQUIRED COMPONENTS serialization filesystem system program_options)
 find_package(Threads REQUIRED)
 
 if(PATHLAB_BUILD_GUI)

@@ -8,8 +8,8 @@ target_include_directories(pathlab_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pathlab_core
-  PUBLIC pathlab::planners ompl::ompl Eigen3::Eigen fcl
-  PRIVATE urdfdom::urdfdom_model yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
+  PUBLIC pathlab::planners ompl::ompl Eigen3::Eigen
+  PRIVATE fcl urdfdom::urdfdom_model yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
 pathlab_set_warnings(pathlab_core)
 
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

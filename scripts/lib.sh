@@ -9,8 +9,7 @@ BUILD_DIR="${BUILD_DIR:-$ROOT/build}"
 # Debian bookworm packages PathLab builds, tests and runs with.
 PATHLAB_PACKAGES=(
   build-essential cmake ninja-build pkg-config
-  libompl-dev ompl-demos libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libboost-program-options-dev
+  libompl-dev ompl-demos
   libfcl-dev libeigen3-dev liburdfdom-dev liburdfdom-headers-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
   libosmesa6-dev python3-glad

@@ -52,6 +52,9 @@ file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.c
 foreach(t ${CORE_TESTS})
   pathlab_add_gtest(${t} core pathlab::core)
 endforeach()
+# These build FCL objects of their own to compare with core's checker (core links FCL privately).
+target_link_libraries(test_collision PRIVATE fcl)
+target_link_libraries(test_robot_model PRIVATE fcl)
 
 file(GLOB PLANNER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planners/test_*.cpp)
 foreach(t ${PLANNER_TESTS})
@@ -73,6 +76,7 @@ endforeach()
 
 add_subdirectory(architecture)
 add_subdirectory(format)
+add_subdirectory(security)
 add_subdirectory(package)
 
 # Plugin fixtures (issue 3): a third-party plugin, a library without the entry point and one with the wrong

@@ -217,17 +217,22 @@ void CollisionChecker::buildGeometry(const std::vector<double> *extraPadding)
             elements_.push_back(std::move(e));
         }
 
-    // Obstacles never move: one broadphase manager, built once, only read afterwards.
+    // Obstacles never move: one broadphase manager, built once in one batch, only read afterwards. Registered one
+    // by one, coincident obstacles cost O(N^2) in the dynamic AABB tree (40,000 took 48 s); the batch builds the
+    // tree top-down in O(N log N).
     fcl_->tags.resize(obstacles_.size());
+    std::vector<fcl::CollisionObjectd *> batch;
+    batch.reserve(obstacles_.size());
     for (std::size_t i = 0; i < obstacles_.size(); ++i)
     {
         fcl_->tags[i] = {false, static_cast<int>(i)};
         auto object = std::make_unique<PlacedObject>(makeGeometry(obstacles_[i].shape, 0.0));
         object->place(obstacles_[i].pose);
         object->setUserData(&fcl_->tags[i]);
-        fcl_->manager.registerObject(object.get());
+        batch.push_back(object.get());
         fcl_->objects.push_back(std::move(object));
     }
+    fcl_->manager.registerObjects(batch);
     fcl_->manager.setup();
 }
 

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Module boundaries (STYLE.md §1): each folder may not include what it must not link.
-# Usage: check_includes.sh SOURCE_ROOT   (exit 1 and list every offending line)
+# Usage: check_includes.sh SOURCE_ROOT   (exit 1 and list every offending line; exit 2 when SOURCE_ROOT lacks a
+# folder a rule names, so a wrong root or a moved folder fails instead of passing on nothing)
 set -u
-root="$1"
+root="${1:-}"
+[ -n "$root" ] && [ -d "$root" ] || { echo "architecture: '$root' is not a folder"; exit 2; }
 status=0
 # rule: folder @ forbidden include pattern (extended regex on #include lines) @ why
 rules=(
@@ -17,7 +19,10 @@ rules=(
 )
 for rule in "${rules[@]}"; do
   IFS='@' read -r folder pattern why <<<"$rule"
-  [ -d "$root/$folder" ] || continue
+  if [ ! -d "$root/$folder" ]; then
+    echo "architecture: $root has no folder $folder/ (wrong root, or a rule that names a moved folder)"
+    exit 2
+  fi
   hits=$(grep -rnE "$pattern" "$root/$folder" --include='*.h' --include='*.hpp' --include='*.cpp' --include='*.cc' || true)
   if [ -n "$hits" ]; then
     echo "architecture: $folder/ includes what it must not ($why):"

@@ -4,6 +4,8 @@
 // names the file.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <sys/types.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -153,7 +155,7 @@ TEST_F(AtomicSave, RealSystemCallFailuresKeepEverything)
     {
         EXPECT_NE(std::string(e.what()).find("missing/x.json: cannot write"), std::string::npos) << e.what();
     }
-    // rename fails: the target is a non-empty folder, which is left as it was.
+    // The target is a non-empty folder: refused before anything is created, and left as it was.
     fs::create_directories(dir_ / "taken" / "inside");
     try
     {
@@ -162,7 +164,9 @@ TEST_F(AtomicSave, RealSystemCallFailuresKeepEverything)
     }
     catch (const Error &e)
     {
-        EXPECT_NE(std::string(e.what()).find("previous file left intact"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("taken: cannot write: it is a folder, not a regular file"),
+                  std::string::npos)
+            << e.what();
     }
     EXPECT_TRUE(fs::is_directory(dir_ / "taken" / "inside"));
     EXPECT_EQ(entries(dir_), std::vector<std::string>{"taken"});
@@ -175,6 +179,122 @@ TEST_F(AtomicSave, KeepsThePermissionsOfTheReplacedFile)
     writeFileAtomically(file_, "new\n");
     EXPECT_EQ(fs::status(file_).permissions() & fs::perms::all,
               fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+}
+
+/// Issue 16, item 3: a save replaces only a regular file. A FIFO, a device or a folder at the target is refused
+/// with the target's kind named, and stays what it was (a FIFO is never opened, so nothing blocks).
+TEST_F(AtomicSave, RefusesToReplaceAnythingButARegularFile)
+{
+    const fs::path fifo = dir_ / "out.json";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    try
+    {
+        writeFileAtomically(fifo, "x");
+        ADD_FAILURE() << "no error";
+    }
+    catch (const Error &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("out.json: cannot write: it is a FIFO, not a regular file; refusing"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_TRUE(fs::is_fifo(fifo));
+    EXPECT_EQ(entries(dir_), std::vector<std::string>{"out.json"});
+
+    struct stat before
+    {
+    };
+    ASSERT_EQ(::stat("/dev/null", &before), 0);
+    try
+    {
+        writeFileAtomically("/dev/null", "x");
+        ADD_FAILURE() << "no error";
+    }
+    catch (const Error &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("/dev/null: cannot write: it is a character device"), std::string::npos)
+            << e.what();
+    }
+    struct stat after
+    {
+    };
+    ASSERT_EQ(::stat("/dev/null", &after), 0);
+    EXPECT_TRUE(S_ISCHR(after.st_mode));
+    EXPECT_EQ(after.st_mode, before.st_mode);
+}
+
+/// A symbolic link is followed: the file it points to gets the new content, the link stays a link. A link to a
+/// FIFO is refused like the FIFO itself, naming where the link points.
+TEST_F(AtomicSave, FollowsASymbolicLinkToARegularFileAndRefusesOthers)
+{
+    fs::create_directories(dir_ / "real");
+    const fs::path real = dir_ / "real" / "scene.yaml";
+    writeFileAtomically(real, "old\n");
+    fs::create_symlink(real, file_);
+    writeFileAtomically(file_, "new\n");
+    EXPECT_TRUE(fs::is_symlink(file_));
+    EXPECT_EQ(fs::read_symlink(file_), real);
+    EXPECT_EQ(slurp(real), "new\n");
+    EXPECT_EQ(entries(dir_ / "real"), std::vector<std::string>{"scene.yaml"});
+
+    const fs::path fifo = dir_ / "real" / "pipe";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    const fs::path link = dir_ / "to-pipe.json";
+    fs::create_symlink(fifo, link);
+    try
+    {
+        writeFileAtomically(link, "x");
+        ADD_FAILURE() << "no error";
+    }
+    catch (const Error &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("to-pipe.json: cannot write: " + fifo.string() + " is a FIFO"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_TRUE(fs::is_symlink(link));
+    EXPECT_TRUE(fs::is_fifo(fifo));
+}
+
+/// A new file's mode comes from the umask; the temporary file is private (0600) until it is complete.
+TEST_F(AtomicSave, NewFilesTakeTheUmaskAndTheTemporaryFileIsPrivate)
+{
+    const mode_t saved = ::umask(027);
+    mode_t temporaryMode = 0;
+    writeFileAtomically(file_, "x", {},
+                        [&](AtomicStep s)
+                        {
+                            if (s != AtomicStep::Write)
+                                return;
+                            for (const auto &e : fs::directory_iterator(dir_))
+                            {
+                                struct stat info
+                                {
+                                };
+                                if (::stat(e.path().c_str(), &info) == 0)
+                                    temporaryMode = info.st_mode & 07777;
+                            }
+                        });
+    ::umask(saved);
+    EXPECT_EQ(temporaryMode, 0600U);
+    struct stat info
+    {
+    };
+    ASSERT_EQ(::stat(file_.c_str(), &info), 0);
+    EXPECT_EQ(info.st_mode & 07777, 0640U);
+}
+
+/// Set-id bits of a replaced file are not carried over to the new content.
+TEST_F(AtomicSave, DropsSetIdBitsOfTheReplacedFile)
+{
+    writeFileAtomically(file_, "old\n");
+    ASSERT_EQ(::chmod(file_.c_str(), 06755), 0);
+    writeFileAtomically(file_, "new\n");
+    struct stat info
+    {
+    };
+    ASSERT_EQ(::stat(file_.c_str(), &info), 0);
+    EXPECT_EQ(info.st_mode & 07777, 0755U);
 }
 
 }  // namespace

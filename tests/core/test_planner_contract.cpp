@@ -488,7 +488,16 @@ TEST_P(PlannerContract, ReturnsPromptlyWhenTheGoalIsEnclosed)
         parts.push_back(part);
     if (separator == ',')
     {
-        if (parts.size() < 2 || std::find(parts.begin(), parts.end(), value) != parts.end())
+        // A generic GUI turns a list into a choice and "lo:step:hi" into a spin box. One word is a free-form
+        // parameter's suggestion (AStar's resolutions: "auto" or a typed list), so it must be the default.
+        if (parts.size() < 2)
+        {
+            if (value == range)
+                return ::testing::AssertionSuccess();
+            return ::testing::AssertionFailure()
+                   << "one-word hint '" << range << "' is not the default '" << value << "' (nor lo:hi, nor a list)";
+        }
+        if (std::find(parts.begin(), parts.end(), value) != parts.end())
             return ::testing::AssertionSuccess();
         return ::testing::AssertionFailure() << "'" << value << "' is not one of '" << range << "'";
     }

@@ -65,10 +65,6 @@ public:
     {
         return *collision_;
     }
-    std::shared_ptr<const CollisionChecker> collisionPtr() const
-    {
-        return collision_;
-    }
     /// A fresh SimpleSetup for this problem (its own planner slot; shares space, checker and endpoints).
     ompl::geometric::SimpleSetupPtr makeSetup() const;
     const ompl::base::SpaceInformationPtr &spaceInformation() const

@@ -38,13 +38,6 @@ constexpr Rgba rgb(std::uint32_t hex, float alpha = 1.0F)
             static_cast<float>(hex & 0xffU) / 255.0F, alpha};
 }
 
-/// The same colour with another alpha.
-constexpr Rgba withAlpha(Rgba color, float alpha)
-{
-    color.a = alpha;
-    return color;
-}
-
 /// The i-th colour (cycling) of a qualitative palette with good contrast on a light background, so that each
 /// planner keeps one colour across images (Tableau 10 order: blue, orange, green, red, purple, ...).
 Rgba paletteColor(std::size_t index);

@@ -1,0 +1,2 @@
+// Fixture: CLI code that includes Qt. check_includes.sh must reject it.
+#include <QApplication>

@@ -1,0 +1,2 @@
+// Fixture: GUI code that includes OSMesa. check_includes.sh must reject it.
+#include <GL/osmesa.h>

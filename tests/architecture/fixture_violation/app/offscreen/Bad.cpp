@@ -1,0 +1,2 @@
+// Fixture: offscreen code that includes core. check_includes.sh must reject it.
+#include "pathlab/core/Scene.h"

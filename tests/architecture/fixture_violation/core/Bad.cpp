@@ -1,0 +1,2 @@
+// Fixture: core code that includes Qt. check_includes.sh must reject it.
+#include <QWidget>
