@@ -21,6 +21,7 @@
 
 #include "../tests/planners/AStarTestSupport.h"
 #include "pathlab/planners/AStar.h"
+#include "pathlab/planners/GridAStar.h"
 
 namespace
 {

@@ -1,6 +1,9 @@
 # pathlab_planners: the paper's planners (AStar, Bezier, ...) as a shared OMPL plugin library.
 # Links OMPL and Eigen only, so any OMPL program can link it or dlopen it.
-file(GLOB PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# src/: the planner classes; src/search/: the best-first search shell and the graphs AStar and WorkspaceAStar drive
+# it over (private headers, included as "search/...").
+file(GLOB PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/search/*.cpp)
 add_library(pathlab_planners SHARED ${PLANNER_SOURCES})
 add_library(pathlab::planners ALIAS pathlab_planners)
 include(GenerateExportHeader)
@@ -17,6 +20,7 @@ target_include_directories(pathlab_planners PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(pathlab_planners PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pathlab_planners PUBLIC ompl::ompl Eigen3::Eigen)
 pathlab_set_warnings(pathlab_planners)
 

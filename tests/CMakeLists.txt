@@ -58,7 +58,8 @@ foreach(t ${PLANNER_TESTS})
   # Planner tests use only OMPL and the plugin library, as a third-party OMPL program would.
   pathlab_add_gtest(${t} planners pathlab::planners)
 endforeach()
-# White-box tests of the searches' private motion check and state arena (plugins/src/LatticeSearch.h).
+# White-box tests of the searches' private motion check and state arena (plugins/src/search/, included as
+# "search/...").
 target_include_directories(test_dense_motion_check PRIVATE ${PROJECT_SOURCE_DIR}/plugins/src)
 target_include_directories(test_state_arena PRIVATE ${PROJECT_SOURCE_DIR}/plugins/src)
 

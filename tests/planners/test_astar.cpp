@@ -33,6 +33,7 @@
 
 #include "AStarTestSupport.h"
 #include "pathlab/planners/AStar.h"
+#include "pathlab/planners/GridAStar.h"
 #include "pathlab/planners/WorkspaceAStar.h"
 
 namespace
@@ -376,7 +377,7 @@ TEST(AStar, LatticeCostMatchesDijkstraOnThousandRandomGrids)
             if (!std::isfinite(expected))
             {
                 ASSERT_EQ(status, ob::PlannerStatus::ABORT) << "trial " << trial;
-                EXPECT_EQ(planner->getLastOutcome(), AStarOutcome::NoPathAtResolution);
+                EXPECT_EQ(planner->lastReport().outcome, SolveOutcome::NoPathAtResolution);
                 continue;
             }
             ++reachable;
@@ -902,7 +903,7 @@ TEST(AStar, ReportsNoPathAtThisResolution)
     planner->setup();
     MessageCapture capture;
     EXPECT_EQ(planner->solve(seconds(10.0)), ob::PlannerStatus::ABORT);
-    EXPECT_EQ(planner->getLastOutcome(), AStarOutcome::NoPathAtResolution);
+    EXPECT_EQ(planner->lastReport().outcome, SolveOutcome::NoPathAtResolution);
     EXPECT_TRUE(capture.contains("no path at this resolution"));
     EXPECT_FALSE(p.pdef->hasSolution());
 }
@@ -915,7 +916,7 @@ TEST(AStar, ApproximateSolutionWhenAskedFor)
     planner->setProblemDefinition(p.pdef);
     planner->setup();
     EXPECT_EQ(planner->solve(seconds(10.0)), ob::PlannerStatus::APPROXIMATE_SOLUTION);
-    EXPECT_EQ(planner->getLastOutcome(), AStarOutcome::ApproximateSolution);
+    EXPECT_EQ(planner->lastReport().outcome, SolveOutcome::ApproximateSolution);
     ASSERT_TRUE(p.pdef->hasApproximateSolution());
     const og::PathGeometric &path = solutionPath(p.pdef);
     expectPathValid(p.si, path, 0.05);
@@ -990,7 +991,7 @@ TEST(AStar, HonoursTheTerminationCondition)
         else
         {
             EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
-            EXPECT_EQ(planner->getLastOutcome(), AStarOutcome::Timeout);
+            EXPECT_EQ(planner->lastReport().outcome, SolveOutcome::Timeout);
             EXPECT_FALSE(c.pdef->hasSolution());
         }
     }
@@ -1018,7 +1019,7 @@ TEST(AStar, ReturnsPromptlyWhenOnlyStartAndGoalAreValid)
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
               0.2 * PATHLAB_TEST_TIME_SCALE);
     EXPECT_EQ(status, ob::PlannerStatus::ABORT);
-    EXPECT_EQ(planner->getLastOutcome(), AStarOutcome::NoPathAtResolution);
+    EXPECT_EQ(planner->lastReport().outcome, SolveOutcome::NoPathAtResolution);
 }
 
 TEST(AStar, InvalidStartAndUnsupportedSpace)
@@ -1030,7 +1031,7 @@ TEST(AStar, InvalidStartAndUnsupportedSpace)
     planner->setProblemDefinition(p.pdef);
     planner->setup();
     EXPECT_EQ(planner->solve(seconds(1.0)), ob::PlannerStatus::INVALID_START);
-    EXPECT_EQ(planner->getLastOutcome(), AStarOutcome::InvalidStart);
+    EXPECT_EQ(planner->lastReport().outcome, SolveOutcome::InvalidStart);
 
     auto so3 = std::make_shared<ob::SO3StateSpace>();
     auto si = std::make_shared<ob::SpaceInformation>(so3);
@@ -1046,7 +1047,9 @@ TEST(AStar, InvalidStartAndUnsupportedSpace)
     rotations->setProblemDefinition(pdef);
     rotations->setup();
     EXPECT_EQ(rotations->solve(seconds(1.0)), ob::PlannerStatus::ABORT);
-    EXPECT_EQ(rotations->getLastOutcome(), AStarOutcome::UnsupportedSpace);
+    EXPECT_EQ(rotations->lastReport().outcome, SolveOutcome::UnsupportedProblem);
+    EXPECT_NE(rotations->lastReport().message.find("unsupported subspace"), std::string::npos)
+        << rotations->lastReport().message;
 }
 
 TEST(AStar, NeverThrowsOutOfSolve)
@@ -1071,10 +1074,13 @@ TEST(AStar, NeverThrowsOutOfSolve)
     ob::PlannerStatus status;
     EXPECT_NO_THROW(status = planner.solve(seconds(1.0)));
     EXPECT_EQ(status, ob::PlannerStatus::CRASH);
+    EXPECT_EQ(planner.lastReport().outcome, SolveOutcome::InternalError);
+    EXPECT_NE(planner.lastReport().message.find("checker failure"), std::string::npos) << planner.lastReport().message;
 
     AStar unset(si);  // no problem definition: checkValidity() would throw
     EXPECT_NO_THROW(status = unset.solve(seconds(1.0)));
     EXPECT_EQ(status, ob::PlannerStatus::ABORT);
+    EXPECT_EQ(unset.lastReport().outcome, SolveOutcome::UnsupportedProblem);
 
     GridAStar grid;
     EXPECT_FALSE(grid.setGrid(3, 3, std::vector<std::uint8_t>(8, 0)));
@@ -1532,7 +1538,8 @@ TEST(WorkspaceAStar, WithoutKinematicsReportsAndNeverCrashes)
     EXPECT_NO_THROW(planner.setup());
     EXPECT_TRUE(capture.contains("ToolKinematics"));
     EXPECT_EQ(planner.solve(seconds(1.0)), ob::PlannerStatus::ABORT);
-    EXPECT_EQ(planner.getLastOutcome(), AStarOutcome::MissingKinematics);
+    EXPECT_EQ(planner.lastReport().outcome, SolveOutcome::UnsupportedProblem);
+    EXPECT_NE(planner.lastReport().message.find("ToolKinematics"), std::string::npos) << planner.lastReport().message;
     EXPECT_FALSE(p.pdef->hasSolution());
     planner.clear();
     EXPECT_EQ(planner.solve(seconds(1.0)), ob::PlannerStatus::ABORT);
@@ -1550,7 +1557,7 @@ TEST(WorkspaceAStar, NoPathTimeoutAndParameters)
     {
         MessageCapture capture;
         EXPECT_EQ(planner.solve(seconds(10.0)), ob::PlannerStatus::ABORT);
-        EXPECT_EQ(planner.getLastOutcome(), AStarOutcome::NoPathAtResolution);
+        EXPECT_EQ(planner.lastReport().outcome, SolveOutcome::NoPathAtResolution);
         EXPECT_TRUE(capture.contains("no path at this resolution"));
     }
     planner.setApproximateSolutions(true);

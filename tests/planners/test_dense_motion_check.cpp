@@ -1,4 +1,4 @@
-// DenseMotionCheck (plugins/src/LatticeSearch.h, private): the motion check AStar and WorkspaceAStar put their
+// DenseMotionCheck (plugins/src/search/DenseMotionCheck.h, private): the motion check AStar and WorkspaceAStar put their
 // paths through. With a ValidityCertifier it certifies checkMotion()'s states instead of checking them and
 // samples densely only the steps without a certificate at both ends, and without dense samples it lets coarse
 // certificates vouch for the samples near them; its answers must be exactly those of the plain check
@@ -15,7 +15,7 @@
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
-#include "LatticeSearch.h"
+#include "search/DenseMotionCheck.h"
 #include "pathlab/planners/ValidityCertifier.h"
 
 namespace ob = ompl::base;

@@ -1,4 +1,4 @@
-// StateArena (plugins/src/LatticeSearch.h, private): AStar's node states for real-vector spaces, carved from
+// StateArena (plugins/src/search/StateArena.h, private): AStar's node states for real-vector spaces, carved from
 // blocks. It must hand out states the space's own functions (copyState, distance) treat as the space's, keep
 // them apart, and refuse spaces whose states are not plain RealVectorStateSpace::StateType.
 
@@ -11,7 +11,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 
-#include "LatticeSearch.h"
+#include "search/StateArena.h"
 
 namespace ob = ompl::base;
 using pathlab::planners::search::StateArena;

@@ -6,17 +6,19 @@
 #include <memory>
 
 #include <Eigen/Core>
-#include <ompl/base/Planner.h>
 
-#include "pathlab/planners/AStar.h"
+#include "pathlab/planners/BestFirstPlanner.h"
 #include "pathlab/planners/Export.h"
 #include "pathlab/planners/ToolKinematics.h"
 
 namespace pathlab::planners
 {
 
-/// Tunables of WorkspaceAStar; each is also an OMPL parameter (name in brackets).
-struct WorkspaceAStarSettings
+/// Tunables of WorkspaceAStar; each is also an OMPL parameter (name in brackets). The ones every PathLab best-first
+/// search has are in BestFirstSettings; for WorkspaceAStar the heuristic is the grid distance to the goal's tool
+/// point (see the class), and check_substeps checks every transition of the path (when one fails, the search runs
+/// again with every transition checked so).
+struct WorkspaceAStarSettings : BestFirstSettings
 {
     /// [resolution] Grid step in workspace units. 0: 1/30 of the distance from the start's tool point to the
     /// nearest goal's (a path of a few dozen grid moves; 9–12 mm on the 5250's paper scenes), or 1/100 of the
@@ -27,16 +29,6 @@ struct WorkspaceAStarSettings
     /// bounding box of the start and goal tool points, padded on every side by their distance.
     Eigen::Vector3d workspaceMin{0.0, 0.0, 0.0};
     Eigen::Vector3d workspaceMax{0.0, 0.0, 0.0};
-    /// [heuristic_weight] Euclidean distance to the nearest goal tool point times this (1: shortest grid path).
-    double heuristicWeight{1.0};
-    /// [approximate_solutions] Without an exact path, return the one to the expanded node closest to the goal.
-    bool approximateSolutions{false};
-    /// [goal_samples] Goal states drawn from a sampleable region that is not GoalState/GoalStates.
-    unsigned int goalSamples{16};
-    /// [check_substeps] Every transition of the returned path is checked, besides checkMotion(), at points this
-    /// many times denser than the space's longest valid segment (as AStarSettings::checkSubsteps); when one fails,
-    /// the search is run again with every transition checked so. 1 trusts checkMotion() alone.
-    unsigned int checkSubsteps{10};
 };
 
 /**
@@ -62,9 +54,11 @@ struct WorkspaceAStarSettings
    Every transition of the returned path also passes the check_substeps dense check (see AStar); when one fails
    the search runs again with every transition checked so.
 
-   Without kinematics (setToolKinematics()), setup() reports an error and solve() returns ABORT. Other
-   outcomes are as for AStar: EXACT_SOLUTION, APPROXIMATE_SOLUTION (only when asked), TIMEOUT, and ABORT with
-   "no path at this resolution" when the grid is exhausted.
+   Without kinematics (setToolKinematics()), or with kinematics whose workspace is neither 2D nor 3D, setup()
+   reports an error and solve() ends as UnsupportedProblem (ABORT) with a message naming ToolKinematics; so does a
+   workspace box that makes no grid. A goal that gives no goal states is UnrecognizedGoal. Other outcomes are as for
+   AStar (lastReport(), SolveOutcome.h): ExactSolution, ApproximateSolution (only when asked), Timeout, and
+   NoPathAtResolution (ABORT, "no path at this resolution") when the grid is exhausted.
    @par External documentation
    <em>Obstacle Avoidance Techniques for Robot Path Planning</em> (the paper PathLab reproduces; its sections 3
    and 6 describe this A* for the Lab-Volt 5250).<br>
@@ -72,13 +66,12 @@ struct WorkspaceAStarSettings
    Paths, <em>IEEE Trans. Systems Science and Cybernetics</em> 4(2):100–107, 1968.
    DOI: [10.1109/TSSC.1968.300136](https://doi.org/10.1109/TSSC.1968.300136)
 */
-class PATHLAB_PLANNERS_EXPORT WorkspaceAStar : public ompl::base::Planner
+class PATHLAB_PLANNERS_EXPORT WorkspaceAStar : public BestFirstPlanner
 {
 public:
     explicit WorkspaceAStar(const ompl::base::SpaceInformationPtr &si, ToolKinematicsPtr kinematics = nullptr);
     ~WorkspaceAStar() override;
 
-    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
     void clear() override;
     void setup() override;
     /// Adds the expanded grid: every expanded node's configuration as a vertex, with the edge from its parent.
@@ -94,22 +87,17 @@ public:
     double getResolution() const;
     /// Sets the grid's box (both corners); max <= min on an axis means "derive it".
     void setWorkspaceBounds(const Eigen::Vector3d &min, const Eigen::Vector3d &max);
-    void setHeuristicWeight(double weight);
-    double getHeuristicWeight() const;
-    void setApproximateSolutions(bool approximate);
-    bool getApproximateSolutions() const;
-    void setGoalSamples(unsigned int samples);
-    unsigned int getGoalSamples() const;
-    /// 1..32; 1 turns the dense check off.
-    void setCheckSubsteps(unsigned int substeps);
-    unsigned int getCheckSubsteps() const;
 
-    /// How the last solve() ended (MissingKinematics when no kinematics was set).
-    AStarOutcome getLastOutcome() const;
-    /// Nodes expanded by the last solve().
+    /// Nodes expanded by the last solve() (both searches, when a failed dense check made it search again).
     std::size_t getExpansionCount() const;
     /// Grid step used by the last solve().
     double getLastResolution() const;
+
+protected:
+    BestFirstSettings &bestFirstSettings() override;
+    const BestFirstSettings &bestFirstSettings() const override;
+    SolveReport search(const ompl::base::PlannerTerminationCondition &ptc) override;
+    void abandonSearch() override;
 
 private:
     struct Impl;

@@ -1,0 +1,511 @@
+#include "search/LatticeGraph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "search/PathTightening.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace pathlab::planners::search
+{
+
+namespace
+{
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// clear() keeps the node buffers of searches up to this size, and this many spare states, for the next solve.
+constexpr std::size_t kKeptNodes = std::size_t{1} << 16;
+constexpr std::size_t kSpareStates = std::size_t{1} << 14;
+
+// Relative slack under which an any-angle shortcut counts as no longer than the lattice edge it replaces.
+constexpr double kTieTolerance = 1e-12;
+
+// Poll the termination condition every this many neighbours inside an expansion (3^d - 1 of them in high
+// dimensions), besides every few expansions (kPtcExpansionMask).
+constexpr unsigned kPtcNeighbourMask = 63;
+
+}  // namespace
+
+LatticeGraph::LatticeGraph(const ob::Planner &planner, ob::PlannerInputStates &inputs, const AStarSettings &settings)
+  : planner_(planner), si_(planner.getSpaceInformation()), inputs_(inputs), settings_(settings)
+{
+}
+
+LatticeGraph::~LatticeGraph()
+{
+    release(false);
+}
+
+void LatticeGraph::release(bool keepSmall)
+{
+    resetSearch();
+    const bool keep = keepSmall && search_.nodes().capacity() <= kKeptNodes;
+    if (!keep)
+        search_.release();
+    if (!arena_.empty())
+    {
+        // Arena states are freed together, so all of them go when any must.
+        if (!keep || spareStates_.size() > kSpareStates)
+        {
+            spareStates_.clear();
+            arena_.release();
+        }
+    }
+    else
+        while (spareStates_.size() > (keep ? kSpareStates : 0))
+        {
+            si_->freeState(spareStates_.back());
+            spareStates_.pop_back();
+        }
+    if (!keep && scratch_ != nullptr)
+    {
+        si_->freeState(scratch_);
+        scratch_ = nullptr;
+    }
+    search_.resetExpansions();
+}
+
+void LatticeGraph::resetSearch()
+{
+    for (Node &n : search_.nodes())
+        if (n.state != nullptr)
+            spareStates_.push_back(n.state);
+    search_.clear();
+    goalCorners_.clear();
+    startCorners_.clear();
+    cornersOf_.clear();
+    searchSteps_ = 0;
+}
+
+// ---- setting up a search ------------------------------------------------------------------------------------
+
+std::optional<SolveReport> LatticeGraph::begin(const ob::PlannerTerminationCondition &)
+{
+    if (!lattice_.analyse(*si_, settings_))
+        return SolveReport{SolveOutcome::UnsupportedProblem, lattice_.error()};
+    weight_ = settings_.heuristicWeight;
+    anyAngle_ = settings_.anyAngle;
+    lazy_ = settings_.lazyEdges;
+    goal_ = planner_.getProblemDefinition()->getGoal().get();
+    goalRegion_ = goal_->hasType(ob::GOAL_REGION) ? dynamic_cast<const ob::GoalRegion *>(goal_) : nullptr;
+    if (scratch_ == nullptr)
+        scratch_ = si_->allocState();
+    idx_.assign(lattice_.size(), 0);
+    nidx_.assign(lattice_.size(), 0);
+
+    // Starts: the lattice is anchored at the first valid one, the others join it through checked motions.
+    inputs_.restart();
+    std::vector<const ob::State *> starts;
+    while (const ob::State *st = inputs_.nextStart())
+        starts.push_back(st);
+    if (starts.empty())
+        return SolveReport{SolveOutcome::InvalidStart, "no valid start state within the space bounds"};
+    if (!lattice_.anchorAt(starts.front(), settings_.neighbors))
+        return SolveReport{SolveOutcome::UnsupportedProblem, lattice_.error()};
+    search_.resetKeys(lattice_.keySpace());
+    if (std::optional<SolveReport> refused = beginGoals())
+        return refused;
+    beginStarts(starts);
+    return std::nullopt;
+}
+
+std::optional<SolveReport> LatticeGraph::beginGoals()
+{
+    // Goal states (when the goal can give them) are joined from the corners of their lattice cells.
+    std::vector<ob::State *> goalStates;
+    bool explicitGoalStates = false;
+    if (const auto *gs = dynamic_cast<const ob::GoalState *>(goal_))
+    {
+        explicitGoalStates = true;
+        goalStates.push_back(si_->cloneState(gs->getState()));
+    }
+    else if (const auto *gss = dynamic_cast<const ob::GoalStates *>(goal_))
+    {
+        explicitGoalStates = true;
+        for (std::size_t i = 0; i < gss->getStateCount(); ++i)
+            goalStates.push_back(si_->cloneState(gss->getState(static_cast<unsigned>(i))));
+    }
+    else if (goal_->hasType(ob::GOAL_SAMPLEABLE_REGION))
+    {
+        const auto *sampleable = static_cast<const ob::GoalSampleableRegion *>(goal_);
+        for (unsigned i = 0; i < settings_.goalSamples && sampleable->canSample(); ++i)
+        {
+            ob::State *st = si_->allocState();
+            sampleable->sampleGoal(st);
+            goalStates.push_back(st);
+        }
+    }
+    for (ob::State *st : goalStates)
+    {
+        if (!si_->satisfiesBounds(st) || !si_->isValid(st))
+        {
+            si_->freeState(st);
+            continue;
+        }
+        Node n;
+        n.state = copyOf(st);  // node states come from copyOf(): released with the others (arena or space)
+        si_->freeState(st);
+        n.kind = Kind::Goal;
+        n.goal = true;
+        n.goalDistance = 0.0;
+        const std::uint32_t id = search_.add(n);
+        cornersOf_[id] = lattice_.cornersOf(search_[id].state);
+        for (const std::uint64_t key : cornersOf_[id])
+            goalCorners_[key].push_back(id);
+    }
+    if (explicitGoalStates && goalCorners_.empty())
+        return SolveReport{SolveOutcome::InvalidGoal, "every goal state is invalid or out of bounds"};
+    return std::nullopt;
+}
+
+void LatticeGraph::beginStarts(const std::vector<const ob::State *> &starts)
+{
+    {
+        lattice_.anchorIndices(idx_);
+        Node n;
+        n.key = lattice_.keyOf(idx_);
+        n.state = copyOf(starts.front());  // exactly the start, not a rounded lattice point
+        n.g = 0.0;
+        evaluate(n);
+        search_.push(search_.add(n.key, n));
+    }
+    for (std::size_t i = 1; i < starts.size(); ++i)
+    {
+        Node n;
+        n.state = copyOf(starts[i]);
+        n.kind = Kind::Start;
+        n.g = 0.0;
+        evaluate(n);
+        const std::uint32_t id = search_.add(n);
+        cornersOf_[id] = lattice_.cornersOf(n.state);
+        for (const std::uint64_t key : cornersOf_[id])
+            startCorners_[key].push_back(id);
+        search_.push(id);
+    }
+}
+
+// ---- nodes --------------------------------------------------------------------------------------------------
+
+ob::State *LatticeGraph::copyOf(const ob::State *source)
+{
+    ob::State *s = nullptr;
+    if (spareStates_.empty())
+    {
+        s = arena_.allocate(*si_->getStateSpace());
+        if (s == nullptr)
+            s = si_->allocState();
+    }
+    else
+    {
+        s = spareStates_.back();
+        spareStates_.pop_back();
+    }
+    si_->copyState(s, source);
+    return s;
+}
+
+void LatticeGraph::evaluate(Node &n) const
+{
+    double d = kInf;
+    n.goal = goal_->isSatisfied(n.state, &d);
+    n.goalDistance = d;
+    n.h = goalRegion_ != nullptr ? weight_ * std::max(0.0, d - goalRegion_->getThreshold()) : 0.0;
+    if (!std::isfinite(n.h))
+        n.h = 0.0;
+}
+
+std::uint32_t LatticeGraph::latticeNode(std::uint64_t key, const std::vector<std::int64_t> &k)
+{
+    std::uint32_t id = search_.find(key);
+    if (id != kNoNode)
+        return id;
+    lattice_.pointAt(k, scratch_);
+    Node n;
+    n.key = key;
+    if (lazy_)
+    {
+        n.state = copyOf(scratch_);
+        n.unchecked = true;
+        evaluate(n);
+    }
+    else if (si_->isValid(scratch_))
+    {
+        n.state = copyOf(scratch_);
+        evaluate(n);
+    }
+    return search_.add(key, n);
+}
+
+std::uint32_t LatticeGraph::latticeNode(std::uint64_t key)
+{
+    lattice_.decode(key, nidx_);
+    return latticeNode(key, nidx_);
+}
+
+// ---- edges --------------------------------------------------------------------------------------------------
+
+bool LatticeGraph::motionValid(const ob::State *a, const ob::State *b)
+{
+    searchSteps_ += motionSteps(*si_, search_.dense(), a, b, search_.denseEdges());
+    return search_.motionValid(a, b);
+}
+
+void LatticeGraph::relax(std::uint32_t from, std::uint32_t to)
+{
+    const Node &s = search_[from];
+    const Node &n = search_[to];
+    if (n.closed || n.state == nullptr)
+        return;
+    double best = s.g + si_->distance(s.state, n.state);
+    std::uint32_t parent = from;
+    bool shortcut = false;
+    if (anyAngle_ && s.parent != kNoNode)
+    {
+        const Node &p = search_[s.parent];
+        const double g2 = p.g + si_->distance(p.state, n.state);
+        // Prefer the straighter path on ties, as Theta* does; collinear nodes tie only up to rounding, so allow a
+        // few ulps or the path keeps needless vertices along straight lines.
+        if (g2 <= best * (1.0 + kTieTolerance))
+        {
+            best = g2;
+            parent = s.parent;
+            shortcut = true;
+        }
+    }
+    if (best >= n.g)
+        return;
+    // Eager mode: `to` must be reachable from `from` itself before any parent is assigned (lazy Theta*'s "visible
+    // neighbour"), which also guarantees that a failed shortcut can be repaired through `from`.
+    if (!lazy_ && !motionValid(s.state, n.state))
+        return;
+    Node &m = search_[to];
+    m.g = best;
+    m.parent = parent;
+    m.via = shortcut ? from : kNoNode;
+    m.verified = !lazy_ && !shortcut;
+    search_.push(to);
+}
+
+void LatticeGraph::closedPredecessors(std::uint32_t id, std::vector<std::uint32_t> &out)
+{
+    out.clear();
+    const Node &n = search_[id];
+    auto expandedAt = [&](std::uint64_t key)
+    {
+        const std::uint32_t c = search_.find(key);
+        if (c != kNoNode && search_[c].closed && search_[c].state != nullptr)
+            out.push_back(c);
+    };
+    if (n.kind == Kind::Goal)
+    {
+        for (const std::uint64_t key : cornersOf_[id])
+            expandedAt(key);
+        return;
+    }
+    if (n.kind != Kind::Lattice)
+        return;
+    lattice_.decode(n.key, idx_);
+    for (std::size_t o = 0; o < lattice_.neighbourCount(); ++o)
+    {
+        std::uint64_t key = 0;
+        if (lattice_.neighbour(o, idx_, nidx_, key))
+            expandedAt(key);
+    }
+    if (auto it = startCorners_.find(n.key); it != startCorners_.end())
+        for (const std::uint32_t sId : it->second)
+            if (search_[sId].closed)
+                out.push_back(sId);
+}
+
+bool LatticeGraph::verify(std::uint32_t id)
+{
+    // Checks the motion from a node's assumed parent when it is expanded (lazy edges, Theta* shortcuts). On
+    // failure, re-parents it to its best closed predecessor with a valid motion and re-queues it (its g grew, so it
+    // must wait its turn), or leaves it unreached.
+    {
+        Node &n = search_[id];
+        if (motionValid(search_[n.parent].state, n.state))
+        {
+            n.verified = true;
+            n.unchecked = false;
+            return true;
+        }
+        if (n.unchecked)
+        {
+            n.unchecked = false;
+            if (!si_->isValid(n.state))
+            {
+                // An invalid node: no predecessor can reach it. Its state goes back to the pool.
+                spareStates_.push_back(n.state);
+                n.state = nullptr;
+                n.g = kInf;
+                n.parent = kNoNode;
+                n.via = kNoNode;
+                n.verified = true;
+                return false;
+            }
+        }
+    }
+    std::vector<std::uint32_t> preds;
+    closedPredecessors(id, preds);
+    std::vector<std::pair<double, std::uint32_t>> candidates;
+    for (const std::uint32_t c : preds)
+        if (c != search_[id].parent)
+            candidates.emplace_back(search_[c].g + si_->distance(search_[c].state, search_[id].state), c);
+    std::sort(candidates.begin(), candidates.end());
+    Node &n = search_[id];
+    for (const auto &[g, c] : candidates)
+        if (motionValid(search_[c].state, n.state))
+        {
+            n.g = g;
+            n.parent = c;
+            n.via = kNoNode;
+            n.verified = true;
+            search_.push(id);
+            return false;
+        }
+    n.g = kInf;
+    n.parent = kNoNode;
+    n.via = kNoNode;
+    n.verified = true;
+    return false;
+}
+
+bool LatticeGraph::expand(std::uint32_t id, const ob::PlannerTerminationCondition &ptc)
+{
+    const Kind kind = search_[id].kind;
+    if (kind == Kind::Start)
+    {
+        const std::vector<std::uint64_t> corners = cornersOf_[id];
+        for (const std::uint64_t key : corners)
+            relax(id, latticeNode(key));
+        return true;
+    }
+    if (kind != Kind::Lattice)
+        return true;
+    const std::uint64_t key = search_[id].key;
+    lattice_.decode(key, idx_);
+    for (std::size_t o = 0; o < lattice_.neighbourCount(); ++o)
+    {
+        if ((o & kPtcNeighbourMask) == kPtcNeighbourMask && ptc)
+            return false;
+        std::uint64_t nkey = 0;
+        if (!lattice_.neighbour(o, idx_, nidx_, nkey) || nkey == key)
+            continue;
+        relax(id, latticeNode(nkey, nidx_));
+    }
+    if (!goalCorners_.empty())
+        if (auto it = goalCorners_.find(key); it != goalCorners_.end())
+            for (const std::uint32_t gId : it->second)
+                relax(id, gId);
+    return true;
+}
+
+// ---- the path -----------------------------------------------------------------------------------------------
+
+/// The path to @p last as node ids, every segment through the dense check. A Theta* shortcut u -> v that fails it
+/// is replaced by the two edges it stood for, u -> via -> v (u is via's own parent), recursively. @return false,
+/// with @p out the densely valid prefix, when a segment that stands for nothing shorter (a lattice edge or a start
+/// or goal join) fails.
+bool LatticeGraph::densePath(std::uint32_t last, std::vector<std::uint32_t> &out) const
+{
+    std::vector<std::uint32_t> chain;
+    search_.chainTo(last, chain);
+    out.assign(1, chain.front());
+    std::vector<std::uint32_t> pending;
+    for (std::size_t i = 1; i < chain.size(); ++i)
+    {
+        pending.assign(1, chain[i]);
+        while (!pending.empty())
+        {
+            const std::uint32_t u = out.back();
+            const std::uint32_t v = pending.back();
+            // A goal state on a lattice node would repeat it: zero-length segments are dropped.
+            if (si_->distance(search_[u].state, search_[v].state) <= 0.0 ||
+                search_.dense().valid(search_[u].state, search_[v].state))
+            {
+                if (si_->distance(search_[u].state, search_[v].state) > 0.0)
+                    out.push_back(v);
+                pending.pop_back();
+                continue;
+            }
+            const std::uint32_t via = search_[v].via;
+            if (via == kNoNode || search_[via].parent != u)
+                return false;
+            pending.push_back(via);
+        }
+    }
+    return true;
+}
+
+bool LatticeGraph::addExactPath(std::uint32_t id, const ob::PlannerTerminationCondition &ptc)
+{
+    std::vector<std::uint32_t> ids;
+    if (!densePath(id, ids))
+        return false;
+    addPath(ids, false, 0.0, ptc);
+    return true;
+}
+
+double LatticeGraph::addApproximatePath(std::uint32_t id, const ob::PlannerTerminationCondition &ptc)
+{
+    std::vector<std::uint32_t> ids;
+    densePath(id, ids);  // its densely valid prefix when a segment fails
+    const double gap = search_[ids.back()].goalDistance;
+    addPath(ids, true, gap, ptc);
+    return gap;
+}
+
+void LatticeGraph::addPath(const std::vector<std::uint32_t> &ids, bool approximate, double difference,
+                           const ob::PlannerTerminationCondition &ptc)
+{
+    std::vector<ob::State *> states;
+    states.reserve(ids.size());
+    for (const std::uint32_t id : ids)
+        states.push_back(si_->cloneState(search_[id].state));
+    if (anyAngle_ && settings_.tightenPath)
+        PathTightener(*si_, search_.dense(), searchSteps_, ptc).tighten(states);
+    auto path = std::make_shared<og::PathGeometric>(si_);
+    for (ob::State *s : states)
+    {
+        path->append(s);
+        si_->freeState(s);
+    }
+    planner_.getProblemDefinition()->addSolutionPath(path, approximate, difference, planner_.getName());
+}
+
+std::string LatticeGraph::describeResolution() const
+{
+    return "lattice step " + lattice_.describeSteps();
+}
+
+void LatticeGraph::plannerData(ob::PlannerData &data) const
+{
+    for (const Node &n : search_.nodes())
+    {
+        if (!n.closed || n.state == nullptr)
+            continue;
+        if (n.parent == kNoNode)
+            data.addStartVertex(ob::PlannerDataVertex(n.state));
+        else
+        {
+            const Node &p = search_[n.parent];
+            data.addEdge(ob::PlannerDataVertex(p.state), ob::PlannerDataVertex(n.state), ob::PlannerDataEdge(),
+                         ob::Cost(si_->distance(p.state, n.state)));
+        }
+    }
+    if (search_.solution() != kNoNode)
+        data.addGoalVertex(ob::PlannerDataVertex(search_[search_.solution()].state));
+}
+
+}  // namespace pathlab::planners::search
