@@ -8,9 +8,10 @@ shift 3
 command -v valgrind >/dev/null || { echo "callgrind_solve: valgrind is not installed" >&2; exit 2; }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-# The planner classes live in pathlab::planners; OMPL's own are ompl::geometric::NAME::solve.
+# The planner classes live in pathlab::planners; OMPL's own are ompl::geometric::NAME::solve. AStar and
+# WorkspaceAStar inherit solve() from pathlab::planners::BestFirstPlanner (only the planner run calls it).
 valgrind --tool=callgrind --callgrind-out-file="$out/cg" --collect-atstart=no \
-  "--toggle-collect=*::${planner}::solve(*" \
+  "--toggle-collect=*::${planner}::solve(*" "--toggle-collect=*::BestFirstPlanner::solve(*" \
   "$bin" plan "$scene" --planner "$planner" --seed 1 --time 30 "$@" >"$out/log" 2>&1 ||
   { cat "$out/log" >&2; exit 1; }
 ir=$(grep -E '^(summary|totals):' "$out/cg" | head -1 | awk '{print $2}')

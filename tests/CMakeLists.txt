@@ -59,9 +59,12 @@ foreach(t ${PLANNER_TESTS})
   pathlab_add_gtest(${t} planners pathlab::planners)
 endforeach()
 # White-box tests of the searches' private motion check and state arena (plugins/src/search/, included as
-# "search/...").
+# "search/..."), ...
 target_include_directories(test_dense_motion_check PRIVATE ${PROJECT_SOURCE_DIR}/plugins/src)
 target_include_directories(test_state_arena PRIVATE ${PROJECT_SOURCE_DIR}/plugins/src)
+# ... and of the guarded solve() edge, whose functions the library does not export: compiled in.
+target_include_directories(test_solve_guard PRIVATE ${PROJECT_SOURCE_DIR}/plugins/src)
+target_sources(test_solve_guard PRIVATE ${PROJECT_SOURCE_DIR}/plugins/src/SolveGuard.cpp)
 
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
 foreach(t ${CLI_TESTS})

@@ -29,16 +29,10 @@ std::string formatDouble(double v)
 
 }  // namespace
 
-/// The lattice graph AStar's search walks (search/LatticeGraph.h).
-struct AStar::Impl : search::LatticeGraph
-{
-    using LatticeGraph::LatticeGraph;
-};
-
-AStar::AStar(const ob::SpaceInformationPtr &si)
-  : BestFirstPlanner(si, "AStar"), impl_(std::make_unique<Impl>(*this, pis_, settings_))
+AStar::AStar(const ob::SpaceInformationPtr &si) : BestFirstPlanner(si, "AStar", settings_)
 {
     specs_.recognizedGoal = ob::GOAL_ANY;
+    setGraph(std::make_unique<search::LatticeGraph>(*this, pis_, settings_));
 
     // Range hints scale with the space so a generic GUI offers sensible steps.
     double extent = 0.0;
@@ -72,38 +66,6 @@ void AStar::setup()
     std::string error;
     if (!search::Lattice::analyse(*si_, settings_, dims, realVectorOnly, error))
         OMPL_ERROR("%s: %s", getName().c_str(), error.c_str());
-}
-
-void AStar::clear()
-{
-    BestFirstPlanner::clear();
-    impl_->release(true);
-}
-
-SolveReport AStar::search(const ob::PlannerTerminationCondition &ptc)
-{
-    return impl_->solve(ptc);
-}
-
-void AStar::abandonSearch()
-{
-    impl_->resetSearch();
-}
-
-BestFirstSettings &AStar::bestFirstSettings()
-{
-    return settings_;
-}
-
-const BestFirstSettings &AStar::bestFirstSettings() const
-{
-    return settings_;
-}
-
-void AStar::getPlannerData(ob::PlannerData &data) const
-{
-    BestFirstPlanner::getPlannerData(data);
-    impl_->plannerData(data);
 }
 
 void AStar::setSettings(const AStarSettings &settings)
@@ -252,11 +214,6 @@ std::vector<double> AStar::getLatticeResolution() const
         for (const search::Lattice::Dimension &d : dims)
             steps.push_back(d.step);
     return steps;
-}
-
-std::size_t AStar::getExpansionCount() const
-{
-    return impl_->expansions();
 }
 
 }  // namespace pathlab::planners

@@ -2,17 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <ompl/util/Console.h>
 
 #include "SolveGuard.h"
+#include "search/BestFirstSearch.h"
 
 namespace ob = ompl::base;
 
 namespace pathlab::planners
 {
 
-BestFirstPlanner::BestFirstPlanner(const ob::SpaceInformationPtr &si, const std::string &name) : ob::Planner(si, name)
+BestFirstPlanner::BestFirstPlanner(const ob::SpaceInformationPtr &si, const std::string &name,
+                                   BestFirstSettings &tunables)
+  : ob::Planner(si, name), tunables_(tunables)
 {
     specs_.approximateSolutions = true;  // only when approximate_solutions is on
     specs_.optimizingPaths = false;      // shortest on the lattice or grid, not for the problem's objective
@@ -31,18 +35,42 @@ BestFirstPlanner::BestFirstPlanner(const ob::SpaceInformationPtr &si, const std:
                                &BestFirstPlanner::getCheckSubsteps, "1:1:32");
 }
 
+// The graph goes after the derived planner's members (its settings, kinematics): its destructor frees states
+// through the space information alone.
 BestFirstPlanner::~BestFirstPlanner() = default;
+
+void BestFirstPlanner::setGraph(std::unique_ptr<search::SearchGraph> graph)
+{
+    graph_ = std::move(graph);
+}
+
+const search::SearchGraph &BestFirstPlanner::graph() const
+{
+    return *graph_;
+}
 
 ob::PlannerStatus BestFirstPlanner::solve(const ob::PlannerTerminationCondition &ptc)
 {
     return guardedSolve(
-        *this, report_, [&] { return search(ptc); }, [&] { abandonSearch(); });
+        *this, report_, [&] { return graph_->solve(ptc); }, [&] { graph_->resetSearch(); });
 }
 
 void BestFirstPlanner::clear()
 {
     ob::Planner::clear();
+    graph_->clear();
     report_ = SolveReport{};
+}
+
+void BestFirstPlanner::getPlannerData(ob::PlannerData &data) const
+{
+    ob::Planner::getPlannerData(data);
+    graph_->plannerData(data);
+}
+
+std::size_t BestFirstPlanner::getExpansionCount() const
+{
+    return graph_->expansions();
 }
 
 const SolveReport &BestFirstPlanner::lastReport() const
@@ -57,42 +85,42 @@ void BestFirstPlanner::setHeuristicWeight(double weight)
         OMPL_ERROR("%s: heuristic_weight must be >= 0", getName().c_str());
         return;
     }
-    bestFirstSettings().heuristicWeight = weight;
+    tunables_.heuristicWeight = weight;
 }
 
 double BestFirstPlanner::getHeuristicWeight() const
 {
-    return bestFirstSettings().heuristicWeight;
+    return tunables_.heuristicWeight;
 }
 
 void BestFirstPlanner::setApproximateSolutions(bool approximate)
 {
-    bestFirstSettings().approximateSolutions = approximate;
+    tunables_.approximateSolutions = approximate;
 }
 
 bool BestFirstPlanner::getApproximateSolutions() const
 {
-    return bestFirstSettings().approximateSolutions;
+    return tunables_.approximateSolutions;
 }
 
 void BestFirstPlanner::setGoalSamples(unsigned int samples)
 {
-    bestFirstSettings().goalSamples = std::max(1U, samples);
+    tunables_.goalSamples = std::max(1U, samples);
 }
 
 unsigned int BestFirstPlanner::getGoalSamples() const
 {
-    return bestFirstSettings().goalSamples;
+    return tunables_.goalSamples;
 }
 
 void BestFirstPlanner::setCheckSubsteps(unsigned int substeps)
 {
-    bestFirstSettings().checkSubsteps = std::clamp(substeps, 1U, 32U);
+    tunables_.checkSubsteps = std::clamp(substeps, 1U, 32U);
 }
 
 unsigned int BestFirstPlanner::getCheckSubsteps() const
 {
-    return bestFirstSettings().checkSubsteps;
+    return tunables_.checkSubsteps;
 }
 
 }  // namespace pathlab::planners

@@ -54,6 +54,34 @@ struct GridAStar::Impl
         return static_cast<std::uint32_t>((y + 1) * paddedWidth + (x + 1));
     }
 
+    /// A move (bit k of a move mask is move k): padded-index delta, whether diagonal, dx, dy.
+    struct Move
+    {
+        int delta;
+        std::uint32_t diagonal;
+        int dx;
+        int dy;
+    };
+
+    void moveTable(Move (&moves)[8]) const
+    {
+        for (int k = 0; k < 8; ++k)
+        {
+            const int dx = kDirs[k][0];
+            const int dy = kDirs[k][1];
+            moves[k] = {moveDelta(k), (dx != 0 && dy != 0) ? 1U : 0U, dx, dy};
+        }
+    }
+
+    /// The cells from the start to padded cell @p cell along the parents.
+    void tracePath(std::uint32_t cell, std::vector<GridCell> &path) const
+    {
+        const auto pw = static_cast<std::uint32_t>(paddedWidth);
+        for (std::uint32_t c = cell; c != kNoNode; c = nodes[c].parent)
+            path.push_back({static_cast<int>(c % pw) - 1, static_cast<int>(c / pw) - 1});
+        std::reverse(path.begin(), path.end());
+    }
+
     /// Padded-index delta of move k.
     int moveDelta(int k) const
     {
@@ -156,21 +184,8 @@ GridSearchResult GridAStar::search(GridCell start, GridCell goal)
     const int pw = m.paddedWidth;
     const double w = s.heuristicWeight;
 
-    // Move table (bit k of a move mask is moves[k]): padded-index delta, whether diagonal, dx, dy.
-    struct Move
-    {
-        int delta;
-        std::uint32_t diagonal;
-        int dx;
-        int dy;
-    };
-    Move moves[8];
-    for (int k = 0; k < 8; ++k)
-    {
-        const int dx = kDirs[k][0];
-        const int dy = kDirs[k][1];
-        moves[k] = {m.moveDelta(k), (dx != 0 && dy != 0) ? 1U : 0U, dx, dy};
-    }
+    Impl::Move moves[8];
+    m.moveTable(moves);
     m.buildMoveMasks(s);
     const std::uint8_t *masks = m.moveMasks.data();
 
@@ -230,9 +245,7 @@ GridSearchResult GridAStar::search(GridCell start, GridCell goal)
         {
             result.found = true;
             result.cost = s.cellSize * gOf(r);
-            for (std::uint32_t c = cell; c != kNoNode; c = m.nodes[c].parent)
-                result.path.push_back({static_cast<int>(c % pw) - 1, static_cast<int>(c / pw) - 1});
-            std::reverse(result.path.begin(), result.path.end());
+            m.tracePath(cell, result.path);
             break;
         }
         const int x = static_cast<int>(cell % pw);
@@ -240,7 +253,7 @@ GridSearchResult GridAStar::search(GridCell start, GridCell goal)
         const double f = fOf(r.straight, r.diagonal, x, y);
         for (unsigned mask = masks[cell]; mask != 0; mask &= mask - 1)
         {
-            const Move &mv = moves[std::countr_zero(mask)];
+            const Impl::Move &mv = moves[std::countr_zero(mask)];
             const std::uint32_t next = cell + mv.delta;
             const Impl::Record candidate{r.straight + 1 - mv.diagonal, r.diagonal + mv.diagonal, cell};
             const double ng = gOf(candidate);

@@ -13,18 +13,11 @@ namespace ob = ompl::base;
 namespace pathlab::planners
 {
 
-/// The workspace graph WorkspaceAStar's search walks (search/WorkspaceGraph.h).
-struct WorkspaceAStar::Impl : search::WorkspaceGraph
-{
-    using WorkspaceGraph::WorkspaceGraph;
-};
-
 WorkspaceAStar::WorkspaceAStar(const ob::SpaceInformationPtr &si, ToolKinematicsPtr kinematics)
-  : BestFirstPlanner(si, "WorkspaceAStar")
-  , impl_(std::make_unique<Impl>(*this, pis_, settings_, kinematics_))
-  , kinematics_(std::move(kinematics))
+  : BestFirstPlanner(si, "WorkspaceAStar", settings_), kinematics_(std::move(kinematics))
 {
     specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
+    setGraph(std::make_unique<search::WorkspaceGraph>(*this, pis_, settings_, kinematics_));
 
     declareParam<double>("resolution", this, &WorkspaceAStar::setResolution, &WorkspaceAStar::getResolution,
                          "0.:0.001:100.");
@@ -53,38 +46,6 @@ void WorkspaceAStar::setup()
     if (!kinematics_)
         OMPL_ERROR("%s: no ToolKinematics set: call setToolKinematics() before planning; solve() will return ABORT",
                    getName().c_str());
-}
-
-void WorkspaceAStar::clear()
-{
-    BestFirstPlanner::clear();
-    impl_->release();
-}
-
-SolveReport WorkspaceAStar::search(const ob::PlannerTerminationCondition &ptc)
-{
-    return impl_->solve(ptc);
-}
-
-void WorkspaceAStar::abandonSearch()
-{
-    impl_->resetSearch();
-}
-
-BestFirstSettings &WorkspaceAStar::bestFirstSettings()
-{
-    return settings_;
-}
-
-const BestFirstSettings &WorkspaceAStar::bestFirstSettings() const
-{
-    return settings_;
-}
-
-void WorkspaceAStar::getPlannerData(ob::PlannerData &data) const
-{
-    BestFirstPlanner::getPlannerData(data);
-    impl_->plannerData(data);
 }
 
 void WorkspaceAStar::setToolKinematics(ToolKinematicsPtr kinematics)
@@ -128,14 +89,9 @@ void WorkspaceAStar::setWorkspaceBounds(const Eigen::Vector3d &min, const Eigen:
     settings_.workspaceMax = max;
 }
 
-std::size_t WorkspaceAStar::getExpansionCount() const
-{
-    return impl_->expansions();
-}
-
 double WorkspaceAStar::getLastResolution() const
 {
-    return impl_->step();
+    return static_cast<const search::WorkspaceGraph &>(graph()).step();
 }
 
 }  // namespace pathlab::planners

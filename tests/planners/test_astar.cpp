@@ -1,6 +1,7 @@
-// Acceptance tests of AStar, GridAStar and WorkspaceAStar (issue 3): known answers (Dijkstra, Moving AI optimal
-// lengths, visibility graphs), OMPL planner behaviour (ptc, solve/clear/solve, approximate, no path, goal types,
-// SO2 wrap-around, parameters) and an independent re-check of every returned path.
+// Acceptance tests of AStar (issue 3): known answers (Dijkstra, Moving AI optimal lengths, visibility graphs), OMPL
+// planner behaviour (ptc, solve/clear/solve, approximate, no path, outcomes, goal types, SO2 wrap-around,
+// parameters) and an independent re-check of every returned path. GridAStar and WorkspaceAStar have programs of
+// their own (test_grid_astar.cpp, test_workspace_astar.cpp).
 //
 // Links pathlab::planners only, as a third-party OMPL program would.
 
@@ -9,14 +10,9 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
-#include <limits>
 #include <memory>
-#include <queue>
-#include <random>
-#include <regex>
 #include <stdexcept>
 #include <string>
-#include <typeinfo>
 #include <vector>
 
 #include <ompl/base/PlannerData.h>
@@ -28,13 +24,9 @@
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/base/spaces/SO3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 
-#include "AStarTestSupport.h"
+#include "PlannerTestHelpers.h"
 #include "pathlab/planners/AStar.h"
-#include "pathlab/planners/GridAStar.h"
-#include "pathlab/planners/WorkspaceAStar.h"
 
 namespace
 {
@@ -44,317 +36,9 @@ namespace og = ompl::geometric;
 using namespace pathlab::planners;
 using namespace pathlab::test;
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Fixed seeds for everything random in this file (OMPL's RNG must be seeded before its first use).
-const bool kSeeded = []
-{
-    ompl::RNG::setSeed(20240613);
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // thousands of solves: keep the log to errors
-    return true;
-}();
-
-// ---------------------------------------------------------------------------------------------------------
-// Helpers
-// ---------------------------------------------------------------------------------------------------------
-
-/// Collects OMPL's messages while alive.
-class MessageCapture : public ompl::msg::OutputHandler
-{
-public:
-    MessageCapture() : previous_(ompl::msg::getOutputHandler()), level_(ompl::msg::getLogLevel())
-    {
-        ompl::msg::useOutputHandler(this);
-        ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
-    }
-
-    ~MessageCapture() override
-    {
-        ompl::msg::useOutputHandler(previous_);
-        ompl::msg::setLogLevel(level_);
-    }
-
-    void log(const std::string &text, ompl::msg::LogLevel /*level*/, const char * /*filename*/, int /*line*/) override
-    {
-        messages_.push_back(text);
-    }
-
-    bool contains(const std::string &needle) const
-    {
-        for (const std::string &m : messages_)
-            if (m.find(needle) != std::string::npos)
-                return true;
-        return false;
-    }
-
-private:
-    ompl::msg::OutputHandler *previous_;
-    ompl::msg::LogLevel level_;
-    std::vector<std::string> messages_;
-};
-
-og::PathGeometric &solutionPath(const ob::ProblemDefinitionPtr &pdef)
-{
-    return *pdef->getSolutionPath()->as<og::PathGeometric>();
-}
-
-/// Independent re-check of a path: OMPL's own PathGeometric::check(), then every segment interpolated at
-/// @p step (much finer than any motion validator used here) with isValid() at every sample.
-void expectPathValid(const ob::SpaceInformationPtr &si, const og::PathGeometric &path, double step)
-{
-    ASSERT_GE(path.getStateCount(), 1U);
-    EXPECT_TRUE(path.check());
-    ob::State *probe = si->allocState();
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-    {
-        const ob::State *a = path.getState(i);
-        const ob::State *b = path.getState(i + 1);
-        const int n = std::max(1, static_cast<int>(std::ceil(si->distance(a, b) / step)));
-        for (int k = 0; k <= n; ++k)
-        {
-            si->getStateSpace()->interpolate(a, b, static_cast<double>(k) / n, probe);
-            if (!si->isValid(probe))
-            {
-                ADD_FAILURE() << "invalid state on segment " << i << " at fraction " << static_cast<double>(k) / n;
-                si->freeState(probe);
-                return;
-            }
-        }
-    }
-    si->freeState(probe);
-}
-
-/// Exact check of a planar path against wall rectangles: no segment meets a closed rectangle.
-void expectPathClearOfWalls(const og::PathGeometric &path, const std::vector<OrientedRect> &rects)
-{
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-        for (const OrientedRect &r : rects)
-            EXPECT_FALSE(r.meets(xy(path.getState(i)), xy(path.getState(i + 1)))) << "segment " << i;
-}
-
-/// Distance from the path's last state to the problem's goal state.
-double goalGap(const PlanarProblem &p, const og::PathGeometric &path)
-{
-    const auto *goal = p.pdef->getGoal()->as<ob::GoalState>();
-    return p.si->distance(path.getState(path.getStateCount() - 1), goal->getState());
-}
-
-/// A state of a real-vector space from its values.
-ob::ScopedState<> point(const ob::StateSpacePtr &space, const std::vector<double> &values)
-{
-    ob::ScopedState<> s(space);
-    s = values;
-    return s;
-}
-
-/// Runs @p solve with a termination condition that fires @p after seconds and returns how long solve() took to
-/// return once the condition first reported true (the planner's reaction time, without the time spent before
-/// the deadline). The best of @p attempts: a loaded machine can deschedule the process at any moment.
-template <class Solve>
-double reactionTime(double after, Solve &&solve, int attempts = 3)
-{
-    double best = kInf;
-    for (int i = 0; i < attempts; ++i)
-    {
-        using Clock = std::chrono::steady_clock;
-        const Clock::time_point deadline =
-            Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(after));
-        auto tripped = std::make_shared<Clock::time_point>(Clock::time_point::max());
-        const ob::PlannerTerminationCondition ptc(
-            [deadline, tripped]
-            {
-                const Clock::time_point now = Clock::now();
-                if (now < deadline)
-                    return false;
-                if (*tripped == Clock::time_point::max())
-                    *tripped = now;
-                return true;
-            });
-        solve(ptc);
-        best = std::min(best, std::chrono::duration<double>(Clock::now() - *tripped).count());
-    }
-    return best;
-}
-
-ob::PlannerTerminationCondition seconds(double s)
-{
-    return ob::timedPlannerTerminationCondition(s);
-}
-
-/// Dijkstra on a grid, written independently of GridAStar (std::priority_queue, no heuristic).
-double gridDijkstra(const GridMap &m, GridCell s, GridCell g, bool eight, bool cornerCutting)
-{
-    if (m.isBlocked(s.x, s.y) || m.isBlocked(g.x, g.y))
-        return kInf;
-    std::vector<double> dist(static_cast<std::size_t>(m.width) * m.height, kInf);
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    auto id = [&](int x, int y)
-    {
-        return y * m.width + x;
-    };
-    dist[id(s.x, s.y)] = 0.0;
-    queue.push({0.0, id(s.x, s.y)});
-    while (!queue.empty())
-    {
-        const auto [d, u] = queue.top();
-        queue.pop();
-        if (d > dist[u])
-            continue;
-        const int x = u % m.width;
-        const int y = u / m.width;
-        if (x == g.x && y == g.y)
-            return d;
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx)
-            {
-                if ((dx == 0 && dy == 0) || (!eight && dx != 0 && dy != 0))
-                    continue;
-                const int nx = x + dx;
-                const int ny = y + dy;
-                if (m.isBlocked(nx, ny))
-                    continue;
-                const bool diagonal = dx != 0 && dy != 0;
-                if (diagonal && !cornerCutting && (m.isBlocked(x + dx, y) || m.isBlocked(x, y + dy)))
-                    continue;
-                const double nd = d + (diagonal ? std::sqrt(2.0) : 1.0);
-                if (nd < dist[id(nx, ny)])
-                {
-                    dist[id(nx, ny)] = nd;
-                    queue.push({nd, id(nx, ny)});
-                }
-            }
-    }
-    return kInf;
-}
-
-struct RandomGridQuery
-{
-    GridMap map;
-    GridCell start;
-    GridCell goal;
-};
-
-RandomGridQuery randomGrid(std::mt19937 &rng)
-{
-    std::uniform_int_distribution<int> size(4, 40);
-    std::uniform_real_distribution<double> density(0.0, 0.45);
-    for (;;)
-    {
-        RandomGridQuery q;
-        q.map.width = size(rng);
-        q.map.height = size(rng);
-        const double p = density(rng);
-        std::bernoulli_distribution blocked(p);
-        q.map.blocked.resize(static_cast<std::size_t>(q.map.width) * q.map.height);
-        std::vector<GridCell> free;
-        for (int y = 0; y < q.map.height; ++y)
-            for (int x = 0; x < q.map.width; ++x)
-            {
-                const bool b = blocked(rng);
-                q.map.blocked[static_cast<std::size_t>(y) * q.map.width + x] = b ? 1 : 0;
-                if (!b)
-                    free.push_back({x, y});
-            }
-        if (free.size() < 2)
-            continue;
-        std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
-        q.start = free[pick(rng)];
-        q.goal = free[pick(rng)];
-        return q;
-    }
-}
-
-/// Checks a GridAStar path move by move and re-adds its cost.
-void expectGridPathLegal(const GridMap &m, const GridSearchResult &r, GridCell s, GridCell g, bool eight,
-                         bool cornerCutting)
-{
-    ASSERT_FALSE(r.path.empty());
-    EXPECT_EQ(r.path.front(), s);
-    EXPECT_EQ(r.path.back(), g);
-    double cost = 0.0;
-    for (std::size_t i = 0; i + 1 < r.path.size(); ++i)
-    {
-        const GridCell a = r.path[i];
-        const GridCell b = r.path[i + 1];
-        const int dx = b.x - a.x;
-        const int dy = b.y - a.y;
-        ASSERT_TRUE(std::abs(dx) <= 1 && std::abs(dy) <= 1 && (dx != 0 || dy != 0));
-        const bool diagonal = dx != 0 && dy != 0;
-        ASSERT_TRUE(eight || !diagonal);
-        ASSERT_FALSE(m.isBlocked(b.x, b.y));
-        if (diagonal && !cornerCutting)
-        {
-            ASSERT_FALSE(m.isBlocked(a.x + dx, a.y) || m.isBlocked(a.x, a.y + dy));
-        }
-        cost += diagonal ? std::sqrt(2.0) : 1.0;
-    }
-    EXPECT_NEAR(cost, r.cost, 1e-9);
-}
-
-std::shared_ptr<AStar> latticePlanner(const ob::SpaceInformationPtr &si, const ob::ProblemDefinitionPtr &pdef,
-                                      double resolution, bool anyAngle, const std::string &neighbors = "full")
-{
-    auto planner = std::make_shared<AStar>(si);
-    planner->setResolution(resolution);
-    planner->setAnyAngle(anyAngle);
-    planner->setNeighbors(neighbors);
-    planner->setProblemDefinition(pdef);
-    planner->setup();
-    return planner;
-}
-
 // ---------------------------------------------------------------------------------------------------------
 // Known answers: Dijkstra, Moving AI
 // ---------------------------------------------------------------------------------------------------------
-
-TEST(GridAStar, MatchesDijkstraOnThousandRandomGrids)
-{
-    std::mt19937 rng(1);
-    int reachable = 0;
-    for (int trial = 0; trial < 1000; ++trial)
-    {
-        const RandomGridQuery q = randomGrid(rng);
-        GridAStar astar(q.map.width, q.map.height, q.map.blocked);
-        for (const auto &[eight, cut] : {std::pair{false, false}, std::pair{true, false}, std::pair{true, true}})
-        {
-            GridAStarSettings settings;
-            settings.connectivity = eight ? GridConnectivity::Eight : GridConnectivity::Four;
-            settings.cornerCutting = cut;
-            astar.setSettings(settings);
-            const double expected = gridDijkstra(q.map, q.start, q.goal, eight, cut);
-            const GridSearchResult r = astar.search(q.start, q.goal);
-            ASSERT_EQ(r.found, std::isfinite(expected)) << "trial " << trial;
-            if (!r.found)
-                continue;
-            ++reachable;
-            ASSERT_NEAR(r.cost, expected, 1e-9) << "trial " << trial << " eight " << eight << " cut " << cut;
-            expectGridPathLegal(q.map, r, q.start, q.goal, eight, cut);
-        }
-    }
-    EXPECT_GT(reachable, 1500);  // most queries have a path: the comparison is not vacuous
-}
-
-TEST(GridAStar, WeightedHeuristicIsBoundedSuboptimal)
-{
-    std::mt19937 rng(2);
-    for (int trial = 0; trial < 200; ++trial)
-    {
-        const RandomGridQuery q = randomGrid(rng);
-        GridAStar astar(q.map.width, q.map.height, q.map.blocked);
-        GridAStarSettings settings;
-        settings.heuristicWeight = 2.0;
-        astar.setSettings(settings);
-        const double expected = gridDijkstra(q.map, q.start, q.goal, true, false);
-        const GridSearchResult r = astar.search(q.start, q.goal);
-        ASSERT_EQ(r.found, std::isfinite(expected));
-        if (r.found)
-        {
-            EXPECT_GE(r.cost, expected - 1e-9);
-            EXPECT_LE(r.cost, 2.0 * expected + 1e-9);
-        }
-    }
-}
 
 TEST(AStar, LatticeCostMatchesDijkstraOnThousandRandomGrids)
 {
@@ -390,47 +74,6 @@ TEST(AStar, LatticeCostMatchesDijkstraOnThousandRandomGrids)
         }
     }
     EXPECT_GT(reachable, 1000);
-}
-
-class MovingAi : public ::testing::Test
-{
-protected:
-    void SetUp() override
-    {
-        const std::string dir = std::string(PATHLAB_TEST_DATA_DIR) + "/movingai/";
-        map_ = std::make_shared<GridMap>(readMovingAiMap(dir + "arena.map"));
-        scenarios_ = readMovingAiScenarios(dir + "arena.map.scen");
-    }
-
-    std::shared_ptr<GridMap> map_;
-    std::vector<Scenario> scenarios_;
-};
-
-TEST_F(MovingAi, ReaderReadsTheArenaMap)
-{
-    EXPECT_EQ(map_->width, 49);
-    EXPECT_EQ(map_->height, 49);
-    ASSERT_EQ(scenarios_.size(), 130U);
-    EXPECT_EQ(scenarios_.front().startX, 19);
-    EXPECT_EQ(scenarios_.front().startY, 26);
-    EXPECT_EQ(scenarios_.front().goalY, 29);
-    EXPECT_DOUBLE_EQ(scenarios_.front().optimalLength, 3.0);
-    EXPECT_TRUE(map_->isBlocked(0, 0));   // 'T' tree
-    EXPECT_FALSE(map_->isBlocked(3, 1));  // '.'
-}
-
-TEST_F(MovingAi, GridAStarReproducesAllOptimalOctileLengths)
-{
-    GridAStar astar(map_->width, map_->height, map_->blocked);  // defaults: 8-connected, no corner cutting
-    for (const Scenario &s : scenarios_)
-    {
-        const GridSearchResult r = astar.search({s.startX, s.startY}, {s.goalX, s.goalY});
-        ASSERT_TRUE(r.found);
-        // The .scen lengths are printed with 8 decimals.
-        EXPECT_NEAR(r.cost, s.optimalLength, 1e-7)
-            << s.startX << "," << s.startY << " -> " << s.goalX << "," << s.goalY;
-        expectGridPathLegal(*map_, r, {s.startX, s.startY}, {s.goalX, s.goalY}, true, false);
-    }
 }
 
 TEST_F(MovingAi, OmplAStarReproducesAllOptimalOctileLengths)
@@ -587,15 +230,6 @@ TEST(PaperCases, LazyEdgesCheckOnlyTheNodesTheSearchReaches)
         }
 }
 
-/// The states of a path, for recheckPath().
-std::vector<const ob::State *> statesOf(const og::PathGeometric &path)
-{
-    std::vector<const ob::State *> states;
-    for (std::size_t i = 0; i < path.getStateCount(); ++i)
-        states.push_back(path.getState(i));
-    return states;
-}
-
 TEST(PaperCases, PathsPassTenfoldRecheckWithTheDiscreteChecker)
 {
     // PathLab's set-up: OMPL's DiscreteMotionValidator every 0.354 units and the true walls (no margin). Theta*
@@ -627,55 +261,11 @@ TEST(PaperCases, PathsPassTenfoldRecheckWithTheDiscreteChecker)
             }
 }
 
-TEST(PaperCases, WorkspaceAStarPassesTenfoldRecheckWithTheDiscreteChecker)
-{
-    // The same for the workspace grid (a point robot: identity kinematics): its diagonal moves can cut wall
-    // corners between the validator's samples (case 2 at step 0.7 did).
-    class Identity : public ToolKinematics
-    {
-    public:
-        unsigned int workspaceDimension() const override
-        {
-            return 2;
-        }
-        Eigen::Vector3d forward(const ob::State *s) const override
-        {
-            return {xy(s).x(), xy(s).y(), 0.0};
-        }
-        bool inverse(const Eigen::Vector3d &point, const ob::State *, ob::State *result) const override
-        {
-            double *v = result->as<ob::RealVectorStateSpace::StateType>()->values;
-            v[0] = point.x();
-            v[1] = point.y();
-            return point.x() >= kPlanarLow && point.x() <= kPlanarHigh && point.y() >= kPlanarLow &&
-                   point.y() <= kPlanarHigh;
-        }
-    };
-    for (const PlanarCase &c : paperCases())
-        for (const double resolution : {0.0, 0.5, 0.7, 1.0, 1.4, 2.0})
-        {
-            SCOPED_TRACE(c.name + " resolution " + std::to_string(resolution));
-            PlanarProblem p = makePathLabPlanarProblem(c);
-            auto planner = std::make_shared<WorkspaceAStar>(p.si, std::make_shared<Identity>());
-            planner->setResolution(resolution);
-            planner->setProblemDefinition(p.pdef);
-            planner->setup();
-            ASSERT_EQ(planner->solve(seconds(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
-            const og::PathGeometric &path = solutionPath(p.pdef);
-            const WallValidityChecker exact(p.si.get(), p.rects);
-            EXPECT_EQ(recheckPath(p.si, statesOf(path), exact, 10), "");
-            EXPECT_TRUE(path.check());
-            EXPECT_LT(goalGap(p, path), 1e-12);
-            // The default step: 1/30 of the start-goal distance.
-            const double defaultStep = (c.goal - c.start).norm() / 30.0;
-            EXPECT_DOUBLE_EQ(planner->getLastResolution(), resolution > 0.0 ? resolution : defaultStep);
-        }
-}
-
 TEST(PaperCases, WithoutDenseChecksTheRecheckFails)
 {
-    // The control for the two tests above: check_substeps 1 (checkMotion() alone) returns paths that fail the
-    // re-check on these cases, so the dense check is what makes them pass.
+    // The control for the test above (and WorkspaceAStar's in test_workspace_astar.cpp): check_substeps 1
+    // (checkMotion() alone) returns paths that fail the re-check on these cases, so the dense check is what makes
+    // them pass.
     int failures = 0;
     for (const PlanarCase &c : paperCases())
     {
@@ -882,19 +472,6 @@ TEST(AStar, SolveClearSolveGivesTheSamePath)
     EXPECT_DOUBLE_EQ(solutionPath(q.pdef).length(), first.length());
 }
 
-/// The paper's case 1 with the goal sealed in a box of walls.
-PlanarProblem enclosedGoalProblem()
-{
-    PlanarCase c = paperCases()[0];
-    const Eigen::Vector2d g = c.goal;
-    const double h = 5.0;
-    c.walls.push_back({g + Eigen::Vector2d(-h, -h), g + Eigen::Vector2d(h, -h)});
-    c.walls.push_back({g + Eigen::Vector2d(h, -h), g + Eigen::Vector2d(h, h)});
-    c.walls.push_back({g + Eigen::Vector2d(h, h), g + Eigen::Vector2d(-h, h)});
-    c.walls.push_back({g + Eigen::Vector2d(-h, h), g + Eigen::Vector2d(-h, -h)});
-    return makePlanarProblem(c);
-}
-
 TEST(AStar, ReportsNoPathAtThisResolution)
 {
     PlanarProblem p = enclosedGoalProblem();
@@ -925,38 +502,6 @@ TEST(AStar, ApproximateSolutionWhenAskedFor)
     const double gap = goalGap(p, path);
     EXPECT_GT(gap, 6.0);
     EXPECT_LT(gap, 7.5);
-}
-
-/// A big 3D lattice whose goal is sealed in a shell: the search floods until the termination condition.
-struct SealedCube
-{
-    ob::SpaceInformationPtr si;
-    ob::ProblemDefinitionPtr pdef;
-};
-
-SealedCube sealedCube()
-{
-    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-    space->setBounds(0.0, 1000.0);
-    SealedCube c;
-    c.si = std::make_shared<ob::SpaceInformation>(space);
-    c.si->setStateValidityChecker(
-        [](const ob::State *s)
-        {
-            const auto *v = s->as<ob::RealVectorStateSpace::StateType>();
-            double m = 0.0;
-            for (int i = 0; i < 3; ++i)
-                m = std::max(m, std::abs(v->values[i] - 900.0));
-            return m < 2.0 || m > 3.0;  // a closed shell around (900, 900, 900)
-        });
-    c.si->setup();
-    c.pdef = std::make_shared<ob::ProblemDefinition>(c.si);
-    ob::ScopedState<> start(space);
-    start[0] = start[1] = start[2] = 10.0;
-    ob::ScopedState<> goal(space);
-    goal[0] = goal[1] = goal[2] = 900.0;
-    c.pdef->setStartAndGoalStates(start, goal);
-    return c;
 }
 
 TEST(AStar, HonoursTheTerminationCondition)
@@ -1081,12 +626,6 @@ TEST(AStar, NeverThrowsOutOfSolve)
     EXPECT_NO_THROW(status = unset.solve(seconds(1.0)));
     EXPECT_EQ(status, ob::PlannerStatus::ABORT);
     EXPECT_EQ(unset.lastReport().outcome, SolveOutcome::UnsupportedProblem);
-
-    GridAStar grid;
-    EXPECT_FALSE(grid.setGrid(3, 3, std::vector<std::uint8_t>(8, 0)));
-    EXPECT_FALSE(grid.search({0, 0}, {1, 1}).found);
-    EXPECT_TRUE(grid.setGrid(3, 3, std::vector<std::uint8_t>(9, 0)));
-    EXPECT_NEAR(grid.search({0, 0}, {2, 2}).cost, 2.0 * std::sqrt(2.0), 1e-12);
 }
 
 TEST(AStar, So2WrapsAroundPi)
@@ -1302,26 +841,6 @@ TEST(AStar, SeveralStartStates)
     expectPathValid(p.si, path, 0.05);
 }
 
-template <class PlannerT>
-void expectParamsRoundTrip(PlannerT &planner, const std::vector<std::string> &withoutRange)
-{
-    const std::regex snake("[a-z]+(_[a-z]+)*");
-    std::vector<std::string> names;
-    planner.params().getParamNames(names);
-    EXPECT_FALSE(names.empty());
-    for (const std::string &name : names)
-    {
-        EXPECT_TRUE(std::regex_match(name, snake)) << name;
-        const std::string value = planner.params()[name].getValue();
-        EXPECT_TRUE(planner.params().setParam(name, value)) << name << " = '" << value << "'";
-        EXPECT_EQ(planner.params()[name].getValue(), value) << name;
-        if (std::find(withoutRange.begin(), withoutRange.end(), name) == withoutRange.end())
-        {
-            EXPECT_FALSE(planner.params()[name].getRangeSuggestion().empty()) << name;
-        }
-    }
-}
-
 TEST(AStar, ParametersRoundTrip)
 {
     PlanarProblem p = makePlanarProblem(paperCases()[0]);
@@ -1347,256 +866,6 @@ TEST(AStar, ParametersRoundTrip)
     EXPECT_EQ(planner.getSpecs().recognizedGoal, ob::GOAL_ANY);
     EXPECT_TRUE(planner.getSpecs().approximateSolutions);
     EXPECT_FALSE(planner.getSpecs().optimizingPaths);
-}
-
-// ---------------------------------------------------------------------------------------------------------
-// WorkspaceAStar
-// ---------------------------------------------------------------------------------------------------------
-
-/// A planar point robot: the configuration is the tool point.
-class IdentityKinematics : public ToolKinematics
-{
-public:
-    explicit IdentityKinematics(ob::SpaceInformation *si) : si_(si) {}
-
-    unsigned int workspaceDimension() const override
-    {
-        return 2;
-    }
-
-    Eigen::Vector3d forward(const ob::State *state) const override
-    {
-        const Eigen::Vector2d p = xy(state);
-        return {p.x(), p.y(), 0.0};
-    }
-
-    bool inverse(const Eigen::Vector3d &point, const ob::State * /*seed*/, ob::State *result) const override
-    {
-        auto *v = result->as<ob::RealVectorStateSpace::StateType>();
-        v->values[0] = point.x();
-        v->values[1] = point.y();
-        return si_->satisfiesBounds(result);
-    }
-
-private:
-    ob::SpaceInformation *si_;
-};
-
-/// Planar two-link arm with unit links, joints (q1, q2) in [-π, π]; analytic IK with the elbow branch nearest
-/// the seed.
-class TwoLinkArm : public ToolKinematics
-{
-public:
-    static constexpr double kL1 = 1.0;
-    static constexpr double kL2 = 1.0;
-
-    unsigned int workspaceDimension() const override
-    {
-        return 2;
-    }
-
-    static Eigen::Vector2d elbow(const ob::State *s)
-    {
-        const double *q = s->as<ob::RealVectorStateSpace::StateType>()->values;
-        return {kL1 * std::cos(q[0]), kL1 * std::sin(q[0])};
-    }
-
-    static Eigen::Vector2d tool(const ob::State *s)
-    {
-        const double *q = s->as<ob::RealVectorStateSpace::StateType>()->values;
-        return elbow(s) + Eigen::Vector2d(kL2 * std::cos(q[0] + q[1]), kL2 * std::sin(q[0] + q[1]));
-    }
-
-    Eigen::Vector3d forward(const ob::State *state) const override
-    {
-        const Eigen::Vector2d t = tool(state);
-        return {t.x(), t.y(), 0.0};
-    }
-
-    bool inverse(const Eigen::Vector3d &p, const ob::State *seed, ob::State *result) const override
-    {
-        const double c2 = (p.x() * p.x() + p.y() * p.y() - kL1 * kL1 - kL2 * kL2) / (2.0 * kL1 * kL2);
-        if (std::abs(c2) > 1.0)
-            return false;
-        double best = kInf;
-        double *out = result->as<ob::RealVectorStateSpace::StateType>()->values;
-        for (const double sign : {1.0, -1.0})
-        {
-            const double q2 = sign * std::acos(c2);
-            const double q1 = std::remainder(
-                std::atan2(p.y(), p.x()) - std::atan2(kL2 * std::sin(q2), kL1 + kL2 * std::cos(q2)), 2.0 * M_PI);
-            double d = sign > 0.0 ? 0.0 : 1.0;  // without a seed: elbow branch q2 >= 0
-            if (seed != nullptr)
-            {
-                const double *s = seed->as<ob::RealVectorStateSpace::StateType>()->values;
-                d = std::hypot(q1 - s[0], q2 - s[1]);
-            }
-            if (d < best)
-            {
-                best = d;
-                out[0] = q1;
-                out[1] = q2;
-            }
-        }
-        return true;
-    }
-};
-
-TEST(WorkspaceAStar, PointRobotMatchesTheLattice)
-{
-    for (const PlanarCase &c : paperCases())
-    {
-        PlanarProblem p = makePlanarProblem(c);
-        auto planner = std::make_shared<WorkspaceAStar>(p.si, std::make_shared<IdentityKinematics>(p.si.get()));
-        planner->setResolution(1.0);
-        planner->setWorkspaceBounds({0.0, 0.0, 0.0}, {100.0, 100.0, 0.0});
-        planner->setProblemDefinition(p.pdef);
-        planner->setup();
-        ASSERT_EQ(planner->solve(seconds(10.0)), ob::PlannerStatus::EXACT_SOLUTION) << c.name;
-        const og::PathGeometric path = solutionPath(p.pdef);
-        expectPathValid(p.si, path, 0.05);
-        expectPathClearOfWalls(path, p.rects);
-        EXPECT_LT(goalGap(p, path), 1e-12);
-
-        // Same 8-connected grid as AStar's lattice mode (both anchored at the start, step 1): same optimum.
-        PlanarProblem q = makePlanarProblem(c);
-        auto lattice = latticePlanner(q.si, q.pdef, 1.0, false);
-        ASSERT_EQ(lattice->solve(seconds(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
-        EXPECT_NEAR(path.length(), solutionPath(q.pdef).length(), 1e-9) << c.name;
-
-        ob::PlannerData data(p.si);
-        planner->getPlannerData(data);
-        EXPECT_GT(data.numEdges(), 10U);
-    }
-}
-
-TEST(WorkspaceAStar, TwoLinkArmAroundADisc)
-{
-    const Eigen::Vector2d centre(1.35, 0.0);
-    const double radius = 0.2;
-    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-    space->setBounds(-M_PI, M_PI);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    // Links against the disc grown by a margin; motions checked every 0.009 rad, over which a link point moves at
-    // most 0.018, so it can clip the grown disc by well under the 0.01 margin between samples. Paths are
-    // re-checked against the true disc 20 times finer.
-    auto clear = [centre, radius](const ob::State *s, double margin)
-    {
-        const Eigen::Vector2d e = TwoLinkArm::elbow(s);
-        const Eigen::Vector2d t = TwoLinkArm::tool(s);
-        return segmentPointDistance({0.0, 0.0}, e, centre) > radius + margin &&
-               segmentPointDistance(e, t, centre) > radius + margin;
-    };
-    si->setStateValidityChecker([clear](const ob::State *s) { return clear(s, 0.01); });
-    si->setStateValidityCheckingResolution(0.001);
-    si->setup();
-    auto truth = std::make_shared<ob::SpaceInformation>(space);
-    truth->setStateValidityChecker([clear](const ob::State *s) { return clear(s, 0.0); });
-    truth->setup();
-    auto arm = std::make_shared<TwoLinkArm>();
-    ob::ScopedState<> start(space);
-    ob::ScopedState<> goal(space);
-    ASSERT_TRUE(arm->inverse({1.3, -0.9, 0.0}, nullptr, start.get()));
-    ASSERT_TRUE(arm->inverse({1.3, 0.9, 0.0}, nullptr, goal.get()));
-    ASSERT_TRUE(si->isValid(start.get()));
-    ASSERT_TRUE(si->isValid(goal.get()));
-    // The straight tool line x = 1.3 crosses the disc.
-    ASSERT_LT(std::abs(centre.x() - 1.3), radius);
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    pdef->setStartAndGoalStates(start, goal);
-
-    WorkspaceAStar planner(si);
-    planner.setToolKinematics(arm);
-    planner.setResolution(0.05);
-    planner.setWorkspaceBounds({-2.0, -2.0, 0.0}, {2.0, 2.0, 0.0});
-    planner.setProblemDefinition(pdef);
-    planner.setup();
-    ASSERT_EQ(planner.solve(seconds(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
-    const og::PathGeometric &path = solutionPath(pdef);
-    EXPECT_TRUE(path.check());
-    og::PathGeometric copy(truth);
-    for (std::size_t i = 0; i < path.getStateCount(); ++i)
-        copy.append(path.getState(i));
-    expectPathValid(truth, copy, 0.0005);
-    EXPECT_TRUE(si->equalStates(path.getState(path.getStateCount() - 1), goal.get()));
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-    {
-        // Branch continuity: consecutive configurations stay close (no elbow flips).
-        EXPECT_LT(si->distance(path.getState(i), path.getState(i + 1)), 0.5) << i;
-        // The tool moves one grid step (or the final join) at a time.
-        EXPECT_LT((arm->forward(path.getState(i + 1)) - arm->forward(path.getState(i))).norm(),
-                  0.05 * std::sqrt(2.0) + 1e-9);
-    }
-}
-
-TEST(WorkspaceAStar, WithoutKinematicsReportsAndNeverCrashes)
-{
-    PlanarProblem p = makePlanarProblem(paperCases()[0]);
-    WorkspaceAStar planner(p.si);
-    planner.setProblemDefinition(p.pdef);
-    MessageCapture capture;
-    EXPECT_NO_THROW(planner.setup());
-    EXPECT_TRUE(capture.contains("ToolKinematics"));
-    EXPECT_EQ(planner.solve(seconds(1.0)), ob::PlannerStatus::ABORT);
-    EXPECT_EQ(planner.lastReport().outcome, SolveOutcome::UnsupportedProblem);
-    EXPECT_NE(planner.lastReport().message.find("ToolKinematics"), std::string::npos) << planner.lastReport().message;
-    EXPECT_FALSE(p.pdef->hasSolution());
-    planner.clear();
-    EXPECT_EQ(planner.solve(seconds(1.0)), ob::PlannerStatus::ABORT);
-}
-
-TEST(WorkspaceAStar, NoPathTimeoutAndParameters)
-{
-    PlanarProblem p = enclosedGoalProblem();
-    WorkspaceAStar planner(p.si, std::make_shared<IdentityKinematics>(p.si.get()));
-    expectParamsRoundTrip(planner, {});
-    planner.setResolution(1.0);
-    planner.setWorkspaceBounds({0.0, 0.0, 0.0}, {100.0, 100.0, 0.0});
-    planner.setProblemDefinition(p.pdef);
-    planner.setup();
-    {
-        MessageCapture capture;
-        EXPECT_EQ(planner.solve(seconds(10.0)), ob::PlannerStatus::ABORT);
-        EXPECT_EQ(planner.lastReport().outcome, SolveOutcome::NoPathAtResolution);
-        EXPECT_TRUE(capture.contains("no path at this resolution"));
-    }
-    planner.setApproximateSolutions(true);
-    EXPECT_EQ(planner.solve(seconds(10.0)), ob::PlannerStatus::APPROXIMATE_SOLUTION);
-    expectPathValid(p.si, solutionPath(p.pdef), 0.05);
-
-    SealedCube c = sealedCube();
-    // A 3D point robot: 26-connected grid.
-    class Point3 : public ToolKinematics
-    {
-    public:
-        unsigned int workspaceDimension() const override
-        {
-            return 3;
-        }
-        Eigen::Vector3d forward(const ob::State *s) const override
-        {
-            const double *v = s->as<ob::RealVectorStateSpace::StateType>()->values;
-            return {v[0], v[1], v[2]};
-        }
-        bool inverse(const Eigen::Vector3d &point, const ob::State *, ob::State *result) const override
-        {
-            double *v = result->as<ob::RealVectorStateSpace::StateType>()->values;
-            for (int i = 0; i < 3; ++i)
-                v[i] = point[i];
-            return point.minCoeff() >= 0.0 && point.maxCoeff() <= 1000.0;
-        }
-    };
-    WorkspaceAStar cube(c.si, std::make_shared<Point3>());
-    cube.setResolution(1.0);
-    cube.setWorkspaceBounds({0.0, 0.0, 0.0}, {1000.0, 1000.0, 1000.0});
-    cube.setProblemDefinition(c.pdef);
-    cube.setup();
-    ob::PlannerStatus status;
-    const double reaction =
-        reactionTime(0.05, [&](const ob::PlannerTerminationCondition &ptc) { status = cube.solve(ptc); });
-    EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
-    EXPECT_LT(reaction, 0.01 * PATHLAB_TEST_TIME_SCALE)
-        << "returned " << 1000.0 * reaction << " ms after the condition fired";
 }
 
 }  // namespace

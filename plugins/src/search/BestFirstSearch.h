@@ -6,14 +6,12 @@
 /// The shell owns what every such search does the same way: the node records' common part, the node index (lattice
 /// key -> id), the open list, the expansion loop with its termination-condition polling and stale-entry test, the
 /// goal test, the parent chain of the path, the dense motion check with its second, densely checked search, and how
-/// a search ends (exact, approximate, timeout, no path at this resolution). A graph supplies the rest as a template
-/// policy (so its calls inline into the loop):
+/// a search ends (exact, approximate, timeout, no path at this resolution). A graph (a final SearchGraph) supplies the
+/// rest as a template policy, so the shell's calls to it are direct and inline into the loop:
 ///
 /// | Graph member                                      | does                                                      |
 /// |---------------------------------------------------|-----------------------------------------------------------|
-/// | `const char *name() const`                        | the planner's name, for log lines                         |
-/// | `const ompl::base::SpaceInformation *spaceInformation() const` | what the dense check checks in              |
-/// | `const BestFirstSettings &bestFirstSettings() const` | weight, approximate solutions, check_substeps ...      |
+/// | `name()`, `spaceInformation()`, `bestFirstSettings()` | from SearchGraph                                      |
 /// | `void resetSearch()`                              | forgets the last search (calls clear())                   |
 /// | `std::optional<SolveReport> begin(ptc)`           | sets up a search: start nodes pushed; a report ends solve |
 /// | `bool verify(id)`                                 | checks a popped node's unverified edge (lazy), repairing  |
@@ -23,7 +21,7 @@
 /// |                                                   | it cannot replace failed                                  |
 /// | `double addApproximatePath(id, ptc)`              | adds the densely valid prefix; returns its end's distance |
 /// |                                                   | to the goal                                               |
-/// | `std::string describeResolution() const`         | "lattice step 1 1", for messages                          |
+/// | `std::string describeResolution() const`          | "lattice step 1 1", for messages                          |
 
 #include <algorithm>
 #include <cstddef>
@@ -35,6 +33,8 @@
 #include <utility>
 #include <vector>
 
+#include <ompl/base/Planner.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 
@@ -65,6 +65,66 @@ struct SearchNode
     /// node is popped (lazy edges).
     bool verified{true};
     bool goal{false};  ///< Satisfies the goal: expanding it ends the search.
+};
+
+/**
+   The graph a BestFirstPlanner's search walks, as the planner sees it (virtual: one call per solve() or query), and
+   what every graph BestFirstSearch drives has: the planner it serves. LatticeGraph and WorkspaceGraph derive from
+   it, final, so that the shell's calls to them (a template policy) are not virtual.
+*/
+class SearchGraph
+{
+public:
+    /// For @p planner's problem, with its input states and the BestFirstSettings part of its settings (all three
+    /// outlive every use; the graph's destructor may run after the settings are gone).
+    SearchGraph(const ompl::base::Planner &planner, ompl::base::PlannerInputStates &inputs,
+                const BestFirstSettings &tunables)
+      : planner_(planner), si_(planner.getSpaceInformation()), inputs_(inputs), tunables_(tunables)
+    {
+    }
+
+    virtual ~SearchGraph() = default;
+    SearchGraph(const SearchGraph &) = delete;
+    SearchGraph &operator=(const SearchGraph &) = delete;
+
+    /// One complete solve() (both searches when the dense check asks for a second).
+    virtual SolveReport solve(const ompl::base::PlannerTerminationCondition &ptc) = 0;
+    /// Forgets the last search; after an exception, drops what it left behind. Must not throw.
+    virtual void resetSearch() = 0;
+    /// Forgets the search and its expansion count between queries (Planner::clear()).
+    virtual void clear() = 0;
+    /// Nodes expanded by the last solve().
+    virtual std::size_t expansions() const = 0;
+    /// Every expanded node as a vertex, with the edge from its parent.
+    virtual void plannerData(ompl::base::PlannerData &data) const = 0;
+
+    const char *name() const
+    {
+        return planner_.getName().c_str();
+    }
+
+    const ompl::base::SpaceInformation *spaceInformation() const
+    {
+        return si_.get();
+    }
+
+    const BestFirstSettings &bestFirstSettings() const
+    {
+        return tunables_;
+    }
+
+protected:
+    /// The goal's states, each within the bounds and valid (allocated by the space information; the caller frees
+    /// them): GoalState's or GoalStates' (@p explicitStates true), else up to goal_samples sampled from a sampleable
+    /// region, else none.
+    std::vector<ompl::base::State *> validGoalStates(const ompl::base::Goal &goal, bool &explicitStates) const;
+
+    const ompl::base::Planner &planner_;
+    const ompl::base::SpaceInformationPtr &si_;  // the planner's own (read through a reference: no call per use)
+    ompl::base::PlannerInputStates &inputs_;
+
+private:
+    const BestFirstSettings &tunables_;
 };
 
 /// Best-first search over nodes of type @p Node (derived from SearchNode), driven by a graph (see the file comment).

@@ -5,9 +5,6 @@
 #include <limits>
 #include <utility>
 
-#include <ompl/base/goals/GoalSampleableRegion.h>
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/goals/GoalStates.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include "search/PathTightening.h"
@@ -37,7 +34,7 @@ constexpr unsigned kPtcNeighbourMask = 63;
 }  // namespace
 
 LatticeGraph::LatticeGraph(const ob::Planner &planner, ob::PlannerInputStates &inputs, const AStarSettings &settings)
-  : planner_(planner), si_(planner.getSpaceInformation()), inputs_(inputs), settings_(settings)
+  : SearchGraph(planner, inputs, settings), settings_(settings)
 {
 }
 
@@ -122,36 +119,9 @@ std::optional<SolveReport> LatticeGraph::begin(const ob::PlannerTerminationCondi
 std::optional<SolveReport> LatticeGraph::beginGoals()
 {
     // Goal states (when the goal can give them) are joined from the corners of their lattice cells.
-    std::vector<ob::State *> goalStates;
     bool explicitGoalStates = false;
-    if (const auto *gs = dynamic_cast<const ob::GoalState *>(goal_))
+    for (ob::State *st : validGoalStates(*goal_, explicitGoalStates))
     {
-        explicitGoalStates = true;
-        goalStates.push_back(si_->cloneState(gs->getState()));
-    }
-    else if (const auto *gss = dynamic_cast<const ob::GoalStates *>(goal_))
-    {
-        explicitGoalStates = true;
-        for (std::size_t i = 0; i < gss->getStateCount(); ++i)
-            goalStates.push_back(si_->cloneState(gss->getState(static_cast<unsigned>(i))));
-    }
-    else if (goal_->hasType(ob::GOAL_SAMPLEABLE_REGION))
-    {
-        const auto *sampleable = static_cast<const ob::GoalSampleableRegion *>(goal_);
-        for (unsigned i = 0; i < settings_.goalSamples && sampleable->canSample(); ++i)
-        {
-            ob::State *st = si_->allocState();
-            sampleable->sampleGoal(st);
-            goalStates.push_back(st);
-        }
-    }
-    for (ob::State *st : goalStates)
-    {
-        if (!si_->satisfiesBounds(st) || !si_->isValid(st))
-        {
-            si_->freeState(st);
-            continue;
-        }
         Node n;
         n.state = copyOf(st);  // node states come from copyOf(): released with the others (arena or space)
         si_->freeState(st);

@@ -23,7 +23,7 @@
 namespace pathlab::planners::search
 {
 
-class LatticeGraph
+class LatticeGraph final : public SearchGraph
 {
 public:
     enum class Kind : std::uint8_t
@@ -46,51 +46,33 @@ public:
         std::uint64_t key{0};
     };
 
-    /// For @p planner's problem, with its input states and settings (all three outlive the graph).
+    /// For @p planner's problem, with its input states and settings (see SearchGraph).
     LatticeGraph(const ompl::base::Planner &planner, ompl::base::PlannerInputStates &inputs,
                  const AStarSettings &settings);
-    ~LatticeGraph();
-    LatticeGraph(const LatticeGraph &) = delete;
-    LatticeGraph &operator=(const LatticeGraph &) = delete;
+    ~LatticeGraph() override;
 
-    /// One complete solve() (both searches when the dense check asks for a second).
-    SolveReport solve(const ompl::base::PlannerTerminationCondition &ptc)
+    SolveReport solve(const ompl::base::PlannerTerminationCondition &ptc) override
     {
         return search_.solve(*this, ptc);
     }
 
-    /// Frees the search and forgets its expansion count (AStar::clear()). @p keepSmall keeps buffers and some spare
-    /// states for the next solve (clear() between queries is the common pattern, and re-allocating costs a quarter
-    /// of a small solve).
-    void release(bool keepSmall);
+    /// Keeps buffers and some spare states for the next solve (clear() between queries is the common pattern, and
+    /// re-allocating costs a quarter of a small solve).
+    void clear() override
+    {
+        release(true);
+    }
 
-    /// Nodes expanded by the last solve().
-    std::size_t expansions() const
+    std::size_t expansions() const override
     {
         return search_.expansions();
     }
 
-    /// Adds the expanded lattice: every expanded node as a vertex, with the edge from its parent.
-    void plannerData(ompl::base::PlannerData &data) const;
+    void plannerData(ompl::base::PlannerData &data) const override;
 
     // ---- the graph BestFirstSearch drives (see BestFirstSearch.h) ---------------------------------------
 
-    const char *name() const
-    {
-        return planner_.getName().c_str();
-    }
-
-    const ompl::base::SpaceInformation *spaceInformation() const
-    {
-        return si_.get();
-    }
-
-    const BestFirstSettings &bestFirstSettings() const
-    {
-        return settings_;
-    }
-
-    void resetSearch();
+    void resetSearch() override;
     std::optional<SolveReport> begin(const ompl::base::PlannerTerminationCondition &ptc);
     bool verify(std::uint32_t id);
     bool expand(std::uint32_t id, const ompl::base::PlannerTerminationCondition &ptc);
@@ -99,6 +81,8 @@ public:
     std::string describeResolution() const;
 
 private:
+    /// Frees the search and forgets its expansion count; @p keepSmall: see clear().
+    void release(bool keepSmall);
     std::optional<SolveReport> beginGoals();
     void beginStarts(const std::vector<const ompl::base::State *> &starts);
     ompl::base::State *copyOf(const ompl::base::State *source);
@@ -112,9 +96,6 @@ private:
     void addPath(const std::vector<std::uint32_t> &ids, bool approximate, double difference,
                  const ompl::base::PlannerTerminationCondition &ptc);
 
-    const ompl::base::Planner &planner_;
-    const ompl::base::SpaceInformationPtr &si_;
-    ompl::base::PlannerInputStates &inputs_;
     const AStarSettings &settings_;
 
     Lattice lattice_;

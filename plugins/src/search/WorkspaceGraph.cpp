@@ -5,9 +5,6 @@
 #include <limits>
 #include <utility>
 
-#include <ompl/base/goals/GoalSampleableRegion.h>
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/goals/GoalStates.h>
 #include <ompl/geometric/PathGeometric.h>
 
 namespace ob = ompl::base;
@@ -30,13 +27,13 @@ constexpr double kDefaultStepsPerSide = 100.0;
 
 WorkspaceGraph::WorkspaceGraph(const ob::Planner &planner, ob::PlannerInputStates &inputs,
                                const WorkspaceAStarSettings &settings, const ToolKinematicsPtr &kinematics)
-  : planner_(planner), si_(planner.getSpaceInformation()), inputs_(inputs), settings_(settings), kinematics_(kinematics)
+  : SearchGraph(planner, inputs, settings), settings_(settings), kinematics_(kinematics)
 {
 }
 
 WorkspaceGraph::~WorkspaceGraph()
 {
-    release();
+    clear();
 }
 
 void WorkspaceGraph::resetSearch()
@@ -50,7 +47,7 @@ void WorkspaceGraph::resetSearch()
     goalCorners_.clear();
 }
 
-void WorkspaceGraph::release()
+void WorkspaceGraph::clear()
 {
     resetSearch();
     search_.release();
@@ -113,31 +110,9 @@ std::optional<SolveReport> WorkspaceGraph::begin(const ob::PlannerTerminationCon
 std::optional<SolveReport> WorkspaceGraph::beginGoals()
 {
     // Goal configurations and their tool points.
-    std::vector<ob::State *> goalStates;
     bool explicitGoalStates = true;
-    if (const auto *gs = dynamic_cast<const ob::GoalState *>(goal_))
-        goalStates.push_back(si_->cloneState(gs->getState()));
-    else if (const auto *gss = dynamic_cast<const ob::GoalStates *>(goal_))
-        for (std::size_t i = 0; i < gss->getStateCount(); ++i)
-            goalStates.push_back(si_->cloneState(gss->getState(static_cast<unsigned>(i))));
-    else
+    for (ob::State *st : validGoalStates(*goal_, explicitGoalStates))
     {
-        explicitGoalStates = false;
-        const auto *sampleable = static_cast<const ob::GoalSampleableRegion *>(goal_);
-        for (unsigned i = 0; i < settings_.goalSamples && sampleable->canSample(); ++i)
-        {
-            ob::State *st = si_->allocState();
-            sampleable->sampleGoal(st);
-            goalStates.push_back(st);
-        }
-    }
-    for (ob::State *st : goalStates)
-    {
-        if (!si_->satisfiesBounds(st) || !si_->isValid(st))
-        {
-            si_->freeState(st);
-            continue;
-        }
         Node n;
         n.config = st;
         n.point = kinematics_->forward(st);

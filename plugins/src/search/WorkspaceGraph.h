@@ -22,7 +22,7 @@
 namespace pathlab::planners::search
 {
 
-class WorkspaceGraph
+class WorkspaceGraph final : public SearchGraph
 {
 public:
     struct Node : SearchNode
@@ -35,26 +35,25 @@ public:
         bool isGoalState{false};  // a goal configuration joined to the grid
     };
 
-    /// For @p planner's problem, with its input states, settings and kinematics (all four outlive the graph).
+    /// For @p planner's problem, with its input states, settings and kinematics (see SearchGraph).
     WorkspaceGraph(const ompl::base::Planner &planner, ompl::base::PlannerInputStates &inputs,
                    const WorkspaceAStarSettings &settings, const ToolKinematicsPtr &kinematics);
-    ~WorkspaceGraph();
-    WorkspaceGraph(const WorkspaceGraph &) = delete;
-    WorkspaceGraph &operator=(const WorkspaceGraph &) = delete;
+    ~WorkspaceGraph() override;
 
-    /// One complete solve() (both searches when the dense check asks for a second).
-    SolveReport solve(const ompl::base::PlannerTerminationCondition &ptc)
+    SolveReport solve(const ompl::base::PlannerTerminationCondition &ptc) override
     {
         return search_.solve(*this, ptc);
     }
 
-    /// Frees the search and forgets its expansion count (WorkspaceAStar::clear()).
-    void release();
+    /// Frees everything: a workspace search's nodes hold configurations of their own.
+    void clear() override;
 
-    std::size_t expansions() const
+    std::size_t expansions() const override
     {
         return search_.expansions();
     }
+
+    void plannerData(ompl::base::PlannerData &data) const override;
 
     /// Grid step of the last solve().
     double step() const
@@ -62,27 +61,9 @@ public:
         return grid_.step();
     }
 
-    /// Adds the expanded grid: every expanded node's configuration as a vertex, with the edge from its parent.
-    void plannerData(ompl::base::PlannerData &data) const;
-
     // ---- the graph BestFirstSearch drives (see BestFirstSearch.h) ---------------------------------------
 
-    const char *name() const
-    {
-        return planner_.getName().c_str();
-    }
-
-    const ompl::base::SpaceInformation *spaceInformation() const
-    {
-        return si_.get();
-    }
-
-    const BestFirstSettings &bestFirstSettings() const
-    {
-        return settings_;
-    }
-
-    void resetSearch();
+    void resetSearch() override;
     std::optional<SolveReport> begin(const ompl::base::PlannerTerminationCondition &ptc);
     bool verify(std::uint32_t id);
     bool expand(std::uint32_t id, const ompl::base::PlannerTerminationCondition &ptc);
@@ -112,9 +93,6 @@ private:
     bool densePath(std::uint32_t last, std::vector<const ompl::base::State *> &out) const;
     void addPath(const std::vector<const ompl::base::State *> &states, bool approximate, double difference);
 
-    const ompl::base::Planner &planner_;
-    const ompl::base::SpaceInformationPtr &si_;
-    ompl::base::PlannerInputStates &inputs_;
     const WorkspaceAStarSettings &settings_;
     const ToolKinematicsPtr &kinematics_;
 

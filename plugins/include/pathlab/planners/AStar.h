@@ -2,8 +2,6 @@
 /// @file
 /// Lattice A* over an OMPL state space (AStar).
 
-#include <cstddef>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -115,10 +113,8 @@ public:
     explicit AStar(const ompl::base::SpaceInformationPtr &si);
     ~AStar() override;
 
-    void clear() override;
+    /// Reports a space or settings that make no lattice (solve() checks again).
     void setup() override;
-    /// Adds the expanded lattice: every expanded node as a vertex, with the edge from its parent.
-    void getPlannerData(ompl::base::PlannerData &data) const override;
 
     void setSettings(const AStarSettings &settings);
     const AStarSettings &getSettings() const;
@@ -147,20 +143,10 @@ public:
     /// Lattice step used per flattened dimension (after setup(); SO2 steps are rounded so that a whole number
     /// of steps makes a full turn).
     std::vector<double> getLatticeResolution() const;
-    /// Nodes expanded by the last solve() (both searches, when a failed dense check made it search again).
-    std::size_t getExpansionCount() const;
     /// Neighbour set the last setup() or solve() used ("auto" resolved).
     AStarNeighbors getEffectiveNeighbors() const;
 
-protected:
-    BestFirstSettings &bestFirstSettings() override;
-    const BestFirstSettings &bestFirstSettings() const override;
-    SolveReport search(const ompl::base::PlannerTerminationCondition &ptc) override;
-    void abandonSearch() override;
-
 private:
-    struct Impl;
-    std::unique_ptr<Impl> impl_;
     AStarSettings settings_;
 };
 

@@ -3,6 +3,8 @@
 /// What AStar and WorkspaceAStar share as OMPL planners (BestFirstPlanner): the tunables of their best-first
 /// search, a solve() that never throws, and the report of how it ended.
 
+#include <cstddef>
+#include <memory>
 #include <string>
 
 #include <ompl/base/Planner.h>
@@ -12,6 +14,11 @@
 
 namespace pathlab::planners
 {
+
+namespace search
+{
+class SearchGraph;  // private: the graph a BestFirstPlanner's search walks (plugins/src/search/)
+}  // namespace search
 
 /// Tunables every PathLab best-first search has; each is also an OMPL parameter (name in brackets).
 struct BestFirstSettings
@@ -36,8 +43,8 @@ struct BestFirstSettings
 /**
    @par Short description
    The common part of PathLab's best-first search planners (AStar, WorkspaceAStar): the tunables of
-   BestFirstSettings as typed setters and OMPL parameters, the planner specs they share, and solve(), which runs
-   the planner's search inside one guard. solve() never throws: an exception from the search (a validity checker's,
+   BestFirstSettings as typed setters and OMPL parameters, the planner specs they share, the search over the
+   derived planner's graph (its lattice or grid), and solve(), which runs that search inside one guard. solve() never throws: an exception from the search (a validity checker's,
    the host's kinematics', out of memory) ends as CRASH with its message, a problem that Planner::checkValidity()
    rejects as ABORT, and every ending's PlannerStatus comes from statusOf() of its SolveOutcome (the "PlannerStatus
    rule" in plugins/README.md). lastReport() says which outcome and why.
@@ -52,9 +59,13 @@ public:
     ~BestFirstPlanner() override;
 
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
-    /// Also forgets the last report (outcome None).
+    /// Also forgets the search (small buffers are kept for the next query) and the last report (outcome None).
     void clear() override;
+    /// Adds the expanded nodes: each expanded node's state as a vertex, with the edge from its parent.
+    void getPlannerData(ompl::base::PlannerData &data) const override;
     const SolveReport &lastReport() const override;
+    /// Nodes expanded by the last solve() (both searches, when a failed dense check made it search again).
+    std::size_t getExpansionCount() const;
 
     void setHeuristicWeight(double weight);
     double getHeuristicWeight() const;
@@ -68,17 +79,17 @@ public:
     unsigned int getCheckSubsteps() const;
 
 protected:
-    BestFirstPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name);
+    /// @p tunables: the BestFirstSettings part of the derived planner's settings member, which the shared setters
+    /// read and write (only after construction).
+    BestFirstPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name, BestFirstSettings &tunables);
 
-    /// The planner's settings, of which BestFirstSettings is the shared part.
-    virtual BestFirstSettings &bestFirstSettings() = 0;
-    virtual const BestFirstSettings &bestFirstSettings() const = 0;
-    /// solve()'s body, run inside the guard: one complete search, ending in a report.
-    virtual SolveReport search(const ompl::base::PlannerTerminationCondition &ptc) = 0;
-    /// Drops what a search that threw left behind; must not throw.
-    virtual void abandonSearch() = 0;
+    /// The graph the search walks; the derived planner's constructor sets it once.
+    void setGraph(std::unique_ptr<search::SearchGraph> graph);
+    const search::SearchGraph &graph() const;
 
 private:
+    BestFirstSettings &tunables_;
+    std::unique_ptr<search::SearchGraph> graph_;
     SolveReport report_;
 };
 

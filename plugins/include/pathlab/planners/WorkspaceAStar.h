@@ -72,10 +72,8 @@ public:
     explicit WorkspaceAStar(const ompl::base::SpaceInformationPtr &si, ToolKinematicsPtr kinematics = nullptr);
     ~WorkspaceAStar() override;
 
-    void clear() override;
+    /// Reports missing kinematics (solve() checks again).
     void setup() override;
-    /// Adds the expanded grid: every expanded node's configuration as a vertex, with the edge from its parent.
-    void getPlannerData(ompl::base::PlannerData &data) const override;
 
     void setToolKinematics(ToolKinematicsPtr kinematics);
     const ToolKinematicsPtr &getToolKinematics() const;
@@ -88,20 +86,10 @@ public:
     /// Sets the grid's box (both corners); max <= min on an axis means "derive it".
     void setWorkspaceBounds(const Eigen::Vector3d &min, const Eigen::Vector3d &max);
 
-    /// Nodes expanded by the last solve() (both searches, when a failed dense check made it search again).
-    std::size_t getExpansionCount() const;
     /// Grid step used by the last solve().
     double getLastResolution() const;
 
-protected:
-    BestFirstSettings &bestFirstSettings() override;
-    const BestFirstSettings &bestFirstSettings() const override;
-    SolveReport search(const ompl::base::PlannerTerminationCondition &ptc) override;
-    void abandonSearch() override;
-
 private:
-    struct Impl;
-    std::unique_ptr<Impl> impl_;
     ToolKinematicsPtr kinematics_;
     WorkspaceAStarSettings settings_;
 };
