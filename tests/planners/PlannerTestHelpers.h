@@ -357,4 +357,14 @@ inline void expectParamsRoundTrip(PlannerT &planner, const std::vector<std::stri
     }
 }
 
+/// PathLab's tenfold re-check of a path of the paper's planar problem @p p against the true walls, OMPL's own check,
+/// and the path ending exactly at the goal.
+inline void expectPassesTenfoldRecheck(const PlanarProblem &p, const og::PathGeometric &path)
+{
+    const WallValidityChecker exact(p.si.get(), p.rects);
+    EXPECT_EQ(recheckPath(p.si, statesOf(path), exact, 10), "");
+    EXPECT_TRUE(path.check());
+    EXPECT_LT(goalGap(p, path), 1e-12);
+}
+
 }  // namespace pathlab::test

@@ -149,10 +149,7 @@ TEST(PaperCases, WorkspaceAStarPassesTenfoldRecheckWithTheDiscreteChecker)
             planner->setup();
             ASSERT_EQ(planner->solve(seconds(10.0)), ob::PlannerStatus::EXACT_SOLUTION);
             const og::PathGeometric &path = solutionPath(p.pdef);
-            const WallValidityChecker exact(p.si.get(), p.rects);
-            EXPECT_EQ(recheckPath(p.si, statesOf(path), exact, 10), "");
-            EXPECT_TRUE(path.check());
-            EXPECT_LT(goalGap(p, path), 1e-12);
+            expectPassesTenfoldRecheck(p, path);
             // The default step: 1/30 of the start-goal distance.
             const double defaultStep = (c.goal - c.start).norm() / 30.0;
             EXPECT_DOUBLE_EQ(planner->getLastResolution(), resolution > 0.0 ? resolution : defaultStep);
