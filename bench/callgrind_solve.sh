@@ -12,7 +12,13 @@ trap 'rm -rf "$out"' EXIT
 # WorkspaceAStar inherit solve() from pathlab::planners::BestFirstPlanner (only the planner run calls it).
 valgrind --tool=callgrind --callgrind-out-file="$out/cg" --collect-atstart=no \
   "--toggle-collect=*::${planner}::solve(*" "--toggle-collect=*::BestFirstPlanner::solve(*" \
-  "$bin" plan "$scene" --planner "$planner" --seed 1 --time 30 "$@" >"$out/log" 2>&1 ||
+  "$bin" plan "$scene" --planner "$planner" --seed 1 --time 300 "$@" >"$out/log" 2>&1 ||
   { cat "$out/log" >&2; exit 1; }
+# A solve cut short by the time limit (valgrind runs 50x slower, more on a loaded machine) counts less work:
+# refuse it rather than print a count that looks like a speed-up.
+if grep -q ": Timeout" "$out/log"; then
+  echo "callgrind_solve: $planner on $scene hit the time limit under valgrind; the count would be partial" >&2
+  exit 1
+fi
 ir=$(grep -E '^(summary|totals):' "$out/cg" | head -1 | awk '{print $2}')
 echo "$planner $(basename "$scene" .yaml) $ir"
