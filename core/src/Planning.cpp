@@ -11,6 +11,9 @@
 #include <ompl/util/RandomNumbers.h>
 #include <yaml-cpp/yaml.h>
 
+#include "OmplProtectedAccess.h"
+#include "pathlab/core/Seeding.h"
+#include "pathlab/core/StopChecksScope.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/JsonWriter.h"
 #include "pathlab/core/SceneIO.h"
@@ -173,13 +176,7 @@ std::string recheckPath(const PlanningProblem &problem, const std::vector<std::v
 
 void dropProgressProperties(ob::Planner &planner)
 {
-    // The map is protected and OMPL offers no way to clear it; a member pointer through a derived class is
-    // the standard-conforming way to reach it.
-    struct Access : ob::Planner
-    {
-        using ob::Planner::plannerProgressProperties_;
-    };
-    (planner.*(&Access::plannerProgressProperties_)).clear();
+    clearPlannerProgressProperties(planner);  // OMPL keeps the map protected (OmplProtectedAccess.h)
 }
 
 PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
@@ -189,7 +186,7 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
     if (!(request.timeLimit > 0.0) || !std::isfinite(request.timeLimit))
         throw Error("time limit must be a positive number of seconds");
     // With a seed, the planner and its samplers draw their seeds as in a single-threaded run even while other
-    // threads plan (SeedScope in OmplGlue.h).
+    // threads plan (SeedScope in Seeding.h).
     std::optional<SeedScope> seeding;
     if (request.seed)
         seeding.emplace(*request.seed);

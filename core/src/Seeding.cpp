@@ -1,0 +1,87 @@
+#include "pathlab/core/Seeding.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+namespace pathlab::core
+{
+
+struct SeedScope::Stream
+{
+    std::uint32_t seed = 0;
+    std::uint64_t next = 0;  ///< samplers allocated so far
+};
+
+namespace
+{
+
+std::recursive_mutex &seedMutex()
+{
+    static std::recursive_mutex mutex;
+    return mutex;
+}
+
+/// The calling thread's active SeedScope stream, if any.
+thread_local SeedScope::Stream *tlsStream = nullptr;
+
+std::uint32_t mix(std::uint64_t x)
+{
+    // splitmix64's finalizer: nearby (seed, n) pairs give unrelated sampler seeds.
+    x += 0x9e3779b97f4a7c15ULL;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+    return static_cast<std::uint32_t>(x ^ (x >> 31));
+}
+
+class SeededRealVectorSampler : public ompl::base::RealVectorStateSampler
+{
+public:
+    SeededRealVectorSampler(const ompl::base::StateSpace *space, std::uint32_t seed)
+      : ompl::base::RealVectorStateSampler(space)
+    {
+        rng_.setLocalSeed(seed);
+    }
+};
+
+}  // namespace
+
+SeedScope::SeedScope(std::uint32_t seed, SamplerSeeding samplers) : lock_(seedMutex())
+{
+    // setSeed() logs an error once any RNG exists but still reseeds the generator, which is what is wanted: the
+    // message would only mislead, so it is silenced for this call.
+    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(seed == 0 ? 1 : seed);
+    ompl::msg::setLogLevel(level);
+    previous_ = tlsStream;
+    if (samplers == SamplerSeeding::ScopeStream)
+        stream_ = std::make_unique<Stream>(Stream{seed, 0});
+    tlsStream = stream_.get();
+}
+
+SeedScope::~SeedScope()
+{
+    tlsStream = previous_;
+}
+
+void SeedScope::release()
+{
+    if (lock_.owns_lock())
+        lock_.unlock();
+}
+
+void useSeededSamplers(ompl::base::StateSpace &space)
+{
+    space.setStateSamplerAllocator(
+        [](const ompl::base::StateSpace *s) -> ompl::base::StateSamplerPtr
+        {
+            std::lock_guard<std::recursive_mutex> lock(seedMutex());
+            if (tlsStream == nullptr)
+                return s->allocDefaultStateSampler();
+            const std::uint64_t n = tlsStream->next++;
+            return std::make_shared<SeededRealVectorSampler>(s, mix((std::uint64_t{tlsStream->seed} << 32) ^ n));
+        });
+}
+
+}  // namespace pathlab::core
