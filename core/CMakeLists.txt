@@ -15,3 +15,8 @@ pathlab_set_warnings(pathlab_core)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS pathlab_core EXPORT pathlabTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# The paper's Table 4 (scenes/paper/table4.csv) is data that the comparison report reads at run time: beside an
+# installed executable, else in this source tree, else under the configured install prefix.
+set_source_files_properties(src/PaperTable4.cpp PROPERTIES COMPILE_DEFINITIONS
+  "PATHLAB_SOURCE_SCENES_DIR=\"${PROJECT_SOURCE_DIR}/scenes\";PATHLAB_INSTALL_SCENES_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/pathlab/scenes\"")

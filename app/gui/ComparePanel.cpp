@@ -29,8 +29,10 @@
 #include "pathlab/charts/ChartMetrics.h"
 #include "pathlab/charts/Charts.h"
 #include "pathlab/core/AtomicFile.h"
+#include "pathlab/core/ComparisonTables.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/PlannerRegistry.h"
+#include "pathlab/core/RunStatistics.h"
 #include "pathlab/core/SceneIO.h"
 
 namespace pathlab::gui
@@ -347,19 +349,19 @@ void ComparePanel::run()
         if (!problem->usable())
             throw core::Error(!problem->startStatus().valid ? problem->startStatus().message :
                                                               problem->goalStatus().message);
-        CompareJob job;
-        job.spec.planners = configurations();
-        if (job.spec.planners.empty())
+        core::ComparisonSpec spec;
+        spec.planners = configurations();
+        if (spec.planners.empty())
             throw core::Error("tick at least one planner configuration");
-        job.spec.runs = static_cast<unsigned int>(runs_->value());
-        job.spec.timeLimit = time_->value();
-        job.spec.seed = static_cast<unsigned int>(seed_->value());
+        spec.runs = static_cast<unsigned int>(runs_->value());
+        spec.timeLimit = time_->value();
+        spec.seed = static_cast<unsigned int>(seed_->value());
         // The scene file when what ran is what it holds; otherwise export writes the scene that ran beside the
         // results (empty here), so the exported comparison.cfg always names a scene that reproduces the runs.
-        job.spec.scenes = {document_->filePath().empty() || document_->isModified() ? std::string() :
-                                                                                      document_->filePath().string()};
-        job.problems = {std::make_shared<core::PlanningProblem>(*problem)};
-        job.sceneNames = {document_->scene().name};
+        spec.scenes = {document_->filePath().empty() || document_->isModified() ? std::string() :
+                                                                                  document_->filePath().string()};
+        core::LoadedComparison job = core::prepareComparison(
+            std::move(spec), {std::make_shared<core::PlanningProblem>(*problem)}, {document_->scene().name});
         QSettings settings;
         settings.setValue(QStringLiteral("compare/planners"), checkedPlanners());
         settings.setValue(QStringLiteral("compare/runs"), runs_->value());
@@ -547,7 +549,7 @@ void ComparePanel::exportTo(const fs::path &dir) const
 {
     if (records_.empty())
         throw core::Error("export: no comparison to export yet");
-    const CompareJob &job = controller_->job();
+    const core::LoadedComparison &job = controller_->job();
     fs::create_directories(dir / "runs");
     core::ComparisonSpec spec = job.spec;
     for (std::size_t i = 0; i < spec.scenes.size() && i < job.problems.size(); ++i)
@@ -559,10 +561,7 @@ void ComparePanel::exportTo(const fs::path &dir) const
             spec.scenes[i] = copy.string();
         }
     core::writeFileAtomically(dir / "comparison.cfg", core::comparisonFileText(spec));
-    std::string lines;
-    for (const auto &r : records_)
-        lines += core::runRecordToJson(r) + "\n";
-    core::writeFileAtomically(dir / "runs" / "gui-0.jsonl", lines);
+    core::writeRunRecords(dir / "runs" / "gui-0.jsonl", records_);
     core::writeComparisonTables(dir, spec, job.problems, job.sceneNames, records_);
     // The plots as `pathlab compare` draws them: the same program on the same results.csv.
     const QString plot = QCoreApplication::applicationDirPath() + QStringLiteral("/pathlab-plot");

@@ -3,7 +3,6 @@
 #include <QtCore/QThread>
 
 #include "pathlab/core/Error.h"
-#include "pathlab/core/PlannerRegistry.h"
 
 namespace pathlab::gui
 {
@@ -86,62 +85,51 @@ CompareController::~CompareController()
     wait(-1);
 }
 
-void CompareController::start(CompareJob job)
+void CompareController::start(core::LoadedComparison comparison)
 {
     if (isRunning())
         return;
-    if (job.problems.empty() || job.spec.planners.empty() || job.spec.runs == 0)
+    if (comparison.problems.empty() || comparison.spec.planners.empty() || comparison.spec.runs == 0)
         throw core::Error("compare: choose at least one planner and one run");
-    for (const auto &p : job.spec.planners)
-    {
-        auto planner = core::PlannerRegistry::global().allocate(p.planner, job.problems.front()->spaceInformation());
-        core::applyPlannerParams(*planner, p.params);
-    }
-    job_ = std::move(job);
-    cells_.clear();
-    // As `pathlab compare`: the paper's Bezier method has no cells in scenes without control points.
-    for (const core::RunCell &c : core::runMatrix(job_.spec, job_.sceneNames))
-        if (job_.spec.planners[c.planner].planner != core::kBezierPaperName || job_.problems[c.scene]->scene().bezier)
-            cells_.push_back(c);
+    core::checkPlannerConfigs(comparison);
+    job_ = std::move(comparison);
     {
         std::lock_guard lock(mutex_);
         records_.clear();
         error_.clear();
     }
     cancelled_ = false;
-    const int total = static_cast<int>(cells_.size());
+    const int total = static_cast<int>(job_.cells.size());
     launch(
         [this, total]()
         {
             int done = 0;
-            for (const core::RunCell &cell : cells_)
+            core::RunnerOptions options;
+            options.cancel = &cancelFlag();
+            options.onFinished = [this, total, &done](core::FinishedRun &run)
             {
-                if (cancelFlag())
-                    break;
-                try
-                {
-                    core::RunRecord record = core::runCell(*job_.problems[cell.scene], job_.spec, cell);
-                    const QString what =
-                        QStringLiteral("%1 #%2: %3 in %4 s")
-                            .arg(QString::fromStdString(record.label))
-                            .arg(record.run)
-                            .arg(record.solved() ? QStringLiteral("solved") : QStringLiteral("not solved"))
-                            .arg(record.number("time"), 0, 'g', 3);
-                    {
-                        std::lock_guard lock(mutex_);
-                        records_.push_back(std::move(record));
-                    }
-                    ++done;
-                    QMetaObject::invokeMethod(
-                        this, [this, done, total, what]() { emit runFinished(done, total, what); },
-                        Qt::QueuedConnection);
-                }
-                catch (const std::exception &e)
+                const core::RunRecord &record = *run.record;
+                const QString what = QStringLiteral("%1 #%2: %3 in %4 s")
+                                         .arg(QString::fromStdString(record.label))
+                                         .arg(record.run)
+                                         .arg(record.solved() ? QStringLiteral("solved") : QStringLiteral("not solved"))
+                                         .arg(record.number("time"), 0, 'g', 3);
                 {
                     std::lock_guard lock(mutex_);
-                    error_ = e.what();
-                    break;
+                    records_.push_back(std::move(*run.record));
                 }
+                ++done;
+                QMetaObject::invokeMethod(
+                    this, [this, done, total, what]() { emit runFinished(done, total, what); }, Qt::QueuedConnection);
+            };
+            try
+            {
+                core::runComparison(job_, job_.cells, options);
+            }
+            catch (const std::exception &e)
+            {
+                std::lock_guard lock(mutex_);
+                error_ = e.what();
             }
         },
         QStringLiteral("pathlab-compare"));

@@ -15,7 +15,7 @@
 #include <QtCore/QObject>
 #include <QtCore/QString>
 
-#include "pathlab/core/Comparison.h"
+#include "pathlab/core/ComparisonRunner.h"
 #include "pathlab/core/Metrics.h"
 #include "pathlab/core/Planning.h"
 
@@ -99,16 +99,9 @@ private:
     std::optional<PlanOutcome> last_;
 };
 
-/// A comparison of planner configurations on one or more scenes.
-struct CompareJob
-{
-    core::ComparisonSpec spec;
-    std::vector<std::shared_ptr<core::PlanningProblem>> problems;  ///< parallel to sceneNames
-    std::vector<std::string> sceneNames;
-};
-
-/// Runs the cells of a comparison one after another (core::runCell) in a worker thread, checking Cancel
-/// between runs; each run is bounded by its time limit.
+/// Runs a comparison's cells one after another through core's comparison runner (core::runComparison, in this
+/// process: fork() is no option in a process with Qt's threads) in a worker thread, checking Cancel between
+/// runs; each run is bounded by its time limit.
 class CompareController : public WorkerController
 {
     Q_OBJECT
@@ -117,12 +110,12 @@ public:
     ~CompareController() override;
 
     /// @throws core::Error for an unknown planner or parameter (checked before any run, as `pathlab compare` does).
-    void start(CompareJob job);
+    void start(core::LoadedComparison comparison);
     bool wasCancelled() const
     {
         return cancelled_;
     }
-    const CompareJob &job() const
+    const core::LoadedComparison &job() const
     {
         return job_;
     }
@@ -130,7 +123,7 @@ public:
     std::vector<core::RunRecord> records() const;
     std::size_t totalRuns() const
     {
-        return cells_.size();
+        return job_.cells.size();
     }
 
 signals:
@@ -144,8 +137,7 @@ private:
     void workFinished() override;
 
     bool cancelled_ = false;
-    CompareJob job_;
-    std::vector<core::RunCell> cells_;
+    core::LoadedComparison job_;
     mutable std::mutex mutex_;
     std::vector<core::RunRecord> records_;
     std::string error_;
