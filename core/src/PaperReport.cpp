@@ -199,30 +199,46 @@ private:
                 << listed(detail) << ").\n";
     }
 
+    /// Calls @p each(scene, a, b) with the quartiles of @p metric of @p astar and @p bezier on every scene where
+    /// both have solved runs; returns how many there are.
+    template <typename Each>
+    int forScenesBothSolved(const std::string &astar, const std::string &bezier, const std::string &metric,
+                            Each each) const
+    {
+        if (astar.empty() || bezier.empty())
+            return 0;
+        int cases = 0;
+        for (const std::string &scene : sceneNames_)
+        {
+            const Quartiles a = median(scene, astar, metric);
+            const Quartiles b = median(scene, bezier, metric);
+            if (!a.count || !b.count)
+                continue;
+            ++cases;
+            each(scene, a, b);
+        }
+        return cases;
+    }
+
     // 2. Bezier smoother than A*.
     void writeSmoother(const std::string &astar, const std::string &bezier)
     {
         md_ << "- **Bezier paths are smoother than A*'s** (A* = " << named(astar) << "). ";
         std::ostringstream detail;
-        int smoother = 0, cases = 0;
-        for (const std::string &scene : sceneNames_)
-        {
-            if (astar.empty() || bezier.empty())
-                break;
-            Quartiles a = median(scene, astar, "resampled smoothness");
-            Quartiles b = median(scene, bezier, "resampled smoothness");
-            if (!a.count || !b.count)
-                continue;
-            ++cases;
-            smoother += b.median < a.median ? 1 : 0;
-            Quartiles ca = median(scene, astar, "peak curvature");
-            Quartiles cb = median(scene, bezier, "peak curvature");
-            detail << scene << ": Bezier " << shortNumber(b.median) << " vs A* " << shortNumber(a.median);
-            if (ca.count && cb.count)
-                detail << ", peak tool-path curvature " << shortNumber(cb.median) << " vs " << shortNumber(ca.median)
-                       << " 1/m";
-            detail << "; ";
-        }
+        int smoother = 0;
+        const int cases = forScenesBothSolved(astar, bezier, "resampled smoothness",
+                                              [&](const std::string &scene, const Quartiles &a, const Quartiles &b)
+                                              {
+                                                  smoother += b.median < a.median ? 1 : 0;
+                                                  Quartiles ca = median(scene, astar, "peak curvature");
+                                                  Quartiles cb = median(scene, bezier, "peak curvature");
+                                                  detail << scene << ": Bezier " << shortNumber(b.median) << " vs A* "
+                                                         << shortNumber(a.median);
+                                                  if (ca.count && cb.count)
+                                                      detail << ", peak tool-path curvature " << shortNumber(cb.median)
+                                                             << " vs " << shortNumber(ca.median) << " 1/m";
+                                                  detail << "; ";
+                                              });
         if (cases == 0)
             md_ << "Not measured (no scene where both solved).\n";
         else
@@ -238,19 +254,14 @@ private:
         md_ << "- **A* paths are faster to traverse than Bezier paths** (the paper's Table 4; A* = " << named(astar)
             << "). ";
         std::ostringstream detail;
-        int faster = 0, cases = 0;
-        for (const std::string &scene : sceneNames_)
-        {
-            if (astar.empty() || bezier.empty())
-                break;
-            Quartiles a = median(scene, astar, "traversal time");
-            Quartiles b = median(scene, bezier, "traversal time");
-            if (!a.count || !b.count)
-                continue;
-            ++cases;
-            faster += a.median < b.median ? 1 : 0;
-            detail << scene << ": A* " << shortNumber(a.median) << " s vs Bezier " << shortNumber(b.median) << " s; ";
-        }
+        int faster = 0;
+        const int cases = forScenesBothSolved(astar, bezier, "traversal time",
+                                              [&](const std::string &scene, const Quartiles &a, const Quartiles &b)
+                                              {
+                                                  faster += a.median < b.median ? 1 : 0;
+                                                  detail << scene << ": A* " << shortNumber(a.median) << " s vs Bezier "
+                                                         << shortNumber(b.median) << " s; ";
+                                              });
         if (cases == 0)
             md_ << "Not measured.\n";
         else

@@ -3,14 +3,12 @@
 // runs, and the two seeding modes behind it.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -23,6 +21,7 @@
 #include "pathlab/core/Seeding.h"
 
 #include "../support/PaperScenes.h"
+#include "../support/TempDir.h"
 
 using namespace pathlab::core;
 namespace fs = std::filesystem;
@@ -30,20 +29,10 @@ namespace fs = std::filesystem;
 namespace
 {
 
-class ComparisonRunnerTest : public ::testing::Test
+class ComparisonRunnerTest : public pathlab::test::TempDirTest
 {
 protected:
-    void SetUp() override
-    {
-        dir_ = fs::temp_directory_path() / ("pathlab_runner_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override
-    {
-        fs::remove_all(dir_);
-    }
+    ComparisonRunnerTest() : TempDirTest("runner") {}
     /// RRTConnect and AStar (both stop at their first path, so the records are deterministic) on a planar case
     /// with and one without Bezier control points, and the paper's own curve.
     static ComparisonSpec spec()
@@ -59,23 +48,17 @@ protected:
         s.seed = 5;
         return s;
     }
-    fs::path dir_;
 };
 
-/// What must not depend on where a run ran: its cell, seed, status and path.
-std::map<std::size_t, std::string> deterministic(const std::vector<RunRecord> &records)
+/// What must not depend on where a run ran: its cell, seed, status, collision checks and path (exact doubles).
+using Fingerprint = std::tuple<std::string, std::string, unsigned int, std::uint32_t, std::string, double,
+                               std::vector<std::vector<double>>>;
+std::map<std::size_t, Fingerprint> deterministic(const std::vector<RunRecord> &records)
 {
-    std::map<std::size_t, std::string> out;
+    std::map<std::size_t, Fingerprint> out;
     for (const RunRecord &r : records)
-    {
-        std::ostringstream s;
-        s << r.scene << "|" << r.label << "|" << r.run << "|" << r.seed << "|" << r.properties.at("status ENUM") << "|"
-          << r.number("collision checks");
-        for (const auto &q : r.jointPath)
-            for (double x : q)
-                s << " " << x;
-        out[r.cell] = s.str();
-    }
+        out[r.cell] = {r.scene,    r.label, r.run, r.seed, r.properties.at("status ENUM"), r.number("collision checks"),
+                       r.jointPath};
     return out;
 }
 

@@ -5,11 +5,12 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "pathlab/core/ComparisonTables.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/PaperTable4.h"
+
+#include "../support/TempDir.h"
 
 using namespace pathlab::core;
 namespace fs = std::filesystem;
@@ -17,19 +18,10 @@ namespace fs = std::filesystem;
 namespace
 {
 
-class PaperTable4Test : public ::testing::Test
+class PaperTable4Test : public pathlab::test::TempDirTest
 {
 protected:
-    void SetUp() override
-    {
-        dir_ = fs::temp_directory_path() / ("pathlab_table4_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override
-    {
-        fs::remove_all(dir_);
-    }
+    PaperTable4Test() : TempDirTest("table4") {}
     fs::path write(const std::string &text)
     {
         const fs::path file = dir_ / "table4.csv";
@@ -49,7 +41,6 @@ protected:
         }
         return {};
     }
-    fs::path dir_;
 };
 
 const std::string kHeader = "case,astar_time_taken_s,bezier_time_taken_s,astar_elapsed_s,bezier_elapsed_s\n";
