@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "pathlab/core/Comparison.h"
+#include "pathlab/core/ComparisonTables.h"
 
 namespace pathlab::cli
 {

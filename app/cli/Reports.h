@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "pathlab/core/Comparison.h"
+#include "pathlab/core/ComparisonSpec.h"
+#include "pathlab/core/RunRecord.h"
 #include "pathlab/core/Problem.h"
 
 namespace pathlab::cli
