@@ -219,3 +219,35 @@ TEST(Seeding, ComparisonRunsDrawSamplerSeedsFromOmplsGeneratorPlansFromTheirOwnS
         EXPECT_EQ(draw(SamplerSeeding::ProcessGenerator), generator);
     }
 }
+
+// Every comparison recorded so far (resumed and merged ones mix old and new records) has these numbers for the
+// paper's Bezier case 1 with RRTConnect, base seed 1 (scripts/demo's configuration): a change of how runCell()
+// seeds OMPL, or of what it measures, shows here.
+TEST(RunCell, ReproducesTheRecordedRunsOfBezierCase1)
+{
+    ComparisonSpec spec;
+    spec.scenes = {pathlab::test::paperScene("bezier_case1").string()};
+    spec.planners = {{"RRTConnect", "RRTConnect", {}, 1.0}};
+    spec.runs = 3;
+    spec.timeLimit = 0.1;
+    spec.seed = 1;
+    const LoadedComparison c = loadComparison(spec);
+    ASSERT_EQ(c.cells.size(), 3u);
+    const struct
+    {
+        std::uint32_t seed;
+        const char *length, *checks, *waypoints;
+    } recorded[] = {{3534043299u, "4.125600791", "4962", "4"},
+                    {3534087226u, "4.061987556", "4883", "3"},
+                    {3533749109u, "3.107041383", "3737", "3"}};
+    for (std::size_t i = 0; i < 3; ++i)
+    {
+        SCOPED_TRACE(i);
+        const RunRecord r = runCell(*c.problems[0], c.spec, c.cells[i]);
+        EXPECT_EQ(r.seed, recorded[i].seed);
+        EXPECT_TRUE(r.solved());
+        EXPECT_EQ(r.properties.at("joint path length REAL"), recorded[i].length);
+        EXPECT_EQ(r.properties.at("collision checks INTEGER"), recorded[i].checks);
+        EXPECT_EQ(r.properties.at("waypoints INTEGER"), recorded[i].waypoints);
+    }
+}
