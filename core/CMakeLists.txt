@@ -1,6 +1,7 @@
 # pathlab_core: robot model and kinematics, FCL collision checking, scene files, OMPL problem set-up.
 # No Qt, no GL.
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# src/*.cpp and the folders of private parts (src/scene/: the scene reader, writer, MoveIt import, geometry).
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(pathlab_core STATIC ${CORE_SOURCES})
 add_library(pathlab::core ALIAS pathlab_core)
 set_target_properties(pathlab_core PROPERTIES EXPORT_NAME core)

@@ -20,7 +20,6 @@
 #include <QtWidgets/QVBoxLayout>
 
 #include "ParamEditor.h"
-#include "Units.h"
 #include "pathlab/core/Metrics.h"
 #include "pathlab/core/PlannerRegistry.h"
 

@@ -15,6 +15,7 @@
 
 #include "Units.h"
 #include "pathlab/core/SceneIO.h"
+#include "pathlab/core/Units.h"
 
 namespace pathlab::gui
 {
@@ -23,7 +24,8 @@ namespace
 {
 
 constexpr int kSliderSteps = 2000;
-constexpr double kDeg = 180.0 / M_PI;
+// The panel shows every angle in degrees, whatever the scene file uses.
+constexpr double kDeg = core::kDegreesPerRadian;
 
 enum Page
 {
@@ -447,6 +449,8 @@ void PropertyPanel::commitObstacle(int field)
     else if (field <= 6)
         o.position[field - 4] = position_[field - 4]->value() / scale;
     else
+        // Divided by kDeg as always, not core::angleToSi() (times kRadiansPerDegree): the two round apart for
+        // about one spin-box value in eight, and an edit stores the radians it stored before.
         o.rpy[field - 7] = rpy_[field - 7]->value() / kDeg;
     // Consecutive changes of one field of one obstacle are one undo step.
     document_->setObstacle(selection_.index, o, 1000 + selection_.index * 16 + field);

@@ -1,10 +1,12 @@
 #pragma once
 /// @file
-/// Lengths and angles as the user sees them: in the scene file's own units (the core holds SI).
+/// Lengths and angles as the user sees them: in the scene file's own units (the core holds SI). A thin Qt
+/// layer over pathlab/core/Units.h, which does every conversion.
 
 #include <QtCore/QString>
 
 #include "pathlab/core/Scene.h"
+#include "pathlab/core/Units.h"
 
 namespace pathlab::gui
 {
@@ -12,30 +14,13 @@ namespace pathlab::gui
 /// Scene length units per metre (1000 for mm).
 inline double lengthScale(const core::Scene &scene)
 {
-    switch (scene.units.length)
-    {
-        case core::LengthUnit::Millimetre:
-            return 1000.0;
-        case core::LengthUnit::Centimetre:
-            return 100.0;
-        case core::LengthUnit::Metre:
-            break;
-    }
-    return 1.0;
+    return core::unitsPerMetre(scene.units.length);
 }
 
+/// The scene's length unit as the file writes it ("mm").
 inline QString lengthUnitName(const core::Scene &scene)
 {
-    switch (scene.units.length)
-    {
-        case core::LengthUnit::Millimetre:
-            return QStringLiteral("mm");
-        case core::LengthUnit::Centimetre:
-            return QStringLiteral("cm");
-        case core::LengthUnit::Metre:
-            break;
-    }
-    return QStringLiteral("m");
+    return QString::fromLatin1(core::lengthUnitName(scene.units.length));
 }
 
 }  // namespace pathlab::gui

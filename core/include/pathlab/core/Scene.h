@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// A planning scene as plain aggregates: robot, workspace bounds, obstacles, start and goal, an optional
-/// Bézier control polygon and planning settings. Read and written by SceneIO.h; the file format is
-/// described in docs/scene-format.md.
+/// Bézier control polygon and planning settings. Read and written by SceneIO.h, placed in the world by
+/// SceneGeometry.h; the file format is described in docs/scene-format.md.
 ///
 /// Every quantity is held in SI units (metres, radians) whatever the file says; `Scene::units` remembers the
 /// file's units so that saving writes the same units back. Start and goal are held as written (joint values,
@@ -18,25 +18,13 @@
 
 #include <Eigen/Core>
 
+#include "pathlab/core/Units.h"
+
 namespace pathlab::core
 {
 
-/// Length unit of a scene file. The core always works in metres.
-enum class LengthUnit
-{
-    Metre,
-    Centimetre,
-    Millimetre
-};
-
-/// Angle unit of a scene file. The core always works in radians.
-enum class AngleUnit
-{
-    Radian,
-    Degree
-};
-
 /// The units a scene file is written in (`units: {length: mm, angle: deg}`); default metres and radians.
+/// The units themselves and their conversions are in Units.h.
 struct SceneUnits
 {
     LengthUnit length = LengthUnit::Metre;
@@ -130,7 +118,7 @@ struct CylinderShape
 /// The segment thickened by @ref thickness with square caps (it reaches thickness/2 past each end). With a
 /// @ref height it is a box standing on the obstacle frame's z = 0 plane, that tall. Without one (0, the
 /// planar case) it is the 2-D rectangle, extruded 1 m above and below the plane when checked in 3-D. See
-/// wallBox() in SceneIO.h.
+/// wallBox() in SceneGeometry.h.
 struct WallShape
 {
     Eigen::Vector2d from = Eigen::Vector2d::Zero();
@@ -144,7 +132,7 @@ struct WallShape
 using ObstacleGeometry = std::variant<BoxShape, SphereShape, CylinderShape, WallShape>;
 
 /// A static obstacle of a scene (named SceneObstacle because collision's `Obstacle` is the placed FCL-ready
-/// primitive; collisionObstacles() in SceneIO.h converts).
+/// primitive; collisionObstacles() in SceneGeometry.h converts).
 struct SceneObstacle
 {
     std::string name;  ///< unique in the scene; "obstacle<N>" (N = 1-based list position) when not written

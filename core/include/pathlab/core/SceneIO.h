@@ -1,23 +1,25 @@
 #pragma once
 /// @file
-/// Reading and writing scene files (YAML, docs/scene-format.md), importing MoveIt `.scene` files, and turning
-/// scene obstacles into collision obstacles.
+/// Reading and writing scene files (YAML, docs/scene-format.md) and importing MoveIt `.scene` files. Includes
+/// SceneGeometry.h, which turns scene obstacles into collision obstacles.
+///
+/// Where each part lives: core/src/scene/SceneReader.cpp reads every scene field (the schema),
+/// SceneWriter.cpp writes them, MoveItImport.cpp imports `.scene` files, SceneFile.cpp reads input files,
+/// SceneGeometry.cpp places obstacles; YamlFieldReader and YamlDocument are the located-YAML framework the
+/// reader is built on.
 ///
 /// Every failure throws pathlab::core::Error with one line that names the file, line, column and field:
 /// `scene.yaml:12:5: obstacles[2].box.size: expected 3 positive numbers`.
 
 #include <cstddef>
 #include <filesystem>
-#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <Eigen/Geometry>
-
 #include "pathlab/core/AtomicFile.h"
-#include "pathlab/core/CollisionChecker.h"
 #include "pathlab/core/Scene.h"
+#include "pathlab/core/SceneGeometry.h"
 
 namespace pathlab::core
 {
@@ -82,28 +84,5 @@ Scene importMoveItScene(const std::filesystem::path &file);
 /// loading, e.g. a start in collision).
 std::string sceneLocation(const Scene &scene, const SourceMark &mark, const std::string &field,
                           const std::string &what);
-
-/// Rotation of roll-pitch-yaw angles (rad), URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll).
-Eigen::Matrix3d rpyToRotation(const Eigen::Vector3d &rpy);
-/// Inverse of rpyToRotation(): roll and yaw in (-pi, pi], pitch in [-pi/2, pi/2].
-Eigen::Vector3d rotationToRpy(const Eigen::Matrix3d &rotation);
-
-/// Pose of an obstacle's frame in the world: translation @ref SceneObstacle::position, rotation from rpy.
-Eigen::Isometry3d obstaclePose(const SceneObstacle &obstacle);
-
-/// A wall as a box: its size and its pose in the obstacle frame. The box runs along from → to with square
-/// caps (length |to - from| + thickness: every point within thickness/2 of the segment, measured along and
-/// across it), is `thickness` wide, and stands on z = 0 for `height`. A planar wall (height 0) is extruded
-/// @p planarHeight, centred on z = 0, so a point robot in the plane meets it exactly on the 2-D rectangle and
-/// an arm meets it as a tall prism.
-struct WallBox
-{
-    Eigen::Vector3d size = Eigen::Vector3d::Zero();
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-};
-WallBox wallBox(const WallShape &wall, double planarHeight = 2.0);
-
-/// The scene's obstacles as collision-checker obstacles (walls become boxes via wallBox()), in order.
-std::vector<Obstacle> collisionObstacles(const Scene &scene);
 
 }  // namespace pathlab::core
