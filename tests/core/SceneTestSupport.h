@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -68,12 +69,13 @@ private:
     fs::path path_;
 };
 
-/// The message of the Error that parsing @p yaml (named "bad.yaml") throws; fails the test when none is.
-inline std::string parseError(const std::string &yaml)
+/// The message of the Error that @p action throws; fails the test when it throws nothing or another type.
+template <class Action>
+std::string errorOf(Action action, const std::string &what)
 {
     try
     {
-        parseScene(yaml, "bad.yaml", "/tmp");
+        action();
     }
     catch (const Error &e)
     {
@@ -84,36 +86,26 @@ inline std::string parseError(const std::string &yaml)
         ADD_FAILURE() << "wrong exception type: " << e.what();
         return {};
     }
-    ADD_FAILURE() << "no error for:\n" << yaml;
+    ADD_FAILURE() << "no error " << what;
     return {};
 }
 
+/// The message of the Error that parsing @p yaml (named "bad.yaml") throws; fails the test when none is.
+inline std::string parseError(const std::string &yaml)
+{
+    return errorOf([&] { parseScene(yaml, "bad.yaml", "/tmp"); }, "for:\n" + yaml);
+}
+
+/// The message of the Error that loading @p file throws.
 inline std::string loadError(const fs::path &file)
 {
-    try
-    {
-        loadScene(file);
-    }
-    catch (const Error &e)
-    {
-        return e.what();
-    }
-    ADD_FAILURE() << "no error loading " << file;
-    return {};
+    return errorOf([&] { loadScene(file); }, "loading " + file.string());
 }
 
+/// The message of the Error that importing the MoveIt file @p file throws.
 inline std::string importError(const fs::path &file)
 {
-    try
-    {
-        importMoveItScene(file);
-    }
-    catch (const Error &e)
-    {
-        return e.what();
-    }
-    ADD_FAILURE() << "no error importing " << file;
-    return {};
+    return errorOf([&] { importMoveItScene(file); }, "importing " + file.string());
 }
 
 /// Error messages are exactly one line and start with the location.

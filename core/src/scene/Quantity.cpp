@@ -33,32 +33,35 @@ bool signOk(double v, Sign sign)
     return true;
 }
 
-double toSi(double value, Quantity q, const SceneUnits &units)
+namespace
+{
+
+/// @p value through the length or the angle conversion, as @p q says; plain numbers pass unchanged.
+double convert(double value, Quantity q, const SceneUnits &units, double (*length)(double, LengthUnit),
+               double (*angle)(double, AngleUnit))
 {
     switch (q)
     {
         case Quantity::Length:
-            return lengthToSi(value, units.length);
+            return length(value, units.length);
         case Quantity::Angle:
-            return angleToSi(value, units.angle);
+            return angle(value, units.angle);
         case Quantity::Plain:
             break;
     }
     return value;
 }
 
+}  // namespace
+
+double toSi(double value, Quantity q, const SceneUnits &units)
+{
+    return convert(value, q, units, &lengthToSi, &angleToSi);
+}
+
 double fromSi(double value, Quantity q, const SceneUnits &units)
 {
-    switch (q)
-    {
-        case Quantity::Length:
-            return lengthFromSi(value, units.length);
-        case Quantity::Angle:
-            return angleFromSi(value, units.angle);
-        case Quantity::Plain:
-            break;
-    }
-    return value;
+    return convert(value, q, units, &lengthFromSi, &angleFromSi);
 }
 
 }  // namespace pathlab::core::detail
