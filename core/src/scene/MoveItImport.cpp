@@ -19,7 +19,7 @@
 #include <Eigen/Geometry>
 
 #include "../TextHelpers.h"
-#include "Quantity.h"
+#include "SceneQuantity.h"
 #include "SceneFile.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/SceneIO.h"

@@ -13,7 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "../TextHelpers.h"
-#include "Quantity.h"
+#include "SceneQuantity.h"
 #include "SceneFile.h"
 #include "YamlDocument.h"
 #include "YamlFieldReader.h"

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "../TextHelpers.h"
-#include "Quantity.h"
+#include "SceneQuantity.h"
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/SceneIO.h"

@@ -13,7 +13,7 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
-#include "Quantity.h"
+#include "SceneQuantity.h"
 #include "YamlDocument.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/Scene.h"

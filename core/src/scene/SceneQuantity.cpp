@@ -1,4 +1,4 @@
-#include "Quantity.h"
+#include "SceneQuantity.h"
 
 #include "pathlab/core/Units.h"
 
