@@ -317,6 +317,7 @@ std::map<std::string, Fixture> fixtures()
     commandRow("cli-compare-param-without-planner",
                "pathlab compare PAPER/astar_case2.yaml --param range=1 --out DIR/out");
     commandRow("cli-out-is-a-folder", "pathlab plan PAPER/astar_case2.yaml --out DIR");
+    commandRow("cli-out-is-a-device", "pathlab plan PAPER/astar_case2.yaml --out /dev/null");
     commandRow("cli-out-folder-missing", "pathlab plan PAPER/astar_case2.yaml --out DIR/no/such/r.json");
     commandRow("cli-render-bad-size", "pathlab render PAPER/astar_case2.yaml --size 0x0 --out DIR/x.png");
     commandRow("cli-render-huge-size", "pathlab render PAPER/astar_case2.yaml --size 100000x100000 --out DIR/x.png");
