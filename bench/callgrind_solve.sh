@@ -2,6 +2,8 @@
 # Instructions spent in a planner's solve() on a scene, counted by callgrind (repeatable on a noisy machine,
 # unlike times). Usage: bench/callgrind_solve.sh PATHLAB_BINARY PLANNER SCENE [pathlab plan options...]
 # Prints "PLANNER SCENE INSTRUCTIONS". The count covers everything solve() calls (collision checks included).
+# PATHLAB_SOLVE_CLASS names the class whose solve() is counted when it is not the planner's name (a binary
+# from before BezierPaper had a class of its own ran it as Bezier::solve: PATHLAB_SOLVE_CLASS=Bezier).
 set -euo pipefail
 bin="$1" planner="$2" scene="$3"
 shift 3
@@ -9,9 +11,14 @@ command -v valgrind >/dev/null || { echo "callgrind_solve: valgrind is not insta
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 # The planner classes live in pathlab::planners; OMPL's own are ompl::geometric::NAME::solve.
+class="${PATHLAB_SOLVE_CLASS:-$planner}"
 valgrind --tool=callgrind --callgrind-out-file="$out/cg" --collect-atstart=no \
-  "--toggle-collect=*::${planner}::solve(*" \
-  "$bin" plan "$scene" --planner "$planner" --seed 1 --time 30 "$@" >"$out/log" 2>&1 ||
-  { cat "$out/log" >&2; exit 1; }
+  "--toggle-collect=*::${class}::solve(*" \
+  "$bin" plan "$scene" --planner "$planner" --seed 1 --time 30 "$@" >"$out/log" 2>&1 || status=$?
+# Exit 1 is a plan that ran and found no path (BezierPaper on a scene whose curve collides): its solve() counts.
+if [ "${status:-0}" -ne 0 ] && [ "${status:-0}" -ne 1 ]; then
+  cat "$out/log" >&2
+  exit 1
+fi
 ir=$(grep -E '^(summary|totals):' "$out/cg" | head -1 | awk '{print $2}')
 echo "$planner $(basename "$scene" .yaml) $ir"

@@ -1,6 +1,7 @@
 # pathlab_planners: the paper's planners (AStar, Bezier, ...) as a shared OMPL plugin library.
 # Links OMPL and Eigen only, so any OMPL program can link it or dlopen it.
-file(GLOB PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# src/bezier/: the Bezier planners' private parts, one job per file (plugins/README.md).
+file(GLOB PLANNER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/bezier/*.cpp)
 add_library(pathlab_planners SHARED ${PLANNER_SOURCES})
 add_library(pathlab::planners ALIAS pathlab_planners)
 include(GenerateExportHeader)

@@ -24,6 +24,7 @@
 #include "pathlab/core/Metrics.h"
 #include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/core/Planning.h"
+#include "pathlab/planners/BezierFailure.h"
 
 namespace pathlab::core
 {
@@ -386,9 +387,9 @@ RunRecord runCell(const PlanningProblem &problem, const ComparisonSpec &spec, co
         [&](const ob::PlannerPtr &ran, ot::Benchmark::RunProperties &properties)
         {
             const std::uint64_t checks = problem.validityChecker()->checkCount();
-            // Bezier says why a curve failed (interval, link, obstacle): the report quotes it. OMPL's log separates
+            // Bezier and BezierPaper say why a curve failed (interval, link, obstacle): the report quotes it. OMPL's log separates
             // values with ';', so none may appear in one.
-            if (const auto *bezier = dynamic_cast<const planners::Bezier *>(ran.get());
+            if (const auto *bezier = dynamic_cast<const planners::BezierFailureReporter *>(ran.get());
                 bezier && bezier->lastFailure().failed())
             {
                 std::string why = bezier->lastFailure().message;

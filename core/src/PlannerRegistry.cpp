@@ -181,21 +181,6 @@ PlannerRegistry::PlannerRegistry()
         add(std::move(factory));
     if (!library.empty())
         loaded_.push_back(std::filesystem::weakly_canonical(library));
-    // The paper's method as its own entry, so comparisons can run it beside the planning mode.
-    if (const PlannerFactory *bezier = find("Bezier"))
-    {
-        auto allocateBezier = bezier->allocate;
-        add({kBezierPaperName,
-             "The paper's Bezier method on the scene's control points (fails honestly if the curve collides)",
-             PlannerOrigin::PathLab, library,
-             [allocateBezier](const ob::SpaceInformationPtr &si)
-             {
-                 ob::PlannerPtr planner = allocateBezier(si);
-                 if (planner)
-                     planner->setName(kBezierPaperName);
-                 return planner;
-             }});
-    }
 }
 
 const PlannerRegistry &PlannerRegistry::global()

@@ -16,6 +16,7 @@
 #include "pathlab/core/SceneIO.h"
 #include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/planners/Bezier.h"
+#include "pathlab/planners/BezierPaper.h"
 #include "pathlab/planners/WorkspaceAStar.h"
 
 namespace pathlab::core
@@ -114,21 +115,19 @@ void configurePlanner(const PlanningProblem &problem, ob::Planner &planner)
             workspace->setWorkspaceBounds(scene.bounds->min, scene.bounds->max);
     }
     if (auto *bezier = dynamic_cast<planners::Bezier *>(&planner))
-    {
         bezier->setToolKinematics(problem.toolKinematics());
-        if (planner.getName() == kBezierPaperName)
-        {
-            if (!scene.bezier || scene.bezier->controlPoints.size() < 2)
-                throw Error(sceneLocation(scene, {}, "bezier.control_points",
-                                          "planner '" + std::string(kBezierPaperName) +
-                                              "' needs the scene's Bezier control points"));
-            std::vector<Eigen::VectorXd> points;
-            for (const Eigen::Vector3d &p : scene.bezier->controlPoints)
-                points.emplace_back(problem.workspaceDimension() == 2 ? Eigen::VectorXd(p.head<2>()) :
-                                                                        Eigen::VectorXd(p));
-            bezier->setControlPoints(std::move(points));
-            planner.params().setParam("use_workspace", "1");
-        }
+    if (auto *paper = dynamic_cast<planners::BezierPaper *>(&planner))
+    {
+        paper->setToolKinematics(problem.toolKinematics());
+        if (!scene.bezier || scene.bezier->controlPoints.size() < 2)
+            throw Error(sceneLocation(scene, {}, "bezier.control_points",
+                                      "planner '" + std::string(kBezierPaperName) +
+                                          "' needs the scene's Bezier control points"));
+        std::vector<Eigen::VectorXd> points;
+        for (const Eigen::Vector3d &p : scene.bezier->controlPoints)
+            points.emplace_back(problem.workspaceDimension() == 2 ? Eigen::VectorXd(p.head<2>()) : Eigen::VectorXd(p));
+        paper->setControlPoints(std::move(points));
+        planner.params().setParam("use_workspace", "1");
     }
 }
 

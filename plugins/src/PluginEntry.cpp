@@ -6,6 +6,7 @@
 
 #include "pathlab/planners/AStar.h"
 #include "pathlab/planners/Bezier.h"
+#include "pathlab/planners/BezierPaper.h"
 #include "pathlab/planners/Export.h"
 #include "pathlab/planners/Plugin.h"
 #include "pathlab/planners/WorkspaceAStar.h"
@@ -48,8 +49,10 @@ const PathlabPlannerEntry kPlanners[] = {
     {"AStar", "Lattice A* (any-angle Theta* by default) over real-vector and SO2 spaces", &allocatePlanner<pp::AStar>},
     {"WorkspaceAStar", "The paper's A* over the tool point's workspace grid (needs ToolKinematics)",
      &allocatePlanner<pp::WorkspaceAStar>},
-    {"Bezier", "Smooth collision-free Bezier paths; the paper's curve when control points are given",
+    {"Bezier", "Smooth collision-free Bezier paths (a shaped curve, or C2 splines around waypoints)",
      &allocatePlanner<pp::Bezier>},
+    {"BezierPaper", "The paper's Bezier method on the scene's control points (fails honestly if the curve collides)",
+     &allocatePlanner<pp::BezierPaper>},
 };
 
 constexpr int kPlannerCount = static_cast<int>(sizeof(kPlanners) / sizeof(kPlanners[0]));

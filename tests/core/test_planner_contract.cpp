@@ -102,7 +102,9 @@ std::vector<ContractCase> contractCases()
     std::vector<ContractCase> cases;
     for (const auto &factory : contractRegistry().planners())
     {
-        if (factory.origin == PlannerOrigin::Ompl)
+        // BezierPaper follows the control points it is given, not the problem: its contract is in
+        // tests/planners/test_bezier_paper.cpp.
+        if (factory.origin == PlannerOrigin::Ompl || factory.name == pathlab::core::kBezierPaperName)
             continue;
         cases.push_back({factory.name, factory.origin, false, factory.name});
         if (factory.name == "Bezier")

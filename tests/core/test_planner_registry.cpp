@@ -139,7 +139,7 @@ TEST_F(PlannerRegistryTest, PathLabPlannersComeFromTheLibraryEntryPoint)
     const PathlabPlannerPlugin *own = pathlab_planner_plugin();
     ASSERT_NE(own, nullptr);
     EXPECT_EQ(own->abiVersion, PATHLAB_PLUGIN_ABI_VERSION);
-    ASSERT_EQ(own->plannerCount, 3);
+    ASSERT_EQ(own->plannerCount, 4);
     std::vector<std::string> table;
     for (int i = 0; i < own->plannerCount; ++i)
     {
@@ -148,7 +148,7 @@ TEST_F(PlannerRegistryTest, PathLabPlannersComeFromTheLibraryEntryPoint)
         EXPECT_GT(std::string(own->planners[i].description).size(), 10u);
         table.emplace_back(own->planners[i].name);
     }
-    EXPECT_EQ(table, (std::vector<std::string>{"AStar", "WorkspaceAStar", "Bezier"}));
+    EXPECT_EQ(table, (std::vector<std::string>{"AStar", "WorkspaceAStar", "Bezier", "BezierPaper"}));
 
     PlannerRegistry registry;
     ob::SpaceInformationPtr si = unitSquare();

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -24,414 +25,24 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <ompl/base/spaces/SO2StateSpace.h>
+
+#include "BezierTestSupport.h"
 #include "pathlab/planners/Bezier.h"
 #include "pathlab/planners/ValidityCertifier.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+using namespace pathlab::test;
 using pathlab::planners::Bezier;
 using pathlab::planners::BezierCurve;
 using pathlab::planners::BezierFailureKind;
 using pathlab::planners::BezierMethod;
 using pathlab::planners::CollisionDescriber;
+using pathlab::planners::SolveOutcome;
 using pathlab::planners::ToolKinematics;
 
-namespace
-{
-
-// Fixed seed before any OMPL random generator exists (static initialisation runs before main());
-// PATHLAB_TEST_SEED overrides it to try other seeds.
-const bool kSeeded = []
-{
-    const char *seed = std::getenv("PATHLAB_TEST_SEED");
-    ompl::RNG::setSeed(seed ? static_cast<std::uint_fast32_t>(std::stoul(seed)) : 20240611u);
-    return true;
-}();
-
-Eigen::VectorXd valuesOf(const ob::State *s, unsigned int dim)
-{
-    return Eigen::Map<const Eigen::VectorXd>(s->as<ob::RealVectorStateSpace::StateType>()->values, dim);
-}
-
-void setValues(ob::State *s, const Eigen::VectorXd &v)
-{
-    Eigen::Map<Eigen::VectorXd>(s->as<ob::RealVectorStateSpace::StateType>()->values, v.size()) = v;
-}
-
-struct Sphere
-{
-    Eigen::VectorXd center;
-    double radius;
-    std::string name;
-};
-struct Box
-{
-    Eigen::VectorXd low, high;
-    std::string name;
-};
-
-/// Points in R^d against spheres and axis-aligned boxes; names what a state hits.
-class SceneChecker : public ob::StateValidityChecker, public CollisionDescriber
-{
-public:
-    SceneChecker(const ob::SpaceInformationPtr &si, std::vector<Sphere> spheres, std::vector<Box> boxes)
-      : ob::StateValidityChecker(si)
-      , spheres_(std::move(spheres))
-      , boxes_(std::move(boxes))
-      , dim_(si->getStateDimension())
-    {
-    }
-    bool isValid(const ob::State *state) const override
-    {
-        const Eigen::VectorXd p = valuesOf(state, dim_);
-        for (const auto &s : spheres_)
-            if ((p - s.center).norm() < s.radius)
-                return false;
-        for (const auto &b : boxes_)
-            if ((p.array() > b.low.array()).all() && (p.array() < b.high.array()).all())
-                return false;
-        return true;
-    }
-    const std::vector<Sphere> &spheres() const
-    {
-        return spheres_;
-    }
-    const std::vector<Box> &boxes() const
-    {
-        return boxes_;
-    }
-    std::string describeCollision(const ob::State *state) const override
-    {
-        const Eigen::VectorXd p = valuesOf(state, dim_);
-        std::string names;
-        for (const auto &s : spheres_)
-            if ((p - s.center).norm() < s.radius)
-                names += (names.empty() ? "" : ", ") + s.name;
-        for (const auto &b : boxes_)
-            if ((p.array() > b.low.array()).all() && (p.array() < b.high.array()).all())
-                names += (names.empty() ? "" : ", ") + b.name;
-        return names;
-    }
-
-protected:
-    std::vector<Sphere> spheres_;
-    std::vector<Box> boxes_;
-    unsigned int dim_;
-};
-
-/// SceneChecker that certifies exactly: a state is certified when every obstacle is at least the radius away
-/// (distance to a sphere's surface, to a box). With @p never it certifies nothing (radius still > 0).
-class CertifyingSceneChecker : public SceneChecker, public pathlab::planners::ValidityCertifier
-{
-public:
-    CertifyingSceneChecker(const ob::SpaceInformationPtr &si, std::vector<Sphere> spheres, std::vector<Box> boxes,
-                           double radius, bool never = false, double coarseRadius = 0.0)
-      : SceneChecker(si, std::move(spheres), std::move(boxes)), radius_(radius), coarse_(coarseRadius), never_(never)
-    {
-    }
-    double certifiedRadius() const override
-    {
-        return radius_;
-    }
-    double coarseRadius() const override
-    {
-        return coarse_;
-    }
-    bool certifyCoarse(const ob::State *state) const override
-    {
-        ++coarseCalls;
-        return !never_ && clear(state, coarse_);
-    }
-    /// Every obstacle at least @p r away.
-    bool clear(const ob::State *state, double r) const
-    {
-        const Eigen::VectorXd p = valuesOf(state, dim_);
-        for (const auto &s : spheres_)
-            if ((p - s.center).norm() - s.radius < r)
-                return false;
-        for (const auto &b : boxes_)
-            if ((b.low - p).cwiseMax(p - b.high).cwiseMax(0.0).norm() < r)
-                return false;
-        return true;
-    }
-    Certainty certify(const ob::State *state) const override
-    {
-        ++calls;
-        if (!isValid(state))
-            return Certainty::Invalid;
-        return !never_ && clear(state, radius_) ? Certainty::Certified : Certainty::Valid;
-    }
-    mutable std::size_t calls = 0;
-    mutable std::size_t coarseCalls = 0;
-
-private:
-    double radius_;
-    double coarse_;
-    bool never_;
-};
-
-struct Problem
-{
-    ob::SpaceInformationPtr si;
-    ob::ProblemDefinitionPtr pdef;
-    Eigen::VectorXd start, goal;
-};
-
-Problem makeProblem(unsigned int dim, double lo, double hi, std::vector<Sphere> spheres, std::vector<Box> boxes,
-                    const Eigen::VectorXd &start, const Eigen::VectorXd &goal, double resolution = 0.005)
-{
-    auto space = std::make_shared<ob::RealVectorStateSpace>(dim);
-    space->setBounds(lo, hi);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker(std::make_shared<SceneChecker>(si, std::move(spheres), std::move(boxes)));
-    si->setStateValidityCheckingResolution(resolution);
-    si->setup();
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<> s(space), g(space);
-    setValues(s.get(), start);
-    setValues(g.get(), goal);
-    pdef->setStartAndGoalStates(s, g);
-    return {si, pdef, start, goal};
-}
-
-/// Independent re-check: every straight segment sampled at a tenth of the planner's resolution (the
-/// space's longest valid segment), with our own interpolation; ends at the start and the goal; bounds.
-::testing::AssertionResult recheck(const Problem &p, const og::PathGeometric &path, double factor = 10.0)
-{
-    const unsigned int dim = p.si->getStateDimension();
-    if (path.getStateCount() < 2)
-        return ::testing::AssertionFailure() << "path has " << path.getStateCount() << " states";
-    if ((valuesOf(path.getState(0), dim) - p.start).norm() > 1e-9)
-        return ::testing::AssertionFailure() << "path does not begin at the start";
-    if ((valuesOf(path.getState(path.getStateCount() - 1), dim) - p.goal).norm() > 1e-9)
-        return ::testing::AssertionFailure() << "path does not end at the goal";
-    const double fine = p.si->getStateSpace()->getLongestValidSegmentLength() / factor;
-    auto *checker = p.si->getStateValidityChecker().get();
-    ob::ScopedState<> probe(p.si->getStateSpace());
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-    {
-        const Eigen::VectorXd a = valuesOf(path.getState(i), dim);
-        const Eigen::VectorXd b = valuesOf(path.getState(i + 1), dim);
-        const auto n = static_cast<int>(std::ceil((b - a).norm() / fine));
-        for (int k = 0; k <= std::max(1, n); ++k)
-        {
-            setValues(probe.get(), a + (b - a) * (static_cast<double>(k) / std::max(1, n)));
-            if (!p.si->satisfiesBounds(probe.get()) || !checker->isValid(probe.get()))
-                return ::testing::AssertionFailure() << "segment " << i << " invalid at " << k << "/" << n;
-        }
-        if (!p.si->checkMotion(path.getState(i), path.getState(i + 1)))
-            return ::testing::AssertionFailure() << "checkMotion rejects segment " << i;
-    }
-    return ::testing::AssertionSuccess();
-}
-
-template <typename P>
-og::PathGeometric solutionOf(const P &p)
-{
-    return *std::static_pointer_cast<og::PathGeometric>(p.pdef->getSolutionPath());
-}
-
-/// Random cluttered scene in the unit cube: spheres and boxes, start near the origin corner, goal near the
-/// opposite one, both free.
-Problem randomScene(unsigned int seed)
-{
-    std::mt19937 gen(1000 + seed);
-    const unsigned int dim = seed % 2 == 0 ? 2 : 3;
-    std::uniform_real_distribution<double> where(0.1, 0.9), radius(0.04, 0.12), half(0.03, 0.1), corner(0.0, 0.15);
-    std::vector<Sphere> spheres;
-    std::vector<Box> boxes;
-    const int count = dim == 2 ? 12 : 18;
-    for (int i = 0; i < count; ++i)
-    {
-        Eigen::VectorXd c(dim);
-        for (unsigned int k = 0; k < dim; ++k)
-            c[k] = where(gen);
-        if (i % 2 == 0)
-            spheres.push_back({c, radius(gen), "sphere " + std::to_string(i)});
-        else
-        {
-            Eigen::VectorXd h(dim);
-            for (unsigned int k = 0; k < dim; ++k)
-                h[k] = half(gen);
-            boxes.push_back({c - h, c + h, "box " + std::to_string(i)});
-        }
-    }
-    auto freePoint = [&](bool nearOrigin)
-    {
-        for (;;)
-        {
-            Eigen::VectorXd q(dim);
-            for (unsigned int k = 0; k < dim; ++k)
-                q[k] = nearOrigin ? corner(gen) : 1.0 - corner(gen);
-            bool free = true;
-            for (const auto &s : spheres)
-                free = free && (q - s.center).norm() >= s.radius + 0.01;
-            for (const auto &b : boxes)
-                free = free && !((q.array() > b.low.array() - 0.01).all() && (q.array() < b.high.array() + 0.01).all());
-            if (free)
-                return q;
-        }
-    };
-    const Eigen::VectorXd start = freePoint(true);
-    const Eigen::VectorXd goal = freePoint(false);
-    return makeProblem(dim, 0.0, 1.0, std::move(spheres), std::move(boxes), start, goal);
-}
-
-ob::PlannerStatus solveFor(ob::Planner &planner, double seconds)
-{
-    return planner.solve(ob::timedPlannerTerminationCondition(seconds));
-}
-
-/// A failure that logs and benchmark statistics can name: ABORT where OMPL's asString() names it, else TIMEOUT
-/// (OMPL 1.5 prints ABORT as "Unknown status"). The reason itself is in lastFailure().
-::testing::AssertionResult isNamedFailure(const ob::PlannerStatus &status)
-{
-    if (status != ob::PlannerStatus::ABORT && status != ob::PlannerStatus::TIMEOUT)
-        return ::testing::AssertionFailure() << "status " << status.asString();
-    if (status.asString() == ob::PlannerStatus(ob::PlannerStatus::UNKNOWN).asString())
-        return ::testing::AssertionFailure() << "the status prints as \"" << status.asString() << "\"";
-    return ::testing::AssertionSuccess();
-}
-
-// ---- A planar two-link arm (unit links) with analytic inverse kinematics, for workspace curves ---------
-
-class TwoLinkArm : public ToolKinematics
-{
-public:
-    unsigned int workspaceDimension() const override
-    {
-        return 2;
-    }
-    Eigen::Vector3d forward(const ob::State *state) const override
-    {
-        const auto *q = state->as<ob::RealVectorStateSpace::StateType>()->values;
-        return {std::cos(q[0]) + std::cos(q[0] + q[1]), std::sin(q[0]) + std::sin(q[0] + q[1]), 0.0};
-    }
-    bool inverse(const Eigen::Vector3d &p, const ob::State *seed, ob::State *result) const override
-    {
-        const double c2 = (p.head<2>().squaredNorm() - 2.0) / 2.0;
-        if (c2 < -1.0 - 1e-12 || c2 > 1.0 + 1e-12)
-            return false;
-        const double t2 = std::acos(std::min(1.0, std::max(-1.0, c2)));
-        double best[2] = {0, 0};
-        double bestDistance = std::numeric_limits<double>::infinity();
-        for (double sign : {1.0, -1.0})
-        {
-            const double q2 = sign * t2;
-            double q1 = std::atan2(p.y(), p.x()) - std::atan2(std::sin(q2), 1.0 + std::cos(q2));
-            q1 = std::remainder(q1, 2.0 * M_PI);  // into [−π, π]
-            double d = sign > 0 ? 0.0 : 1.0;      // without a seed: elbow "+" branch
-            if (seed)
-            {
-                const auto *s = seed->as<ob::RealVectorStateSpace::StateType>()->values;
-                d = std::hypot(q1 - s[0], q2 - s[1]);
-            }
-            if (d < bestDistance)
-            {
-                bestDistance = d;
-                best[0] = q1;
-                best[1] = q2;
-            }
-        }
-        auto *r = result->as<ob::RealVectorStateSpace::StateType>()->values;
-        r[0] = best[0];
-        r[1] = best[1];
-        return true;
-    }
-};
-
-/// Both links (segments) against circles in the plane.
-class ArmChecker : public ob::StateValidityChecker, public CollisionDescriber
-{
-public:
-    ArmChecker(const ob::SpaceInformationPtr &si, std::vector<Sphere> circles)
-      : ob::StateValidityChecker(si), circles_(std::move(circles))
-    {
-    }
-    bool isValid(const ob::State *state) const override
-    {
-        return describeCollision(state).empty();
-    }
-    std::string describeCollision(const ob::State *state) const override
-    {
-        const auto *q = state->as<ob::RealVectorStateSpace::StateType>()->values;
-        const Eigen::Vector2d base(0, 0);
-        const Eigen::Vector2d elbow(std::cos(q[0]), std::sin(q[0]));
-        const Eigen::Vector2d tool = elbow + Eigen::Vector2d(std::cos(q[0] + q[1]), std::sin(q[0] + q[1]));
-        std::string names;
-        for (const auto &c : circles_)
-        {
-            const Eigen::Vector2d center = c.center.head<2>();
-            if (segmentDistance(base, elbow, center) < c.radius || segmentDistance(elbow, tool, center) < c.radius)
-                names += (names.empty() ? "" : ", ") + c.name;
-        }
-        return names;
-    }
-
-private:
-    static double segmentDistance(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p)
-    {
-        const Eigen::Vector2d ab = b - a;
-        const double t = std::min(1.0, std::max(0.0, (p - a).dot(ab) / ab.squaredNorm()));
-        return (a + t * ab - p).norm();
-    }
-    std::vector<Sphere> circles_;
-};
-
-struct ArmProblem
-{
-    ob::SpaceInformationPtr si;
-    ob::ProblemDefinitionPtr pdef;
-    std::shared_ptr<TwoLinkArm> arm;
-    Eigen::Vector2d startTool, goalTool;
-};
-
-ArmProblem makeArmProblem(std::vector<Sphere> circles, const Eigen::Vector2d &startTool,
-                          const Eigen::Vector2d &goalTool)
-{
-    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-    space->setBounds(-M_PI, M_PI);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker(std::make_shared<ArmChecker>(si, std::move(circles)));
-    si->setStateValidityCheckingResolution(0.002);
-    si->setup();
-    auto arm = std::make_shared<TwoLinkArm>();
-    ob::ScopedState<> s(space), g(space);
-    EXPECT_TRUE(arm->inverse(Eigen::Vector3d(startTool.x(), startTool.y(), 0), nullptr, s.get()));
-    EXPECT_TRUE(arm->inverse(Eigen::Vector3d(goalTool.x(), goalTool.y(), 0), s.get(), g.get()));
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    pdef->setStartAndGoalStates(s, g, 1e-9);
-    return {si, pdef, arm, startTool, goalTool};
-}
-
-::testing::AssertionResult recheckArm(const ArmProblem &p, const og::PathGeometric &path)
-{
-    const double fine = p.si->getStateSpace()->getLongestValidSegmentLength() / 10.0;
-    ob::ScopedState<> probe(p.si->getStateSpace());
-    if ((p.arm->forward(path.getState(0)).head<2>() - p.startTool).norm() > 1e-9)
-        return ::testing::AssertionFailure() << "does not start at the start";
-    if (!p.pdef->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)))
-        return ::testing::AssertionFailure() << "does not reach the goal";
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-    {
-        const Eigen::VectorXd a = valuesOf(path.getState(i), 2);
-        const Eigen::VectorXd b = valuesOf(path.getState(i + 1), 2);
-        const auto n = static_cast<int>(std::ceil((b - a).norm() / fine));
-        for (int k = 0; k <= std::max(1, n); ++k)
-        {
-            setValues(probe.get(), a + (b - a) * (static_cast<double>(k) / std::max(1, n)));
-            if (!p.si->isValid(probe.get()) || !p.si->satisfiesBounds(probe.get()))
-                return ::testing::AssertionFailure() << "segment " << i << " invalid";
-        }
-        if (!p.si->checkMotion(path.getState(i), path.getState(i + 1)))
-            return ::testing::AssertionFailure() << "checkMotion rejects segment " << i;
-    }
-    return ::testing::AssertionSuccess();
-}
-
-}  // namespace
-
-// ---- Planning (default) mode on random cluttered scenes -----------------------------------------------
+// ---- Random cluttered scenes ---------------------------------------------------------------------------
 
 TEST(BezierPlanner, RandomClutteredScenesGiveValidPaths)
 {
@@ -667,181 +278,7 @@ TEST(BezierPlanner, PaperAStarLayoutsAreSolved)
     }
 }
 
-// ---- The paper's mode ----------------------------------------------------------------------------------
-
-TEST(BezierPaperMode, CurveCrossingAnObstacleIsReportedWithItsInterval)
-{
-    // P(λ) = (0.1 + 0.8λ)(1, 1): a straight quadratic through the box [0.4, 0.6]², which it enters at
-    // 0.1 + 0.8λ = 0.4 (λ = 0.375) and leaves at 0.1 + 0.8λ = 0.6 (λ = 0.625).
-    const Problem p =
-        makeProblem(2, 0.0, 1.0, {}, {{Eigen::Vector2d(0.4, 0.4), Eigen::Vector2d(0.6, 0.6), "box 'center'"}},
-                    Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.9, 0.9));
-    Bezier planner(p.si);
-    planner.setProblemDefinition(p.pdef);
-    planner.setControlPoints({Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.9, 0.9)});
-    EXPECT_TRUE(isNamedFailure(solveFor(planner, 1.0)));
-    EXPECT_FALSE(p.pdef->hasSolution());
-    const auto &failure = planner.lastFailure();
-    ASSERT_EQ(failure.kind, BezierFailureKind::Collision);
-    ASSERT_EQ(failure.issues.size(), 1u);
-    EXPECT_NEAR(failure.issues[0].lambdaBegin, 0.375, 1e-6);
-    EXPECT_NEAR(failure.issues[0].lambdaEnd, 0.625, 1e-6);
-    EXPECT_EQ(failure.issues[0].obstacle, "box 'center'");
-    // The interval, then the describer's own words in brackets (nothing added to them).
-    EXPECT_NE(failure.message.find("collision for lambda in ["), std::string::npos) << failure.message;
-    EXPECT_NE(failure.message.find(" (box 'center')"), std::string::npos) << failure.message;
-    EXPECT_EQ(failure.message.find("hits"), std::string::npos) << failure.message;
-    // The failing curve stays visible in the planner data, its colliding nodes tagged.
-    ob::PlannerData data(p.si);
-    planner.getPlannerData(data);
-    std::size_t invalid = 0;
-    for (unsigned int i = 0; i < data.numVertices(); ++i)
-        invalid += data.getVertex(i).getTag() == Bezier::kInvalidNodeTag ? 1 : 0;
-    EXPECT_GT(invalid, 0u);
-}
-
-TEST(BezierPaperMode, FreeCurveIsReturnedNodeByNode)
-{
-    // P0 (0.1, 0.1), P1 (0.9, 0.1), P2 (0.9, 0.9): x = 0.1 + 1.6λ − 0.8λ², y = 0.1 + 0.8λ²; where
-    // y ∈ [0.4, 0.6] (λ ∈ [0.61, 0.79]) x > 0.77, so the curve passes right of the box.
-    const Problem p = makeProblem(2, 0.0, 1.0, {}, {{Eigen::Vector2d(0.4, 0.4), Eigen::Vector2d(0.6, 0.6), "box"}},
-                                  Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.9, 0.9));
-    Bezier planner(p.si);
-    planner.setProblemDefinition(p.pdef);
-    const std::vector<Eigen::VectorXd> cp{Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.9, 0.1),
-                                          Eigen::Vector2d(0.9, 0.9)};
-    planner.setControlPoints(cp);
-    planner.setNodes(50);
-    ASSERT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::EXACT_SOLUTION);
-    EXPECT_FALSE(planner.lastFailure().failed());
-    const og::PathGeometric path = solutionOf(p);
-    EXPECT_GE(path.getStateCount(), 50u);
-    EXPECT_TRUE(recheck(p, path));
-    // Every state is a point of the paper's curve: x and y satisfy the parametric equations for one λ.
-    for (std::size_t i = 0; i < path.getStateCount(); ++i)
-    {
-        const Eigen::VectorXd q = valuesOf(path.getState(i), 2);
-        const double lambda = std::sqrt(std::max(0.0, (q.y() - 0.1) / 0.8));
-        EXPECT_NEAR(q.x(), 0.1 + 1.6 * lambda - 0.8 * lambda * lambda, 1e-9);
-    }
-    EXPECT_EQ(planner.lastStats().method, BezierMethod::PaperCurve);
-}
-
-TEST(BezierPaperMode, PaperTablesInMillimetres)
-{
-    // Tables 1–3 as points of R³ (mm): free space → the curves are returned; with a sphere at P(0.5) the
-    // planner reports a collision around λ = 0.5.
-    const std::vector<std::vector<Eigen::VectorXd>> tables = {
-        {Eigen::Vector3d(262.5, 80, 130), Eigen::Vector3d(302.5, 180, 180), Eigen::Vector3d(162.5, 230, 130),
-         Eigen::Vector3d(362.5, 280, 280)},
-        {Eigen::Vector3d(180, 80, 130), Eigen::Vector3d(180, 230, 330), Eigen::Vector3d(330, 280, 230),
-         Eigen::Vector3d(330, 330, 430), Eigen::Vector3d(180, 380, 430)},
-        {Eigen::Vector3d(330, 80, 110), Eigen::Vector3d(80, 130, 230), Eigen::Vector3d(230, 230, 330),
-         Eigen::Vector3d(330, 280, 380), Eigen::Vector3d(130, 330, 280), Eigen::Vector3d(230, 380, 255)}};
-    for (std::size_t c = 0; c < tables.size(); ++c)
-    {
-        const BezierCurve curve(tables[c]);
-        {
-            const Problem p = makeProblem(3, 0.0, 500.0, {}, {}, tables[c].front(), tables[c].back());
-            Bezier planner(p.si);
-            planner.setProblemDefinition(p.pdef);
-            planner.setControlPoints(tables[c]);
-            ASSERT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::EXACT_SOLUTION) << "case " << c + 1;
-            EXPECT_TRUE(recheck(p, solutionOf(p)));
-        }
-        {
-            const Problem p = makeProblem(3, 0.0, 500.0, {{curve.evaluate(0.5), 20.0, "obstacle"}}, {},
-                                          tables[c].front(), tables[c].back());
-            Bezier planner(p.si);
-            planner.setProblemDefinition(p.pdef);
-            planner.setControlPoints(tables[c]);
-            EXPECT_TRUE(isNamedFailure(solveFor(planner, 1.0)));
-            ASSERT_EQ(planner.lastFailure().issues.size(), 1u) << "case " << c + 1;
-            const auto &issue = planner.lastFailure().issues[0];
-            EXPECT_EQ(issue.kind, BezierFailureKind::Collision);
-            EXPECT_LT(issue.lambdaBegin, 0.5);
-            EXPECT_GT(issue.lambdaEnd, 0.5);
-            // The interval ends are on the sphere's surface (bisection to 1e-9 in λ).
-            EXPECT_NEAR((curve.evaluate(issue.lambdaBegin) - curve.evaluate(0.5)).norm(), 20.0, 1e-3);
-            EXPECT_NEAR((curve.evaluate(issue.lambdaEnd) - curve.evaluate(0.5)).norm(), 20.0, 1e-3);
-        }
-    }
-}
-
-TEST(BezierPaperMode, StartMismatchAndBadInputAreReported)
-{
-    const Problem p = makeProblem(2, 0.0, 1.0, {}, {}, Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.9, 0.9));
-    Bezier planner(p.si);
-    planner.setProblemDefinition(p.pdef);
-    planner.setControlPoints({Eigen::Vector2d(0.2, 0.1), Eigen::Vector2d(0.9, 0.9)});
-    EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::INVALID_START);
-    EXPECT_EQ(planner.lastFailure().kind, BezierFailureKind::StartMismatch);
-    planner.setControlPoints({Eigen::Vector3d(0.1, 0.1, 0.0), Eigen::Vector3d(0.9, 0.9, 0.0)});
-    EXPECT_TRUE(isNamedFailure(solveFor(planner, 1.0)));
-    EXPECT_EQ(planner.lastFailure().kind, BezierFailureKind::InvalidInput);
-    planner.setControlPoints({Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.5, 0.9)});
-    EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::INVALID_GOAL);
-    EXPECT_EQ(planner.lastFailure().kind, BezierFailureKind::GoalMismatch);
-}
-
 // ---- Workspace curves through tool kinematics ------------------------------------------------------------
-
-TEST(BezierWorkspace, PaperCurvesThroughTheArmKinematics)
-{
-    const Eigen::Vector2d s(1.2, -0.8), g(1.2, 0.8);
-    const ArmProblem p = makeArmProblem({{Eigen::Vector2d(1.6, 0.0), 0.15, "post"}}, s, g);
-    Bezier planner(p.si);
-    planner.setProblemDefinition(p.pdef);
-    planner.setToolKinematics(p.arm);
-
-    // Free: P1 (1.0, 0) keeps the tool at x ≤ 1.2 (P(0.5) = (S + 2P1 + G)/4 = (1.1, 0)), the links within
-    // radius 1.2 of the base, and the post at radius 1.45 or more.
-    planner.setControlPoints({s, Eigen::Vector2d(1.0, 0.0), g});
-    ASSERT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::EXACT_SOLUTION) << planner.lastFailure().message;
-    const og::PathGeometric path = solutionOf(p);
-    EXPECT_TRUE(recheckArm(p, path));
-    const BezierCurve curve({s, Eigen::Vector2d(1.0, 0.0), g});
-    for (std::size_t i = 0; i < path.getStateCount(); ++i)
-    {
-        // The tool is on the curve: x(λ) = 1.2 − 0.4λ(1−λ), y(λ) = −0.8 + 1.6λ.
-        const Eigen::Vector2d t = p.arm->forward(path.getState(i)).head<2>();
-        const double lambda = (t.y() + 0.8) / 1.6;
-        EXPECT_NEAR(t.x(), 1.2 - 0.4 * lambda * (1 - lambda), 1e-9);
-    }
-    // Branch continuity: no joint jumps between consecutive states.
-    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-        EXPECT_LE(p.si->distance(path.getState(i), path.getState(i + 1)),
-                  p.si->getStateSpace()->getLongestValidSegmentLength() * (1 + 1e-9));
-
-    // Through the post: P1 (2.0, 0) puts P(0.5) = (1.6, 0) at the post's centre.
-    planner.setControlPoints({s, Eigen::Vector2d(2.0, 0.0), g});
-    EXPECT_TRUE(isNamedFailure(solveFor(planner, 1.0)));
-    ASSERT_FALSE(planner.lastFailure().issues.empty());
-    const auto &hit = planner.lastFailure().issues.front();
-    EXPECT_EQ(hit.kind, BezierFailureKind::Collision);
-    EXPECT_LT(hit.lambdaBegin, 0.5);
-    EXPECT_GT(hit.lambdaEnd, 0.5);
-    EXPECT_EQ(hit.obstacle, "post");
-}
-
-TEST(BezierWorkspace, UnreachableToolPointsAreReported)
-{
-    // P1 (3, 0) gives P(0.5) = (2.1, 0), beyond the arm's reach of 2; reach is lost where |P(λ)| = 2.
-    const Eigen::Vector2d s(1.2, -0.8), g(1.2, 0.8);
-    const ArmProblem p = makeArmProblem({}, s, g);
-    Bezier planner(p.si);
-    planner.setProblemDefinition(p.pdef);
-    planner.setToolKinematics(p.arm);
-    planner.setControlPoints({s, Eigen::Vector2d(3.0, 0.0), g});
-    EXPECT_TRUE(isNamedFailure(solveFor(planner, 1.0)));
-    ASSERT_EQ(planner.lastFailure().issues.size(), 1u) << planner.lastFailure().message;
-    const auto &issue = planner.lastFailure().issues[0];
-    EXPECT_EQ(issue.kind, BezierFailureKind::Unreachable);
-    const BezierCurve curve({s, Eigen::Vector2d(3.0, 0.0), g});
-    EXPECT_NEAR(curve.evaluate(issue.lambdaBegin).norm(), 2.0, 1e-6);
-    EXPECT_NEAR(curve.evaluate(issue.lambdaEnd).norm(), 2.0, 1e-6);
-    EXPECT_NEAR(issue.lambdaBegin + issue.lambdaEnd, 1.0, 1e-6);  // the curve is symmetric about λ = 0.5
-}
 
 TEST(BezierWorkspace, PlansAroundAnObstacleInTheWorkspace)
 {
@@ -855,36 +292,7 @@ TEST(BezierWorkspace, PlansAroundAnObstacleInTheWorkspace)
     EXPECT_TRUE(recheckArm(p, solutionOf(p)));
 }
 
-// ---- Smoothing, termination, life cycle ----------------------------------------------------------------
-
-TEST(BezierSmoothing, JaggedPathBecomesAValidC2Curve)
-{
-    const Problem p = makeProblem(2, 0.0, 1.0, {{Eigen::Vector2d(0.5, 0.5), 0.2, "ball"}},
-                                  {{Eigen::Vector2d(0.15, 0.55), Eigen::Vector2d(0.3, 0.95), "box"}},
-                                  Eigen::Vector2d(0.05, 0.05), Eigen::Vector2d(0.95, 0.95));
-    // A jagged path: RRT-Connect with a short range, no simplification.
-    auto rrt = std::make_shared<og::RRTConnect>(p.si);
-    rrt->setRange(0.05);
-    rrt->setProblemDefinition(p.pdef);
-    ASSERT_EQ(solveFor(*rrt, 1.0), ob::PlannerStatus::EXACT_SOLUTION);
-    const og::PathGeometric jagged = solutionOf(p);
-    ASSERT_GT(jagged.getStateCount(), 10u);
-
-    for (bool shortcut : {true, false})
-    {
-        Bezier planner(p.si);
-        planner.setShortcut(shortcut);
-        og::PathGeometric smooth(p.si);
-        ASSERT_EQ(planner.smoothPath(jagged, smooth, 1.0), ob::PlannerStatus::EXACT_SOLUTION)
-            << planner.lastFailure().message;
-        EXPECT_TRUE(recheck(p, smooth)) << "shortcut " << shortcut;
-        EXPECT_EQ(planner.lastStats().method, BezierMethod::Smoothing);
-        const auto &curve = planner.lastCurve();
-        ASSERT_GT(curve.segmentCount(), 0u);
-        for (std::size_t j = 0; j + 1 < curve.segmentCount(); ++j)
-            EXPECT_GE(curve.continuityAt(j, 2, 1e-7), 2);
-    }
-}
+// ---- Termination, life cycle ----------------------------------------------------------------------
 
 TEST(BezierPlanner, TerminationConditionIsHonoured)
 {
@@ -916,6 +324,59 @@ TEST(BezierPlanner, TerminationConditionIsHonoured)
     EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
     EXPECT_LT(elapsed, 0.2 * PATHLAB_TEST_TIME_SCALE);
     EXPECT_EQ(planner.lastFailure().kind, BezierFailureKind::Timeout);
+    EXPECT_EQ(planner.lastReport().outcome, SolveOutcome::Timeout);
+}
+
+// ---- How solve() ends: the PlannerStatus rule (plugins/README.md) ----------------------------------------
+
+TEST(BezierStatusRule, ASpaceTheCurvesCannotLiveInIsAbortNotTimeout)
+{
+    // Joint-space curves need a RealVectorStateSpace: on SO(2) without tool kinematics no amount of time helps.
+    auto space = std::make_shared<ob::SO2StateSpace>();
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    si->setup();
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<ob::SO2StateSpace> start(space), goal(space);
+    start->value = 0.0;
+    goal->value = 1.0;
+    pdef->setStartAndGoalStates(start, goal);
+    Bezier planner(si);
+    planner.setProblemDefinition(pdef);
+    EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::ABORT);
+    EXPECT_EQ(planner.lastReport().outcome, SolveOutcome::UnsupportedProblem);
+    EXPECT_NE(planner.lastReport().message.find("need a RealVectorStateSpace"), std::string::npos)
+        << planner.lastReport().message;
+    EXPECT_EQ(planner.lastFailure().kind, BezierFailureKind::InvalidInput);
+    EXPECT_EQ(planner.lastFailure().message, planner.lastReport().message);
+}
+
+TEST(BezierStatusRule, AnExceptionIsACrashWithItsMessage)
+{
+    Problem p = makeProblem(2, 0.0, 1.0, {}, {}, Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.9, 0.9));
+    p.si->setStateValidityChecker([](const ob::State *) -> bool { throw std::runtime_error("checker broke"); });
+    Bezier planner(p.si);
+    planner.setProblemDefinition(p.pdef);
+    EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::CRASH);
+    EXPECT_EQ(planner.lastReport().outcome, SolveOutcome::InternalError);
+    EXPECT_NE(planner.lastReport().message.find("checker broke"), std::string::npos) << planner.lastReport().message;
+}
+
+TEST(BezierStatusRule, TheReportFollowsSolveAndClear)
+{
+    const Problem p = makeProblem(2, 0.0, 1.0, {}, {}, Eigen::Vector2d(0.1, 0.1), Eigen::Vector2d(0.9, 0.9));
+    const ob::PlannerPtr planner = std::make_shared<Bezier>(p.si);
+    // A host that knows only ompl::base::Planner reads the outcome through the interface.
+    const auto *reporter = dynamic_cast<const pathlab::planners::OutcomeReporter *>(planner.get());
+    ASSERT_NE(reporter, nullptr);
+    EXPECT_EQ(reporter->lastReport().outcome, SolveOutcome::None);
+    planner->setProblemDefinition(p.pdef);
+    ASSERT_EQ(solveFor(*planner, 1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(reporter->lastReport().outcome, SolveOutcome::ExactSolution);
+    EXPECT_NE(reporter->lastReport().message.find("Bezier segment"), std::string::npos)
+        << reporter->lastReport().message;
+    planner->clear();
+    EXPECT_EQ(reporter->lastReport().outcome, SolveOutcome::None);
 }
 
 TEST(BezierPlanner, SolveClearSolveAndPlannerData)
@@ -966,10 +427,12 @@ TEST(BezierPlanner, ParametersRoundTrip)
     const Problem p = randomScene(0);
     Bezier planner(p.si);
     const auto &params = planner.params().getParams();
-    for (const char *name :
-         {"nodes", "arc_length_nodes", "resolution", "max_degree", "max_iterations", "segment_degree", "use_workspace",
-          "range", "shortcut", "endpoint_tolerance", "check_substeps"})
+    for (const char *name : {"nodes", "resolution", "max_degree", "max_iterations", "segment_degree", "use_workspace",
+                             "range", "shortcut", "check_substeps"})
         EXPECT_TRUE(params.count(name)) << name;
+    // The paper's curve's own parameters belong to BezierPaper.
+    for (const char *name : {"arc_length_nodes", "endpoint_tolerance"})
+        EXPECT_FALSE(params.count(name)) << name;
     for (const auto &[name, param] : params)
     {
         EXPECT_FALSE(param->getRangeSuggestion().empty()) << name;

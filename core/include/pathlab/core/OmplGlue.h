@@ -14,7 +14,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "pathlab/core/CollisionChecker.h"
-#include "pathlab/planners/Bezier.h"
+#include "pathlab/planners/CollisionDescriber.h"
 #include "pathlab/planners/ValidityCertifier.h"
 
 namespace pathlab::core

@@ -14,8 +14,8 @@
 namespace pathlab::core
 {
 
-/// The paper's Bézier method on a scene's own control points: PathLab's Bezier planner under this name
-/// gets the scene's `bezier.control_points` (configurePlanner() in Planning.h).
+/// The paper's Bézier method on a scene's own control points: the BezierPaper planner of pathlab_planners,
+/// which configurePlanner() (Planning.h) gives the scene's `bezier.control_points`.
 inline constexpr const char *kBezierPaperName = "BezierPaper";
 
 /// Where a planner comes from.

@@ -1,0 +1,8 @@
+#include "pathlab/planners/CollisionDescriber.h"
+
+namespace pathlab::planners
+{
+
+CollisionDescriber::~CollisionDescriber() = default;
+
+}  // namespace pathlab::planners

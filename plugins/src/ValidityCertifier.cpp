@@ -1,0 +1,8 @@
+#include "pathlab/planners/ValidityCertifier.h"
+
+namespace pathlab::planners
+{
+
+ValidityCertifier::~ValidityCertifier() = default;
+
+}  // namespace pathlab::planners
