@@ -30,6 +30,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "../tests/planners/FiveLinkChain.h"
 #include "pathlab/planners/Bezier.h"
 #include "pathlab/planners/BezierPaper.h"
 
@@ -215,67 +216,14 @@ Scene clutter(unsigned int seed)
 }
 
 /// A planar 5-link chain (links 0.2) among discs; joints in [−π, π]. Random discs and random valid start and
-/// goal configurations with the tools far apart, from a fixed seed.
+/// goal configurations with the tools far apart, from a fixed seed (the tests' chain, FiveLinkChain.h).
 Scene arm(unsigned int seed, double costUs)
 {
-    std::mt19937 gen(500 + seed);
-    struct Disc
-    {
-        Eigen::Vector2d c;
-        double r;
-    };
-    std::vector<Disc> discs;
-    std::uniform_real_distribution<double> angle(-M_PI, M_PI), dist(0.35, 0.9), rad(0.06, 0.12);
-    for (int i = 0; i < 5; ++i)
-    {
-        const double a = angle(gen);
-        const double d = dist(gen);
-        discs.push_back({Eigen::Vector2d(d * std::cos(a), d * std::sin(a)), rad(gen)});
-    }
-    auto tool = [](const double *q, std::vector<Eigen::Vector2d> *joints)
-    {
-        Eigen::Vector2d p(0, 0);
-        double a = 0.0;
-        if (joints)
-            joints->assign(1, p);
-        for (int i = 0; i < 5; ++i)
-        {
-            a += q[i];
-            p += 0.2 * Eigen::Vector2d(std::cos(a), std::sin(a));
-            if (joints)
-                joints->push_back(p);
-        }
-        return p;
-    };
-    auto free = [discs, tool](const double *q)
-    {
-        std::vector<Eigen::Vector2d> j;
-        tool(q, &j);
-        for (std::size_t i = 0; i + 1 < j.size(); ++i)
-            for (const auto &d : discs)
-                if (segmentDistance(j[i], j[i + 1], d.c) < d.r)
-                    return false;
-        return true;
-    };
-    auto sample = [&]
-    {
-        for (;;)
-        {
-            Eigen::VectorXd q(5);
-            for (int i = 0; i < 5; ++i)
-                q[i] = angle(gen) * (i == 0 ? 1.0 : 0.5);
-            if (free(q.data()))
-                return q;
-        }
-    };
-    Eigen::VectorXd start = sample();
-    Eigen::VectorXd goal = sample();
-    while ((tool(start.data(), nullptr) - tool(goal.data(), nullptr)).norm() < 0.8)
-        goal = sample();
+    const pathlab::test::ChainProblem chain = pathlab::test::chainProblem(seed);
     const Eigen::VectorXd lo = Eigen::VectorXd::Constant(5, -M_PI);
     const Eigen::VectorXd hi = Eigen::VectorXd::Constant(5, M_PI);
     std::string name = "arm5_s" + std::to_string(seed) + (costUs > 0.0 ? "_5us" : "");
-    return makeScene(std::move(name), 5, lo, hi, free, start, goal, 0.005, costUs);
+    return makeScene(std::move(name), 5, lo, hi, chain.free, chain.start, chain.goal, 0.005, costUs);
 }
 
 /// Tables 1–3 (mm) as curves in free R³ [0, 500]³: the paper's own method, evaluation only.

@@ -17,6 +17,7 @@
 #include "bezier/Detour.h"
 #include "bezier/FineChecks.h"
 #include "bezier/LastSolve.h"
+#include "bezier/PlannerResults.h"
 #include "bezier/ScopedTimer.h"
 #include "bezier/SplineFit.h"
 #include "bezier/StateList.h"
@@ -30,16 +31,6 @@ namespace pathlab::planners
 using bezier::LastSolve;
 using bezier::ScopedTimer;
 using bezier::StateList;
-
-static_assert(Bezier::kControlPointTag == bezier::CurvePlannerData::kControlPointTag &&
-              Bezier::kCurveNodeTag == bezier::CurvePlannerData::kCurveNodeTag);
-
-struct Bezier::Impl
-{
-    explicit Impl(const ob::SpaceInformationPtr &si) : last(si) {}
-    LastSolve last;
-    std::unique_ptr<bezier::StateCache> stateCache;  // spare states, from solve to solve
-};
 
 namespace
 {
@@ -171,7 +162,7 @@ private:
 
 }  // namespace
 
-Bezier::Bezier(const ob::SpaceInformationPtr &si) : ob::Planner(si, "Bezier"), impl_(std::make_unique<Impl>(si))
+Bezier::Bezier(const ob::SpaceInformationPtr &si) : BezierCurvePlanner(si, "Bezier")
 {
     specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
     specs_.approximateSolutions = false;
@@ -199,36 +190,6 @@ Bezier::Bezier(const ob::SpaceInformationPtr &si) : ob::Planner(si, "Bezier"), i
 }
 
 Bezier::~Bezier() = default;
-
-void Bezier::setToolKinematics(ToolKinematicsPtr kinematics)
-{
-    kinematics_ = std::move(kinematics);
-}
-
-const SolveReport &Bezier::lastReport() const
-{
-    return impl_->last.record.report();
-}
-
-const BezierFailure &Bezier::lastFailure() const
-{
-    return impl_->last.record.failure();
-}
-
-const PiecewiseBezier &Bezier::lastCurve() const
-{
-    return impl_->last.curve;
-}
-
-bool Bezier::lastCurveInWorkspace() const
-{
-    return impl_->last.curveInWorkspace;
-}
-
-const BezierStats &Bezier::lastStats() const
-{
-    return impl_->last.stats;
-}
 
 void Bezier::setSettings(const BezierSettings &settings)
 {
@@ -329,20 +290,18 @@ void Bezier::setup()
 
 void Bezier::clear()
 {
-    Planner::clear();
+    BezierCurvePlanner::clear();
     sampler_.reset();
-    impl_->last.reset();
-    impl_->stateCache.reset();
 }
 
 ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    return bezier::guardedRun(impl_->last.record, getName(), [&] { return plan(ptc); });
+    return bezier::guardedRun(results().last.record, getName(), [&] { return plan(ptc); });
 }
 
 SolveOutcome Bezier::plan(const ob::PlannerTerminationCondition &ptc)
 {
-    LastSolve &last = impl_->last;
+    LastSolve &last = results().last;
     bezier::SolveRecord &record = last.record;
     last.reset();
     if (!isSetup())
@@ -357,8 +316,6 @@ SolveOutcome Bezier::plan(const ob::PlannerTerminationCondition &ptc)
     if (const SolveOutcome missing = bezier::collectStarts(getName(), record, pis_, store, starts);
         missing != SolveOutcome::None)
         return missing;
-    if (!impl_->stateCache)
-        impl_->stateCache = std::make_unique<bezier::StateCache>(si_.get());
     last.curveInWorkspace = useWorkspace();
     const ob::Goal *goal = pdef_->getGoal().get();
     const auto *sampleable = dynamic_cast<const ob::GoalSampleableRegion *>(goal);
@@ -381,7 +338,7 @@ SolveOutcome Bezier::plan(const ob::PlannerTerminationCondition &ptc)
         useWorkspace() && bezier::planInWorkspace(*si_, *kinematics_, starts.front(), goals.front());
     last.curveInWorkspace = workspaceCurves;
     Stages stages(*this, last, settings_, workspaceCurves ? kinematics_.get() : nullptr, *sampler_, ptc,
-                  impl_->stateCache.get(), starts.front(), goals.front());
+                  results().cache(si_.get()), starts.front(), goals.front());
     auto nextGoal = [&]() -> const ob::State *
     {
         const ob::State *g = pis_.nextGoal();
@@ -396,12 +353,6 @@ SolveOutcome Bezier::plan(const ob::PlannerTerminationCondition &ptc)
     // The search ran out of goal states to grow a tree from.
     return record.fail(getName(), SolveOutcome::InvalidGoal,
                        {BezierFailureKind::NoPath, "no goal state to connect to", {}});
-}
-
-void Bezier::getPlannerData(ob::PlannerData &data) const
-{
-    Planner::getPlannerData(data);
-    impl_->last.data.fill(data, !impl_->last.record.failure().failed());
 }
 
 }  // namespace pathlab::planners

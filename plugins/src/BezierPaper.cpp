@@ -13,6 +13,7 @@
 #include "bezier/CurveTracer.h"
 #include "bezier/FineChecks.h"
 #include "bezier/LastSolve.h"
+#include "bezier/PlannerResults.h"
 #include "bezier/StateList.h"
 #include "bezier/Trace.h"
 #include "pathlab/planners/BezierSettings.h"
@@ -24,17 +25,6 @@ namespace pathlab::planners
 
 using bezier::LastSolve;
 using bezier::StateList;
-
-static_assert(BezierPaper::kControlPointTag == bezier::CurvePlannerData::kControlPointTag &&
-              BezierPaper::kCurveNodeTag == bezier::CurvePlannerData::kCurveNodeTag &&
-              BezierPaper::kInvalidNodeTag == bezier::CurvePlannerData::kInvalidNodeTag);
-
-struct BezierPaper::Impl
-{
-    explicit Impl(const ob::SpaceInformationPtr &si) : last(si) {}
-    LastSolve last;
-    std::unique_ptr<bezier::StateCache> stateCache;  // spare states, from solve to solve
-};
 
 namespace
 {
@@ -97,8 +87,7 @@ std::string curvePoints(const std::vector<Eigen::VectorXd> &given, unsigned int 
 
 }  // namespace
 
-BezierPaper::BezierPaper(const ob::SpaceInformationPtr &si)
-  : ob::Planner(si, "BezierPaper"), impl_(std::make_unique<Impl>(si))
+BezierPaper::BezierPaper(const ob::SpaceInformationPtr &si) : BezierCurvePlanner(si, "BezierPaper")
 {
     specs_.recognizedGoal = ob::GOAL_ANY;  // the curve's last node is tested with isSatisfied()
     specs_.approximateSolutions = false;
@@ -124,36 +113,6 @@ BezierPaper::~BezierPaper() = default;
 void BezierPaper::setControlPoints(std::vector<Eigen::VectorXd> points)
 {
     controlPoints_ = std::move(points);
-}
-
-void BezierPaper::setToolKinematics(ToolKinematicsPtr kinematics)
-{
-    kinematics_ = std::move(kinematics);
-}
-
-const SolveReport &BezierPaper::lastReport() const
-{
-    return impl_->last.record.report();
-}
-
-const BezierFailure &BezierPaper::lastFailure() const
-{
-    return impl_->last.record.failure();
-}
-
-const PiecewiseBezier &BezierPaper::lastCurve() const
-{
-    return impl_->last.curve;
-}
-
-bool BezierPaper::lastCurveInWorkspace() const
-{
-    return impl_->last.curveInWorkspace;
-}
-
-const BezierStats &BezierPaper::lastStats() const
-{
-    return impl_->last.stats;
 }
 
 void BezierPaper::setSettings(const BezierPaperSettings &settings)
@@ -186,21 +145,14 @@ void BezierPaper::setEndpointTolerance(double tolerance)
     settings_.endpointTolerance = std::max(0.0, tolerance);
 }
 
-void BezierPaper::clear()
-{
-    Planner::clear();
-    impl_->last.reset();
-    impl_->stateCache.reset();
-}
-
 ob::PlannerStatus BezierPaper::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    return bezier::guardedRun(impl_->last.record, getName(), [&] { return plan(ptc); });
+    return bezier::guardedRun(results().last.record, getName(), [&] { return plan(ptc); });
 }
 
 SolveOutcome BezierPaper::plan(const ob::PlannerTerminationCondition &ptc)
 {
-    LastSolve &last = impl_->last;
+    LastSolve &last = results().last;
     bezier::SolveRecord &record = last.record;
     last.reset();
     if (!isSetup())
@@ -216,8 +168,6 @@ SolveOutcome BezierPaper::plan(const ob::PlannerTerminationCondition &ptc)
     if (const SolveOutcome missing = bezier::collectStarts(getName(), record, pis_, store, starts);
         missing != SolveOutcome::None)
         return missing;
-    if (!impl_->stateCache)
-        impl_->stateCache = std::make_unique<bezier::StateCache>(si_.get());
     last.curveInWorkspace = useWorkspace();
     const BezierSettings settings = checkSettings(settings_);
     bezier::FineChecks checks(si_.get(), settings, ptc, last.stats);
@@ -242,7 +192,7 @@ SolveOutcome BezierPaper::plan(const ob::PlannerTerminationCondition &ptc)
     }
 
     const std::vector<double> base = paperNodes(curve, settings_, tracer.space().workspace(), checks.jointStep());
-    bezier::Trace t(si_.get(), impl_->stateCache.get());
+    bezier::Trace t(si_.get(), results().cache(si_.get()));
     tracer.trace(curve, &base, start, bezier::TraceMode::Full, true, t);
     if (t.timedOut || !t.issues.empty())
     {
@@ -290,12 +240,6 @@ SolveOutcome BezierPaper::plan(const ob::PlannerTerminationCondition &ptc)
     }
     return last.publish(getName(), si_, *pdef_, states, PiecewiseBezier({curve}), BezierMethod::PaperCurve,
                         tracer.space());
-}
-
-void BezierPaper::getPlannerData(ob::PlannerData &data) const
-{
-    Planner::getPlannerData(data);
-    impl_->last.data.fill(data, !impl_->last.record.failure().failed());
 }
 
 }  // namespace pathlab::planners

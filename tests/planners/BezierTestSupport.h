@@ -21,6 +21,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -178,6 +179,18 @@ private:
     bool never_;
 };
 
+/// The problem from @p start to @p goal (real vectors) in @p si.
+inline ob::ProblemDefinitionPtr startAndGoal(const ob::SpaceInformationPtr &si, const Eigen::VectorXd &start,
+                                             const Eigen::VectorXd &goal)
+{
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> s(si->getStateSpace()), g(si->getStateSpace());
+    setValues(s.get(), start);
+    setValues(g.get(), goal);
+    pdef->setStartAndGoalStates(s, g);
+    return pdef;
+}
+
 struct Problem
 {
     ob::SpaceInformationPtr si;
@@ -194,12 +207,22 @@ inline Problem makeProblem(unsigned int dim, double lo, double hi, std::vector<S
     si->setStateValidityChecker(std::make_shared<SceneChecker>(si, std::move(spheres), std::move(boxes)));
     si->setStateValidityCheckingResolution(resolution);
     si->setup();
+    return {si, startAndGoal(si, start, goal), start, goal};
+}
+
+/// SO(2) from 0 to 1 rad, every state valid: a space that is no RealVectorStateSpace.
+inline Problem circleProblem()
+{
+    auto space = std::make_shared<ob::SO2StateSpace>();
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    si->setup();
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<> s(space), g(space);
-    setValues(s.get(), start);
-    setValues(g.get(), goal);
-    pdef->setStartAndGoalStates(s, g);
-    return {si, pdef, start, goal};
+    ob::ScopedState<ob::SO2StateSpace> start(space), goal(space);
+    start->value = 0.0;
+    goal->value = 1.0;
+    pdef->setStartAndGoalStates(start, goal);
+    return {si, pdef, Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 1.0)};
 }
 
 /// Independent re-check: every straight segment sampled at a tenth of the planner's resolution (the

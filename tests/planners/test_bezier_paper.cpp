@@ -23,11 +23,7 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using namespace pathlab::test;
-using pathlab::planners::BezierCurve;
-using pathlab::planners::BezierFailureKind;
-using pathlab::planners::BezierMethod;
-using pathlab::planners::BezierPaper;
-using pathlab::planners::SolveOutcome;
+using namespace pathlab::planners;
 
 namespace
 {
@@ -357,17 +353,9 @@ TEST(BezierPaperStatusRule, BadInputIsUnsupportedNotTimeout)
     {
         // Joint values need a RealVectorStateSpace.
         SCOPED_TRACE("SO(2)");
-        auto space = std::make_shared<ob::SO2StateSpace>();
-        auto si = std::make_shared<ob::SpaceInformation>(space);
-        si->setStateValidityChecker([](const ob::State *) { return true; });
-        si->setup();
-        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-        ob::ScopedState<ob::SO2StateSpace> start(space), goal(space);
-        start->value = 0.0;
-        goal->value = 1.0;
-        pdef->setStartAndGoalStates(start, goal);
-        BezierPaper planner(si);
-        planner.setProblemDefinition(pdef);
+        const Problem p = circleProblem();
+        BezierPaper planner(p.si);
+        planner.setProblemDefinition(p.pdef);
         planner.setControlPoints({Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 1.0)});
         EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::ABORT);
         EXPECT_EQ(planner.lastReport().outcome, SolveOutcome::UnsupportedProblem);

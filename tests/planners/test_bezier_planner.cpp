@@ -323,17 +323,9 @@ TEST(BezierPlanner, TerminationConditionIsHonoured)
 TEST(BezierStatusRule, ASpaceTheCurvesCannotLiveInIsAbortNotTimeout)
 {
     // Joint-space curves need a RealVectorStateSpace: on SO(2) without tool kinematics no amount of time helps.
-    auto space = std::make_shared<ob::SO2StateSpace>();
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker([](const ob::State *) { return true; });
-    si->setup();
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<ob::SO2StateSpace> start(space), goal(space);
-    start->value = 0.0;
-    goal->value = 1.0;
-    pdef->setStartAndGoalStates(start, goal);
-    Bezier planner(si);
-    planner.setProblemDefinition(pdef);
+    const Problem p = circleProblem();
+    Bezier planner(p.si);
+    planner.setProblemDefinition(p.pdef);
     EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::ABORT);
     EXPECT_EQ(planner.lastReport().outcome, SolveOutcome::UnsupportedProblem);
     EXPECT_NE(planner.lastReport().message.find("need a RealVectorStateSpace"), std::string::npos)

@@ -2,18 +2,11 @@
 /// @file
 /// Bezier: a planner for smooth collision-free paths built from Bézier curves.
 
-#include <memory>
-
-#include <ompl/base/Planner.h>
 #include <ompl/base/StateSampler.h>
 
-#include "pathlab/planners/BezierCurve.h"
-#include "pathlab/planners/BezierFailure.h"
+#include "pathlab/planners/BezierCurvePlanner.h"
 #include "pathlab/planners/BezierSettings.h"
-#include "pathlab/planners/BezierStats.h"
 #include "pathlab/planners/Export.h"
-#include "pathlab/planners/SolveOutcome.h"
-#include "pathlab/planners/ToolKinematics.h"
 
 namespace pathlab::planners
 {
@@ -54,36 +47,15 @@ namespace pathlab::planners
    state to plan to; UnrecognizedGoal for a goal that is no GoalSampleableRegion; UnsupportedProblem for a space
    the curves cannot live in (no RealVectorStateSpace and no workspace curves); InternalError for an exception.
 */
-class PATHLAB_PLANNERS_EXPORT Bezier : public ompl::base::Planner, public OutcomeReporter, public BezierFailureReporter
+class PATHLAB_PLANNERS_EXPORT Bezier : public BezierCurvePlanner
 {
 public:
-    /// PlannerData vertex tags.
-    static constexpr int kControlPointTag = 1;  ///< Control polygon (or waypoints of a workspace curve).
-    static constexpr int kCurveNodeTag = 2;     ///< Node of the returned curve.
-
     explicit Bezier(const ompl::base::SpaceInformationPtr &si);
     ~Bezier() override;
 
     void setup() override;
     void clear() override;
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
-    void getPlannerData(ompl::base::PlannerData &data) const override;
-
-    /// Tool-point kinematics for workspace curves (nullptr: joint space only).
-    void setToolKinematics(ToolKinematicsPtr kinematics);
-    const ToolKinematicsPtr &getToolKinematics() const
-    {
-        return kinematics_;
-    }
-
-    /// How the last solve() ended (outcome None before the first and after clear()).
-    const SolveReport &lastReport() const override;
-    /// Why the last solve() returned no path (kind None after a success).
-    const BezierFailure &lastFailure() const override;
-    /// The last returned curve (empty after a failure). In workspace coordinates when lastCurveInWorkspace().
-    const PiecewiseBezier &lastCurve() const;
-    bool lastCurveInWorkspace() const;
-    const BezierStats &lastStats() const;
 
     void setSettings(const BezierSettings &settings);
     const BezierSettings &getSettings() const
@@ -163,8 +135,6 @@ public:
     }
 
 private:
-    struct Impl;
-
     bool useWorkspace() const
     {
         return kinematics_ && settings_.useWorkspace;
@@ -173,9 +143,7 @@ private:
     SolveOutcome plan(const ompl::base::PlannerTerminationCondition &ptc);
 
     BezierSettings settings_;
-    ToolKinematicsPtr kinematics_;
     ompl::base::StateSamplerPtr sampler_;  // OMPL's sampler (and RNG): deterministic for ompl::RNG::setSeed()
-    std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace pathlab::planners

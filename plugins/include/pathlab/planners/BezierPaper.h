@@ -3,18 +3,12 @@
 /// BezierPaper: the paper's Bézier curve through given control points, as an OMPL planner that returns it only
 /// when it is a valid path.
 
-#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
-#include <ompl/base/Planner.h>
 
-#include "pathlab/planners/BezierCurve.h"
-#include "pathlab/planners/BezierFailure.h"
-#include "pathlab/planners/BezierStats.h"
+#include "pathlab/planners/BezierCurvePlanner.h"
 #include "pathlab/planners/Export.h"
-#include "pathlab/planners/SolveOutcome.h"
-#include "pathlab/planners/ToolKinematics.h"
 
 namespace pathlab::planners
 {
@@ -63,42 +57,17 @@ struct BezierPaperSettings
    UnsupportedProblem (ABORT) without control points, with control points of the wrong dimension, or for joint
    values in a space that is no RealVectorStateSpace; InternalError for an exception.
 */
-class PATHLAB_PLANNERS_EXPORT BezierPaper : public ompl::base::Planner,
-                                            public OutcomeReporter,
-                                            public BezierFailureReporter
+class PATHLAB_PLANNERS_EXPORT BezierPaper : public BezierCurvePlanner
 {
 public:
-    /// PlannerData vertex tags.
-    static constexpr int kControlPointTag = 1;  ///< Control polygon (joint-space curves).
-    static constexpr int kCurveNodeTag = 2;     ///< Valid node of the curve.
-    static constexpr int kInvalidNodeTag = 3;   ///< Node of a failing λ interval.
-
     explicit BezierPaper(const ompl::base::SpaceInformationPtr &si);
     ~BezierPaper() override;
 
-    void clear() override;
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
-    void getPlannerData(ompl::base::PlannerData &data) const override;
 
     /// The curve's control points P0…Pn (n ≥ 1): joint values of the state space, or tool points when tool
     /// kinematics are set and use_workspace is on. solve() without them returns UnsupportedProblem.
     void setControlPoints(std::vector<Eigen::VectorXd> points);
-
-    /// Tool-point kinematics for control points that are tool points (nullptr: joint values only).
-    void setToolKinematics(ToolKinematicsPtr kinematics);
-    const ToolKinematicsPtr &getToolKinematics() const
-    {
-        return kinematics_;
-    }
-
-    /// How the last solve() ended (outcome None before the first and after clear()).
-    const SolveReport &lastReport() const override;
-    /// Why the last solve() returned no path (kind None after a success).
-    const BezierFailure &lastFailure() const override;
-    /// The last curve, returned or failing. In workspace coordinates when lastCurveInWorkspace().
-    const PiecewiseBezier &lastCurve() const;
-    bool lastCurveInWorkspace() const;
-    const BezierStats &lastStats() const;
 
     void setSettings(const BezierPaperSettings &settings);
     const BezierPaperSettings &getSettings() const
@@ -144,8 +113,6 @@ public:
     }
 
 private:
-    struct Impl;
-
     bool useWorkspace() const
     {
         return kinematics_ && settings_.useWorkspace;
@@ -155,8 +122,6 @@ private:
 
     BezierPaperSettings settings_;
     std::vector<Eigen::VectorXd> controlPoints_;
-    ToolKinematicsPtr kinematics_;
-    std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace pathlab::planners
