@@ -296,19 +296,15 @@ void Bezier::clear()
 
 ob::PlannerStatus Bezier::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    return bezier::guardedRun(results().last.record, getName(), [&] { return plan(ptc); });
+    return guardedSolve([&] { return plan(ptc); });
 }
 
 SolveOutcome Bezier::plan(const ob::PlannerTerminationCondition &ptc)
 {
+    if (const SolveOutcome refused = beginSolve(useWorkspace()); refused != SolveOutcome::None)
+        return refused;
     LastSolve &last = results().last;
     bezier::SolveRecord &record = last.record;
-    last.reset();
-    if (!isSetup())
-        setup();
-    if (const SolveOutcome refused = bezier::checkProblem(getName(), record, pdef_, *si_, useWorkspace());
-        refused != SolveOutcome::None)
-        return refused;
     if (!sampler_)
         sampler_ = si_->allocStateSampler();
     StateList store(si_.get());  // the start and goal states

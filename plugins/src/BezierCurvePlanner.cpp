@@ -20,6 +20,19 @@ BezierCurvePlanner::BezierCurvePlanner(const ompl::base::SpaceInformationPtr &si
 
 BezierCurvePlanner::~BezierCurvePlanner() = default;
 
+ompl::base::PlannerStatus BezierCurvePlanner::guardedSolve(const std::function<SolveOutcome()> &plan)
+{
+    return bezier::guardedRun(results_->last.record, getName(), plan);
+}
+
+SolveOutcome BezierCurvePlanner::beginSolve(bool workspaceCurves)
+{
+    results_->last.reset();
+    if (!isSetup())
+        setup();
+    return bezier::checkProblem(getName(), results_->last.record, pdef_, *si_, workspaceCurves);
+}
+
 void BezierCurvePlanner::clear()
 {
     Planner::clear();

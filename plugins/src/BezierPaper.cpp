@@ -147,19 +147,15 @@ void BezierPaper::setEndpointTolerance(double tolerance)
 
 ob::PlannerStatus BezierPaper::solve(const ob::PlannerTerminationCondition &ptc)
 {
-    return bezier::guardedRun(results().last.record, getName(), [&] { return plan(ptc); });
+    return guardedSolve([&] { return plan(ptc); });
 }
 
 SolveOutcome BezierPaper::plan(const ob::PlannerTerminationCondition &ptc)
 {
+    if (const SolveOutcome refused = beginSolve(useWorkspace()); refused != SolveOutcome::None)
+        return refused;
     LastSolve &last = results().last;
     bezier::SolveRecord &record = last.record;
-    last.reset();
-    if (!isSetup())
-        setup();
-    if (const SolveOutcome refused = bezier::checkProblem(getName(), record, pdef_, *si_, useWorkspace());
-        refused != SolveOutcome::None)
-        return refused;
     if (controlPoints_.empty())
         return record.fail(getName(), SolveOutcome::UnsupportedProblem,
                            {BezierFailureKind::InvalidInput, "no control points (setControlPoints())", {}});

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 #include <ompl/base/Planner.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -256,6 +257,17 @@ inline ::testing::AssertionResult recheck(const Problem &p, const og::PathGeomet
     return ::testing::AssertionSuccess();
 }
 
+/// Planner data of a returned curve: more than two vertices, more than one edge, one start and one goal vertex.
+inline ::testing::AssertionResult isSolvedCurveData(const ob::PlannerData &data)
+{
+    if (data.numVertices() <= 2 || data.numEdges() <= 1)
+        return ::testing::AssertionFailure() << data.numVertices() << " vertices, " << data.numEdges() << " edges";
+    if (data.numStartVertices() != 1 || data.numGoalVertices() != 1)
+        return ::testing::AssertionFailure()
+               << data.numStartVertices() << " start and " << data.numGoalVertices() << " goal vertices";
+    return ::testing::AssertionSuccess();
+}
+
 template <typename P>
 og::PathGeometric solutionOf(const P &p)
 {
@@ -422,6 +434,16 @@ inline ArmProblem makeArmProblem(std::vector<Sphere> circles, const Eigen::Vecto
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     pdef->setStartAndGoalStates(s, g, 1e-9);
     return {si, pdef, arm, startTool, goalTool};
+}
+
+/// A planner of type P (Bezier, BezierPaper) on @p p's problem, with the arm's kinematics.
+template <class P>
+std::unique_ptr<P> armPlanner(const ArmProblem &p)
+{
+    auto planner = std::make_unique<P>(p.si);
+    planner->setProblemDefinition(p.pdef);
+    planner->setToolKinematics(p.arm);
+    return planner;
 }
 
 inline ::testing::AssertionResult recheckArm(const ArmProblem &p, const og::PathGeometric &path)

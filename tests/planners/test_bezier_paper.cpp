@@ -167,9 +167,8 @@ TEST(BezierPaperWorkspace, PaperCurvesThroughTheArmKinematics)
 {
     const Eigen::Vector2d s(1.2, -0.8), g(1.2, 0.8);
     const ArmProblem p = makeArmProblem({{Eigen::Vector2d(1.6, 0.0), 0.15, "post"}}, s, g);
-    BezierPaper planner(p.si);
-    planner.setProblemDefinition(p.pdef);
-    planner.setToolKinematics(p.arm);
+    const auto owned = armPlanner<BezierPaper>(p);
+    BezierPaper &planner = *owned;
 
     // Free: P1 (1.0, 0) keeps the tool at x ≤ 1.2 (P(0.5) = (S + 2P1 + G)/4 = (1.1, 0)), the links within
     // radius 1.2 of the base, and the post at radius 1.45 or more.
@@ -206,9 +205,8 @@ TEST(BezierPaperWorkspace, UnreachableToolPointsAreReported)
     // P1 (3, 0) gives P(0.5) = (2.1, 0), beyond the arm's reach of 2; reach is lost where |P(λ)| = 2.
     const Eigen::Vector2d s(1.2, -0.8), g(1.2, 0.8);
     const ArmProblem p = makeArmProblem({}, s, g);
-    BezierPaper planner(p.si);
-    planner.setProblemDefinition(p.pdef);
-    planner.setToolKinematics(p.arm);
+    const auto owned = armPlanner<BezierPaper>(p);
+    BezierPaper &planner = *owned;
     planner.setControlPoints({s, Eigen::Vector2d(3.0, 0.0), g});
     EXPECT_TRUE(isCurveFailure(solveFor(planner, 1.0), planner));
     ASSERT_EQ(planner.lastFailure().issues.size(), 1u) << planner.lastFailure().message;
@@ -246,10 +244,7 @@ TEST(BezierPaperContract, SolveClearSolveAndPlannerData)
     EXPECT_EQ(p.pdef->getSolutions().front().plannerName_, "BezierPaper");
     ob::PlannerData data(p.si);
     planner.getPlannerData(data);
-    EXPECT_GT(data.numVertices(), 2u);
-    EXPECT_GT(data.numEdges(), 1u);
-    EXPECT_EQ(data.numStartVertices(), 1u);
-    EXPECT_EQ(data.numGoalVertices(), 1u);
+    EXPECT_TRUE(isSolvedCurveData(data));
     std::size_t polygon = 0;
     for (unsigned int i = 0; i < data.numVertices(); ++i)
         polygon += data.getVertex(i).getTag() == BezierPaper::kControlPointTag ? 1 : 0;

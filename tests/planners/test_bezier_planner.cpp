@@ -25,13 +25,7 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using namespace pathlab::test;
-using pathlab::planners::Bezier;
-using pathlab::planners::BezierCurve;
-using pathlab::planners::BezierFailureKind;
-using pathlab::planners::BezierMethod;
-using pathlab::planners::CollisionDescriber;
-using pathlab::planners::SolveOutcome;
-using pathlab::planners::ToolKinematics;
+using namespace pathlab::planners;
 
 // ---- Random cluttered scenes ---------------------------------------------------------------------------
 
@@ -275,9 +269,8 @@ TEST(BezierWorkspace, PlansAroundAnObstacleInTheWorkspace)
 {
     const Eigen::Vector2d s(1.2, -0.8), g(1.2, 0.8);
     const ArmProblem p = makeArmProblem({{Eigen::Vector2d(1.25, 0.0), 0.2, "post"}}, s, g);
-    Bezier planner(p.si);
-    planner.setProblemDefinition(p.pdef);
-    planner.setToolKinematics(p.arm);
+    const auto owned = armPlanner<Bezier>(p);
+    Bezier &planner = *owned;
     ASSERT_EQ(solveFor(planner, 2.0), ob::PlannerStatus::EXACT_SOLUTION) << planner.lastFailure().message;
     EXPECT_TRUE(planner.lastCurveInWorkspace());
     EXPECT_TRUE(recheckArm(p, solutionOf(p)));
@@ -370,10 +363,7 @@ TEST(BezierPlanner, SolveClearSolveAndPlannerData)
     ASSERT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::EXACT_SOLUTION);
     ob::PlannerData data(p.si);
     planner.getPlannerData(data);
-    EXPECT_GT(data.numVertices(), 2u);
-    EXPECT_GT(data.numEdges(), 1u);
-    EXPECT_EQ(data.numStartVertices(), 1u);
-    EXPECT_EQ(data.numGoalVertices(), 1u);
+    EXPECT_TRUE(isSolvedCurveData(data));
     {
         // The curve's nodes are the returned path's states, in order, from its start to its goal (asked twice:
         // the planner builds them once and keeps them for PlannerData's pointers).

@@ -14,11 +14,7 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using namespace pathlab::test;
-using pathlab::planners::BezierFailureKind;
-using pathlab::planners::BezierMethod;
-using pathlab::planners::BezierSettings;
-using pathlab::planners::BezierSmoother;
-using pathlab::planners::SolveOutcome;
+using namespace pathlab::planners;
 
 TEST(BezierSmoothing, JaggedPathBecomesAValidC2Curve)
 {

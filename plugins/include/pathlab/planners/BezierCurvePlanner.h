@@ -3,6 +3,7 @@
 /// What the Bezier planners (Bezier, BezierPaper) share: tool kinematics, and the report of the last solve()
 /// (how it ended, the curve, the counters, the planner data).
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -64,6 +65,14 @@ protected:
     {
         return *results_;
     }
+
+    /// A subclass's solve(): @p plan's outcome as its PlannerStatus (statusOf()). Nothing may throw across the
+    /// plugin boundary: an exception becomes InternalError (CRASH) with its message.
+    ompl::base::PlannerStatus guardedSolve(const std::function<SolveOutcome()> &plan);
+    /// How every Bezier planner's plan starts: the last results reset, setup() when needed, then the problem
+    /// checked (a problem definition with a goal, a space the curves can live in: @p workspaceCurves or a
+    /// RealVectorStateSpace). None to go on, else the outcome it recorded.
+    SolveOutcome beginSolve(bool workspaceCurves);
 
     ToolKinematicsPtr kinematics_;
 
