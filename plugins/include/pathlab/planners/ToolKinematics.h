@@ -13,7 +13,7 @@ namespace pathlab::planners
 
 /// Forward and inverse kinematics of a robot's tool point, in the planner's state space.
 ///
-/// Workspace planners (WorkspaceAStar, Bezier in the paper's mode) plan over tool points and ask this
+/// Workspace planners (WorkspaceAStar, BezierPaper with tool points, Bezier) plan over tool points and ask this
 /// interface for the configuration of each node. Points are in the host's workspace units (PathLab: metres);
 /// planar problems use x and y and leave z at 0. Implementations must be safe to call from several threads.
 class ToolKinematics
