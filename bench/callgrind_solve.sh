@@ -10,10 +10,12 @@ shift 3
 command -v valgrind >/dev/null || { echo "callgrind_solve: valgrind is not installed" >&2; exit 2; }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-# The planner classes live in pathlab::planners; OMPL's own are ompl::geometric::NAME::solve.
+# The planner classes live in pathlab::planners; OMPL's own are ompl::geometric::NAME::solve. The pattern is
+# the whole signature: a lambda inside solve() is named "...::NAME::solve(...)::{lambda()#1}", and a pattern
+# that matched it too would toggle collection off while the lambda runs.
 class="${PATHLAB_SOLVE_CLASS:-$planner}"
 valgrind --tool=callgrind --callgrind-out-file="$out/cg" --collect-atstart=no \
-  "--toggle-collect=*::${class}::solve(*" \
+  "--toggle-collect=*::${class}::solve(ompl::base::PlannerTerminationCondition const&)" \
   "$bin" plan "$scene" --planner "$planner" --seed 1 --time 30 "$@" >"$out/log" 2>&1 || status=$?
 # Exit 1 is a plan that ran and found no path (BezierPaper on a scene whose curve collides): its solve() counts.
 if [ "${status:-0}" -ne 0 ] && [ "${status:-0}" -ne 1 ]; then
