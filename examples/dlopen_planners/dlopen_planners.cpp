@@ -33,11 +33,16 @@ bool isFree(const ob::State *state)
     return !(x >= 0.4 && x <= 0.6 && y >= 0.2 && y <= 0.8);
 }
 
-// Workspace planners plan over the tool point and need a ToolKinematics, a C++ interface that cannot be
-// handed over through the C table: a host sets it with setToolKinematics() after linking the library.
-bool needsKinematics(const char *name)
+// What a planner needs that cannot be handed over through the C table, or nullptr: workspace planners plan over
+// the tool point and need a ToolKinematics, BezierPaper evaluates the control points it is given; a host sets
+// them with setToolKinematics() and setControlPoints() after linking the library.
+const char *needsCppSetup(const char *name)
 {
-    return std::strcmp(name, "WorkspaceAStar") == 0;
+    if (std::strcmp(name, "WorkspaceAStar") == 0)
+        return "a ToolKinematics";
+    if (std::strcmp(name, "BezierPaper") == 0)
+        return "control points";
+    return nullptr;
 }
 
 }  // namespace
@@ -101,10 +106,10 @@ int main(int argc, char **argv)
             ok = false;
             continue;
         }
-        if (needsKinematics(planner.name))
+        if (const char *need = needsCppSetup(planner.name))
         {
-            std::printf("%-16s allocated (%zu parameters); solving needs a ToolKinematics, skipped\n", planner.name,
-                        allocated->params().size());
+            std::printf("%-16s allocated (%zu parameters); solving needs %s, skipped\n", planner.name,
+                        allocated->params().size(), need);
             continue;
         }
         ss.clear();
