@@ -11,7 +11,7 @@
 #include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/core/Planning.h"
 #include "pathlab/core/Seeding.h"
-#include "pathlab/planners/Bezier.h"
+#include "pathlab/planners/BezierFailure.h"
 
 namespace pathlab::core
 {
@@ -29,9 +29,10 @@ void addRunMetrics(const PlanningProblem &problem, const og::SimpleSetup &setup,
                    ot::Benchmark::RunProperties &properties, RunRecord &record)
 {
     const std::uint64_t checks = problem.validityChecker()->checkCount();
-    // Bezier says why a curve failed (interval, link, obstacle): the report quotes it. OMPL's log separates
-    // values with ';', so none may appear in one.
-    if (const auto *bezier = dynamic_cast<const planners::Bezier *>(&ran); bezier && bezier->lastFailure().failed())
+    // Bezier and BezierPaper say why a curve failed (interval, link, obstacle): the report quotes it. OMPL's log
+    // separates values with ';', so none may appear in one.
+    if (const auto *bezier = dynamic_cast<const planners::BezierFailureReporter *>(&ran);
+        bezier && bezier->lastFailure().failed())
     {
         std::string why = bezier->lastFailure().message;
         std::replace(why.begin(), why.end(), ';', ',');

@@ -10,7 +10,7 @@
 #include <ompl/base/StateValidityChecker.h>
 
 #include "pathlab/core/CollisionChecker.h"
-#include "pathlab/planners/Bezier.h"  // planners::CollisionDescriber
+#include "pathlab/planners/CollisionDescriber.h"
 #include "pathlab/planners/ValidityCertifier.h"
 
 namespace pathlab::core

@@ -13,5 +13,5 @@
 // The planners' interfaces that FclStateValidityChecker implements.
 
 #include "pathlab/core/CollisionChecker.h"
-#include "pathlab/planners/Bezier.h"
+#include "pathlab/planners/CollisionDescriber.h"
 #include "pathlab/planners/ValidityCertifier.h"
