@@ -11,6 +11,7 @@
 #include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/core/Planning.h"
 #include "pathlab/core/Seeding.h"
+#include "pathlab/core/StatusWords.h"
 #include "pathlab/planners/BezierFailure.h"
 
 namespace pathlab::core
@@ -39,6 +40,9 @@ void addRunMetrics(const PlanningProblem &problem, const og::SimpleSetup &setup,
         std::replace(why.begin(), why.end(), '\n', ' ');
         properties["failure STRING"] = why;
     }
+    // PathLab's planners say why they ended (SolveOutcome): results.csv words an ABORT with it.
+    if (const std::string outcome = outcomeWords(ran); !outcome.empty())
+        properties["outcome STRING"] = outcome;
     const ob::ProblemDefinitionPtr &pdef = setup.getProblemDefinition();
     properties["collision checks INTEGER"] = std::to_string(checks);
     properties["peak rss REAL"] = formatNumber(currentMemoryUsage().peakRssMiB);

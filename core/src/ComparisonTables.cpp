@@ -14,6 +14,7 @@
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/RunStatistics.h"
+#include "pathlab/core/StatusWords.h"
 
 namespace pathlab::core
 {
@@ -89,8 +90,9 @@ void writeResultsCsv(const std::vector<RunRecord> &records, const std::filesyste
         {
             try
             {
-                statusText =
-                    ob::PlannerStatus(static_cast<ob::PlannerStatus::StatusType>(std::stoi(status->second))).asString();
+                const auto outcome = r.properties.find("outcome STRING");
+                statusText = statusWords(static_cast<ob::PlannerStatus::StatusType>(std::stoi(status->second)),
+                                         outcome == r.properties.end() ? std::string_view{} : outcome->second);
             }
             catch (const std::exception &)
             {

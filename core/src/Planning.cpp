@@ -17,6 +17,7 @@
 #include "pathlab/core/Error.h"
 #include "pathlab/core/JsonWriter.h"
 #include "pathlab/core/SceneIO.h"
+#include "pathlab/core/StatusWords.h"
 #include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/planners/Bezier.h"
 #include "pathlab/planners/BezierPaper.h"
@@ -240,7 +241,7 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
         }
     }
     result.planningTime = setup->getLastPlanComputationTime();
-    result.status = status.asString();
+    result.status = statusWords(status, outcomeWords(*planner));
     result.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
     result.approximate = status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
     if (!setup->haveSolutionPath())

@@ -281,6 +281,14 @@ TEST_F(CompareTest, ReportQuotesWhyThePapersOwnCurveFails)
         << summary;
     EXPECT_NE(summary.find("hits obstacle 'obstacle1')). The curve is deterministic"), std::string::npos) << summary;
     EXPECT_NE(read(out / "bezier_case1.log").find("failure STRING"), std::string::npos);
+    // The PlannerStatus rule (plugins/README.md): a colliding paper curve is ABORT, worded with the planner's
+    // outcome in results.csv and named "Abort" in the log's status enum (OMPL 1.5.2 writes "Unknown status").
+    EXPECT_NE(read(out / "results.csv").find(",Abort: paper curve collides,0,"), std::string::npos)
+        << read(out / "results.csv");
+    const std::string log = read(out / "bezier_case1.log");
+    EXPECT_NE(log.find("|Exact solution|Crash|Abort\n"), std::string::npos) << log;
+    EXPECT_NE(log.find("outcome STRING"), std::string::npos);
+    EXPECT_NE(log.find("paper curve collides"), std::string::npos);
 }
 
 // ---- killed part-way (issue 6): SIGINT and SIGKILL, then --resume
