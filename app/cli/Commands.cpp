@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include "pathlab/core/AtomicFile.h"
+#include "pathlab/core/Seeding.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/Planning.h"
 #include "pathlab/core/PlannerRegistry.h"
@@ -102,7 +102,7 @@ int runPlan(const PlanOptions &options)
     // OMPL's seed is process-wide and only takes effect before the first sample, which loading a problem
     // already draws (OMPL's state-space sanity checks): set it first.
     if (options.seed)
-        ompl::RNG::setSeed(*options.seed);
+        core::seedProcessGenerator(*options.seed);
     core::PlanningProblem problem = core::PlanningProblem::load(options.scene);
     core::PlanRequest request;
     request.planner = options.planner;
@@ -131,7 +131,7 @@ int runDemo(const DemoOptions &options)
                 "note");
     int failures = 0;
     // OMPL's seed is process-wide and takes effect only before the first sample: set it once, up front.
-    ompl::RNG::setSeed(options.seed);
+    core::seedProcessGenerator(options.seed);
     for (const std::string &file : options.scenes)
     {
         try

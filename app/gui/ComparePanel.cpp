@@ -563,18 +563,22 @@ void ComparePanel::exportTo(const fs::path &dir) const
     core::writeFileAtomically(dir / "comparison.cfg", core::comparisonFileText(spec));
     core::writeRunRecords(dir / "runs" / "gui-0.jsonl", records_);
     core::writeComparisonTables(dir, spec, job.problems, job.sceneNames, records_);
-    // The plots as `pathlab compare` draws them: the same program on the same results.csv.
-    const QString plot = QCoreApplication::applicationDirPath() + QStringLiteral("/pathlab-plot");
-    if (QFileInfo::exists(plot))
-    {
-        fs::create_directories(dir / "plots");
-        QProcess process;
-        process.start(plot, {QString::fromStdString((dir / "results.csv").string()),
-                             QString::fromStdString((dir / "plots").string())});
-        if (!process.waitForFinished(120000) || process.exitCode() != 0)
-            throw core::Error("export: " + plot.toStdString() + " failed to draw the plots into " +
-                              (dir / "plots").string());
-    }
+    // The plots as `pathlab compare` draws them: the same program on the same results.csv. Without it the export
+    // is incomplete, and the user is told so (it used to skip the plots without a word).
+    const QString plot = plotProgram_.isEmpty() ?
+                             QCoreApplication::applicationDirPath() + QStringLiteral("/pathlab-plot") :
+                             plotProgram_;
+    const std::string written = "wrote comparison.cfg, runs/, results.csv and summary.md to " + dir.string();
+    if (!QFileInfo(plot).isExecutable())
+        throw core::Error("export: " + written + " but no plots: the plot program " + plot.toStdString() +
+                          " is not there (it is built and installed beside pathlab-gui)");
+    fs::create_directories(dir / "plots");
+    QProcess process;
+    process.start(plot, {QString::fromStdString((dir / "results.csv").string()),
+                         QString::fromStdString((dir / "plots").string())});
+    if (!process.waitForFinished(120000) || process.exitCode() != 0)
+        throw core::Error("export: " + written + " but " + plot.toStdString() + " failed to draw the plots into " +
+                          (dir / "plots").string() + ": " + process.readAllStandardError().trimmed().toStdString());
 }
 
 QString ComparePanel::statusText() const

@@ -78,9 +78,15 @@ public:
     }
     /// Best solved path of each planner of the last comparison (for the view), when shown.
     std::vector<view::PathView> bestPaths() const;
-    /// Writes comparison.cfg, runs/gui-0.jsonl, <scene>.log, results.csv, summary.md and (when pathlab-plot is
-    /// installed beside the app) plots/, as `pathlab compare --out DIR` does. @throws core::Error.
+    /// Writes comparison.cfg, runs/gui-0.jsonl, <scene>.log, results.csv, summary.md and plots/, as
+    /// `pathlab compare --out DIR` does. @throws core::Error; when the plot program is missing or fails, after
+    /// writing the rest, saying that the plots are not there.
     void exportTo(const std::filesystem::path &dir) const;
+    /// The program that draws the plots (default: pathlab-plot beside the app).
+    void setPlotProgram(const QString &program)
+    {
+        plotProgram_ = program;
+    }
     QString statusText() const;
 
 public slots:
@@ -93,6 +99,7 @@ signals:
     void exportRequested();
 
 private:
+    QString plotProgram_;
     void addConfigurationRow(const QString &label, const QString &planner, const QString &params, bool checked);
     void duplicateSelectedRow();
     void onRunFinished(int done, int total, const QString &what);

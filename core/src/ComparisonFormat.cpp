@@ -6,15 +6,6 @@
 namespace pathlab::core
 {
 
-std::string trimBlanks(const std::string &s)
-{
-    const auto b = s.find_first_not_of(" \t\r\n");
-    if (b == std::string::npos)
-        return {};
-    const auto e = s.find_last_not_of(" \t\r\n");
-    return s.substr(b, e - b + 1);
-}
-
 std::string formatNumber(double x)
 {
     if (!std::isfinite(x))

@@ -13,8 +13,6 @@
 namespace pathlab::core
 {
 
-/// @p s without leading and trailing blanks (space, tab, CR, LF).
-std::string trimBlanks(const std::string &s);
 /// Ten significant digits, as run properties, results.csv and comparison files write numbers; empty for NaN.
 std::string formatNumber(double x);
 /// Four significant digits, for prose; "n/a" for NaN.

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "ComparisonFormat.h"
+#include "TextHelpers.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/core/SceneIO.h"
@@ -30,14 +31,14 @@ std::vector<PlannerConfig> parsePlannerList(const std::string &list)
     std::string item;
     while (std::getline(stream, item, ','))
     {
-        item = trimBlanks(item);
+        item = detail::trim(item);
         if (item.empty())
             continue;
         PlannerConfig c;
         if (auto eq = item.find('='); eq != std::string::npos)
         {
-            c.label = trimBlanks(item.substr(0, eq));
-            c.planner = trimBlanks(item.substr(eq + 1));
+            c.label = detail::trim(item.substr(0, eq));
+            c.planner = detail::trim(item.substr(eq + 1));
         }
         else
             c.label = c.planner = item;
@@ -67,7 +68,7 @@ public:
         while (std::getline(in, line))
         {
             ++lineNumber_;
-            std::string text = trimBlanks(line.substr(0, line.find('#')));
+            std::string text = detail::trim(line.substr(0, line.find('#')));
             if (text.empty() || text[0] == ';')
                 continue;
             if (text.front() == '[')
@@ -78,8 +79,8 @@ public:
             auto eq = text.find('=');
             if (eq == std::string::npos)
                 fail(section_, "expected 'key = value'");
-            const std::string key = trimBlanks(text.substr(0, eq));
-            const std::string value = trimBlanks(text.substr(eq + 1));
+            const std::string key = detail::trim(text.substr(0, eq));
+            const std::string value = detail::trim(text.substr(eq + 1));
             if (section_.empty())
                 fail(key, "key outside a section");
             if (section_ == "planner")
@@ -129,7 +130,7 @@ private:
     {
         if (text.back() != ']')
             fail("", "section header without ']'");
-        section_ = trimBlanks(text.substr(1, text.size() - 2));
+        section_ = detail::trim(text.substr(1, text.size() - 2));
         if (section_ != "benchmark" && section_ != "planner" && section_ != "problem")
             fail(section_, "unknown section (known: [benchmark], [problem], [planner])");
     }

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "ComparisonFormat.h"
+#include "TextHelpers.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/SceneIO.h"
 
@@ -39,7 +40,7 @@ std::vector<Field> splitFields(const std::string &line)
         const std::size_t comma = line.find(',', start);
         const std::string raw = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         const std::size_t lead = raw.find_first_not_of(" \t");
-        fields.push_back({trimBlanks(raw), static_cast<int>(start + (lead == std::string::npos ? 0 : lead)) + 1});
+        fields.push_back({detail::trim(raw), static_cast<int>(start + (lead == std::string::npos ? 0 : lead)) + 1});
         if (comma == std::string::npos)
             return fields;
         start = comma + 1;
@@ -61,7 +62,7 @@ public:
             ++lineNumber_;
             if (!line.empty() && line.back() == '\r')
                 line.pop_back();
-            if (trimBlanks(line).empty() || trimBlanks(line).front() == '#')
+            if (detail::trim(line).empty() || detail::trim(line).front() == '#')
                 continue;
             if (!header)
                 readHeader(splitFields(line));

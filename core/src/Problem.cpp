@@ -11,6 +11,7 @@
 #include "pathlab/core/Kinematics.h"
 #include "pathlab/core/SceneIO.h"
 #include "pathlab/core/ToolKinematics5250.h"
+#include "pathlab/core/Units.h"
 
 namespace pathlab::core
 {
@@ -388,30 +389,12 @@ double PlanningProblem::motionStep() const
 
 std::string PlanningProblem::lengthUnitName() const
 {
-    switch (scene_->units.length)
-    {
-        case LengthUnit::Millimetre:
-            return "mm";
-        case LengthUnit::Centimetre:
-            return "cm";
-        case LengthUnit::Metre:
-            break;
-    }
-    return "m";
+    return core::lengthUnitName(scene_->units.length);
 }
 
 double PlanningProblem::toSceneLength(double metres) const
 {
-    switch (scene_->units.length)
-    {
-        case LengthUnit::Millimetre:
-            return metres * 1000.0;
-        case LengthUnit::Centimetre:
-            return metres * 100.0;
-        case LengthUnit::Metre:
-            break;
-    }
-    return metres;
+    return lengthFromSi(metres, scene_->units.length);
 }
 
 }  // namespace pathlab::core

@@ -17,6 +17,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "ComparisonFormat.h"
+#include "TextHelpers.h"
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/JsonWriter.h"
@@ -156,7 +157,7 @@ std::vector<RunRecord> readRunRecords(const std::filesystem::path &dir)
             lines.push_back(line);
         for (std::size_t i = 0; i < lines.size(); ++i)
         {
-            if (trimBlanks(lines[i]).empty())
+            if (detail::trim(lines[i]).empty())
                 continue;
             try
             {

@@ -44,16 +44,28 @@ public:
     }
 };
 
-}  // namespace
-
-SeedScope::SeedScope(std::uint32_t seed, SamplerSeeding samplers) : lock_(seedMutex())
+/// Reseeds OMPL's process-wide seed generator; the caller holds seedMutex(). setSeed() logs an error once any RNG
+/// exists but still reseeds the generator, which is what is wanted: the message would only mislead, so it is
+/// silenced for this call. Seed 0, which OMPL refuses, counts as 1.
+void reseedGenerator(std::uint32_t seed)
 {
-    // setSeed() logs an error once any RNG exists but still reseeds the generator, which is what is wanted: the
-    // message would only mislead, so it is silenced for this call.
     const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(seed == 0 ? 1 : seed);
     ompl::msg::setLogLevel(level);
+}
+
+}  // namespace
+
+void seedProcessGenerator(std::uint32_t seed)
+{
+    const std::lock_guard<std::recursive_mutex> lock(seedMutex());
+    reseedGenerator(seed);
+}
+
+SeedScope::SeedScope(std::uint32_t seed, SamplerSeeding samplers) : lock_(seedMutex())
+{
+    reseedGenerator(seed);
     previous_ = tlsStream;
     if (samplers == SamplerSeeding::ScopeStream)
         stream_ = std::make_unique<Stream>(Stream{seed, 0});

@@ -30,6 +30,26 @@ std::string formatMessage(const char *format, ...) __attribute__((format(printf,
 /// the paper's curve collides, information otherwise) and returns statusOf(report.outcome).
 ompl::base::PlannerStatus finishSolve(const ompl::base::Planner &planner, SolveReport &last, SolveReport report);
 
+/// The plugin boundary itself: runs @p body (returning a PlannerStatus) and turns any exception into
+/// @p onException(message), which must not throw. Every PathLab planner's solve() goes through here, directly or
+/// through guardedSolve().
+template <class Body, class OnException>
+ompl::base::PlannerStatus catchAtSolveEdge(Body &&body, OnException &&onException) noexcept
+{
+    try
+    {
+        return body();
+    }
+    catch (const std::exception &e)
+    {
+        return onException(std::string(e.what()));
+    }
+    catch (...)
+    {
+        return onException(std::string("an unknown exception"));
+    }
+}
+
 /**
    Runs @p body (returning a SolveReport) as the body of @p planner's solve(), so nothing is thrown across the
    plugin boundary and every ending is recorded and logged the same way:
@@ -53,20 +73,13 @@ ompl::base::PlannerStatus guardedSolve(ompl::base::Planner &planner, SolveReport
     {
         return finishSolve(planner, last, {SolveOutcome::UnsupportedProblem, e.what()});
     }
-    try
-    {
-        return finishSolve(planner, last, body());
-    }
-    catch (const std::exception &e)
-    {
-        abandon();
-        return finishSolve(planner, last, {SolveOutcome::InternalError, std::string("planning failed: ") + e.what()});
-    }
-    catch (...)
-    {
-        abandon();
-        return finishSolve(planner, last, {SolveOutcome::InternalError, "planning failed: an unknown exception"});
-    }
+    return catchAtSolveEdge(
+        [&] { return finishSolve(planner, last, body()); },
+        [&](const std::string &what)
+        {
+            abandon();
+            return finishSolve(planner, last, {SolveOutcome::InternalError, "planning failed: " + what});
+        });
 }
 
 }  // namespace pathlab::planners

@@ -68,8 +68,7 @@ TEST(SceneIO, RoundTripsTheDocumentationExamples)
 {
     // Every ```yaml block in docs/scene-format.md is a valid scene (resolved as if it sat in scenes/paper).
     const fs::path doc = kSource / "docs" / "scene-format.md";
-    if (!fs::exists(doc))
-        GTEST_SKIP() << "docs/scene-format.md not written yet";
+    ASSERT_TRUE(fs::is_regular_file(doc)) << doc << " is missing: the format's examples are part of this test";
     const std::string text = readFile(doc);
     const std::regex block("```yaml\n([\\s\\S]*?)```");
     int count = 0;

@@ -253,6 +253,21 @@ private slots:
         panel.exportTo(out);
         for (const char *f : {"comparison.cfg", "results.csv", "summary.md", "astar_case1.log", "runs/gui-0.jsonl"})
             QVERIFY2(std::filesystem::exists(out / f), f);
+        QVERIFY(std::filesystem::exists(out / "plots") && !std::filesystem::is_empty(out / "plots"));
+        // Without the plot program the export says that the plots are missing, after writing the rest.
+        QTemporaryDir noPlots;
+        panel.setPlotProgram(noPlots.path() + QStringLiteral("/pathlab-plot"));
+        try
+        {
+            panel.exportTo(noPlots.path().toStdString());
+            QFAIL("export without a plot program did not say so");
+        }
+        catch (const core::Error &e)
+        {
+            QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("but no plots: the plot program")), e.what());
+        }
+        QVERIFY(std::filesystem::exists(std::filesystem::path(noPlots.path().toStdString()) / "results.csv"));
+        panel.setPlotProgram({});
         const std::vector<core::RunRecord> records = core::readRunRecords(out);
         QCOMPARE(records.size(), std::size_t(6));
         const core::ComparisonSpec spec = core::readComparisonFile(out / "comparison.cfg");

@@ -9,6 +9,7 @@
 #include <ompl/base/PlannerStatus.h>
 
 #include "pathlab/planners/BezierFailure.h"
+#include "SolveGuard.h"
 #include "pathlab/planners/SolveOutcome.h"
 
 namespace pathlab::planners::bezier
@@ -47,19 +48,18 @@ private:
 };
 
 /// Runs @p run, which returns a SolveOutcome, and returns its PlannerStatus (statusOf()). Nothing may throw
-/// across the plugin boundary: an exception becomes InternalError (CRASH) with its message.
+/// across the plugin boundary (catchAtSolveEdge(), SolveGuard.h): an exception becomes InternalError (CRASH) with
+/// its message, recorded and logged as the Bezier planners record every ending.
 template <class Run>
 ompl::base::PlannerStatus guardedRun(SolveRecord &record, const std::string &who, Run &&run)
 {
-    try
-    {
-        return statusOf(run());
-    }
-    catch (const std::exception &e)
-    {
-        return statusOf(record.fail(who, SolveOutcome::InternalError,
-                                    {BezierFailureKind::InvalidInput, std::string("exception: ") + e.what(), {}}));
-    }
+    return catchAtSolveEdge([&] { return ompl::base::PlannerStatus(statusOf(run())); },
+                            [&](const std::string &what)
+                            {
+                                return ompl::base::PlannerStatus(
+                                    statusOf(record.fail(who, SolveOutcome::InternalError,
+                                                         {BezierFailureKind::InvalidInput, "exception: " + what, {}})));
+                            });
 }
 
 }  // namespace pathlab::planners::bezier

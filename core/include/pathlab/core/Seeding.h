@@ -57,6 +57,11 @@ private:
     Stream *previous_ = nullptr;      // the thread's stream before this scope (nested scopes)
 };
 
+/// Reseeds OMPL's process-wide seed generator (seed 0 counts as 1), for a program that seeds once before it
+/// loads anything: loading a problem already draws samples (OMPL's state-space sanity checks). `pathlab plan
+/// --seed` and `pathlab demo` seed this way; plans and comparison runs use SeedScope.
+void seedProcessGenerator(std::uint32_t seed);
+
 /// Installs a sampler allocator on @p space: RealVectorStateSampler seeded from the calling thread's SeedScope
 /// stream when one is active, else from OMPL's generator as usual. Sampler construction is serialized with
 /// SeedScope's locked part, so unseeded threads cannot shift a seeded thread's draws.
