@@ -382,8 +382,9 @@ TEST(AStar, FiveJointChainsPassTheRecheck)
 {
     // Random 5-joint chains among discs (fixed seeds) with PathLab's arm set-up (DiscreteMotionValidator every
     // 0.005 rad). Joints span [−π, π] and start and goal are 3–7 rad apart, harder than the 5250's paper scenes:
-    // the first N = 8 problems with heuristic_weight 2 (bounded-suboptimal; typically 10–800 ms each, bound 5 s),
-    // and two of them with the defaults. Every path passes the 10x re-check with the exact validity function.
+    // the first N = 8 problems with heuristic_weight 2 (bounded-suboptimal; typically 10–800 ms each), and two of
+    // them with the defaults. The 60 s limit only stops a hang: this is not a speed test (bench_astar_arm is), and
+    // on a loaded 2-core machine a 5 s limit failed it. Every path passes the 10x re-check with the exact validity function.
     struct Run
     {
         unsigned seed;
@@ -403,7 +404,7 @@ TEST(AStar, FiveJointChainsPassTheRecheck)
         planner->setProblemDefinition(p.pdef);
         planner->setup();
         const auto t0 = std::chrono::steady_clock::now();
-        const ob::PlannerStatus status = planner->solve(seconds(5.0 * PATHLAB_TEST_TIME_SCALE));
+        const ob::PlannerStatus status = planner->solve(seconds(60.0 * PATHLAB_TEST_TIME_SCALE));
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << "after " << elapsed << " s";
         const og::PathGeometric &path = solutionPath(p.pdef);
