@@ -32,6 +32,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/${PATHLAB_BIN_TO_LIB}")
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
+include(cmake/PrecompiledHeaders.cmake)
 
 add_subdirectory(plugins)
 # The planners library needs no RUNPATH (OMPL and Eigen come from the system's folders).

@@ -12,6 +12,7 @@ target_link_libraries(pathlab_core
   PUBLIC pathlab::planners ompl::ompl Eigen3::Eigen
   PRIVATE fcl urdfdom::urdfdom_model yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
 pathlab_set_warnings(pathlab_core)
+pathlab_precompile_headers(pathlab_core ${PATHLAB_PCH_CORE_HEADERS})
 
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS pathlab_core EXPORT pathlabTargets

@@ -24,6 +24,7 @@ target_include_directories(pathlab_planners PUBLIC
 target_include_directories(pathlab_planners PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pathlab_planners PUBLIC ompl::ompl Eigen3::Eigen)
 pathlab_set_warnings(pathlab_planners)
+pathlab_precompile_headers(pathlab_planners ${PATHLAB_PCH_PLANNERS_HEADERS})
 
 install(DIRECTORY include/ ${CMAKE_CURRENT_BINARY_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS pathlab_planners EXPORT pathlabTargets

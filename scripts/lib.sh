@@ -68,8 +68,9 @@ pathlab_sanitize() {
   # LazyPRM, FMT*: see bench/soak.cpp), and measures time, which sanitizers distort; it runs in the normal tree.
   slow+='|^PaperScenes/CancelLatency\.'
   # clang-tidy takes about 6 minutes on 2 cores: run by PATHLAB_TIDY=1, not on every CI run.
-  # The soak measures RSS growth, which ASan's allocator changes; it runs in the normal tree.
-  local labels='package|soak'
+  # The soak measures RSS growth, which ASan's allocator changes; it runs in the normal tree. The cluster test
+  # proves the Slurm scripts (daemons, array, merge), not memory safety, which the compare tests cover here.
+  local labels='package|soak|cluster'
   if [ "${PATHLAB_TIDY:-0}" != "1" ]; then labels+='|tidy'; fi
   local failed=()
 

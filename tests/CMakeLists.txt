@@ -2,18 +2,34 @@
 # (`ctest -L core`). Test data lives in tests/data (sources noted in tests/data/README.md).
 set(PATHLAB_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
-function(pathlab_add_gtest source label)
-  get_filename_component(stem ${source} NAME_WE)
-  add_executable(${stem} ${source})
-  target_link_libraries(${stem} PRIVATE GTest::gtest GTest::gtest_main ${ARGN})
-  target_compile_definitions(${stem} PRIVATE
+# The compile definitions every test program gets.
+function(pathlab_test_definitions target)
+  target_compile_definitions(${target} PRIVATE
     PATHLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PATHLAB_TEST_DATA_DIR="${PATHLAB_TEST_DATA_DIR}"
     PATHLAB_BINARY_DIR="${PROJECT_BINARY_DIR}"
     # Tests with time bounds (a planner's reaction to its termination condition, a median solve time) multiply
     # them by this: sanitizers make code 3-15 times slower, which is not what those tests are about.
     PATHLAB_TEST_TIME_SCALE=${PATHLAB_TEST_TIME_SCALE})
+endfunction()
+
+# One set of precompiled headers (cmake/PrecompiledHeaders.cmake) for the core, planners and CLI test programs,
+# built by this never-run program with the same flags and definitions as theirs.
+add_executable(pathlab_test_pch EXCLUDE_FROM_ALL pch_host.cpp)
+target_link_libraries(pathlab_test_pch PRIVATE GTest::gtest GTest::gtest_main pathlab::core)
+pathlab_test_definitions(pathlab_test_pch)
+pathlab_set_warnings(pathlab_test_pch)
+pathlab_precompile_headers(pathlab_test_pch ${PATHLAB_PCH_TEST_HEADERS})
+
+function(pathlab_add_gtest source label)
+  get_filename_component(stem ${source} NAME_WE)
+  add_executable(${stem} ${source})
+  target_link_libraries(${stem} PRIVATE GTest::gtest GTest::gtest_main ${ARGN})
+  pathlab_test_definitions(${stem})
   pathlab_set_warnings(${stem})
+  if(label MATCHES "^(core|planners|cli)$")
+    pathlab_reuse_precompiled_headers(${stem} pathlab_test_pch)
+  endif()
   # Latency tests (cancel within 50 ms) measure the planner, not the other tests sharing a 2-core machine.
   set(serial FALSE)
   if(stem IN_LIST PATHLAB_SERIAL_TEST_PROGRAMS)

@@ -6,6 +6,7 @@ set(CLI_SOURCES main.cpp Commands.cpp Compare.cpp Reports.cpp ReportPlots.cpp Re
 add_executable(pathlab ${CLI_SOURCES})
 target_link_libraries(pathlab PRIVATE pathlab::core pathlab::view pathlab::offscreen CLI11::CLI11)
 pathlab_set_warnings(pathlab)
+pathlab_precompile_headers(pathlab ${PATHLAB_PCH_CORE_HEADERS})
 install(TARGETS pathlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(TARGET pathlab-plot)
