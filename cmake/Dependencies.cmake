@@ -11,6 +11,15 @@ if(NOT TARGET ompl::ompl)
   target_link_libraries(ompl::ompl INTERFACE ${OMPL_LIBRARIES} Eigen3::Eigen)
 endif()
 
+# The version of the installed OMPL, for the logs: Debian's ompl/config.h leaves OMPL_VERSION blank, while its CMake
+# package (omplConfig.cmake) sets it. Core bakes it in (core/CMakeLists.txt, RunEnvironment.cpp).
+set(PATHLAB_OMPL_PACKAGE_VERSION "${OMPL_VERSION}")
+if(NOT PATHLAB_OMPL_PACKAGE_VERSION)
+  set(PATHLAB_OMPL_PACKAGE_VERSION "${ompl_VERSION}")  # omplConfigVersion.cmake's PACKAGE_VERSION
+endif()
+# Boost.Math's distributions (header-only; OMPL depends on Boost already) for the comparison statistics.
+find_package(Boost 1.74 REQUIRED)
+
 find_package(fcl 0.7 REQUIRED)          # exports the bare target `fcl`
 find_package(urdfdom REQUIRED)          # urdfdom::urdfdom_model
 find_package(yaml-cpp REQUIRED)         # yaml-cpp

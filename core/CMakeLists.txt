@@ -10,7 +10,9 @@ target_include_directories(pathlab_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pathlab_core
   PUBLIC pathlab::planners ompl::ompl Eigen3::Eigen
-  PRIVATE fcl urdfdom::urdfdom_model yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE fcl urdfdom::urdfdom_model yaml-cpp Threads::Threads ${CMAKE_DL_LIBS}
+  # Header-only Boost.Math (Statistics.cpp), needed only to build core: not part of the installed interface.
+  $<BUILD_INTERFACE:Boost::headers>)
 pathlab_set_warnings(pathlab_core)
 
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -21,3 +23,8 @@ install(TARGETS pathlab_core EXPORT pathlabTargets
 # installed executable, else in this source tree, else under the configured install prefix.
 set_source_files_properties(src/PaperTable4.cpp PROPERTIES COMPILE_DEFINITIONS
   "PATHLAB_SOURCE_SCENES_DIR=\"${PROJECT_SOURCE_DIR}/scenes\";PATHLAB_INSTALL_SCENES_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/pathlab/scenes\"")
+
+# What the logs' header lines say (RunEnvironment.h): PathLab's version, and the installed OMPL's version as its CMake
+# package gave it at configure time (cmake/Dependencies.cmake), for when ompl/config.h's OMPL_VERSION is blank.
+set_source_files_properties(src/RunEnvironment.cpp PROPERTIES COMPILE_DEFINITIONS
+  "PATHLAB_VERSION=\"${PROJECT_VERSION}\";PATHLAB_OMPL_PACKAGE_VERSION=\"${PATHLAB_OMPL_PACKAGE_VERSION}\"")

@@ -11,7 +11,7 @@ PATHLAB_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libompl-dev ompl-demos
   libfcl-dev libeigen3-dev liburdfdom-dev liburdfdom-headers-dev libyaml-cpp-dev libcli11-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libpng-dev libboost-dev
   libosmesa6-dev python3-glad
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev
   xvfb xauth sqlite3
