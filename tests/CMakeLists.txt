@@ -39,7 +39,7 @@ function(pathlab_add_gtest source label)
     "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
 endfunction()
-set(PATHLAB_SERIAL_TEST_PROGRAMS test_cancel)
+set(PATHLAB_SERIAL_TEST_PROGRAMS test_cancel test_timed_solve)
 
 # GoogleTest filter of the multi-threaded tests in the other programs: name such a test ...Thread...,
 # ...Concurrent... or ...Jobs... and the TSan tree runs it.
