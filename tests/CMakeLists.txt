@@ -82,6 +82,7 @@ add_subdirectory(architecture)
 add_subdirectory(format)
 add_subdirectory(security)
 add_subdirectory(package)
+add_subdirectory(cluster)
 
 # Plugin fixtures (issue 3): a third-party plugin, a library without the entry point and one with the wrong
 # ABI, each in its own folder under build/test-plugins/. The registry and contract tests load them from there.
