@@ -15,6 +15,7 @@ PATHLAB_PACKAGES=(
   libosmesa6-dev python3-glad
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev
   xvfb xauth sqlite3
+  slurm-wlm munge
   clang clang-tidy clang-format-14 libclang-rt-14-dev
 )
 

@@ -26,6 +26,8 @@ for tool in munged munge unmunge slurmctld slurmd sbatch squeue sinfo scontrol p
   command -v "$tool" >/dev/null || skip "$tool not found: install Debian's slurm-wlm and munge (scripts/lib.sh does)"
 done
 [ -x "$pathlab" ] || fail "$pathlab is not an executable"
+pathlab=$(realpath "$pathlab")  # the jobs run in another folder
+source_dir=$(realpath "$source_dir")
 
 dir=$(mktemp -d /tmp/pathlab-slurm.XXXXXX) || fail "cannot create a temporary folder"
 chmod 755 "$dir"  # munged wants its socket's folder searchable by all
@@ -137,7 +139,8 @@ MpiDefault=none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 # A dependency that can never be satisfied (a failed shard) cancels the merge instead of leaving it pending.
-SchedulerParameters=kill_invalid_depend
+SchedulerParameters=kill_invalid_depend,sched_interval=1
+SchedulerType=sched/builtin
 ReturnToService=2
 SlurmdTimeout=60
 $node_line NodeAddr=127.0.0.1 State=UNKNOWN
@@ -156,7 +159,7 @@ for _ in $(seq 60); do
   sleep 0.5
 done
 [ "$state" = idle ] || { show_logs; skip "the Slurm node did not become idle (state '$state')"; }
-echo "single-node Slurm up: node $node, slurmctld port $ctld_port, slurmd port $slurmd_port"
+echo "[${SECONDS}s] single-node Slurm up: node $node, slurmctld port $ctld_port, slurmd port $slurmd_port"
 
 # ---- The comparison: 2 scenes, 2 planners, 4 runs (16 cells, 4 per shard).
 cfg="$dir/comparison.cfg"
@@ -177,13 +180,27 @@ export PATHLAB="$pathlab"
 array=$(sbatch --parsable --array=1-4 --chdir="$dir" --output="$dir/out/compare-%A_%a.txt" \
   "$source_dir/scripts/slurm/compare-array.sbatch" "$cfg" "$dir/results") || { show_logs; fail "sbatch of the array failed"; }
 array=${array%%;*}
-echo "submitted array job $array (4 shards)"
-# --wait: returns when the merge has ended, with its exit code; a failed shard cancels it (kill_invalid_depend).
-timeout 150 sbatch --parsable --wait --dependency="afterok:$array" --chdir="$dir" --output="$dir/out/merge-%j.txt" \
-  "$source_dir/scripts/slurm/merge.sbatch" "$dir/results" --no-pictures >"$dir/out/merge-submit.txt" 2>&1
-merge_status=$?
-cat "$dir/out/merge-submit.txt"
-[ $merge_status -eq 0 ] || { show_logs; fail "the merge job did not succeed (sbatch --wait exit $merge_status)"; }
+echo "[${SECONDS}s] submitted array job $array (4 shards)"
+merge=$(sbatch --parsable --dependency="afterok:$array" --chdir="$dir" --output="$dir/out/merge-%j.txt" \
+  "$source_dir/scripts/slurm/merge.sbatch" "$dir/results" --no-pictures) || { show_logs; fail "sbatch of the merge failed"; }
+merge=${merge%%;*}
+echo "[${SECONDS}s] submitted merge job $merge (afterok:$array)"
+# Polled every 0.5 s rather than sbatch --wait, whose back-off polling added up to 15 s here. A shard that ends
+# in any state but COMPLETED fails the test at once (its merge would wait for ever, or until kill_invalid_depend
+# cancels it).
+merge_state=
+for _ in $(seq 240); do
+  failed_shards=$(scontrol -o show job "$array" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | cut -d= -f2 |
+    grep -v -x -E 'PENDING|CONFIGURING|RUNNING|COMPLETING|COMPLETED' | sort | uniq -c | tr -s ' \n' ' ')
+  [ -z "$failed_shards" ] || { show_logs; fail "shards of array job $array ended as:$failed_shards"; }
+  merge_state=$(scontrol -o show job "$merge" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | cut -d= -f2)
+  case $merge_state in
+  PENDING | CONFIGURING | RUNNING | COMPLETING | "") sleep 0.5 ;;
+  *) break ;;
+  esac
+done
+echo "[${SECONDS}s] merge job $merge ended: ${merge_state:-unknown}"
+[ "$merge_state" = COMPLETED ] || { show_logs; fail "the merge job did not complete (state '${merge_state:-unknown}')"; }
 for k in 1 2 3 4; do
   [ -f "$dir/results/shard-$k/results.csv" ] || { show_logs; fail "shard $k wrote no results.csv"; }
 done
@@ -215,4 +232,4 @@ EOF
 for f in bezier_case1.log astar_case1.log summary.md; do
   [ -s "$dir/results/all/$f" ] || fail "the merge wrote no $f"
 done
-echo "PASSED"
+echo "[${SECONDS}s] PASSED"
