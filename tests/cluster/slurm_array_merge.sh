@@ -138,7 +138,8 @@ JobCompType=jobcomp/none
 MpiDefault=none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
-# A dependency that can never be satisfied (a failed shard) cancels the merge instead of leaving it pending.
+# A failed shard could cancel the merge (kill_invalid_depend); the test does not rely on it (it watches the shards).
+# Schedule every second with the builtin scheduler (no 30 s backfill passes): the test waits on it.
 SchedulerParameters=kill_invalid_depend,sched_interval=1
 SchedulerType=sched/builtin
 ReturnToService=2
