@@ -55,7 +55,7 @@ function(pathlab_add_gtest source label)
     "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
 endfunction()
-set(PATHLAB_SERIAL_TEST_PROGRAMS test_cancel)
+set(PATHLAB_SERIAL_TEST_PROGRAMS test_cancel test_timed_solve)
 
 # GoogleTest filter of the multi-threaded tests in the other programs: name such a test ...Thread...,
 # ...Concurrent... or ...Jobs... and the TSan tree runs it.
@@ -98,6 +98,7 @@ add_subdirectory(architecture)
 add_subdirectory(format)
 add_subdirectory(security)
 add_subdirectory(package)
+add_subdirectory(cluster)
 
 # Plugin fixtures (issue 3): a third-party plugin, a library without the entry point and one with the wrong
 # ABI, each in its own folder under build/test-plugins/. The registry and contract tests load them from there.
