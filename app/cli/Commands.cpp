@@ -10,6 +10,7 @@
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Seeding.h"
 #include "pathlab/core/Error.h"
+#include "pathlab/core/Names.h"
 #include "pathlab/core/Planning.h"
 #include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/core/Problem.h"
@@ -20,6 +21,12 @@ namespace pathlab::cli
 
 namespace
 {
+
+// Everything printed that a file, URDF or plugin named goes through this (Names.h): no escape sequences.
+std::string safe(const std::string &text)
+{
+    return core::terminalSafe(text);
+}
 
 std::string formatJoints(const core::PlanningProblem &problem, const std::vector<double> &q)
 {
@@ -34,7 +41,8 @@ std::string formatJoints(const core::PlanningProblem &problem, const std::vector
     return "[" + out.str() + "] " + (problem.pointRobot() ? problem.lengthUnitName() : (degrees ? "deg" : "rad"));
 }
 
-std::vector<std::pair<std::string, std::string>> parseParams(const std::vector<std::string> &params)
+std::vector<std::pair<std::string, std::string>> parseParams(const std::vector<std::string> &params,
+                                                             const std::string &planner)
 {
     std::vector<std::pair<std::string, std::string>> out;
     for (const std::string &p : params)
@@ -43,9 +51,15 @@ std::vector<std::pair<std::string, std::string>> parseParams(const std::vector<s
         if (eq == std::string::npos || eq == 0)
             throw core::Error("--param '" + p + "': expected NAME=VALUE");
         std::string name = p.substr(0, eq);
-        // Accept OMPL.app's "Planner.name" spelling too.
+        // Accept OMPL.app's "Planner.name" spelling too, for this plan's planner only: another planner's
+        // parameter would otherwise set this one's of the same name.
         if (auto dot = name.find('.'); dot != std::string::npos)
+        {
+            if (name.substr(0, dot) != planner)
+                throw core::Error("--param '" + p + "': this plan runs planner '" + planner + "', not '" +
+                                  name.substr(0, dot) + "'");
             name = name.substr(dot + 1);
+        }
         out.emplace_back(name, p.substr(eq + 1));
     }
     return out;
@@ -57,15 +71,15 @@ int runCheck(const CheckOptions &options)
 {
     core::PlanningProblem problem = core::PlanningProblem::load(options.scene);
     const core::Scene &scene = problem.scene();
-    std::cout << "scene     " << scene.name << " (" << options.scene << ")\n";
-    std::cout << "robot     " << problem.robot().name() << ", " << problem.robot().dof() << " joints, "
+    std::cout << "scene     " << safe(scene.name) << " (" << safe(options.scene) << ")\n";
+    std::cout << "robot     " << safe(problem.robot().name()) << ", " << problem.robot().dof() << " joints, "
               << problem.robot().links().size() << " links";
     if (!problem.pointRobot())
-        std::cout << ", tool link '" << problem.robot().links()[problem.robot().toolLink()].name << "'";
+        std::cout << ", tool link '" << safe(problem.robot().links()[problem.robot().toolLink()].name) << "'";
     std::cout << "\n";
     std::cout << "obstacles " << scene.obstacles.size();
     for (const auto &o : scene.obstacles)
-        std::cout << (&o == &scene.obstacles.front() ? ": " : ", ") << o.name;
+        std::cout << (&o == &scene.obstacles.front() ? ": " : ", ") << safe(o.name);
     std::cout << "\n";
     if (!problem.pointRobot())
         std::cout << "self-collision pairs checked: " << problem.collision().selfCheckedPairs().size()
@@ -77,17 +91,17 @@ int runCheck(const CheckOptions &options)
         std::cout << label << formatJoints(problem, q) << "  " << (status.valid ? "valid" : "INVALID");
         if (!status.valid)
         {
-            std::cout << ": " << status.message;
+            std::cout << ": " << safe(status.message);
             for (const auto &pair : status.collision.pairs)
-                std::cout << "\n          colliding: link '" << pair.link << "' with "
-                          << (pair.self ? "link '" : "obstacle '") << pair.other << "'";
+                std::cout << "\n          colliding: link '" << safe(pair.link) << "' with "
+                          << (pair.self ? "link '" : "obstacle '") << safe(pair.other) << "'";
         }
         else if (!problem.pointRobot())
         {
             const core::DistanceReport d = problem.collision().distance(q.data());
             if (std::isfinite(d.distance))
                 std::cout << ", clearance " << problem.toSceneLength(d.distance) << " " << problem.lengthUnitName()
-                          << " (" << d.link << " to " << d.obstacle << ")";
+                          << " (" << safe(d.link) << " to " << safe(d.obstacle) << ")";
         }
         std::cout << "\n";
     };
@@ -108,14 +122,15 @@ int runPlan(const PlanOptions &options)
     request.planner = options.planner;
     request.timeLimit = options.time;
     request.simplify = options.simplify;
-    request.params = parseParams(options.params);
+    request.params = parseParams(options.params, options.planner);
     request.keepPlannerData = options.showGraph;
     core::PlanResult result = core::plan(problem, request);
     std::printf("%s on %s: %s in %.4f s, %zu waypoints, length %.4f %s, tool path %.1f mm, re-check %s\n",
-                result.planner.c_str(), problem.scene().name.c_str(), result.status.c_str(), result.planningTime,
+                safe(result.planner).c_str(), safe(problem.scene().name).c_str(), result.status.c_str(),
+                result.planningTime,
                 result.jointPath.size(), problem.pointRobot() ? problem.toSceneLength(result.length) : result.length,
                 problem.pointRobot() ? problem.lengthUnitName().c_str() : "rad", result.toolPathLength * 1000.0,
-                result.jointPath.empty() ? "n/a" : (result.recheckValid ? "valid" : result.recheckMessage.c_str()));
+                result.jointPath.empty() ? "n/a" : (result.recheckValid ? "valid" : safe(result.recheckMessage).c_str()));
     if (!options.out.empty())
         core::writeFileAtomically(options.out, core::planResultJson(problem, result));
     if (!options.render.empty())
@@ -154,14 +169,14 @@ int runDemo(const DemoOptions &options)
             }
             else
                 note = !problem.startStatus().valid ? problem.startStatus().message : problem.goalStatus().message;
-            std::printf("%-20s %-6s %-6s %-7s %10.4f %8.3f %-3s %s\n", problem.scene().name.c_str(),
+            std::printf("%-20s %-6s %-6s %-7s %10.4f %8.3f %-3s %s\n", safe(problem.scene().name).c_str(),
                         problem.startStatus().valid ? "valid" : "BAD", problem.goalStatus().valid ? "valid" : "BAD",
-                        solved ? "yes" : "NO", time, length, unit.c_str(), note.c_str());
+                        solved ? "yes" : "NO", time, length, unit.c_str(), safe(note).c_str());
             failures += solved ? 0 : 1;
         }
         catch (const core::Error &e)
         {
-            std::printf("%-20s error: %s\n", file.c_str(), e.what());
+            std::printf("%-20s error: %s\n", safe(file).c_str(), safe(e.what()).c_str());
             ++failures;
         }
     }
@@ -183,22 +198,32 @@ int runPlanners(bool namesOnly)
     {
         if (namesOnly)
         {
-            std::cout << factory.name << "\n";
+            std::cout << safe(factory.name) << "\n";
             continue;
         }
         const char *origin = factory.origin == core::PlannerOrigin::Ompl    ? "ompl" :
                              factory.origin == core::PlannerOrigin::PathLab ? "pathlab" :
                                                                               "plugin";
-        std::cout << factory.name << "  [" << origin << "]  " << factory.description << "\n";
-        ompl::base::PlannerPtr planner = factory.allocate(si);
-        if (!planner)
+        // A plugin planner that cannot be made (its allocator throws or returns nothing) is reported and skipped;
+        // the listing goes on.
+        std::ostringstream lines;
+        try
+        {
+            ompl::base::PlannerPtr planner = registry.allocate(factory.name, si);
+            for (const auto &[name, param] : planner->params().getParams())
+                lines << "    " << safe(name) << " = " << safe(param->getValue()) << "  (range "
+                      << (param->getRangeSuggestion().empty() ? "-" : safe(param->getRangeSuggestion())) << ")\n";
+        }
+        catch (const std::exception &e)
+        {
+            std::cerr << "pathlab: planner " << safe(factory.name) << " skipped: " << safe(e.what()) << "\n";
             continue;
-        for (const auto &[name, param] : planner->params().getParams())
-            std::cout << "    " << name << " = " << param->getValue() << "  (range "
-                      << (param->getRangeSuggestion().empty() ? "-" : param->getRangeSuggestion()) << ")\n";
+        }
+        std::cout << safe(factory.name) << "  [" << origin << "]  " << safe(factory.description) << "\n" << lines.str();
     }
     for (const auto &error : registry.loadErrors())
-        std::cerr << "pathlab: plugin " << error.library << " skipped: " << error.message << "\n";
+        std::cerr << "pathlab: plugin \"" << safe(error.library.string()) << "\" skipped: " << safe(error.message)
+                  << "\n";
     return 0;
 }
 

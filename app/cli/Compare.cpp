@@ -13,7 +13,9 @@
 #include "pathlab/core/ComparisonFolder.h"
 #include "pathlab/core/ComparisonRunner.h"
 #include "pathlab/core/ComparisonSpec.h"
+#include "pathlab/core/ComparisonInputs.h"
 #include "pathlab/core/Error.h"
+#include "pathlab/core/Names.h"
 
 namespace pathlab::cli
 {
@@ -113,6 +115,64 @@ core::ComparisonSpec specFromOptions(const CompareOptions &options)
 
 }  // namespace
 
+namespace
+{
+
+/// `--shard K/N`: two whole numbers, nothing else (no signs, spaces or a third part). @throws Error.
+std::pair<unsigned int, unsigned int> parseShard(const std::string &text)
+{
+    const auto slash = text.find('/');
+    auto whole = [](const std::string &part) -> unsigned int
+    {
+        if (part.empty() || part.size() > 6 || part.find_first_not_of("0123456789") != std::string::npos)
+            return 0;
+        return static_cast<unsigned int>(std::stoul(part));
+    };
+    const unsigned int k = slash == std::string::npos ? 0 : whole(text.substr(0, slash));
+    const unsigned int n = slash == std::string::npos ? 0 : whole(text.substr(slash + 1));
+    if (k == 0 || n == 0)
+        throw core::Error("--shard '" + text + "': expected K/N, two whole numbers with 1 <= K <= N (e.g. 2/4)");
+    if (k > n)
+        throw core::Error("--shard K/N needs 1 <= K <= N, got " + text);
+    return {k, n};
+}
+
+/// `--resume`: the folder's comparison must be this one, made from the same inputs, and its records its own.
+void checkResumable(const fs::path &out, const core::ComparisonSpec &spec, const core::LoadedComparison &comparison,
+                    const std::vector<core::RunRecord> &existing)
+{
+    const fs::path cfg = out / "comparison.cfg";
+    core::LoadedComparison expected = comparison;
+    if (fs::exists(cfg))
+    {
+        const core::ComparisonSpec recorded = core::readComparisonFile(cfg);
+        if (!core::sameComparison(recorded, spec))
+            throw core::Error("--resume: " + cfg.string() + " describes a different comparison than this command");
+        if (recorded.inputs.empty())
+        {
+            std::fprintf(stderr,
+                         "pathlab compare: %s has no input hashes (an older PathLab wrote it): edits to its scenes "
+                         "since then cannot be detected\n",
+                         core::terminalSafe(cfg.string()).c_str());
+            expected.spec.inputs = {};
+        }
+        else
+            core::checkInputsUnchanged(recorded.inputs, comparison.spec.inputs, comparison.spec, cfg.string(),
+                                       "--resume");
+    }
+    core::verifyRunRecords(expected, existing);
+}
+
+/// The exit code once the reports are written: 1, with a line per missing part, when some could not be made.
+int reportIncomplete(const char *command, const ReportTiming &timing)
+{
+    for (const std::string &problem : timing.incomplete)
+        std::fprintf(stderr, "pathlab %s: reports incomplete: %s\n", command, core::terminalSafe(problem).c_str());
+    return timing.incomplete.empty() ? 0 : 1;
+}
+
+}  // namespace
+
 int runCompare(const CompareOptions &options)
 {
     const auto started = Clock::now();
@@ -123,26 +183,26 @@ int runCompare(const CompareOptions &options)
     std::string tag = "part";
     if (!options.shard.empty())
     {
-        unsigned int k = 0, n = 0;
-        if (std::sscanf(options.shard.c_str(), "%u/%u", &k, &n) != 2)
-            throw core::Error("--shard '" + options.shard + "': expected K/N");
+        const auto [k, n] = parseShard(options.shard);
         cells = core::shardCells(cells, k, n);
         tag = "shard" + std::to_string(k) + "of" + std::to_string(n);
     }
 
     const fs::path out = options.out;
+    core::makeComparisonFolder(out);
+    // Held until this command ends: a second comparison into the same folder stops here and says who runs.
+    const core::ComparisonFolderLock lock(out);
     const fs::path runsDir = out / "runs";
-    fs::create_directories(runsDir);
     const fs::path cfg = out / "comparison.cfg";
     std::vector<core::RunRecord> existing = core::readRunRecords(out);
     if (!existing.empty() && !options.resume)
         throw core::Error(out.string() + " already holds " + std::to_string(existing.size()) +
                           " runs: use --resume to continue that comparison, or another --out");
-    // The spec written back with absolute scene paths, so `merge` and `--resume` read the matrix that ran.
-    if (options.resume && fs::exists(cfg) &&
-        core::comparisonFileText(core::readComparisonFile(cfg)) != core::comparisonFileText(spec))
-        throw core::Error("--resume: " + cfg.string() + " describes a different comparison than this command");
-    core::writeFileAtomically(cfg, core::comparisonFileText(spec));
+    if (options.resume)
+        checkResumable(out, spec, comparison, existing);
+    // The spec written back with absolute scene paths and input hashes, so `merge` and `--resume` read the matrix
+    // that ran and can tell when a scene changed.
+    core::writeFileAtomically(cfg, core::comparisonFileText(comparison.spec));
     const std::vector<core::RunCell> todo = core::cellsWithoutRecords(cells, existing);
     std::printf("pathlab compare: %zu scenes, %zu planners, %u runs each: %zu runs%s%s, %u job(s)\n",
                 comparison.sceneNames.size(), spec.planners.size(), spec.runs, cells.size(),
@@ -157,20 +217,20 @@ int runCompare(const CompareOptions &options)
     runner.tag = tag;
     runner.onFinished = [&progress](core::FinishedRun &run)
     {
-        progress.advance(run.description);
+        progress.advance(core::terminalSafe(run.description));
     };
     runner.onNotice = [](const std::string &note)
     {
-        std::fprintf(stderr, "pathlab compare: %s\n", note.c_str());
+        std::fprintf(stderr, "pathlab compare: %s\n", core::terminalSafe(note).c_str());
     };
     core::runComparison(comparison, todo, runner);
     const double runSeconds = std::chrono::duration<double>(Clock::now() - started).count();
 
-    ReportTiming timing = writeReports(out, spec, comparison.problems, comparison.sceneNames, core::readRunRecords(out),
-                                       options.pictures);
+    ReportTiming timing = writeReports(out, comparison.spec, comparison.problems, comparison.sceneNames,
+                                       core::readRunRecords(out), options.pictures);
     std::printf("pathlab compare: runs %.1f s, reports %.1f s (plots %.1f s, pictures %.1f s); wrote %s\n", runSeconds,
-                timing.total, timing.plots, timing.pictures, (out / "summary.md").c_str());
-    return 0;
+                timing.total, timing.plots, timing.pictures, core::terminalSafe((out / "summary.md").string()).c_str());
+    return reportIncomplete("compare", timing);
 }
 
 int runMerge(const MergeOptions &options)
@@ -178,18 +238,32 @@ int runMerge(const MergeOptions &options)
     const core::MergedComparison merged =
         core::mergeComparisonFolders(std::vector<fs::path>(options.inputs.begin(), options.inputs.end()));
     const core::LoadedComparison comparison = core::loadComparison(merged.spec);
+    const std::string firstCfg = (fs::path(options.inputs.front()) / "comparison.cfg").string();
+    core::LoadedComparison expected = comparison;
+    if (merged.spec.inputs.empty())
+    {
+        std::fprintf(stderr,
+                     "pathlab merge: %s has no input hashes (an older PathLab wrote it): edits to its scenes since "
+                     "the shards ran cannot be detected\n",
+                     core::terminalSafe(firstCfg).c_str());
+        expected.spec.inputs = {};
+    }
+    else
+        core::checkInputsUnchanged(merged.spec.inputs, comparison.spec.inputs, comparison.spec, firstCfg, "merge");
+    core::verifyRunRecords(expected, merged.records);
     const fs::path out = options.out;
-    fs::create_directories(out / "runs");
+    core::makeComparisonFolder(out);
+    const core::ComparisonFolderLock lock(out);
     core::writeRunRecords(out / "runs" / "merged.jsonl", merged.records);
-    core::writeFileAtomically(out / "comparison.cfg", core::comparisonFileText(merged.spec));
+    core::writeFileAtomically(out / "comparison.cfg", core::comparisonFileText(expected.spec));
     if (merged.records.size() != comparison.cells.size())
         std::fprintf(stderr, "pathlab merge: %zu of %zu runs present (missing shards?)\n", merged.records.size(),
                      comparison.cells.size());
     ReportTiming timing = writeReports(out, merged.spec, comparison.problems, comparison.sceneNames,
                                        core::readRunRecords(out), options.pictures);
     std::printf("pathlab merge: %zu runs from %zu folders; reports %.1f s; wrote %s\n", merged.records.size(),
-                options.inputs.size(), timing.total, (out / "summary.md").c_str());
-    return 0;
+                options.inputs.size(), timing.total, core::terminalSafe((out / "summary.md").string()).c_str());
+    return reportIncomplete("merge", timing);
 }
 
 }  // namespace pathlab::cli

@@ -22,11 +22,18 @@ void PictureWriter::write(const render::Scene &scene, const render::Camera &came
     renderer_.setCamera(camera);
     renderer_.render(0, width(), height());
     render::Image image{width(), height(), context_.readPixels()};
-    // Write beside the target, then rename: a killed run never leaves half a PNG under the final name.
-    std::filesystem::path temp = file;
-    temp += ".part.png";
-    image.writePng(temp);
-    std::filesystem::rename(temp, file);
+    // Saved atomically (a killed run or a full disk never leaves half a PNG under the final name), and only over a
+    // regular file (AtomicFile.h): a failure is an Error naming the file.
+    std::string png;
+    try
+    {
+        png = image.pngBytes();
+    }
+    catch (const render::RenderError &e)
+    {
+        throw core::Error(file.string() + ": " + e.what());
+    }
+    core::writeFileAtomically(file, png);
 }
 
 std::pair<int, int> parseSize(const std::string &text)

@@ -7,6 +7,7 @@
 
 #include "Pictures.h"
 #include "pathlab/core/Comparison.h"
+#include "pathlab/core/Names.h"
 #include "pathlab/core/Problem.h"
 #include "pathlab/view/SceneView.h"
 
@@ -38,12 +39,12 @@ double writePictures(const std::filesystem::path &out, const core::ComparisonSpe
             options.caption = scene + ": " + spec.planners[p].label + " (best of " + std::to_string(spec.runs) + ")";
             render::Scene one = view::makeRenderScene(*problem, {path}, options);
             writer.write(one, view::cameraFor(*problem, one, "", writer.aspect()),
-                         folder / (scene + "_" + spec.planners[p].label + ".png"));
+                         core::fileInFolder(folder, scene, "_" + spec.planners[p].label + ".png"));
         }
         view::ViewOptions options;
         options.caption = scene + ": best path of each planner";
         render::Scene overview = view::makeRenderScene(*problem, all, options);
-        writer.write(overview, view::cameraFor(*problem, overview, "", writer.aspect()), folder / (scene + ".png"));
+        writer.write(overview, view::cameraFor(*problem, overview, "", writer.aspect()), core::fileInFolder(folder, scene, ".png"));
     }
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

@@ -1,6 +1,7 @@
 // `pathlab`: the headless command line. It wires CLI11 options to core and maps errors to exit codes:
 //   0  success (check: scene usable; plan: exact solution)
-//   1  the job ran but failed (scene not usable, no solution, path failed its re-check)
+//   1  the job ran but failed (a start or goal in collision, no solution, path failed its re-check, the output
+//      folder in use by another comparison, reports left incomplete)
 //   2  command-line usage error
 //   3  bad input (file, scene, URDF, planner or parameter), with a one-line message on stderr
 #include <cmath>
@@ -15,8 +16,10 @@
 #include <CLI/CLI.hpp>
 
 #include "Commands.h"
+#include "pathlab/core/ComparisonSpec.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/Log.h"
+#include "pathlab/core/Names.h"
 
 int main(int argc, char **argv)
 {
@@ -27,7 +30,8 @@ int main(int argc, char **argv)
     bool verbose = false;
     app.add_flag("-v,--verbose", verbose, "Print OMPL's informational messages");
 
-    // CLI::PositiveNumber lets "nan" through and prints DBL_MAX as its upper bound.
+    // CLI::PositiveNumber lets "nan" through and prints DBL_MAX as its upper bound. The same limit for every
+    // command: OMPL turns time limits into integer clock ticks, which 1e17 s overflows ("Timeout in 0 s").
     const CLI::Validator positiveSeconds(
         [](std::string &text) -> std::string
         {
@@ -35,9 +39,17 @@ int main(int argc, char **argv)
             const double v = std::strtod(text.c_str(), &end);
             if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0)
                 return "expected a positive number of seconds, got '" + text + "'";
+            if (v > core::kMaxComparisonTimeLimit)
+                return "expected at most " + std::to_string(static_cast<long>(core::kMaxComparisonTimeLimit)) +
+                       " seconds, got '" + text + "'";
             return {};
         },
         "SECONDS");
+    // An empty --out would write into the current folder (compare) or nowhere (plan) without a word.
+    const CLI::Validator nonEmptyPath(
+        [](std::string &text) -> std::string
+        { return text.empty() ? std::string("expected a file or folder name, got an empty one") : std::string(); },
+        "PATH");
 
     cli::CheckOptions check;
     auto *checkCmd = app.add_subcommand("check", "Check a scene: robot, obstacles, start and goal validity");
@@ -53,8 +65,8 @@ int main(int argc, char **argv)
     planCmd->add_option("--seed", planOpts.seed, "OMPL random seed");
     planCmd->add_flag("--simplify", planOpts.simplify, "Simplify the path with OMPL's PathSimplifier");
     planCmd->add_option("--param", planOpts.params, "Planner parameter NAME=VALUE (repeatable)");
-    planCmd->add_option("--out", planOpts.out, "Write the result as JSON to this file");
-    planCmd->add_option("--render", planOpts.render, "Render the scene and the path to this PNG");
+    planCmd->add_option("--out", planOpts.out, "Write the result as JSON to this file")->check(nonEmptyPath);
+    planCmd->add_option("--render", planOpts.render, "Render the scene and the path to this PNG")->check(nonEmptyPath);
     planCmd->add_flag("--show-graph", planOpts.showGraph,
                       "With --render: draw the planner's tree, roadmap or expanded nodes too");
 
@@ -62,7 +74,7 @@ int main(int argc, char **argv)
     auto *renderCmd = app.add_subcommand("render", "Render a scene (and plan results) to a PNG through OSMesa");
     renderCmd->add_option("scene", renderOpts.scene, "Scene file (YAML)")->required();
     renderCmd->add_option("--result", renderOpts.results, "A `pathlab plan --out` result to draw (repeatable)");
-    renderCmd->add_option("--out", renderOpts.out, "PNG file to write")->required();
+    renderCmd->add_option("--out", renderOpts.out, "PNG file to write")->required()->check(nonEmptyPath);
     renderCmd->add_option("--size", renderOpts.size, "Image size WIDTHxHEIGHT")->capture_default_str();
     renderCmd->add_option("--view", renderOpts.view, "Camera: iso, top, front or side (default iso; planar: top)");
 
@@ -70,7 +82,9 @@ int main(int argc, char **argv)
     auto *demoCmd = app.add_subcommand("demo", "Check and plan every scene with RRTConnect; print a table");
     demoCmd->add_option("scenes", demo.scenes, "Scene files")->required();
     demoCmd->add_option("--planner", demo.planner, "Planner")->capture_default_str();
-    demoCmd->add_option("--time", demo.time, "Time limit per scene in seconds")->capture_default_str();
+    demoCmd->add_option("--time", demo.time, "Time limit per scene in seconds")
+        ->capture_default_str()
+        ->check(positiveSeconds);
     demoCmd->add_option("--seed", demo.seed, "OMPL random seed")->capture_default_str();
 
     cli::CompareOptions compare;
@@ -90,12 +104,12 @@ int main(int argc, char **argv)
     compareCmd->add_flag("--resume", compare.resume, "Continue the comparison in --out, skipping finished runs");
     compareCmd->add_flag("!--no-pictures", compare.pictures, "Do not render pictures of the best paths");
     compareCmd->add_option("--param", compare.params, "Planner parameter PLANNER.NAME=VALUE (repeatable)");
-    compareCmd->add_option("--out", compare.out, "Output folder")->required();
+    compareCmd->add_option("--out", compare.out, "Output folder")->required()->check(nonEmptyPath);
 
     cli::MergeOptions merge;
     auto *mergeCmd = app.add_subcommand("merge", "Join the outputs of comparison shards into one report");
     mergeCmd->add_option("inputs", merge.inputs, "Shard output folders")->required();
-    mergeCmd->add_option("--out", merge.out, "Output folder")->required();
+    mergeCmd->add_option("--out", merge.out, "Output folder")->required()->check(nonEmptyPath);
     mergeCmd->add_flag("!--no-pictures", merge.pictures, "Do not render pictures of the best paths");
 
     auto *plannersCmd = app.add_subcommand("planners", "List every planner with its parameters");
@@ -131,14 +145,21 @@ int main(int argc, char **argv)
         if (*plannersCmd)
             return cli::runPlanners(plannersNamesOnly);
     }
+    // Messages quote what files hold (names, paths, plugin strings): printed through terminalSafe(), so no
+    // escape sequence in them reaches the terminal.
+    catch (const core::JobFailed &e)
+    {
+        std::cerr << "pathlab: " << core::terminalSafe(e.what(), true) << "\n";
+        return 1;
+    }
     catch (const core::Error &e)
     {
-        std::cerr << "pathlab: error: " << e.what() << "\n";
+        std::cerr << "pathlab: error: " << core::terminalSafe(e.what(), true) << "\n";
         return 3;
     }
     catch (const std::exception &e)
     {
-        std::cerr << "pathlab: internal error: " << e.what() << "\n";
+        std::cerr << "pathlab: internal error: " << core::terminalSafe(e.what(), true) << "\n";
         return 4;
     }
     return 2;

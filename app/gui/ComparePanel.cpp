@@ -31,6 +31,7 @@
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/ComparisonTables.h"
 #include "pathlab/core/Error.h"
+#include "pathlab/core/Names.h"
 #include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/core/RunStatistics.h"
 #include "pathlab/core/SceneIO.h"
@@ -556,7 +557,7 @@ void ComparePanel::exportTo(const fs::path &dir) const
         if (spec.scenes[i].empty())
         {
             // An unsaved or edited scene: the scene that ran goes beside the results.
-            const fs::path copy = dir / (job.sceneNames[i] + ".yaml");
+            const fs::path copy = core::fileInFolder(dir, job.sceneNames[i], ".yaml");
             core::saveScene(job.problems[i]->scene(), copy);
             spec.scenes[i] = copy.string();
         }

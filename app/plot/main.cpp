@@ -16,6 +16,7 @@
 #include "pathlab/charts/Charts.h"
 #include "pathlab/charts/Export.h"
 #include "pathlab/charts/Palette.h"
+#include "pathlab/core/Names.h"
 
 namespace
 {
@@ -128,7 +129,7 @@ int main(int argc, char **argv)
                     }
                     spec.series.push_back(samples);
                 }
-                pathlab::charts::writeBoxPlotPng(spec, out / (scene + "_" + m.file + ".png"));
+                pathlab::charts::writeBoxPlotPng(spec, pathlab::core::fileInFolder(out, scene, std::string("_") + m.file + ".png"));
                 ++written;
             }
             pathlab::charts::BarChartSpec success;
@@ -146,13 +147,13 @@ int main(int argc, char **argv)
                 success.bars.push_back({planner, r.empty() ? 0.0 : 100.0 * solved / static_cast<double>(r.size()),
                                         pathlab::charts::plannerColor(planner)});
             }
-            pathlab::charts::writeBarChartPng(success, out / (scene + "_success.png"));
+            pathlab::charts::writeBarChartPng(success, pathlab::core::fileInFolder(out, scene, "_success.png"));
             ++written;
         }
     }
     catch (const std::exception &e)
     {
-        std::fprintf(stderr, "pathlab-plot: error: %s\n", e.what());
+        std::fprintf(stderr, "pathlab-plot: error: %s\n", pathlab::core::terminalSafe(e.what()).c_str());
         return 3;
     }
     std::printf("pathlab-plot: %d plots in %s\n", written, out.c_str());

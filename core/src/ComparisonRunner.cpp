@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "pathlab/core/BenchmarkRun.h"
+#include "pathlab/core/ComparisonInputs.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/Log.h"
 #include "pathlab/core/PlannerRegistry.h"
@@ -68,8 +69,20 @@ void runHere(const LoadedComparison &comparison, const std::vector<RunCell> &cel
         if (options.cancel != nullptr && options.cancel->load())
             break;
         RunRecord record = runCell(*comparison.problems[cell.scene], comparison.spec, cell);
+        stampInputs(record, comparison.spec, cell);
         if (file)
-            file->append(record);
+        {
+            try
+            {
+                file->append(record);
+            }
+            catch (const Error &e)
+            {
+                // As the worker processes' failure says: what is kept, and how to go on.
+                throw Error(std::string(e.what()) + "; the runs finished before are kept in " +
+                            options.recordsDir.string() + ": continue with --resume once there is room");
+            }
+        }
         FinishedRun finished{describeRun(record), &record};
         if (options.onFinished)
             options.onFinished(finished);
@@ -88,6 +101,7 @@ void runHere(const LoadedComparison &comparison, const std::vector<RunCell> &cel
         for (std::size_t i = worker; i < cells.size(); i += options.jobs)
         {
             RunRecord record = runCell(*comparison.problems[cells[i].scene], comparison.spec, cells[i]);
+            stampInputs(record, comparison.spec, cells[i]);
             file.append(record);
             const std::string line = describeRun(record) + "\n";
             if (::write(progressFd, line.data(), line.size()) < 0)
@@ -172,7 +186,8 @@ LoadedComparison loadComparison(const ComparisonSpec &spec)
     {
         auto problem = std::make_shared<PlanningProblem>(PlanningProblem::load(file));
         if (!problem->usable())
-            throw Error(!problem->startStatus().valid ? problem->startStatus().message : problem->goalStatus().message);
+            throw JobFailed(!problem->startStatus().valid ? problem->startStatus().message :
+                                                            problem->goalStatus().message);
         if (!names.insert(problem->scene().name).second)
             throw Error(file + ": another scene in this comparison is also named '" + problem->scene().name + "'");
         sceneNames.push_back(problem->scene().name);
@@ -186,6 +201,7 @@ LoadedComparison prepareComparison(ComparisonSpec spec, std::vector<std::shared_
 {
     LoadedComparison c;
     c.cells = runnableCells(spec, problems, sceneNames);
+    spec.inputs = currentInputs(spec, problems);
     c.spec = std::move(spec);
     c.problems = std::move(problems);
     c.sceneNames = std::move(sceneNames);

@@ -1,14 +1,18 @@
 #include "pathlab/core/ComparisonSpec.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "ComparisonFormat.h"
 #include "TextHelpers.h"
+#include "pathlab/core/ComparisonInputs.h"
 #include "pathlab/core/Error.h"
+#include "pathlab/core/Names.h"
 #include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/core/SceneIO.h"
 
@@ -39,9 +43,15 @@ std::vector<PlannerConfig> parsePlannerList(const std::string &list)
         {
             c.label = detail::trim(item.substr(0, eq));
             c.planner = detail::trim(item.substr(eq + 1));
+            if (c.label.empty())
+                throw Error("--planners: entry '" + item + "' has an empty label (expected LABEL=PLANNER)");
+            if (c.planner.empty())
+                throw Error("--planners: entry '" + item + "' names no planner (expected LABEL=PLANNER)");
         }
         else
             c.label = c.planner = item;
+        if (const std::string problem = plannerLabelProblem(c.label); !problem.empty())
+            throw Error("--planners: label " + detail::quote(c.label) + " " + problem);
         for (const auto &other : out)
             if (other.label == c.label)
                 throw Error("--planners: '" + c.label + "' is listed twice");
@@ -85,9 +95,12 @@ public:
                 fail(key, "key outside a section");
             if (section_ == "planner")
                 readPlanner(key, value);
+            else if (section_ == "inputs")
+                readInput(key, value);
             else
                 readSetting(key, value);
         }
+        checkInputs();
         return spec_;
     }
 
@@ -131,13 +144,15 @@ private:
         if (text.back() != ']')
             fail("", "section header without ']'");
         section_ = detail::trim(text.substr(1, text.size() - 2));
-        if (section_ != "benchmark" && section_ != "planner" && section_ != "problem")
-            fail(section_, "unknown section (known: [benchmark], [problem], [planner])");
+        if (section_ != "benchmark" && section_ != "planner" && section_ != "problem" && section_ != "inputs")
+            fail(section_, "unknown section (known: [benchmark], [problem], [planner], [inputs])");
     }
 
     /// `LABEL = [PLANNER] [NAME=VALUE ...] [time_limit=S]`
     void readPlanner(const std::string &key, const std::string &value)
     {
+        if (const std::string problem = plannerLabelProblem(key); !problem.empty())
+            fail("planner", "label " + detail::quote(key) + " " + problem);
         PlannerConfig c;
         c.label = key;
         std::stringstream words(value);
@@ -163,9 +178,81 @@ private:
         spec_.planners.push_back(c);
     }
 
+    /// An [inputs] line (what comparisonFileText() writes): `scene.N = HASH`, `robot.N = HASH PATH`,
+    /// `planner.LABEL = HASH`, N counting the scenes from 1.
+    void readInput(const std::string &key, const std::string &value)
+    {
+        const std::string field = "inputs." + key;
+        const std::string hash = value.substr(0, value.find(' '));
+        if (!isContentHash(hash))
+            fail(field, "expected a content hash (fnv1a64: and 16 hex digits), got " + detail::quote(hash));
+        RecordedInputs &inputs = spec_.inputs;
+        if (key.rfind("planner.", 0) == 0)
+        {
+            if (!inputs.plannerHashes.emplace(key.substr(8), hash).second)
+                fail(field, "given twice");
+            return;
+        }
+        const auto dot = key.find('.');
+        const std::string kind = key.substr(0, dot);
+        if (dot == std::string::npos || (kind != "scene" && kind != "robot"))
+            fail(field, "unknown key (known: scene.N, robot.N, planner.LABEL)");
+        const std::size_t index = toCount(key, key.substr(dot + 1), 1, kMaxComparisonCells) - 1;
+        if (kind == "scene")
+        {
+            inputs.sceneHashes.resize(std::max(inputs.sceneHashes.size(), index + 1));
+            if (!inputs.sceneHashes[index].empty())
+                fail(field, "given twice");
+            inputs.sceneHashes[index] = hash;
+            return;
+        }
+        const std::string path = detail::trim(value.substr(hash.size()));
+        if (path.empty())
+            fail(field, "expected a content hash and the robot file's path");
+        inputs.robotFiles.resize(std::max(inputs.robotFiles.size(), index + 1));
+        inputs.robotFiles[index].push_back({path, hash});
+    }
+
+    /// Recorded inputs, when there are any, cover every scene and configuration of the file and nothing else.
+    void checkInputs()
+    {
+        RecordedInputs &inputs = spec_.inputs;
+        if (inputs.empty())
+            return;
+        lineNumber_ = 0;
+        if (inputs.sceneHashes.size() != spec_.scenes.size() || inputs.robotFiles.size() > spec_.scenes.size())
+            fail("inputs", "holds hashes of " + std::to_string(std::max(inputs.sceneHashes.size(), inputs.robotFiles.size())) +
+                               " scenes; the comparison has " + std::to_string(spec_.scenes.size()));
+        for (std::size_t i = 0; i < inputs.sceneHashes.size(); ++i)
+            if (inputs.sceneHashes[i].empty())
+                fail("inputs.scene." + std::to_string(i + 1), "missing");
+        inputs.robotFiles.resize(spec_.scenes.size());
+        for (const auto &[label, hash] : inputs.plannerHashes)
+            if (std::none_of(spec_.planners.begin(), spec_.planners.end(),
+                             [&](const PlannerConfig &p) { return p.label == label; }))
+                fail("inputs.planner." + label, "no planner configuration has this label");
+        for (const auto &p : spec_.planners)
+            if (!inputs.plannerHashes.count(p.label))
+                fail("inputs.planner." + p.label, "missing");
+    }
+
+    /// A setting given twice would silently keep the last: refused, naming the first line. `scenes` lines add up.
+    void refuseRepeat(const std::string &key, const std::string &canonical)
+    {
+        if (canonical == "scenes")
+            return;
+        const auto [first, inserted] = settingLines_.emplace(canonical, lineNumber_);
+        if (!inserted)
+            fail(section_ + "." + key, "set twice (first at line " + std::to_string(first->second) + ")");
+    }
+
     /// A [benchmark] (or [problem]) key.
     void readSetting(const std::string &key, const std::string &value)
     {
+        static const std::map<std::string, std::string> kCanonical = {
+            {"time", "time_limit"}, {"memory_limit", "mem_limit"}, {"run_count", "runs"}, {"scene", "scenes"}};
+        const auto alias = kCanonical.find(key);
+        refuseRepeat(key, alias == kCanonical.end() ? key : alias->second);
         if (key == "time_limit" || key == "time")
             spec_.timeLimit = toNumber(key, value, kMaxComparisonTimeLimit);
         else if (key == "mem_limit" || key == "memory_limit")
@@ -194,6 +281,7 @@ private:
     const std::filesystem::path file_;
     const std::filesystem::path base_;
     ComparisonSpec spec_;
+    std::map<std::string, int> settingLines_;  // canonical setting name -> line it was first set on
     std::string section_;
     int lineNumber_ = 0;
 };
@@ -212,7 +300,14 @@ std::string comparisonFileText(const ComparisonSpec &spec)
     out << "time_limit = " << spec.timeLimit << "\nmem_limit = " << spec.memoryLimitMb << "\nruns = " << spec.runs
         << "\nseed = " << spec.seed << "\nsimplify = " << (spec.simplify ? 1 : 0) << "\nscenes =";
     for (const auto &s : spec.scenes)
-        out << " " << std::filesystem::absolute(s).lexically_normal().string();
+    {
+        const std::string path = std::filesystem::absolute(s).lexically_normal().string();
+        // Scene paths are separated by white space and '#' starts a comment: such a path would not read back.
+        if (path.find_first_of(" \t\r\n#") != std::string::npos)
+            throw Error(path + ": a comparison file cannot name a scene whose path holds white space or '#'; "
+                               "rename or move it");
+        out << " " << path;
+    }
     out << "\n[planner]\n";
     for (const auto &p : spec.planners)
     {
@@ -223,7 +318,36 @@ std::string comparisonFileText(const ComparisonSpec &spec)
             out << " time_limit=" << *p.timeLimit;
         out << "\n";
     }
+    if (!spec.inputs.empty())
+    {
+        out << "[inputs]\n# Content hashes (FNV-1a 64-bit: change detection, not security) of the files and planner\n"
+               "# configurations the runs used; pathlab merge and compare --resume refuse runs when one changed.\n";
+        for (std::size_t i = 0; i < spec.inputs.sceneHashes.size(); ++i)
+            out << "scene." << i + 1 << " = " << spec.inputs.sceneHashes[i] << "\n";
+        for (std::size_t i = 0; i < spec.inputs.robotFiles.size(); ++i)
+            for (const InputFile &file : spec.inputs.robotFiles[i])
+            {
+                if (file.path.find_first_of("\r\n#") != std::string::npos)
+                    throw Error(file.path + ": a comparison file cannot name a robot file whose path holds '#' or "
+                                            "a line break; rename or move it");
+                out << "robot." << i + 1 << " = " << file.hash << " " << file.path << "\n";
+            }
+        for (const auto &p : spec.planners)
+        {
+            const auto hash = spec.inputs.plannerHashes.find(p.label);
+            if (hash != spec.inputs.plannerHashes.end())
+                out << "planner." << p.label << " = " << hash->second << "\n";
+        }
+    }
     return out.str();
+}
+
+bool sameComparison(const ComparisonSpec &a, const ComparisonSpec &b)
+{
+    ComparisonSpec x = a, y = b;
+    x.inputs = {};
+    y.inputs = {};
+    return comparisonFileText(x) == comparisonFileText(y);
 }
 
 }  // namespace pathlab::core

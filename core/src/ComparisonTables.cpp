@@ -13,6 +13,7 @@
 #include "OmplProtectedAccess.h"
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Error.h"
+#include "pathlab/core/Names.h"
 #include "pathlab/core/RunStatistics.h"
 #include "pathlab/core/StatusWords.h"
 
@@ -174,7 +175,7 @@ void writeComparisonTables(const std::filesystem::path &out, const ComparisonSpe
             if (r.scene == sceneNames[s])
                 sceneRecords.push_back(r);
         if (!sceneRecords.empty())
-            writeOmplLog(*problems[s], spec, sceneRecords, out / (sceneNames[s] + ".log"));
+            writeOmplLog(*problems[s], spec, sceneRecords, fileInFolder(out, sceneNames[s], ".log"));
     }
     writeResultsCsv(records, out / "results.csv");
     writeFileAtomically(out / "summary.md", summaryMarkdown(spec, sceneNames, records));

@@ -6,6 +6,8 @@
 
 #include <ompl/util/Console.h>
 
+#include "pathlab/core/Names.h"
+
 namespace pathlab::core
 {
 
@@ -17,7 +19,8 @@ LogSink &sinkStorage()
 {
     static LogSink sink = [](LogLevel level, const std::string &message)
     {
-        std::fprintf(stderr, "%s: %s\n", logLevelName(level), message.c_str());
+        // Messages carry names from files and OMPL's text about them: no terminal escape sequence gets through.
+        std::fprintf(stderr, "%s: %s\n", logLevelName(level), terminalSafe(message, true).c_str());
     };
     return sink;
 }

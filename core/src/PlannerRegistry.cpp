@@ -2,8 +2,11 @@
 
 #include <dlfcn.h>
 #include <link.h>
+#include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <mutex>
@@ -46,6 +49,7 @@
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
 #include "pathlab/core/Error.h"
+#include "pathlab/core/Names.h"
 #include "pathlab/planners/Plugin.h"
 
 namespace pathlab::core
@@ -159,16 +163,140 @@ std::vector<PlannerFactory> factoriesFrom(const PathlabPlannerPlugin &plugin, Pl
         if (!entry.name || !entry.allocate)
             continue;
         PathlabPlannerAllocator allocate = entry.allocate;
-        out.push_back({entry.name, entry.description ? entry.description : "", origin, library,
-                       [allocate](const ob::SpaceInformationPtr &si)
+        const std::string name = entry.name;
+        // Plugin.h forbids allocators to throw; one that does is stopped here, at the boundary, and named.
+        out.push_back({name, entry.description ? entry.description : "", origin, library,
+                       [allocate, name, library](const ob::SpaceInformationPtr &si)
                        {
-                           return allocate(si);
+                           try
+                           {
+                               return allocate(si);
+                           }
+                           catch (const std::exception &e)
+                           {
+                               throw Error("planner '" + name + "' from " + library +
+                                           ": its allocator threw (plugins must not throw): " + e.what());
+                           }
+                           catch (...)
+                           {
+                               throw Error("planner '" + name + "' from " + library +
+                                           ": its allocator threw (plugins must not throw)");
+                           }
                        }});
     }
     return out;
 }
 
+/// Bytes from @p address to the end of the loaded segment of the object @p handle opened that holds it; 0 when
+/// no segment of that object holds it (another library's memory, the heap, a wild pointer).
+std::size_t bytesInObject(void *handle, const void *address)
+{
+    link_map *map = nullptr;
+    if (address == nullptr || dlinfo(handle, RTLD_DI_LINKMAP, &map) != 0 || map == nullptr)
+        return 0;
+    struct Search
+    {
+        const link_map *map;
+        std::uintptr_t address;
+        std::size_t bytes;
+    } search{map, reinterpret_cast<std::uintptr_t>(address), 0};
+    dl_iterate_phdr(
+        [](dl_phdr_info *info, std::size_t, void *data) -> int
+        {
+            auto *s = static_cast<Search *>(data);
+            if (info->dlpi_addr != s->map->l_addr || !info->dlpi_name || !s->map->l_name ||
+                std::strcmp(info->dlpi_name, s->map->l_name) != 0)
+                return 0;
+            for (int i = 0; i < info->dlpi_phnum; ++i)
+            {
+                const ElfW(Phdr) &segment = info->dlpi_phdr[i];
+                const std::uintptr_t start = info->dlpi_addr + segment.p_vaddr;
+                if (segment.p_type == PT_LOAD && (segment.p_flags & PF_R) && s->address >= start &&
+                    s->address < start + segment.p_memsz)
+                    s->bytes = start + segment.p_memsz - s->address;
+            }
+            return 1;
+        },
+        &search);
+    return search.bytes;
+}
+
+/// Why a permission makes a plugin unsafe to load, or empty: @p path (the file, or its folder) is writable by
+/// every user, so anyone on the machine could put code there that PathLab would run.
+std::string writableByOthers(const std::filesystem::path &path, const char *what)
+{
+    struct stat info
+    {
+    };
+    if (::stat(path.c_str(), &info) != 0 || (info.st_mode & S_IWOTH) == 0)
+        return {};
+    char mode[8];
+    std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(info.st_mode & 07777));
+    return std::string(what) + " " + path.string() + " is writable by every user (mode " + mode +
+           "), so anyone could replace the code PathLab would run; refused (chmod o-w it, or set " +
+           kAllowWritablePluginsVariable + "=1 to load it anyway)";
+}
+
+bool writablePluginsAllowed()
+{
+    const char *allow = std::getenv(kAllowWritablePluginsVariable);
+    return allow != nullptr && std::strcmp(allow, "1") == 0;
+}
+
 }  // namespace
+
+std::string pluginTableProblem(const PathlabPlannerPlugin &plugin,
+                               const std::function<std::size_t(const void *)> &bytesInLibrary)
+{
+    // Every pointer must point into the plugin itself (Plugin.h: static storage), so a wild one is refused before
+    // it is followed, and every string must end within its limit inside it.
+    auto string = [&](const char *text, std::size_t limit, const std::string &what) -> std::string
+    {
+        const std::size_t room = bytesInLibrary(text);
+        if (room == 0)
+            return what + " points outside the plugin library";
+        const std::size_t length = strnlen(text, std::min(room, limit + 1));
+        if (length > limit || length == room)
+            return what + " is not a string of at most " + std::to_string(limit) + " bytes";
+        return {};
+    };
+    if (plugin.plannerCount < 0 || plugin.plannerCount > kMaxPluginPlanners)
+        return "its table says it has " + std::to_string(plugin.plannerCount) + " planners (expected 0 to " +
+               std::to_string(kMaxPluginPlanners) + ")";
+    if (plugin.plannerCount > 0 && plugin.planners == nullptr)
+        return "its table says it has " + std::to_string(plugin.plannerCount) + " planners but their list is NULL";
+    for (const char *field : {"pluginName", "version"})
+    {
+        const char *text = std::strcmp(field, "pluginName") == 0 ? plugin.pluginName : plugin.version;
+        if (text != nullptr)
+            if (std::string problem = string(text, kMaxNameBytes, field); !problem.empty())
+                return "its " + problem;
+    }
+    if (plugin.plannerCount == 0)
+        return {};
+    const std::size_t tableBytes = sizeof(PathlabPlannerEntry) * static_cast<std::size_t>(plugin.plannerCount);
+    if (bytesInLibrary(plugin.planners) < tableBytes)
+        return "its list of " + std::to_string(plugin.plannerCount) + " planners does not lie inside the library";
+    for (int i = 0; i < plugin.plannerCount; ++i)
+    {
+        const PathlabPlannerEntry &entry = plugin.planners[i];
+        const std::string which = "planner " + std::to_string(i + 1);
+        if (entry.name == nullptr)
+            return which + " has no name (NULL)";
+        if (std::string problem = string(entry.name, kMaxNameBytes, which + "'s name"); !problem.empty())
+            return problem;
+        if (std::string problem = plannerLabelProblem(entry.name); !problem.empty())
+            return which + "'s name '" + terminalSafe(entry.name) + "' " + problem;
+        if (entry.description != nullptr)
+            if (std::string problem = string(entry.description, 1000, which + "'s description"); !problem.empty())
+                return problem;
+        if (entry.allocate == nullptr)
+            return which + " ('" + std::string(entry.name) + "') has no allocator (NULL)";
+        if (bytesInLibrary(reinterpret_cast<const void *>(entry.allocate)) == 0)
+            return which + " ('" + std::string(entry.name) + "')'s allocator points outside the plugin library";
+    }
+    return {};
+}
 
 PlannerRegistry::PlannerRegistry()
 {
@@ -247,6 +375,15 @@ bool PlannerRegistry::loadPlugin(const std::filesystem::path &library)
     // dlopen() treats a name without a slash as a library to search for (LD_LIBRARY_PATH, rpath, system
     // folders), not as a file; an absolute path makes it load exactly the file named.
     std::filesystem::path file = library.is_absolute() ? library : std::filesystem::absolute(library, ec);
+    if (!writablePluginsAllowed())
+        for (const std::string &problem : {writableByOthers(file, "plugin file"),
+                                           writableByOthers(file.parent_path(), "its folder"),
+                                           writableByOthers(canonical.parent_path(), "the folder of its target")})
+            if (!problem.empty())
+            {
+                errors_.push_back({library, problem});
+                return false;
+            }
     // RTLD_LOCAL keeps a plugin's symbols to itself; RTLD_NOW reports missing symbols here, not mid-plan.
     void *handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle)
@@ -267,11 +404,41 @@ bool PlannerRegistry::loadPlugin(const std::filesystem::path &library)
         dlclose(handle);
         return false;
     }
-    const PathlabPlannerPlugin *plugin = entry();
-    if (!plugin || plugin->abiVersion != PATHLAB_PLUGIN_ABI_VERSION)
+    // Plugin code runs from here on: an exception it throws is stopped at this boundary and the plugin skipped.
+    const PathlabPlannerPlugin *plugin = nullptr;
+    try
     {
-        errors_.push_back({library, "plugin ABI version " + std::to_string(plugin ? plugin->abiVersion : -1) +
+        plugin = entry();
+    }
+    catch (const std::exception &e)
+    {
+        errors_.push_back({library, std::string("its entry point threw (plugins must not throw): ") + e.what()});
+        return false;  // not closed: the exception's own code and data may live in the library
+    }
+    catch (...)
+    {
+        errors_.push_back({library, "its entry point threw (plugins must not throw)"});
+        return false;
+    }
+    if (!plugin || bytesInObject(handle, plugin) < sizeof(PathlabPlannerPlugin))
+    {
+        errors_.push_back({library, plugin ? "its entry point returned a table outside the library" :
+                                             "its entry point returned no table (NULL)"});
+        dlclose(handle);
+        return false;
+    }
+    if (plugin->abiVersion != PATHLAB_PLUGIN_ABI_VERSION)
+    {
+        errors_.push_back({library, "plugin ABI version " + std::to_string(plugin->abiVersion) +
                                         ", this PathLab needs " + std::to_string(PATHLAB_PLUGIN_ABI_VERSION)});
+        dlclose(handle);
+        return false;
+    }
+    const std::string problem =
+        pluginTableProblem(*plugin, [handle](const void *address) { return bytesInObject(handle, address); });
+    if (!problem.empty())
+    {
+        errors_.push_back({library, "invalid plugin table: " + problem});
         dlclose(handle);
         return false;
     }
@@ -322,6 +489,13 @@ void PlannerRegistry::discoverPlugins()
         {
             if (i > 0)
                 errors_.push_back({folders[i], "PATHLAB_PLUGIN_PATH folder does not exist"});
+            continue;
+        }
+        // Every *.so of a PATHLAB_PLUGIN_PATH folder is loaded: a folder anyone can add files to is refused whole.
+        if (const std::string problem = writableByOthers(folders[i], "plugin folder");
+            !problem.empty() && !writablePluginsAllowed())
+        {
+            errors_.push_back({folders[i], problem});
             continue;
         }
         std::vector<std::filesystem::path> candidates;

@@ -182,7 +182,7 @@ void dropProgressProperties(ob::Planner &planner)
 PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
 {
     if (!problem.usable())
-        throw Error(!problem.startStatus().valid ? problem.startStatus().message : problem.goalStatus().message);
+        throw JobFailed(!problem.startStatus().valid ? problem.startStatus().message : problem.goalStatus().message);
     if (!(request.timeLimit > 0.0) || !std::isfinite(request.timeLimit))
         throw Error("time limit must be a positive number of seconds");
     // With a seed, the planner and its samplers draw their seeds as in a single-threaded run even while other

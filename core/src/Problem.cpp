@@ -1,6 +1,7 @@
 #include "pathlab/core/Problem.h"
 #include "pathlab/core/PlannerRegistry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -243,6 +244,11 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
         {
             throw Error(sceneLocation(*scene, scene->robot.mark, "robot.urdf", e.what()));
         }
+        if (p.robot_->dof() == 0)
+            throw Error(sceneLocation(*scene, scene->robot.mark, "robot.urdf",
+                                      urdf.urdfPath.string() + ": robot '" + p.robot_->name() +
+                                          "' has no actuated joints (revolute, continuous or prismatic): nothing "
+                                          "can move"));
         p.toolKinematics_ = makeToolKinematics(p.robot_);
     }
 
@@ -263,8 +269,8 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
         p.motionFraction_ = *scene->planning.motionResolution;
     else if (p.pointRobot_)
         p.motionFraction_ = kDefaultPointMotionFraction;
-    else
-        p.motionFraction_ = kDefaultArmMotionStep / space->getMaximumExtent();
+    else  // at most half the extent: OMPL refuses fractions of 1 and above (a robot of tiny joint ranges)
+        p.motionFraction_ = std::min(0.5, kDefaultArmMotionStep / space->getMaximumExtent());
     p.si_->setStateValidityCheckingResolution(p.motionFraction_);
     if (const PointRobot *point = scene->pointRobot())
         p.si_->setMotionValidator(std::make_shared<SweptSphereMotionValidator>(

@@ -489,12 +489,22 @@ RobotModel RobotModel::loadUrdfString(const std::string &xml, const std::string 
                             throw Error(formatLocation(source, 0, 0, field + " <limit>",
                                                        "lower (" + std::to_string(info.lower) + ") is above upper (" +
                                                            std::to_string(info.upper) + ")"));
+                        // A joint that cannot move gives the state space no extent along it (OMPL then refuses
+                        // every motion resolution); it is a fixed joint.
+                        if (info.lower == info.upper)
+                            throw Error(formatLocation(source, 0, 0, field + " <limit>",
+                                                       "lower and upper are equal (" + std::to_string(info.lower) +
+                                                           "): the joint cannot move; make it type=\"fixed\""));
                     }
                     if (uj->limits)
                         info.velocity = uj->limits->velocity;
                     if (!std::isfinite(info.velocity) || info.velocity < 0.0)
                         throw Error(
                             formatLocation(source, 0, 0, field + " <limit velocity>", "must be a finite number >= 0"));
+                    // Traversal times divide by it: a zero speed limit would fail every run's metrics.
+                    if (uj->limits && info.velocity == 0.0)
+                        throw Error(formatLocation(source, 0, 0, field + " <limit velocity>",
+                                                   "is 0: the joint could never move; give its speed limit"));
                     const auto acc = facts.acceleration.find(uj->name);
                     info.accelerationFromUrdf = acc != facts.acceleration.end();
                     info.acceleration =

@@ -8,7 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
+#include <sstream>
 #include <set>
 #include <string_view>
 #include <utility>
@@ -102,6 +102,12 @@ std::string runRecordToJson(const RunRecord &r)
     for (const auto &q : r.jointPath)
         json.array(q);
     json.endArray();
+    if (!r.sceneHash.empty())
+        json.key("scene_hash").value(r.sceneHash);
+    if (!r.robotHash.empty())
+        json.key("robot_hash").value(r.robotHash);
+    if (!r.configHash.empty())
+        json.key("config_hash").value(r.configHash);
     json.endObject();
     return json.str();
 }
@@ -127,13 +133,71 @@ RunRecord runRecordFromJson(const std::string &line, const std::string &source, 
             r.plannerParams[kv.first.as<std::string>()] = kv.second.as<std::string>();
         for (const auto &q : n["joint_path"])
             r.jointPath.push_back(q.as<std::vector<double>>());
+        for (auto [key, field] : {std::pair{"scene_hash", &r.sceneHash}, std::pair{"robot_hash", &r.robotHash},
+                                  std::pair{"config_hash", &r.configHash}})
+            if (n[key])
+                *field = n[key].as<std::string>();
     }
     catch (const std::exception &e)
     {
         throw Error(formatLocation(source, lineNumber, 0, "", std::string("malformed run record: ") + e.what()));
     }
+    r.sourceFile = source;
+    r.sourceLine = lineNumber;
     return r;
 }
+
+namespace
+{
+
+/// Opens @p file with @p flags only when it is a regular file: O_NONBLOCK keeps open() of a FIFO from waiting
+/// for a writer, and what opened is checked (fstat) before it is read or written. @throws Error naming it.
+int openRegularFile(const std::filesystem::path &file, int flags, const char *what)
+{
+    const int fd = ::open(file.c_str(), flags | O_NONBLOCK | O_CLOEXEC, 0644);
+    if (fd < 0)
+        throw Error(file.string() + ": cannot open for " + what + ": " + std::strerror(errno));
+    struct stat info
+    {
+    };
+    if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
+    {
+        ::close(fd);
+        throw Error(file.string() + ": not a regular file (" +
+                    (S_ISFIFO(info.st_mode) ? "a FIFO" :
+                     S_ISDIR(info.st_mode)  ? "a folder" :
+                                              "a device or socket") +
+                    "); a comparison's runs/ folder holds only the run records PathLab writes: refusing to open it for " +
+                    what);
+    }
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    return fd;
+}
+
+std::string readAll(int fd, const std::filesystem::path &file)
+{
+    std::string text;
+    char buffer[65536];
+    while (true)
+    {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0)
+        {
+            const std::string why = std::strerror(errno);
+            ::close(fd);
+            throw Error(file.string() + ": cannot read run records: " + why);
+        }
+        if (n == 0)
+            break;
+        text.append(buffer, static_cast<std::size_t>(n));
+    }
+    ::close(fd);
+    return text;
+}
+
+}  // namespace
 
 std::vector<RunRecord> readRunRecords(const std::filesystem::path &dir)
 {
@@ -150,7 +214,7 @@ std::vector<RunRecord> readRunRecords(const std::filesystem::path &dir)
     std::sort(files.begin(), files.end());
     for (const auto &file : files)
     {
-        std::ifstream in(file);
+        std::istringstream in(readAll(openRegularFile(file, O_RDONLY, "reading"), file));
         std::string line;
         std::vector<std::string> lines;
         while (std::getline(in, line))
@@ -187,9 +251,7 @@ void writeRunRecords(const std::filesystem::path &file, const std::vector<RunRec
 
 RunRecordFile::RunRecordFile(const std::filesystem::path &file) : file_(file)
 {
-    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0)
-        throw Error(file.string() + ": cannot open for writing: " + std::strerror(errno));
+    fd_ = openRegularFile(file, O_RDWR | O_CREAT | O_APPEND, "writing");
     struct stat st
     {
     };
@@ -230,11 +292,14 @@ void RunRecordFile::append(const RunRecord &record)
     while (!rest.empty())
     {
         ssize_t n = ::write(fd_, rest.data(), rest.size());
+        if (n < 0 && errno == EINTR)
+            continue;
         if (n < 0)
-            throw Error(std::string("cannot write run record: ") + std::strerror(errno));
+            throw Error(file_.string() + ": cannot write run record: " + std::strerror(errno));
         rest.remove_prefix(static_cast<std::size_t>(n));
     }
-    ::fdatasync(fd_);
+    if (::fdatasync(fd_) != 0 && errno != EINVAL)
+        throw Error(file_.string() + ": cannot write run record: " + std::strerror(errno));
 }
 
 }  // namespace pathlab::core

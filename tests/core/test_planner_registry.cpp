@@ -444,3 +444,163 @@ TEST_F(PlannerRegistryTest, GlobalRegistryHasOmplAndPathLabPlanners)
 }
 
 }  // namespace
+
+// ---- Issue 16, item 4: plugin tables are validated, plugin exceptions stop at the boundary, and plugins anyone
+// may write are refused.
+
+namespace
+{
+
+const fs::path kNullTable = PATHLAB_TEST_NULL_TABLE_PLUGIN;
+const fs::path kThrowingEntry = PATHLAB_TEST_THROWING_ENTRY_PLUGIN;
+const fs::path kThrowingAllocator = PATHLAB_TEST_THROWING_ALLOCATOR_PLUGIN;
+const fs::path kEscapeName = PATHLAB_TEST_ESCAPE_NAME_PLUGIN;
+
+ob::PlannerPtr allocateNone(const ob::SpaceInformationPtr &)
+{
+    return nullptr;
+}
+
+/// A table in this test program, checked as if the program were the plugin library: every address counts as
+/// inside it, with @p room bytes to its end.
+std::string problemOf(const PathlabPlannerPlugin &plugin, std::size_t room = 1 << 20)
+{
+    return pathlab::core::pluginTableProblem(plugin, [room](const void *p) { return p ? room : 0; });
+}
+
+}  // namespace
+
+TEST(PluginTable, CountsPointersAndStringsAreChecked)
+{
+    const PathlabPlannerEntry good[] = {{"Good", "one line", &allocateNone}};
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, good}), "");
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 0, nullptr}), "") << "an empty plugin is harmless";
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1000000, nullptr}),
+              "its table says it has 1000000 planners (expected 0 to 1000)");
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", -1, good}),
+              "its table says it has -1 planners (expected 0 to 1000)");
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 5, nullptr}),
+              "its table says it has 5 planners but their list is NULL");
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 3, good}, sizeof(PathlabPlannerEntry)),
+              "its list of 3 planners does not lie inside the library");
+    const PathlabPlannerEntry noName[] = {{nullptr, "", &allocateNone}};
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, noName}), "planner 1 has no name (NULL)");
+    const PathlabPlannerEntry noAllocator[] = {{"A", "", nullptr}};
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, noAllocator}),
+              "planner 1 ('A') has no allocator (NULL)");
+    const PathlabPlannerEntry slash[] = {{"../x", "", &allocateNone}};
+    EXPECT_NE(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, slash}).find("path separator"), std::string::npos);
+    const std::string longName(300, 'n');
+    const PathlabPlannerEntry tooLong[] = {{longName.c_str(), "", &allocateNone}};
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, tooLong}),
+              "planner 1's name is not a string of at most 100 bytes");
+    // A string running to the end of the library without a NUL is not read past it.
+    const char unterminated[4] = {'a', 'b', 'c', 'd'};
+    const PathlabPlannerEntry runsOff[] = {{"A", unterminated, &allocateNone}};
+    EXPECT_EQ(pathlab::core::pluginTableProblem({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, runsOff},
+                                                [&](const void *p) -> std::size_t
+                                                { return p == unterminated ? 4 : (p ? 4096 : 0); }),
+              "planner 1's description is not a string of at most 1000 bytes");
+    // Pointers outside the library are refused before they are followed.
+    EXPECT_EQ(pathlab::core::pluginTableProblem({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, good},
+                                                [&](const void *p) -> std::size_t
+                                                { return p == static_cast<const void *>(good) ? 4096 : 0; }),
+              "its pluginName points outside the plugin library");
+}
+
+TEST_F(PlannerRegistryTest, MillionPlannersAndANullListAreRefusedNotRead)
+{
+    PlannerRegistry registry;
+    const std::size_t count = registry.planners().size();
+    EXPECT_FALSE(registry.loadPlugin(kNullTable));
+    const auto errors = errorsFor(registry, kNullTable);
+    ASSERT_EQ(errors.size(), 1u) << describeErrors(registry);
+    EXPECT_EQ(errors[0].message, "invalid plugin table: its table says it has 1000000 planners (expected 0 to 1000)");
+    EXPECT_EQ(registry.planners().size(), count);
+}
+
+TEST_F(PlannerRegistryTest, EntryPointThatThrowsIsReportedAndSkipped)
+{
+    PlannerRegistry registry;
+    EXPECT_FALSE(registry.loadPlugin(kThrowingEntry));
+    const auto errors = errorsFor(registry, kThrowingEntry);
+    ASSERT_EQ(errors.size(), 1u) << describeErrors(registry);
+    EXPECT_EQ(errors[0].message, "its entry point threw (plugins must not throw): entry point exploded");
+    EXPECT_EQ(registry.find("NeverRegistered"), nullptr);
+}
+
+TEST_F(PlannerRegistryTest, AllocatorThatThrowsIsStoppedAtTheBoundary)
+{
+    PlannerRegistry registry;
+    ASSERT_TRUE(registry.loadPlugin(kThrowingAllocator)) << describeErrors(registry);
+    try
+    {
+        registry.allocate("ThrowingPlanner", unitSquare());
+        FAIL() << "no error";
+    }
+    catch (const pathlab::core::Error &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("planner 'ThrowingPlanner' from "), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(": its allocator threw (plugins must not throw): allocator exploded"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+TEST_F(PlannerRegistryTest, PlannerNameWithATerminalEscapeIsRefused)
+{
+    PlannerRegistry registry;
+    EXPECT_FALSE(registry.loadPlugin(kEscapeName));
+    const auto errors = errorsFor(registry, kEscapeName);
+    ASSERT_EQ(errors.size(), 1u) << describeErrors(registry);
+    EXPECT_NE(errors[0].message.find("invalid plugin table: planner 1's name 'Evil\\x1b[31m' holds an escape"),
+              std::string::npos)
+        << errors[0].message;
+}
+
+TEST_F(PlannerRegistryTest, PluginWritableByEveryUserIsRefusedUnlessAllowed)
+{
+    const fs::path dir = makeTempDir();
+    const fs::path copy = dir / "libthirdparty_copy.so";
+    fs::copy_file(kThirdParty, copy);
+    fs::permissions(copy, fs::perms::others_write, fs::perm_options::add);
+    {
+        PlannerRegistry registry;
+        EXPECT_FALSE(registry.loadPlugin(copy));
+        const auto errors = errorsFor(registry, copy);
+        ASSERT_EQ(errors.size(), 1u) << describeErrors(registry);
+        EXPECT_NE(errors[0].message.find("plugin file " + copy.string() + " is writable by every user (mode 0"),
+                  std::string::npos)
+            << errors[0].message;
+        EXPECT_NE(errors[0].message.find("set PATHLAB_ALLOW_WRITABLE_PLUGINS=1 to load it anyway"), std::string::npos);
+        EXPECT_EQ(registry.find("StraightLine"), nullptr);
+    }
+    setenv("PATHLAB_ALLOW_WRITABLE_PLUGINS", "1", 1);
+    PlannerRegistry allowed;
+    const bool loaded = allowed.loadPlugin(copy);
+    unsetenv("PATHLAB_ALLOW_WRITABLE_PLUGINS");
+    EXPECT_TRUE(loaded) << describeErrors(allowed);
+    EXPECT_NE(allowed.find("StraightLine"), nullptr);
+}
+
+TEST_F(PlannerRegistryTest, PluginFolderWritableByEveryUserIsRefused)
+{
+    const fs::path dir = makeTempDir();
+    fs::copy_file(kThirdParty, dir / "libthirdparty_copy.so");
+    fs::permissions(dir, fs::perms::all | fs::perms::sticky_bit);  // like /tmp: anyone may add a library
+    setenv("PATHLAB_PLUGIN_PATH", dir.c_str(), 1);
+    PlannerRegistry discovered;
+    discovered.discoverPlugins();
+    const auto errors = errorsFor(discovered, dir);
+    ASSERT_EQ(errors.size(), 1u) << describeErrors(discovered);
+    EXPECT_NE(errors[0].message.find("plugin folder " + dir.string() + " is writable by every user (mode 1777)"),
+              std::string::npos)
+        << errors[0].message;
+    EXPECT_EQ(discovered.find("StraightLine"), nullptr);
+    // Loading the file by name checks its folder too.
+    PlannerRegistry direct;
+    EXPECT_FALSE(direct.loadPlugin(dir / "libthirdparty_copy.so"));
+    ASSERT_EQ(direct.loadErrors().size(), 1u) << describeErrors(direct);
+    EXPECT_NE(direct.loadErrors()[0].message.find("its folder " + dir.string() + " is writable by every user"),
+              std::string::npos);
+}

@@ -275,7 +275,7 @@ TEST(SceneBadInput, WrongTypes)
                  "bad.yaml:4:18: planning.seed: expected an integer from 0 to 4294967295");
     EXPECT_ERROR(
         parseError(kArmHead + "planning: {motion_resolution: 2}\n"),
-        "bad.yaml:4:31: planning.motion_resolution: is a fraction of the state space's extent, in (0, 1]; got 2");
+        "bad.yaml:4:31: planning.motion_resolution: is a fraction of the state space's extent, in [1e-06, 1); got 2");
     EXPECT_ERROR(parseError(kArmHead + "start: {joints: 5}\n"),
                  "bad.yaml:4:17: start.joints: expected a list of 1 to 64 joint values");
 }

@@ -39,8 +39,27 @@ target_include_directories(pathlab_fixture_wrong_abi PRIVATE
   $<TARGET_PROPERTY:pathlab_planners,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(pathlab_fixture_wrong_abi PRIVATE ompl::ompl)
 
+# (d) Plugins that break Plugin.h's rules (issue 16): a million planners and a NULL list, an entry point that throws,
+# an allocator that throws, a planner name with a terminal escape sequence. One source, a variant each.
+set(bad_plugins null_table:1 throwing_entry:2 throwing_allocator:3 escape_name:4)
+set(bad_plugin_targets)
+set(bad_plugin_definitions)
+foreach(entry ${bad_plugins})
+  string(REPLACE ":" ";" entry ${entry})
+  list(GET entry 0 name)
+  list(GET entry 1 variant)
+  pathlab_fixture_plugin(pathlab_fixture_${name} ${name} ${name} BadPlugin.cpp)
+  target_compile_definitions(pathlab_fixture_${name} PRIVATE BAD_PLUGIN_VARIANT=${variant})
+  target_include_directories(pathlab_fixture_${name} PRIVATE
+    $<TARGET_PROPERTY:pathlab_planners,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(pathlab_fixture_${name} PRIVATE ompl::ompl)
+  list(APPEND bad_plugin_targets pathlab_fixture_${name})
+  string(TOUPPER ${name} upper)
+  list(APPEND bad_plugin_definitions PATHLAB_TEST_${upper}_PLUGIN="$<TARGET_FILE:pathlab_fixture_${name}>")
+endforeach()
+
 set(PATHLAB_TEST_PLUGIN_TARGETS pathlab_fixture_thirdparty pathlab_fixture_not_a_plugin pathlab_fixture_wrong_abi
-  PARENT_SCOPE)
+  ${bad_plugin_targets} PARENT_SCOPE)
 # Paths handed to the tests as compile definitions (see tests/CMakeLists.txt).
 set(PATHLAB_TEST_PLUGIN_DEFINITIONS
   PATHLAB_TEST_PLUGIN_DIR="${PATHLAB_TEST_PLUGIN_DIR}"
@@ -50,4 +69,5 @@ set(PATHLAB_TEST_PLUGIN_DEFINITIONS
   PATHLAB_TEST_NOT_A_PLUGIN_DIR="$<TARGET_FILE_DIR:pathlab_fixture_not_a_plugin>"
   PATHLAB_TEST_WRONG_ABI_PLUGIN="$<TARGET_FILE:pathlab_fixture_wrong_abi>"
   PATHLAB_TEST_WRONG_ABI_PLUGIN_DIR="$<TARGET_FILE_DIR:pathlab_fixture_wrong_abi>"
+  ${bad_plugin_definitions}
   PARENT_SCOPE)

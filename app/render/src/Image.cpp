@@ -63,6 +63,35 @@ void Image::writePng(const std::filesystem::path &path) const
     }
 }
 
+std::string Image::pngBytes() const
+{
+    if (empty() || !valid())
+        throw RenderError("cannot encode a PNG: the image is empty or its buffer has the wrong size");
+    png_image png;
+    std::memset(&png, 0, sizeof png);
+    png.version = PNG_IMAGE_VERSION;
+    png.width = static_cast<png_uint_32>(width);
+    png.height = static_cast<png_uint_32>(height);
+    png.format = PNG_FORMAT_RGBA;
+    png_alloc_size_t size = 0;
+    // The first call measures, the second writes.
+    if (png_image_write_to_memory(&png, nullptr, &size, 0, rgba.data(), 0, nullptr) == 0)
+    {
+        const std::string why = png.message;
+        png_image_free(&png);
+        throw RenderError("cannot encode a PNG: " + why);
+    }
+    std::string bytes(size, '\0');
+    if (png_image_write_to_memory(&png, bytes.data(), &size, 0, rgba.data(), 0, nullptr) == 0)
+    {
+        const std::string why = png.message;
+        png_image_free(&png);
+        throw RenderError("cannot encode a PNG: " + why);
+    }
+    bytes.resize(size);
+    return bytes;
+}
+
 Image Image::readPng(const std::filesystem::path &path)
 {
     png_image png;

@@ -22,6 +22,7 @@
 #include "SceneQuantity.h"
 #include "SceneFile.h"
 #include "pathlab/core/Error.h"
+#include "pathlab/core/Names.h"
 #include "pathlab/core/SceneIO.h"
 
 namespace pathlab::core
@@ -272,7 +273,13 @@ ImportedObject readMoveItObject(MoveItReader &in, const MoveItReader::Token &mar
         }
     }
     for (std::size_t i = 0; i < imported.obstacles.size(); ++i)
-        imported.obstacles[i].name = imported.obstacles.size() == 1 ? object : object + "_" + std::to_string(i + 1);
+    {
+        std::string &name = imported.obstacles[i].name;
+        name = imported.obstacles.size() == 1 ? object : object + "_" + std::to_string(i + 1);
+        // Checked as the scene reader checks obstacle names, so the imported scene saves and reads back.
+        if (const std::string problem = printableNameProblem(name); !problem.empty())
+            in.fail(marker.line, marker.column, "", "object name " + quote(name) + " " + problem);
+    }
     return imported;
 }
 
@@ -314,6 +321,8 @@ Scene importMoveItScene(const std::filesystem::path &file)
         in.fail(1, 0, "name", "the scene name (first line) holds a carriage return");
     if (scene.name.empty())
         scene.name = defaultSceneName(source);
+    else if (const std::string problem = fileNameProblem(scene.name); !problem.empty())
+        in.fail(1, 0, "name", "the scene name (first line) " + quote(scene.name) + " " + problem);
     const bool newFormat = in.usesNewFormat();
 
     std::vector<ImportedObject> objects;

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "pathlab/core/Error.h"
+#include "pathlab/core/Names.h"
 #include "pathlab/core/SceneIO.h"
 
 namespace pathlab::core
@@ -58,8 +59,13 @@ namespace detail
 
 std::string defaultSceneName(const std::string &sourceName)
 {
-    const std::string stem = std::filesystem::path(sourceName).stem().string();
-    return stem.empty() ? std::string("scene") : stem;
+    // The file's stem, made a valid scene name (Names.h): control characters and backslashes become '_', and a
+    // stem that is still not one (not UTF-8, '..') gives "scene".
+    std::string stem = std::filesystem::path(sourceName).stem().string().substr(0, kMaxNameBytes);
+    for (char &c : stem)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f || c == '\\')
+            c = '_';
+    return fileNameProblem(stem).empty() ? stem : std::string("scene");
 }
 
 }  // namespace detail

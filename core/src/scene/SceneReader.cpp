@@ -33,6 +33,7 @@ constexpr std::size_t kMaxObstacles = 100000;
 constexpr std::size_t kMaxJoints = 64;
 constexpr std::size_t kMaxControlPoints = 10000;
 constexpr double kMaxTimeLimit = 1.0e6;  // s
+constexpr double kMinMotionResolution = 1.0e-6;
 
 SceneUnits readUnits(const Context &ctx, const Field &f)
 {
@@ -173,7 +174,7 @@ SceneObstacle readObstacle(const Context &ctx, const Field &f, std::size_t index
     o.mark = markOf(f);
     const MapView map(ctx, f, {"name", "box", "sphere", "cylinder", "wall", "position", "rpy", "color"}, kShapeKeys);
     if (auto name = map.get("name"))
-        o.name = readName(ctx, *name);
+        o.name = readPrintableName(ctx, *name);
     else
         o.name = "obstacle" + std::to_string(index + 1);
 
@@ -319,8 +320,10 @@ ScenePlanning readPlanning(const Context &ctx, const Field &f)
     if (auto r = map.get("motion_resolution"))
     {
         const double v = readScalarNumber(ctx, *r, Quantity::Plain, Sign::Positive);
-        if (v > 1.0)
-            ctx.fail(*r, "is a fraction of the state space's extent, in (0, 1]; got " + r->node.Scalar());
+        // OMPL refuses fractions of 1 and above, and below its epsilon; under 1e-6 a motion needs over a million
+        // checks anyway.
+        if (v < kMinMotionResolution || v >= 1.0)
+            ctx.fail(*r, "is a fraction of the state space's extent, in [1e-06, 1); got " + r->node.Scalar());
         p.motionResolution = v;
     }
     if (auto pad = map.get("padding"))
@@ -333,7 +336,7 @@ ScenePlanning readPlanning(const Context &ctx, const Field &f)
         p.timeLimit = v;
     }
     if (auto planner = map.get("planner"))
-        p.planner = readName(ctx, *planner);
+        p.planner = readPrintableName(ctx, *planner);
     if (auto seed = map.get("seed"))
         p.seed = static_cast<unsigned int>(readInteger(ctx, *seed, 0, std::numeric_limits<unsigned int>::max()));
     return p;
@@ -368,7 +371,7 @@ Scene parseScene(const std::string &yamlText, const std::string &sourceName, con
         if (auto units = map.get("units"))
             scene.units = readUnits(ctx, *units);
         ctx.units = scene.units;
-        scene.name = map.has("name") ? readName(ctx, *map.find("name")) : defaultSceneName(sourceName);
+        scene.name = map.has("name") ? readFileName(ctx, *map.find("name")) : defaultSceneName(sourceName);
         if (auto d = map.get("description"))
             scene.description = d->node.IsNull() ? std::string() : readString(ctx, *d);
         const Field robotField = map.require("robot");

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "../TextHelpers.h"
+#include "pathlab/core/Names.h"
 #include "pathlab/core/SceneIO.h"
 #include "pathlab/core/Units.h"
 
@@ -189,6 +190,22 @@ std::string readName(const Context &ctx, const Field &f)
         ctx.fail(f, "must not be empty");
     if (s.find_first_of("\r\n") != std::string::npos)
         ctx.fail(f, "must be one line");
+    return s;
+}
+
+std::string readPrintableName(const Context &ctx, const Field &f)
+{
+    std::string s = readString(ctx, f);
+    if (const std::string problem = printableNameProblem(s); !problem.empty())
+        ctx.fail(f, quote(s) + " " + problem);
+    return s;
+}
+
+std::string readFileName(const Context &ctx, const Field &f)
+{
+    std::string s = readString(ctx, f);
+    if (const std::string problem = fileNameProblem(s); !problem.empty())
+        ctx.fail(f, quote(s) + " " + problem);
     return s;
 }
 

@@ -109,6 +109,13 @@ std::string readString(const Context &ctx, const Field &f);
 /// Reads a one-line, non-blank name.
 std::string readName(const Context &ctx, const Field &f);
 
+/// Reads a name PathLab prints (obstacles, planners): readName() and printableNameProblem() (Names.h), so no
+/// control character, escape sequence or NUL reaches a terminal.
+std::string readPrintableName(const Context &ctx, const Field &f);
+
+/// Reads a name output files are named after (the scene's name): readName() and fileNameProblem() (Names.h).
+std::string readFileName(const Context &ctx, const Field &f);
+
 /// Reads an integer in [lo, hi].
 long long readInteger(const Context &ctx, const Field &f, long long lo, long long hi);
 

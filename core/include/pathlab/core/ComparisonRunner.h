@@ -29,8 +29,9 @@ struct LoadedComparison
     std::vector<RunCell> cells;
 };
 
-/// Loads every scene of @p spec. @throws Error for a scene that cannot be planned (its start or goal is
-/// invalid) or two scenes with one name.
+/// Loads every scene of @p spec and hashes its inputs (currentInputs(), ComparisonInputs.h) into the result's
+/// spec. @throws JobFailed for a scene that cannot be planned (its start or goal collides), Error for a scene
+/// that cannot be read or two scenes with one name.
 LoadedComparison loadComparison(const ComparisonSpec &spec);
 /// The same for problems the caller already holds (the desktop app's document); @p sceneNames parallel.
 LoadedComparison prepareComparison(ComparisonSpec spec, std::vector<std::shared_ptr<PlanningProblem>> problems,

@@ -4,6 +4,7 @@
 /// comparison file, in the spirit of OMPL.app's `.cfg`: read, and written back as `comparison.cfg`.
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -33,6 +34,29 @@ inline constexpr unsigned int kMaxComparisonRuns = 100000;
 /// refuses more, instead of trying to allocate the whole matrix.
 inline constexpr std::size_t kMaxComparisonCells = 1000000;
 
+/// A file a comparison's runs depend on besides its scene files (a robot's URDF), with its content hash.
+struct InputFile
+{
+    std::string path;  ///< absolute
+    std::string hash;  ///< contentHash() of its bytes (ComparisonInputs.h)
+    bool operator==(const InputFile &) const = default;
+};
+
+/// Content hashes of what a comparison's runs used (ComparisonInputs.h makes them): `comparison.cfg`'s
+/// `[inputs]` section. Each run record carries its cell's share, so `pathlab merge` and `compare --resume` can
+/// refuse runs of an edited scene, robot or planner configuration.
+struct RecordedInputs
+{
+    std::vector<std::string> sceneHashes;             ///< per ComparisonSpec::scenes entry: the scene file
+    std::vector<std::vector<InputFile>> robotFiles;   ///< per ComparisonSpec::scenes entry: its robot files
+    std::map<std::string, std::string> plannerHashes;  ///< by label: plannerConfigHash()
+    bool empty() const
+    {
+        return sceneHashes.empty() && robotFiles.empty() && plannerHashes.empty();
+    }
+    bool operator==(const RecordedInputs &) const = default;
+};
+
 /// What to compare.
 struct ComparisonSpec
 {
@@ -43,7 +67,15 @@ struct ComparisonSpec
     double memoryLimitMb = 4096;  ///< per run, as OMPL's Benchmark measures it
     unsigned int seed = 1;        ///< base seed; every run's seed derives from it (runSeed())
     bool simplify = false;        ///< OMPL Benchmark's simplification step (off: paths as planned)
+    /// What the runs used, by content: filled when a comparison is loaded (loadComparison()), read back from
+    /// `comparison.cfg`; empty in a hand-written comparison file.
+    RecordedInputs inputs;
 };
+
+/// Whether @p a and @p b describe the same comparison: the same scenes, configurations, runs, limits and seed
+/// (their comparison file texts agree). Their recorded inputs are not compared: checkInputsUnchanged() does that
+/// and names the file that changed.
+bool sameComparison(const ComparisonSpec &a, const ComparisonSpec &b);
 
 /// PathLab's default comparison planners: ours and a set of OMPL's.
 std::vector<PlannerConfig> defaultComparisonPlanners();
@@ -66,8 +98,10 @@ std::vector<PlannerConfig> parsePlannerList(const std::string &list);
 /// Scene paths are relative to the file. @throws Error naming the file, line and key.
 ComparisonSpec readComparisonFile(const std::filesystem::path &file);
 
-/// The comparison file text of @p spec, readable with readComparisonFile() (scene paths made absolute): what
-/// `pathlab compare` and the desktop app write as `comparison.cfg`, so `merge` and `--resume` see the same matrix.
+/// The comparison file text of @p spec, readable with readComparisonFile() (scene paths made absolute, and the
+/// `[inputs]` section when @p spec has recorded inputs): what `pathlab compare` and the desktop app write as
+/// `comparison.cfg`, so `merge` and `--resume` see the same matrix. @throws Error for a scene path that a
+/// comparison file cannot hold (white space or `#` in it).
 std::string comparisonFileText(const ComparisonSpec &spec);
 
 }  // namespace pathlab::core

@@ -16,6 +16,15 @@ public:
     explicit Error(const std::string &message) : std::runtime_error(message) {}
 };
 
+/// Input that is well-formed but with which the job cannot be done: a scene whose start or goal collides, an
+/// output folder another comparison is using. `pathlab` exits 1 for it ("the job ran but failed"), not 3 (bad
+/// input); the message still says what and where.
+class JobFailed : public Error
+{
+public:
+    using Error::Error;
+};
+
 /// Builds "file:line:column: field: what" (line and column 1-based; 0 leaves them out).
 std::string formatLocation(const std::string &file, int line, int column, const std::string &field,
                            const std::string &what);

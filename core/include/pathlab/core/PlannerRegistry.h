@@ -11,12 +11,29 @@
 #include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
 
+struct PathlabPlannerPlugin;
+
 namespace pathlab::core
 {
 
 /// The paper's Bézier method on a scene's own control points: the BezierPaper planner of pathlab_planners,
 /// which configurePlanner() (Planning.h) gives the scene's `bezier.control_points`.
 inline constexpr const char *kBezierPaperName = "BezierPaper";
+
+/// Most planners one plugin table may list; a larger count is taken for a corrupt table.
+inline constexpr int kMaxPluginPlanners = 1000;
+
+/// The environment variable that, set to 1, lets PathLab load plugins whose file or folder every user may write
+/// (refused otherwise, as ssh refuses a key others can read).
+inline constexpr const char *kAllowWritablePluginsVariable = "PATHLAB_ALLOW_WRITABLE_PLUGINS";
+
+/// Why the plugin table @p plugin (its ABI version already checked) cannot be used, or empty: a planner count
+/// outside 0..kMaxPluginPlanners, a NULL or outside list, a NULL, over-long or unterminated string, a planner
+/// name that is not a valid planner label (Names.h), a NULL allocator, or any pointer outside the plugin
+/// library. @p bytesInLibrary(address) gives the bytes from an address to the end of the library's loaded
+/// segment that holds it, 0 when none does; the loader asks the dynamic linker.
+std::string pluginTableProblem(const PathlabPlannerPlugin &plugin,
+                               const std::function<std::size_t(const void *)> &bytesInLibrary);
 
 /// Where a planner comes from.
 enum class PlannerOrigin

@@ -75,7 +75,8 @@ struct PlanResult
 /// PathLab's logs carry no progress data, so comparisons call this on every planner.
 void dropProgressProperties(ompl::base::Planner &planner);
 
-/// @throws Error for an unknown planner or parameter, or an unusable problem.
+/// @throws Error for an unknown planner or parameter; JobFailed (an Error) for an unusable problem (start or goal
+/// in collision).
 PlanResult plan(const PlanningProblem &problem, const PlanRequest &request);
 
 /// Sets @p params on @p planner. @throws Error naming an unknown parameter or a rejected value (and the

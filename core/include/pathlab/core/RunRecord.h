@@ -28,6 +28,13 @@ struct RunRecord
     /// The planner's parameters as OMPL's Benchmark records them (common properties).
     std::map<std::string, std::string> plannerParams;
     std::vector<std::vector<double>> jointPath;  ///< the path, for pictures of the best runs
+    /// Content hashes (ComparisonInputs.h) of the scene file, its robot files and the planner configuration the
+    /// run used; empty in records written before PathLab recorded them.
+    std::string sceneHash, robotHash, configHash;
+    /// Where the record was read from (readRunRecords()): file and 1-based line; empty for one made in this
+    /// process. Not written to JSON.
+    std::string sourceFile;
+    int sourceLine = 0;
 
     /// Value of a REAL/INTEGER/BOOLEAN property (by its name without the type), NaN when missing.
     double number(const std::string &name) const;
@@ -51,7 +58,8 @@ std::string runRecordToJson(const RunRecord &record);
 RunRecord runRecordFromJson(const std::string &line, const std::string &source, int lineNumber);
 
 /// Reads every `runs/*.jsonl` under @p dir (what a comparison or a shard wrote). A truncated last line (a
-/// run killed mid-write) is skipped. Duplicate cells keep the first record.
+/// run killed mid-write) is skipped. Duplicate cells keep the first record. Only regular files are opened: a
+/// FIFO or folder named `*.jsonl` is refused with an Error (reading a FIFO would wait forever).
 std::vector<RunRecord> readRunRecords(const std::filesystem::path &dir);
 /// Writes @p records into @p file, one JSON line each, replacing it atomically (`pathlab merge`, the desktop
 /// app's export).

@@ -48,6 +48,9 @@ struct Image
     /// Writes an 8-bit RGBA PNG (no time stamp, so equal images give equal files). Creates missing parent
     /// folders. Throws RenderError.
     void writePng(const std::filesystem::path &path) const;
+    /// The PNG file writePng() would write, as bytes (for a caller that saves them atomically).
+    /// @throws RenderError when the image is empty or cannot be encoded.
+    std::string pngBytes() const;
     /// Reads any PNG libpng reads (grey, palette, 16-bit, with or without alpha) as RGBA8. Throws RenderError.
     static Image readPng(const std::filesystem::path &path);
 
