@@ -125,12 +125,12 @@ int runPlan(const PlanOptions &options)
     request.params = parseParams(options.params, options.planner);
     request.keepPlannerData = options.showGraph;
     core::PlanResult result = core::plan(problem, request);
-    std::printf("%s on %s: %s in %.4f s, %zu waypoints, length %.4f %s, tool path %.1f mm, re-check %s\n",
-                safe(result.planner).c_str(), safe(problem.scene().name).c_str(), result.status.c_str(),
-                result.planningTime,
-                result.jointPath.size(), problem.pointRobot() ? problem.toSceneLength(result.length) : result.length,
-                problem.pointRobot() ? problem.lengthUnitName().c_str() : "rad", result.toolPathLength * 1000.0,
-                result.jointPath.empty() ? "n/a" : (result.recheckValid ? "valid" : safe(result.recheckMessage).c_str()));
+    std::printf(
+        "%s on %s: %s in %.4f s, %zu waypoints, length %.4f %s, tool path %.1f mm, re-check %s\n",
+        safe(result.planner).c_str(), safe(problem.scene().name).c_str(), result.status.c_str(), result.planningTime,
+        result.jointPath.size(), problem.pointRobot() ? problem.toSceneLength(result.length) : result.length,
+        problem.pointRobot() ? problem.lengthUnitName().c_str() : "rad", result.toolPathLength * 1000.0,
+        result.jointPath.empty() ? "n/a" : (result.recheckValid ? "valid" : safe(result.recheckMessage).c_str()));
     if (!options.out.empty())
         core::writeFileAtomically(options.out, core::planResultJson(problem, result));
     if (!options.render.empty())

@@ -44,7 +44,8 @@ double writePictures(const std::filesystem::path &out, const core::ComparisonSpe
         view::ViewOptions options;
         options.caption = scene + ": best path of each planner";
         render::Scene overview = view::makeRenderScene(*problem, all, options);
-        writer.write(overview, view::cameraFor(*problem, overview, "", writer.aspect()), core::fileInFolder(folder, scene, ".png"));
+        writer.write(overview, view::cameraFor(*problem, overview, "", writer.aspect()),
+                     core::fileInFolder(folder, scene, ".png"));
     }
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

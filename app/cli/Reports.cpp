@@ -43,8 +43,9 @@ void noteIncomplete(const fs::path &summary, const std::vector<std::string> &inc
     std::string note = "**Reports incomplete.** This comparison's runs and tables are complete, but:\n\n";
     for (const std::string &problem : incomplete)
         note += "- " + problem + "\n";
-    note += "\nOnce the cause is fixed, `pathlab merge` of this folder into another `--out` makes every report again "
-            "from the runs.\n\n";
+    note +=
+        "\nOnce the cause is fixed, `pathlab merge` of this folder into another `--out` makes every report again "
+        "from the runs.\n\n";
     const auto body = md.find("\n\n");
     md.insert(body == std::string::npos ? 0 : body + 2, note);
     core::writeFileAtomically(summary, md);

@@ -7,8 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -21,18 +20,23 @@
 #include "pathlab/core/Log.h"
 #include "pathlab/core/Names.h"
 
-int main(int argc, char **argv)
+namespace
 {
-    using namespace pathlab;
-    CLI::App app{"PathLab: collision-free path planning for the Lab-Volt 5250 with OMPL"};
-    app.require_subcommand(1);
-    app.set_version_flag("--version", "pathlab 0.1.0");
-    bool verbose = false;
-    app.add_flag("-v,--verbose", verbose, "Print OMPL's informational messages");
 
+using namespace pathlab;
+
+/// Validators more than one command uses.
+struct Validators
+{
+    CLI::Validator positiveSeconds;
+    CLI::Validator nonEmptyPath;
+};
+
+Validators makeValidators()
+{
     // CLI::PositiveNumber lets "nan" through and prints DBL_MAX as its upper bound. The same limit for every
     // command: OMPL turns time limits into integer clock ticks, which 1e17 s overflows ("Timeout in 0 s").
-    const CLI::Validator positiveSeconds(
+    CLI::Validator positiveSeconds(
         [](std::string &text) -> std::string
         {
             char *end = nullptr;
@@ -46,104 +50,106 @@ int main(int argc, char **argv)
         },
         "SECONDS");
     // An empty --out would write into the current folder (compare) or nowhere (plan) without a word.
-    const CLI::Validator nonEmptyPath(
+    CLI::Validator nonEmptyPath(
         [](std::string &text) -> std::string
         { return text.empty() ? std::string("expected a file or folder name, got an empty one") : std::string(); },
         "PATH");
+    return {positiveSeconds, nonEmptyPath};
+}
 
+/// Every command's options, filled by CLI11, and which command was chosen.
+struct CommandLine
+{
     cli::CheckOptions check;
-    auto *checkCmd = app.add_subcommand("check", "Check a scene: robot, obstacles, start and goal validity");
-    checkCmd->add_option("scene", check.scene, "Scene file (YAML)")->required();
-
-    cli::PlanOptions planOpts;
-    auto *planCmd = app.add_subcommand("plan", "Plan one path in a scene");
-    planCmd->add_option("scene", planOpts.scene, "Scene file (YAML)")->required();
-    planCmd->add_option("--planner", planOpts.planner, "Planner name (see `pathlab planners`)")->capture_default_str();
-    planCmd->add_option("--time", planOpts.time, "Time limit in seconds")
-        ->capture_default_str()
-        ->check(positiveSeconds);
-    planCmd->add_option("--seed", planOpts.seed, "OMPL random seed");
-    planCmd->add_flag("--simplify", planOpts.simplify, "Simplify the path with OMPL's PathSimplifier");
-    planCmd->add_option("--param", planOpts.params, "Planner parameter NAME=VALUE (repeatable)");
-    planCmd->add_option("--out", planOpts.out, "Write the result as JSON to this file")->check(nonEmptyPath);
-    planCmd->add_option("--render", planOpts.render, "Render the scene and the path to this PNG")->check(nonEmptyPath);
-    planCmd->add_flag("--show-graph", planOpts.showGraph,
-                      "With --render: draw the planner's tree, roadmap or expanded nodes too");
-
-    cli::RenderOptions renderOpts;
-    auto *renderCmd = app.add_subcommand("render", "Render a scene (and plan results) to a PNG through OSMesa");
-    renderCmd->add_option("scene", renderOpts.scene, "Scene file (YAML)")->required();
-    renderCmd->add_option("--result", renderOpts.results, "A `pathlab plan --out` result to draw (repeatable)");
-    renderCmd->add_option("--out", renderOpts.out, "PNG file to write")->required()->check(nonEmptyPath);
-    renderCmd->add_option("--size", renderOpts.size, "Image size WIDTHxHEIGHT")->capture_default_str();
-    renderCmd->add_option("--view", renderOpts.view, "Camera: iso, top, front or side (default iso; planar: top)");
-
+    cli::PlanOptions plan;
+    cli::RenderOptions render;
     cli::DemoOptions demo;
-    auto *demoCmd = app.add_subcommand("demo", "Check and plan every scene with RRTConnect; print a table");
-    demoCmd->add_option("scenes", demo.scenes, "Scene files")->required();
-    demoCmd->add_option("--planner", demo.planner, "Planner")->capture_default_str();
-    demoCmd->add_option("--time", demo.time, "Time limit per scene in seconds")
-        ->capture_default_str()
-        ->check(positiveSeconds);
-    demoCmd->add_option("--seed", demo.seed, "OMPL random seed")->capture_default_str();
-
     cli::CompareOptions compare;
-    auto *compareCmd = app.add_subcommand("compare", "Compare planners on scenes through OMPL's Benchmark");
-    compareCmd->add_option("scenes", compare.scenes, "Scene files");
-    compareCmd->add_option("--config", compare.config, "Comparison file (.cfg: [benchmark] and [planner] sections)");
-    compareCmd->add_option("--planners", compare.planners,
-                           "Comma-separated planners (LABEL=PLANNER allowed); default: PathLab's and a stock set");
-    compareCmd->add_option("--runs", compare.runs, "Runs per planner and scene (default 20)");
-    compareCmd->add_option("--time", compare.time, "Time limit per run in seconds (default 1)")->check(positiveSeconds);
-    compareCmd->add_option("--seed", compare.seed, "Base seed (default 1)");
-    compareCmd->add_option("--jobs", compare.jobs, "Worker processes")
+    cli::MergeOptions merge;
+    bool plannerNamesOnly = false;
+    bool verbose = false;
+    /// (subcommand, what running it does), in the order they are offered.
+    std::vector<std::pair<CLI::App *, std::function<int()>>> commands;
+};
+
+void addCheckPlanRender(CLI::App &app, CommandLine &c, const Validators &v)
+{
+    auto *check = app.add_subcommand("check", "Check a scene: robot, obstacles, start and goal validity");
+    check->add_option("scene", c.check.scene, "Scene file (YAML)")->required();
+    c.commands.emplace_back(check, [&c] { return cli::runCheck(c.check); });
+
+    auto *plan = app.add_subcommand("plan", "Plan one path in a scene");
+    plan->add_option("scene", c.plan.scene, "Scene file (YAML)")->required();
+    plan->add_option("--planner", c.plan.planner, "Planner name (see `pathlab planners`)")->capture_default_str();
+    plan->add_option("--time", c.plan.time, "Time limit in seconds")->capture_default_str()->check(v.positiveSeconds);
+    plan->add_option("--seed", c.plan.seed, "OMPL random seed");
+    plan->add_flag("--simplify", c.plan.simplify, "Simplify the path with OMPL's PathSimplifier");
+    plan->add_option("--param", c.plan.params, "Planner parameter NAME=VALUE (repeatable)");
+    plan->add_option("--out", c.plan.out, "Write the result as JSON to this file")->check(v.nonEmptyPath);
+    plan->add_option("--render", c.plan.render, "Render the scene and the path to this PNG")->check(v.nonEmptyPath);
+    plan->add_flag("--show-graph", c.plan.showGraph,
+                   "With --render: draw the planner's tree, roadmap or expanded nodes too");
+    c.commands.emplace_back(plan, [&c] { return cli::runPlan(c.plan); });
+
+    auto *render = app.add_subcommand("render", "Render a scene (and plan results) to a PNG through OSMesa");
+    render->add_option("scene", c.render.scene, "Scene file (YAML)")->required();
+    render->add_option("--result", c.render.results, "A `pathlab plan --out` result to draw (repeatable)");
+    render->add_option("--out", c.render.out, "PNG file to write")->required()->check(v.nonEmptyPath);
+    render->add_option("--size", c.render.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    render->add_option("--view", c.render.view, "Camera: iso, top, front or side (default iso; planar: top)");
+    c.commands.emplace_back(render, [&c] { return cli::runRender(c.render); });
+
+    auto *demo = app.add_subcommand("demo", "Check and plan every scene with RRTConnect; print a table");
+    demo->add_option("scenes", c.demo.scenes, "Scene files")->required();
+    demo->add_option("--planner", c.demo.planner, "Planner")->capture_default_str();
+    demo->add_option("--time", c.demo.time, "Time limit per scene in seconds")
+        ->capture_default_str()
+        ->check(v.positiveSeconds);
+    demo->add_option("--seed", c.demo.seed, "OMPL random seed")->capture_default_str();
+    c.commands.emplace_back(demo, [&c] { return cli::runDemo(c.demo); });
+}
+
+void addCompareMergePlanners(CLI::App &app, CommandLine &c, const Validators &v)
+{
+    auto *compare = app.add_subcommand("compare", "Compare planners on scenes through OMPL's Benchmark");
+    compare->add_option("scenes", c.compare.scenes, "Scene files");
+    compare->add_option("--config", c.compare.config, "Comparison file (.cfg: [benchmark] and [planner] sections)");
+    compare->add_option("--planners", c.compare.planners,
+                        "Comma-separated planners (LABEL=PLANNER allowed); default: PathLab's and a stock set");
+    compare->add_option("--runs", c.compare.runs, "Runs per planner and scene (default 20)");
+    compare->add_option("--time", c.compare.time, "Time limit per run in seconds (default 1)")
+        ->check(v.positiveSeconds);
+    compare->add_option("--seed", c.compare.seed, "Base seed (default 1)");
+    compare->add_option("--jobs", c.compare.jobs, "Worker processes")
         ->check(CLI::Range(1u, 256u))
         ->capture_default_str();
-    compareCmd->add_option("--shard", compare.shard, "Run only part K of N of the run matrix (K/N)");
-    compareCmd->add_flag("--simplify", compare.simplify, "Let OMPL's Benchmark simplify each solution");
-    compareCmd->add_flag("--resume", compare.resume, "Continue the comparison in --out, skipping finished runs");
-    compareCmd->add_flag("!--no-pictures", compare.pictures, "Do not render pictures of the best paths");
-    compareCmd->add_option("--param", compare.params, "Planner parameter PLANNER.NAME=VALUE (repeatable)");
-    compareCmd->add_option("--out", compare.out, "Output folder")->required()->check(nonEmptyPath);
+    compare->add_option("--shard", c.compare.shard, "Run only part K of N of the run matrix (K/N)");
+    compare->add_flag("--simplify", c.compare.simplify, "Let OMPL's Benchmark simplify each solution");
+    compare->add_flag("--resume", c.compare.resume, "Continue the comparison in --out, skipping finished runs");
+    compare->add_flag("!--no-pictures", c.compare.pictures, "Do not render pictures of the best paths");
+    compare->add_option("--param", c.compare.params, "Planner parameter PLANNER.NAME=VALUE (repeatable)");
+    compare->add_option("--out", c.compare.out, "Output folder")->required()->check(v.nonEmptyPath);
+    c.commands.emplace_back(compare, [&c] { return cli::runCompare(c.compare); });
 
-    cli::MergeOptions merge;
-    auto *mergeCmd = app.add_subcommand("merge", "Join the outputs of comparison shards into one report");
-    mergeCmd->add_option("inputs", merge.inputs, "Shard output folders")->required();
-    mergeCmd->add_option("--out", merge.out, "Output folder")->required()->check(nonEmptyPath);
-    mergeCmd->add_flag("!--no-pictures", merge.pictures, "Do not render pictures of the best paths");
+    auto *merge = app.add_subcommand("merge", "Join the outputs of comparison shards into one report");
+    merge->add_option("inputs", c.merge.inputs, "Shard output folders")->required();
+    merge->add_option("--out", c.merge.out, "Output folder")->required()->check(v.nonEmptyPath);
+    merge->add_flag("!--no-pictures", c.merge.pictures, "Do not render pictures of the best paths");
+    c.commands.emplace_back(merge, [&c] { return cli::runMerge(c.merge); });
 
-    auto *plannersCmd = app.add_subcommand("planners", "List every planner with its parameters");
-    bool plannersNamesOnly = false;
-    plannersCmd->add_flag("--names", plannersNamesOnly, "Names only, one per line");
+    auto *planners = app.add_subcommand("planners", "List every planner with its parameters");
+    planners->add_flag("--names", c.plannerNamesOnly, "Names only, one per line");
+    c.commands.emplace_back(planners, [&c] { return cli::runPlanners(c.plannerNamesOnly); });
+}
 
+/// Runs the chosen command and maps what it throws to an exit code (the table at the top of this file).
+int runChosen(const CommandLine &c)
+{
     try
     {
-        app.parse(argc, argv);
-    }
-    catch (const CLI::ParseError &e)
-    {
-        int code = app.exit(e);
-        return code == 0 ? 0 : 2;
-    }
-
-    core::setLogLevel(verbose ? core::LogLevel::Info : core::LogLevel::Warning);
-    core::installOmplForwarding();
-    try
-    {
-        if (*checkCmd)
-            return cli::runCheck(check);
-        if (*planCmd)
-            return cli::runPlan(planOpts);
-        if (*demoCmd)
-            return cli::runDemo(demo);
-        if (*renderCmd)
-            return cli::runRender(renderOpts);
-        if (*compareCmd)
-            return cli::runCompare(compare);
-        if (*mergeCmd)
-            return cli::runMerge(merge);
-        if (*plannersCmd)
-            return cli::runPlanners(plannersNamesOnly);
+        for (const auto &[command, run] : c.commands)
+            if (*command)
+                return run();
     }
     // Messages quote what files hold (names, paths, plugin strings): printed through terminalSafe(), so no
     // escape sequence in them reaches the terminal.
@@ -163,4 +169,30 @@ int main(int argc, char **argv)
         return 4;
     }
     return 2;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"PathLab: collision-free path planning for the Lab-Volt 5250 with OMPL"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "pathlab 0.1.0");
+    CommandLine commandLine;
+    app.add_flag("-v,--verbose", commandLine.verbose, "Print OMPL's informational messages");
+    const Validators validators = makeValidators();
+    addCheckPlanRender(app, commandLine, validators);
+    addCompareMergePlanners(app, commandLine, validators);
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::ParseError &e)
+    {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    }
+    core::setLogLevel(commandLine.verbose ? core::LogLevel::Info : core::LogLevel::Warning);
+    core::installOmplForwarding();
+    return runChosen(commandLine);
 }

@@ -129,7 +129,8 @@ int main(int argc, char **argv)
                     }
                     spec.series.push_back(samples);
                 }
-                pathlab::charts::writeBoxPlotPng(spec, pathlab::core::fileInFolder(out, scene, std::string("_") + m.file + ".png"));
+                pathlab::charts::writeBoxPlotPng(
+                    spec, pathlab::core::fileInFolder(out, scene, std::string("_") + m.file + ".png"));
                 ++written;
             }
             pathlab::charts::BarChartSpec success;

@@ -105,9 +105,9 @@ void verifyRunRecords(const LoadedComparison &comparison, const std::vector<RunR
         const auto found = cells.find(r.cell);
         if (found == cells.end())
             throw Error(where(r) + "run record of cell " + std::to_string(r.cell) +
-                        (r.cell < matrix ? ", a run this comparison does not make (" + r.label + " has no runs on " +
-                                               r.scene + ")" :
-                                           ", but this comparison's cells are 0 to " + std::to_string(matrix - 1)) +
+                        (r.cell < matrix ?
+                             ", a run this comparison does not make (" + r.label + " has no runs on " + r.scene + ")" :
+                             ", but this comparison's cells are 0 to " + std::to_string(matrix - 1)) +
                         "; it belongs to another comparison");
         const RunCell &c = *found->second;
         const PlannerConfig &config = spec.planners[c.planner];
@@ -127,9 +127,9 @@ void verifyRunRecords(const LoadedComparison &comparison, const std::vector<RunR
         const std::string file = c.scene < spec.scenes.size() ? spec.scenes[c.scene] : scene;
         if (r.sceneHash != expected.sceneHash)
             throw Error(where(r) + "run record of cell " + std::to_string(r.cell) + " was made from " +
-                        (r.sceneHash.empty() ? "a scene of unknown content (no scene_hash)" :
-                                               "another version of " + file + " (" + r.sceneHash + ", not " +
-                                                   expected.sceneHash + ")"));
+                        (r.sceneHash.empty() ?
+                             "a scene of unknown content (no scene_hash)" :
+                             "another version of " + file + " (" + r.sceneHash + ", not " + expected.sceneHash + ")"));
         if (r.robotHash != expected.robotHash)
             throw Error(where(r) + "run record of cell " + std::to_string(r.cell) +
                         " was made with other robot files than " + file + " names now (robot_hash " +

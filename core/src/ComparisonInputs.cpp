@@ -160,7 +160,8 @@ void checkInputsUnchanged(const RecordedInputs &recorded, const RecordedInputs &
     auto changed = [&](const std::string &file, const std::string &was, const std::string &now)
     {
         throw Error(what + ": " + file + " changed since the runs in " + recordedIn + " were made (content hash " +
-                    was + " there, " + now + " now); mixing runs of both versions in one table would be wrong: "
+                    was + " there, " + now +
+                    " now); mixing runs of both versions in one table would be wrong: "
                     "restore the file, or run a new comparison into another --out");
     };
     for (std::size_t i = 0; i < current.sceneHashes.size(); ++i)
@@ -176,8 +177,8 @@ void checkInputsUnchanged(const RecordedInputs &recorded, const RecordedInputs &
         for (std::size_t k = 0; k < now.size() || k < was.size(); ++k)
         {
             if (k >= now.size() || k >= was.size() || was[k].path != now[k].path)
-                throw Error(what + ": the robot files of " + scene + " are not those recorded in " + recordedIn +
-                            " (" + (k < was.size() ? was[k].path : std::string("none")) + " there, " +
+                throw Error(what + ": the robot files of " + scene + " are not those recorded in " + recordedIn + " (" +
+                            (k < was.size() ? was[k].path : std::string("none")) + " there, " +
                             (k < now.size() ? now[k].path : std::string("none")) + " now)");
             if (was[k].hash != now[k].hash)
                 changed(now[k].path + " (the robot of " + scene + ")", was[k].hash, now[k].hash);

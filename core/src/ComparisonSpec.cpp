@@ -221,7 +221,8 @@ private:
             return;
         lineNumber_ = 0;
         if (inputs.sceneHashes.size() != spec_.scenes.size() || inputs.robotFiles.size() > spec_.scenes.size())
-            fail("inputs", "holds hashes of " + std::to_string(std::max(inputs.sceneHashes.size(), inputs.robotFiles.size())) +
+            fail("inputs", "holds hashes of " +
+                               std::to_string(std::max(inputs.sceneHashes.size(), inputs.robotFiles.size())) +
                                " scenes; the comparison has " + std::to_string(spec_.scenes.size()));
         for (std::size_t i = 0; i < inputs.sceneHashes.size(); ++i)
             if (inputs.sceneHashes[i].empty())
@@ -304,8 +305,9 @@ std::string comparisonFileText(const ComparisonSpec &spec)
         const std::string path = std::filesystem::absolute(s).lexically_normal().string();
         // Scene paths are separated by white space and '#' starts a comment: such a path would not read back.
         if (path.find_first_of(" \t\r\n#") != std::string::npos)
-            throw Error(path + ": a comparison file cannot name a scene whose path holds white space or '#'; "
-                               "rename or move it");
+            throw Error(path +
+                        ": a comparison file cannot name a scene whose path holds white space or '#'; "
+                        "rename or move it");
         out << " " << path;
     }
     out << "\n[planner]\n";
@@ -328,8 +330,9 @@ std::string comparisonFileText(const ComparisonSpec &spec)
             for (const InputFile &file : spec.inputs.robotFiles[i])
             {
                 if (file.path.find_first_of("\r\n#") != std::string::npos)
-                    throw Error(file.path + ": a comparison file cannot name a robot file whose path holds '#' or "
-                                            "a line break; rename or move it");
+                    throw Error(file.path +
+                                ": a comparison file cannot name a robot file whose path holds '#' or "
+                                "a line break; rename or move it");
                 out << "robot." << i + 1 << " = " << file.hash << " " << file.path << "\n";
             }
         for (const auto &p : spec.planners)

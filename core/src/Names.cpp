@@ -15,7 +15,10 @@ namespace
 /// surrogates and code points above U+10FFFF are not). Sets @p codePoint.
 std::size_t utf8Sequence(std::string_view s, std::size_t i, std::uint32_t &codePoint)
 {
-    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+    const auto byte = [&](std::size_t k)
+    {
+        return static_cast<unsigned char>(s[k]);
+    };
     const unsigned char b = byte(i);
     std::size_t n = 0;
     std::uint32_t min = 0;
@@ -75,10 +78,10 @@ std::string describeControl(std::string_view name, std::size_t at, std::size_t l
     std::string bytes;
     for (std::size_t k = 0; k < length; ++k)
         bytes += hexByte(static_cast<unsigned char>(name[at + k]));
-    const char *what = name[at] == '\0' ? "a NUL byte" :
+    const char *what = name[at] == '\0'                     ? "a NUL byte" :
                        name[at] == '\n' || name[at] == '\r' ? "a line break" :
-                       name[at] == '\x1b' ? "an escape character (terminal control sequence)" :
-                                            "a control character";
+                       name[at] == '\x1b'                   ? "an escape character (terminal control sequence)" :
+                                                              "a control character";
     return std::string("holds ") + what + " (" + bytes + ") at byte " + std::to_string(at + 1);
 }
 
@@ -126,8 +129,7 @@ std::string plannerLabelProblem(std::string_view label)
     return {};
 }
 
-std::filesystem::path fileInFolder(const std::filesystem::path &folder, std::string_view name,
-                                   std::string_view suffix)
+std::filesystem::path fileInFolder(const std::filesystem::path &folder, std::string_view name, std::string_view suffix)
 {
     if (std::string problem = fileNameProblem(name); !problem.empty())
         throw Error("cannot name a file in " + folder.string() + " after '" + terminalSafe(name) + "': it " + problem);
@@ -146,8 +148,8 @@ std::string terminalSafe(std::string_view text, bool keepLineBreaks)
     {
         std::uint32_t codePoint = 0;
         const std::size_t n = utf8Sequence(text, i, codePoint);
-        const bool kept = n > 0 && (!isControl(codePoint) || codePoint == '\t' ||
-                                    (keepLineBreaks && codePoint == '\n'));
+        const bool kept =
+            n > 0 && (!isControl(codePoint) || codePoint == '\t' || (keepLineBreaks && codePoint == '\n'));
         if (kept)
             out.append(text.substr(i, n));
         else

@@ -376,9 +376,9 @@ bool PlannerRegistry::loadPlugin(const std::filesystem::path &library)
     // folders), not as a file; an absolute path makes it load exactly the file named.
     std::filesystem::path file = library.is_absolute() ? library : std::filesystem::absolute(library, ec);
     if (!writablePluginsAllowed())
-        for (const std::string &problem : {writableByOthers(file, "plugin file"),
-                                           writableByOthers(file.parent_path(), "its folder"),
-                                           writableByOthers(canonical.parent_path(), "the folder of its target")})
+        for (const std::string &problem :
+             {writableByOthers(file, "plugin file"), writableByOthers(file.parent_path(), "its folder"),
+              writableByOthers(canonical.parent_path(), "the folder of its target")})
             if (!problem.empty())
             {
                 errors_.push_back({library, problem});

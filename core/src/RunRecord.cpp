@@ -163,12 +163,13 @@ int openRegularFile(const std::filesystem::path &file, int flags, const char *wh
     if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
     {
         ::close(fd);
-        throw Error(file.string() + ": not a regular file (" +
-                    (S_ISFIFO(info.st_mode) ? "a FIFO" :
-                     S_ISDIR(info.st_mode)  ? "a folder" :
-                                              "a device or socket") +
-                    "); a comparison's runs/ folder holds only the run records PathLab writes: refusing to open it for " +
-                    what);
+        throw Error(
+            file.string() + ": not a regular file (" +
+            (S_ISFIFO(info.st_mode) ? "a FIFO" :
+             S_ISDIR(info.st_mode)  ? "a folder" :
+                                      "a device or socket") +
+            "); a comparison's runs/ folder holds only the run records PathLab writes: refusing to open it for " +
+            what);
     }
     ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
     return fd;

@@ -11,6 +11,8 @@
 // PATHLAB_ROBUSTNESS_PRINT=1 prints each fixture's actual outcome as a table row, to write new rows.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -87,9 +89,39 @@ std::string binaryGarbage()
     return s;
 }
 
+/// Runs `pathlab ARGS` (DIR replaced by @p dir) in @p dir, output discarded: a fixture's set-up step.
+void ranQuietly(std::string args, const fs::path &dir)
+{
+    for (auto at = args.find("DIR"); at != std::string::npos; at = args.find("DIR", at + 1))
+        args.replace(at, 3, dir.string());
+    const std::string shell = "cd '" + dir.string() + "' && env -u PATHLAB_PLUGIN_PATH " + PATHLAB_CLI + " " + args +
+                              " > /dev/null 2>&1 < /dev/null";
+    if (std::system(shell.c_str()) != 0)
+        ADD_FAILURE() << "fixture set-up failed: pathlab " << args;
+}
+
+/// Replaces @p from by @p to in every run record under @p folder (a hand-edited or foreign record).
+void editRecords(const fs::path &folder, const std::string &from, const std::string &to)
+{
+    bool edited = false;
+    for (const auto &entry : fs::directory_iterator(folder / "runs"))
+    {
+        std::ifstream in(entry.path());
+        std::stringstream text;
+        text << in.rdbuf();
+        std::string s = text.str();
+        for (auto at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()), edited = true)
+            s.replace(at, from.size(), to);
+        std::ofstream(entry.path(), std::ios::binary | std::ios::trunc) << s;
+    }
+    if (!edited)
+        ADD_FAILURE() << "no run record under " << folder << " holds " << from;
+}
+
 /// Builds a row's inputs in @p dir and returns its command as written in the table.
 using Fixture = std::function<std::string(const fs::path &dir)>;
 
+// Longer than the function size rule on purpose: one short entry per docs/robustness.md row, in the page's order.
 std::map<std::string, Fixture> fixtures()
 {
     std::map<std::string, Fixture> f;
@@ -322,6 +354,116 @@ std::map<std::string, Fixture> fixtures()
     commandRow("cli-render-bad-size", "pathlab render PAPER/astar_case2.yaml --size 0x0 --out DIR/x.png");
     commandRow("cli-render-huge-size", "pathlab render PAPER/astar_case2.yaml --size 100000x100000 --out DIR/x.png");
     commandRow("cli-merge-not-a-comparison", "pathlab merge DIR --out DIR/merged");
+
+    // ---- files from strangers (issue 16): names, plugins, comparison folders, inputs a user can fix
+    sceneRow("name-parent-folder", [] { return replaced(kPoint, "name: p", "name: ../../../escaped"); });
+    sceneRow("name-absolute", [] { return replaced(kPoint, "name: p", "name: /abs/X"); });
+    sceneRow("name-path-separator", [] { return replaced(kPoint, "name: p", "name: \"a/b\""); });
+    sceneRow("name-terminal-escape", [] { return replaced(kPoint, "name: p", "name: \"o\\e[31mred\""); });
+    sceneRow("name-nul", [] { return replaced(kPoint, "name: p", "name: \"a\\0b\""); });
+    sceneRow("name-too-long", [] { return replaced(kPoint, "name: p", "name: " + std::string(300, 'n')); });
+    sceneRow("name-obstacle-escape", [] { return replaced(kPoint, "name: w1", "name: \"w\\e]0;pwned\\a\""); });
+    commandRow("label-parent-folder-cli",
+               "pathlab compare PAPER/astar_case2.yaml --planners ../../../L=RRTConnect --out DIR/out");
+    commandRow("label-empty-cli", "pathlab compare PAPER/astar_case2.yaml --planners =RRTConnect --out DIR/out");
+    cfgRow("label-parent-folder-cfg", [] { return replaced(kCfg, "RRTConnect =", "../../../L = RRTConnect"); });
+    cfgRow("cfg-setting-twice", [] { return replaced(kCfg, "runs = 1", "runs = 1\nruns = 2"); });
+    commandRow("plugin-null-table", "PATHLAB_PLUGIN_PATH=FIXTURES/null_table pathlab planners --names");
+    commandRow("plugin-throwing-entry", "PATHLAB_PLUGIN_PATH=FIXTURES/throwing_entry pathlab planners --names");
+    commandRow("plugin-throwing-allocator", "PATHLAB_PLUGIN_PATH=FIXTURES/throwing_allocator pathlab planners");
+    commandRow("plugin-escape-name", "PATHLAB_PLUGIN_PATH=FIXTURES/escape_name pathlab planners --names");
+    f["plugin-world-writable"] = [](const fs::path &dir)
+    {
+        fs::create_directories(dir / "plugins");
+        fs::copy_file(kFixtures + "/thirdparty/libthirdparty_planner.so", dir / "plugins" / "libthirdparty_planner.so");
+        fs::permissions(dir / "plugins" / "libthirdparty_planner.so", fs::perms::others_write, fs::perm_options::add);
+        return std::string("PATHLAB_PLUGIN_PATH=DIR/plugins pathlab planners --names");
+    };
+    f["out-in-use"] = [](const fs::path &dir)
+    {
+        // Another comparison holds the folder's lock for as long as this test process lives.
+        fs::create_directories(dir / "out");
+        const int fd = ::open((dir / "out" / ".pathlab.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        const std::string holder = "pid 4242: pathlab compare scenes/paper/astar_case2.yaml --out out\n";
+        if (fd < 0 || ::flock(fd, LOCK_EX | LOCK_NB) != 0 || ::write(fd, holder.data(), holder.size()) < 0)
+            ADD_FAILURE() << "cannot hold the lock of " << dir / "out";
+        return std::string("pathlab compare PAPER/astar_case2.yaml --runs 1 --time 0.1 --out DIR/out");
+    };
+    f["runs-fifo"] = [](const fs::path &dir)
+    {
+        fs::create_directories(dir / "out" / "runs");
+        ::mkfifo((dir / "out" / "runs" / "part.jsonl").c_str(), 0644);
+        return std::string("pathlab compare PAPER/astar_case2.yaml --runs 1 --time 0.1 --out DIR/out");
+    };
+    f["merge-fifo"] = [](const fs::path &dir)
+    {
+        write(dir / "s.yaml", kPoint);
+        write(dir / "shard" / "comparison.cfg", replaced(kCfg, "scenes = s.yaml", "scenes = ../s.yaml"));
+        fs::create_directories(dir / "shard" / "runs");
+        ::mkfifo((dir / "shard" / "runs" / "part.jsonl").c_str(), 0644);
+        return std::string("pathlab merge DIR/shard --out DIR/merged");
+    };
+    auto shardRow = [&f](const std::string &id, std::function<void(const fs::path &)> edit, const std::string &command)
+    {
+        f[id] = [edit, command](const fs::path &dir)
+        {
+            write(dir / "s.yaml", kPoint);
+            ranQuietly("compare DIR/s.yaml --planners RRTConnect --runs 1 --time 0.1 --no-pictures --out DIR/shard",
+                       dir);
+            edit(dir);
+            return command;
+        };
+    };
+    const std::string mergeShard = "pathlab merge DIR/shard --no-pictures --out DIR/merged";
+    shardRow(
+        "record-cell-outside", [](const fs::path &dir) { editRecords(dir / "shard", "\"cell\":0", "\"cell\":999999"); },
+        mergeShard);
+    shardRow(
+        "record-unknown-scene",
+        [](const fs::path &dir) { editRecords(dir / "shard", "\"scene\":\"p\"", "\"scene\":\"q\""); }, mergeShard);
+    shardRow(
+        "input-edited-merge", [](const fs::path &dir) { write(dir / "s.yaml", kPoint + "# edited\n"); }, mergeShard);
+    shardRow(
+        "input-edited-resume", [](const fs::path &dir) { write(dir / "s.yaml", kPoint + "# edited\n"); },
+        "pathlab compare DIR/s.yaml --planners RRTConnect --runs 1 --time 0.1 --no-pictures --resume --out "
+        "DIR/shard");
+    sceneRow("scene-tiny-motion-resolution", [] { return kPoint + "planning: {motion_resolution: 1e-300}\n"; });
+    urdfRow("urdf-equal-limits", [] { return replaced(kUrdf, "lower=\"-1\"", "lower=\"1\""); });
+    urdfRow("urdf-zero-velocity", [] { return replaced(kUrdf, "velocity=\"1\"", "velocity=\"0\""); });
+    f["urdf-no-actuated-joints-tool"] = [](const fs::path &dir)
+    {
+        write(dir / "r.urdf", "<robot name=\"r\">\n  <link name=\"tcp\"/>\n</robot>\n");
+        write(dir / "s.yaml", replaced(replaced(kArmScene, "{joints: [0]}", "{tool: {position: [0, 0, 0]}}"),
+                                       "{joints: [0.5]}", "{tool: {position: [10, 0, 0]}}"));
+        return std::string("pathlab check DIR/s.yaml");
+    };
+    f["cli-compare-out-is-a-file"] = [](const fs::path &dir)
+    {
+        write(dir / "taken", "a file\n");
+        return std::string("pathlab compare PAPER/astar_case2.yaml --runs 1 --time 0.1 --out DIR/taken");
+    };
+    commandRow("cli-compare-out-is-a-device", "pathlab compare PAPER/astar_case2.yaml --runs 1 --out /dev/null");
+    commandRow("cli-compare-out-under-proc", "pathlab compare PAPER/astar_case2.yaml --runs 1 --out /proc/pathlab");
+    commandRow("cli-out-empty", "pathlab compare PAPER/astar_case2.yaml --runs 1 --out ''");
+    commandRow("cli-shard-three-parts", "pathlab compare PAPER/astar_case2.yaml --shard 1/2/3 --out DIR/out");
+    commandRow("cli-shard-signs", "pathlab compare PAPER/astar_case2.yaml --shard +1/+2 --out DIR/out");
+    commandRow("cli-shard-negative", "pathlab compare PAPER/astar_case2.yaml --shard -1/2 --out DIR/out");
+    commandRow("cli-param-other-planner", "pathlab plan PAPER/astar_case2.yaml --param RRT.range=1");
+    commandRow("cli-huge-time", "pathlab plan PAPER/astar_case2.yaml --time 1e17");
+    commandRow("cli-demo-nan-time", "pathlab demo PAPER/astar_case2.yaml --time nan");
+    // A start in collision: exit 1 from every command (README, exit codes).
+    const std::string startInside = replaced(kPoint, "start: {position: [0, 0]}", "start: {position: [50, 50]}");
+    sceneRow("start-in-collision-check", [startInside] { return startInside; });
+    f["start-in-collision-plan"] = [startInside](const fs::path &dir)
+    {
+        write(dir / "s.yaml", startInside);
+        return std::string("pathlab plan DIR/s.yaml");
+    };
+    f["start-in-collision-compare"] = [startInside](const fs::path &dir)
+    {
+        write(dir / "s.yaml", startInside);
+        return std::string("pathlab compare DIR/s.yaml --runs 1 --time 0.1 --out DIR/out");
+    };
     return f;
 }
 
@@ -490,6 +632,68 @@ TEST_F(Robustness, EveryCommandLineRowGivesItsErrorWithoutCrashOrHang)
         EXPECT_TRUE(found) << "docs/robustness.md:" << row.line << ": " << command
                            << "\nexpected in stderr: " << expected << "\nstderr: " << out.err;
     }
+}
+
+}  // namespace
+
+namespace
+{
+
+// Issue 16, item 13: when plots fail, the tables stay and summary.md says what is missing (not only the exit code).
+TEST_F(Robustness, IncompleteReportsAreSaidInTheSummary)
+{
+    const fs::path dir = root_ / "incomplete";
+    write(dir / "s.yaml", kPoint);
+    write(dir / "out" / "plots", "a file where the plots folder goes\n");
+    const Outcome out = execute(
+        substituted("pathlab compare DIR/s.yaml --planners RRTConnect --runs 1 --time 0.1 --no-pictures --out DIR/out",
+                    dir),
+        dir);
+    EXPECT_EQ(out.exit, 1) << out.err;
+    EXPECT_NE(out.err.find("reports incomplete: plots:"), std::string::npos) << out.err;
+    ASSERT_TRUE(fs::exists(dir / "out" / "results.csv"));
+    const std::string summary = slurp(dir / "out" / "summary.md");
+    EXPECT_NE(summary.find("**Reports incomplete.**"), std::string::npos) << summary;
+    EXPECT_NE(summary.find("- plots: "), std::string::npos) << summary;
+}
+
+// Issue 16, item 13: a run record that cannot be written in single-job mode names its file and says how to go on,
+// as the --jobs path does. A file size limit (ulimit -f, SIGXFSZ ignored) stands in for a full disk.
+TEST_F(Robustness, RecordWriteFailureNamesTheFileAndResume)
+{
+    const fs::path dir = root_ / "full";
+    write(dir / "s.yaml", kPoint);
+    const fs::path err = root_ / "full.stderr";
+    const std::string shell = "cd '" + dir.string() + "' && trap '' XFSZ && ulimit -f 2 && " + PATHLAB_CLI +
+                              " compare s.yaml --planners RRTConnect --runs 4 --time 0.1 --no-pictures --out out"
+                              " > /dev/null 2> '" +
+                              err.string() + "' < /dev/null";
+    const int status = std::system(("bash -c \"" + shell + "\"").c_str());
+    const std::string text = slurp(err);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 3) << text;
+    EXPECT_NE(text.find((dir / "out" / "runs").string()), std::string::npos) << text;
+    EXPECT_NE(text.find("cannot write run record: File too large"), std::string::npos) << text;
+    EXPECT_NE(text.find("continue with --resume"), std::string::npos) << text;
+}
+
+// Issue 16, item 10: a PNG that cannot be written (a full disk; here a file size limit) is exit 3 naming the file,
+// not an internal error, and leaves no half-written PNG under its name.
+TEST_F(Robustness, PngWriteFailureNamesTheFile)
+{
+    const fs::path dir = root_ / "fullpng";
+    fs::create_directories(dir);
+    const fs::path err = root_ / "fullpng.stderr";
+    const std::string shell = "cd '" + dir.string() + "' && trap '' XFSZ && ulimit -f 2 && " + PATHLAB_CLI +
+                              " render " + kPaper + "/astar_case2.yaml --out x.png > /dev/null 2> '" + err.string() +
+                              "' < /dev/null";
+    const int status = std::system(("bash -c \"" + shell + "\"").c_str());
+    const std::string text = slurp(err);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 3) << text;
+    EXPECT_NE(text.find("x.png"), std::string::npos) << text;
+    EXPECT_EQ(text.find("internal error"), std::string::npos) << text;
+    EXPECT_FALSE(fs::exists(dir / "x.png"));
 }
 
 }  // namespace

@@ -106,9 +106,9 @@ TEST_F(ComparisonFolderTest, SecondLockOnAFolderSaysWhoHoldsIt)
     // flock() locks belong to open file descriptions: a second lock in this same process conflicts as another
     // process's would.
     const std::string message = errorOf([&] { ComparisonFolderLock second(dir_); });
-    EXPECT_NE(message.find(dir_.string() + " is in use by another comparison (pid " + std::to_string(::getpid()) +
-                           ": "),
-              std::string::npos)
+    EXPECT_NE(
+        message.find(dir_.string() + " is in use by another comparison (pid " + std::to_string(::getpid()) + ": "),
+        std::string::npos)
         << message;
     EXPECT_NE(message.find("test_comparison_folder"), std::string::npos) << "names the command: " << message;
     EXPECT_NE(message.find("wait for it to finish, or use another --out"), std::string::npos);
@@ -177,8 +177,9 @@ TEST_F(ComparisonFolderTest, RecordsMustMatchTheComparisonsMatrix)
               std::string::npos);
     RunRecord otherSeed = recordOf(c, 2);
     otherSeed.seed += 1;
-    EXPECT_NE(errorOf([&] { verifyRunRecords(c, {otherSeed}); }).find("; this comparison's cell 2 is scene 'astar_case2'"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf([&] { verifyRunRecords(c, {otherSeed}); }).find("; this comparison's cell 2 is scene 'astar_case2'"),
+        std::string::npos);
     RunRecord otherLabel = recordOf(c, 2);
     otherLabel.label = "RRTConnect";
     EXPECT_NE(errorOf([&] { verifyRunRecords(c, {otherLabel}); }).find("planner 'short'"), std::string::npos);
@@ -199,9 +200,9 @@ TEST_F(ComparisonFolderTest, RecordsMustCarryTheirInputsHashes)
               std::string::npos);
     RunRecord config = recordOf(c, 2);
     config.configHash = contentHash("range=3");
-    EXPECT_NE(errorOf([&] { verifyRunRecords(c, {config}); })
-                  .find("was made with another configuration of planner 'short'"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf([&] { verifyRunRecords(c, {config}); }).find("was made with another configuration of planner 'short'"),
+        std::string::npos);
 }
 
 TEST_F(ComparisonFolderTest, ComparisonFileRecordsTheInputsAndReadsThemBack)
@@ -225,9 +226,11 @@ TEST_F(ComparisonFolderTest, ComparisonFileRecordsTheInputsAndReadsThemBack)
     // An edit anywhere in the scene file changes its hash, and the check names the file.
     std::ofstream(scene, std::ios::app) << "# edited\n";
     const LoadedComparison edited = loadComparison(twoPlanners(scene));
-    EXPECT_NE(errorOf([&] { checkInputsUnchanged(back.inputs, edited.spec.inputs, edited.spec, "comparison.cfg", "--resume"); })
-                  .find("--resume: " + scene.string() + " changed since the runs in comparison.cfg were made"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf([&]
+                { checkInputsUnchanged(back.inputs, edited.spec.inputs, edited.spec, "comparison.cfg", "--resume"); })
+            .find("--resume: " + scene.string() + " changed since the runs in comparison.cfg were made"),
+        std::string::npos);
 }
 
 TEST_F(ComparisonFolderTest, MalformedInputsSectionsAreLocatedErrors)
@@ -276,8 +279,9 @@ TEST_F(ComparisonFolderTest, FifoUnderRunsIsRefusedNotWaitedOn)
               (dir_ / "runs" / "part-0.jsonl").string() +
                   ": not a regular file (a FIFO); a comparison's runs/ folder holds only the run records PathLab "
                   "writes: refusing to open it for reading");
-    EXPECT_NE(errorOf([&] { RunRecordFile file(dir_ / "runs" / "part-0.jsonl"); }).find("refusing to open it for writing"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf([&] { RunRecordFile file(dir_ / "runs" / "part-0.jsonl"); }).find("refusing to open it for writing"),
+        std::string::npos);
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
     fs::remove(dir_ / "runs" / "part-0.jsonl");
     fs::create_directories(dir_ / "runs" / "folder.jsonl");

@@ -106,7 +106,9 @@ TEST(Names, TerminalSafeEscapesControlsAndKeepsText)
 {
     EXPECT_EQ(terminalSafe("o\x1b[31mred"), "o\\x1b[31mred");
     EXPECT_EQ(terminalSafe(std::string("a\0b", 3)), "a\\x00b");
-    EXPECT_EQ(terminalSafe("c1\xc2\x9b" "x"), "c1\\xc2\\x9bx");
+    EXPECT_EQ(terminalSafe("c1\xc2\x9b"
+                           "x"),
+              "c1\\xc2\\x9bx");
     EXPECT_EQ(terminalSafe("bad\xff"), "bad\\xff");
     EXPECT_EQ(terminalSafe("étude\tΩ"), "étude\tΩ");
     EXPECT_EQ(terminalSafe("a\nb"), "a\\x0ab");
@@ -115,8 +117,9 @@ TEST(Names, TerminalSafeEscapesControlsAndKeepsText)
 
 TEST(Names, SceneNamesAreCheckedWhereTheyAreRead)
 {
-    const std::string rest = "robot: {point: 2}\nbounds: {min: [0, 0], max: [10, 10]}\n"
-                             "start: {position: [1, 1]}\ngoal: {position: [9, 9]}\n";
+    const std::string rest =
+        "robot: {point: 2}\nbounds: {min: [0, 0], max: [10, 10]}\n"
+        "start: {position: [1, 1]}\ngoal: {position: [9, 9]}\n";
     // YAML spellings of the escapes; the reader sees the decoded text.
     const std::vector<std::pair<std::string, std::string>> yaml = {
         {"../../../escaped", "holds a path separator ('/')"},
@@ -139,12 +142,17 @@ TEST(Names, SceneNamesAreCheckedWhereTheyAreRead)
 
 TEST(Names, ObstacleAndPlannerNamesInScenesArePrintable)
 {
-    const std::string head = "name: p\nrobot: {point: 2}\nbounds: {min: [0, 0], max: [10, 10]}\n"
-                             "start: {position: [1, 1]}\ngoal: {position: [9, 9]}\n";
-    EXPECT_NE(errorOf([&] {
-                  parseScene(head + "obstacles:\n  - {name: \"w\\e[2J\", box: {size: [1, 1, 1]}, position: [5, 5]}\n",
-                             "s.yaml", ".");
-              }).find("s.yaml:7:11: obstacles[0].name: 'w?[2J' holds an escape character"),
+    const std::string head =
+        "name: p\nrobot: {point: 2}\nbounds: {min: [0, 0], max: [10, 10]}\n"
+        "start: {position: [1, 1]}\ngoal: {position: [9, 9]}\n";
+    EXPECT_NE(errorOf(
+                  [&]
+                  {
+                      parseScene(head +
+                                     "obstacles:\n  - {name: \"w\\e[2J\", box: {size: [1, 1, 1]}, position: [5, 5]}\n",
+                                 "s.yaml", ".");
+                  })
+                  .find("s.yaml:7:12: obstacles[0].name: 'w?[2J' holds an escape character"),
               std::string::npos);
     EXPECT_NE(errorOf([&] { parseScene(head + "planning: {planner: \"R\\0T\"}\n", "s.yaml", "."); })
                   .find("planning.planner: 'R?T' holds a NUL byte"),
@@ -153,8 +161,9 @@ TEST(Names, ObstacleAndPlannerNamesInScenesArePrintable)
 
 TEST(Names, DefaultSceneNamesAreMadeSafe)
 {
-    const std::string body = "robot: {point: 2}\nbounds: {min: [0, 0], max: [10, 10]}\n"
-                             "start: {position: [1, 1]}\ngoal: {position: [9, 9]}\n";
+    const std::string body =
+        "robot: {point: 2}\nbounds: {min: [0, 0], max: [10, 10]}\n"
+        "start: {position: [1, 1]}\ngoal: {position: [9, 9]}\n";
     EXPECT_EQ(parseScene(body, "dir/we\x1bird.yaml", ".").name, "we_ird");
     EXPECT_EQ(parseScene(body, "dir/bad\xff.yaml", ".").name, "scene");
     EXPECT_EQ(parseScene(body, "dir/plain.yaml", ".").name, "plain");
@@ -164,7 +173,8 @@ TEST(Names, PlannerLabelsAreCheckedOnTheCommandLine)
 {
     EXPECT_EQ(errorOf([] { parsePlannerList("=RRTConnect"); }),
               "--planners: entry '=RRTConnect' has an empty label (expected LABEL=PLANNER)");
-    EXPECT_EQ(errorOf([] { parsePlannerList("x="); }), "--planners: entry 'x=' names no planner (expected LABEL=PLANNER)");
+    EXPECT_EQ(errorOf([] { parsePlannerList("x="); }),
+              "--planners: entry 'x=' names no planner (expected LABEL=PLANNER)");
     EXPECT_NE(errorOf([] { parsePlannerList("../../../L=RRTConnect"); }).find("path separator"), std::string::npos);
     EXPECT_NE(errorOf([] { parsePlannerList("o\x1b[31m=RRTConnect"); }).find("escape character"), std::string::npos);
     EXPECT_NE(errorOf([] { parsePlannerList("a#b=RRTConnect"); }).find("holds '#'"), std::string::npos);
@@ -176,15 +186,17 @@ TEST_F(NamesTest, PlannerLabelsAreCheckedInComparisonFiles)
     const fs::path cfg = dir_ / "c.cfg";
     std::ofstream(cfg) << "[benchmark]\nruns = 1\n[planner]\n../../../L = RRTConnect\n";
     EXPECT_EQ(errorOf([&] { readComparisonFile(cfg); }),
-              cfg.string() + ":4: planner: label '../../../L' holds a path separator ('/'); output files are named "
-                             "after it");
+              cfg.string() +
+                  ":4: planner: label '../../../L' holds a path separator ('/'); output files are named "
+                  "after it");
 }
 
 TEST_F(NamesTest, MoveItSceneNamesAreChecked)
 {
     const fs::path file = dir_ / "m.scene";
     std::ofstream(file) << "../../up\n.\n";
-    EXPECT_NE(errorOf([&] { importMoveItScene(file); }).find(":1: name: the scene name (first line) '../../up' holds a path separator"),
+    EXPECT_NE(errorOf([&] { importMoveItScene(file); })
+                  .find(":1: name: the scene name (first line) '../../up' holds a path separator"),
               std::string::npos);
     std::ofstream(file) << "ok\n* b\x1b[0m\n1\nbox\n1 1 1\n0 0 0\n0 0 0 1\n0 0 0 0\n.\n";
     EXPECT_NE(errorOf([&] { importMoveItScene(file); }).find("holds an escape character"), std::string::npos);

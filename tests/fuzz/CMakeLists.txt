@@ -25,9 +25,17 @@ file(COPY ${scene_seeds} DESTINATION ${corpus}/scene)
 file(COPY ${moveit_seeds} DESTINATION ${corpus}/moveit)
 file(COPY ${urdf_seeds} DESTINATION ${corpus}/urdf)
 file(COPY ${comparison_seeds} DESTINATION ${corpus}/comparison)
+# Issue 16: run records and names have no files in scenes/; their seeds (and a comparison.cfg with [inputs]) are
+# checked in under tests/fuzz/seeds/.
+file(GLOB record_seeds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/record/*)
+file(GLOB name_seeds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/names/*)
+file(GLOB comparison_extra_seeds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/comparison/*)
+file(COPY ${record_seeds} DESTINATION ${corpus}/record)
+file(COPY ${name_seeds} DESTINATION ${corpus}/names)
+file(COPY ${comparison_extra_seeds} DESTINATION ${corpus}/comparison)
 
 # name, longest input (bytes)
-set(harnesses scene:16384 moveit:8192 urdf:32768 comparison:4096)
+set(harnesses scene:16384 moveit:8192 urdf:32768 comparison:4096 record:8192 names:512)
 foreach(entry ${harnesses})
   string(REPLACE ":" ";" entry ${entry})
   list(GET entry 0 name)

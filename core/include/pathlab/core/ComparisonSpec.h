@@ -47,8 +47,8 @@ struct InputFile
 /// refuse runs of an edited scene, robot or planner configuration.
 struct RecordedInputs
 {
-    std::vector<std::string> sceneHashes;             ///< per ComparisonSpec::scenes entry: the scene file
-    std::vector<std::vector<InputFile>> robotFiles;   ///< per ComparisonSpec::scenes entry: its robot files
+    std::vector<std::string> sceneHashes;              ///< per ComparisonSpec::scenes entry: the scene file
+    std::vector<std::vector<InputFile>> robotFiles;    ///< per ComparisonSpec::scenes entry: its robot files
     std::map<std::string, std::string> plannerHashes;  ///< by label: plannerConfigHash()
     bool empty() const
     {

@@ -35,8 +35,7 @@ std::string plannerLabelProblem(std::string_view label);
 /// @p folder / (@p name + @p suffix): a file directly inside @p folder. @throws Error naming @p name when it is
 /// not a valid file name (fileNameProblem()), or when @p suffix holds a path separator; so a name that slipped
 /// past its reader (an API caller, a desktop-app edit) still cannot write outside @p folder.
-std::filesystem::path fileInFolder(const std::filesystem::path &folder, std::string_view name,
-                                   std::string_view suffix);
+std::filesystem::path fileInFolder(const std::filesystem::path &folder, std::string_view name, std::string_view suffix);
 
 /// @p text with every byte that could control a terminal shown as `\xNN`: C0 controls (but tab, and line
 /// breaks when @p keepLineBreaks), DEL, C1 controls and bytes that are not UTF-8. For printing anything read from
