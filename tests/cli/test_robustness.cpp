@@ -89,20 +89,12 @@ std::string binaryGarbage()
     return s;
 }
 
-/// The `pathlab` under test: this build's, or PATHLAB_ROBUSTNESS_CLI (with PATHLAB_ROBUSTNESS_PRINT=1, to see what
-/// another build, e.g. the baseline before a fix, does with every row).
-std::string cli()
-{
-    const char *other = std::getenv("PATHLAB_ROBUSTNESS_CLI");
-    return other != nullptr && *other != '\0' ? std::string(other) : std::string(PATHLAB_CLI);
-}
-
 /// Runs `pathlab ARGS` (DIR replaced by @p dir) in @p dir, output discarded: a fixture's set-up step.
 void ranQuietly(std::string args, const fs::path &dir)
 {
     for (auto at = args.find("DIR"); at != std::string::npos; at = args.find("DIR", at + 1))
         args.replace(at, 3, dir.string());
-    const std::string shell = "cd '" + dir.string() + "' && env -u PATHLAB_PLUGIN_PATH " + cli() + " " + args +
+    const std::string shell = "cd '" + dir.string() + "' && env -u PATHLAB_PLUGIN_PATH " + PATHLAB_CLI + " " + args +
                               " > /dev/null 2>&1 < /dev/null";
     if (std::system(shell.c_str()) != 0)
         ADD_FAILURE() << "fixture set-up failed: pathlab " << args;
@@ -513,7 +505,7 @@ Outcome execute(const std::string &command, const fs::path &dir)
     const fs::path err = dir.parent_path() / (dir.filename().string() + ".stderr");
     // timeout(1) reports a hang as 124 and a signal as 128 + n; --kill-after makes a stuck process go away.
     const std::string shell = "cd '" + dir.string() + "' && env -u PATHLAB_PLUGIN_PATH " + env +
-                              " timeout --kill-after=5 60 " + cli() + args + " > /dev/null 2> '" + err.string() +
+                              " timeout --kill-after=5 60 " + PATHLAB_CLI + args + " > /dev/null 2> '" + err.string() +
                               "' < /dev/null";
     const int status = std::system(shell.c_str());
     Outcome out;
