@@ -228,10 +228,13 @@ private:
             if (inputs.sceneHashes[i].empty())
                 fail("inputs.scene." + std::to_string(i + 1), "missing");
         inputs.robotFiles.resize(spec_.scenes.size());
-        for (const auto &[label, hash] : inputs.plannerHashes)
+        for (const auto &entry : inputs.plannerHashes)  // not a structured binding: clang 14 cannot capture one
+        {
+            const std::string &label = entry.first;
             if (std::none_of(spec_.planners.begin(), spec_.planners.end(),
                              [&](const PlannerConfig &p) { return p.label == label; }))
                 fail("inputs.planner." + label, "no planner configuration has this label");
+        }
         for (const auto &p : spec_.planners)
             if (!inputs.plannerHashes.count(p.label))
                 fail("inputs.planner." + p.label, "missing");
