@@ -9,6 +9,7 @@
 
 #include <ompl/util/Console.h>
 
+#include "CheckedParam.h"
 #include "search/LatticeGraph.h"
 
 namespace ob = ompl::base;
@@ -45,14 +46,18 @@ AStar::AStar(const ob::SpaceInformationPtr &si) : BestFirstPlanner(si, "AStar", 
         // Not every space can say before setup(); the hint then falls back to 0..100.
     }
     const double top = std::isfinite(extent) && extent > 0.0 ? extent / 2.0 : 100.0;
-    declareParam<double>("resolution", this, &AStar::setResolution, &AStar::getResolution,
-                         "0.:" + formatDouble(top / 1000.0) + ":" + formatDouble(top));
+    declareCheckedParam<double>(params(), "resolution", this, &AStar::setResolution, &AStar::getResolution,
+                                "0.:" + formatDouble(top / 1000.0) + ":" + formatDouble(top));
     // A free-form list has no numeric range: the hint offers "auto" (use `resolution`), and a list is typed in.
-    declareParam<std::string>("resolutions", this, &AStar::setResolutions, &AStar::getResolutions, "auto");
-    declareParam<std::string>("neighbors", this, &AStar::setNeighbors, &AStar::getNeighbors, "auto,full,axis");
-    declareParam<bool>("lazy_edges", this, &AStar::setLazyEdges, &AStar::getLazyEdges, "0,1");
-    declareParam<bool>("any_angle", this, &AStar::setAnyAngle, &AStar::getAnyAngle, "0,1");
-    declareParam<bool>("tighten_path", this, &AStar::setTightenPath, &AStar::getTightenPath, "0,1");
+    declareCheckedParam<std::string>(params(), "resolutions", this, &AStar::setResolutions, &AStar::getResolutions,
+                                     "auto");
+    declareCheckedParam<std::string>(params(), "neighbors", this, &AStar::setNeighbors, &AStar::getNeighbors,
+                                     "auto,full,axis");
+    declareCheckedParam<bool>(params(), "lazy_edges", this, &AStar::setLazyEdges, &AStar::getLazyEdges, "0,1");
+    declareCheckedParam<bool>(params(), "any_angle", this, &AStar::setAnyAngle, &AStar::getAnyAngle, "0,1");
+    declareCheckedParam<bool>(params(), "tighten_path", this, &AStar::setTightenPath, &AStar::getTightenPath, "0,1");
+    declareCheckedParam<std::string>(params(), "heuristic", this, &AStar::setHeuristic, &AStar::getHeuristic,
+                                     "auto,euclidean,octile,manhattan");
 }
 
 AStar::~AStar() = default;
@@ -78,14 +83,15 @@ const AStarSettings &AStar::getSettings() const
     return settings_;
 }
 
-void AStar::setResolution(double resolution)
+bool AStar::setResolution(double resolution)
 {
     if (!(resolution >= 0.0) || !std::isfinite(resolution))
     {
         OMPL_ERROR("%s: resolution must be >= 0 (0 derives it from the space)", getName().c_str());
-        return;
+        return false;
     }
     settings_.resolution = resolution;
+    return true;
 }
 
 double AStar::getResolution() const
@@ -93,12 +99,12 @@ double AStar::getResolution() const
     return settings_.resolution;
 }
 
-void AStar::setResolutions(const std::string &resolutions)
+bool AStar::setResolutions(const std::string &resolutions)
 {
     if (resolutions == "auto")
     {
         settings_.resolutions.clear();
-        return;
+        return true;
     }
     std::string text = resolutions;
     std::replace(text.begin(), text.end(), ',', ' ');
@@ -121,11 +127,12 @@ void AStar::setResolutions(const std::string &resolutions)
         {
             OMPL_ERROR("%s: resolutions must be positive numbers separated by spaces, got '%s'", getName().c_str(),
                        resolutions.c_str());
-            return;
+            return false;
         }
         values.push_back(v);
     }
     settings_.resolutions = std::move(values);
+    return true;
 }
 
 std::string AStar::getResolutions() const
@@ -139,7 +146,7 @@ std::string AStar::getResolutions() const
     return out.str();
 }
 
-void AStar::setNeighbors(const std::string &neighbors)
+bool AStar::setNeighbors(const std::string &neighbors)
 {
     if (neighbors == "full")
         settings_.neighbors = AStarNeighbors::Full;
@@ -148,7 +155,11 @@ void AStar::setNeighbors(const std::string &neighbors)
     else if (neighbors == "auto")
         settings_.neighbors = AStarNeighbors::Auto;
     else
+    {
         OMPL_ERROR("%s: neighbors must be 'auto', 'full' or 'axis', got '%s'", getName().c_str(), neighbors.c_str());
+        return false;
+    }
+    return true;
 }
 
 std::string AStar::getNeighbors() const
@@ -165,9 +176,10 @@ std::string AStar::getNeighbors() const
     return "auto";
 }
 
-void AStar::setLazyEdges(bool lazy)
+bool AStar::setLazyEdges(bool lazy)
 {
     settings_.lazyEdges = lazy;
+    return true;
 }
 
 bool AStar::getLazyEdges() const
@@ -175,9 +187,10 @@ bool AStar::getLazyEdges() const
     return settings_.lazyEdges;
 }
 
-void AStar::setAnyAngle(bool anyAngle)
+bool AStar::setAnyAngle(bool anyAngle)
 {
     settings_.anyAngle = anyAngle;
+    return true;
 }
 
 bool AStar::getAnyAngle() const
@@ -185,14 +198,55 @@ bool AStar::getAnyAngle() const
     return settings_.anyAngle;
 }
 
-void AStar::setTightenPath(bool tighten)
+bool AStar::setTightenPath(bool tighten)
 {
     settings_.tightenPath = tighten;
+    return true;
 }
 
 bool AStar::getTightenPath() const
 {
     return settings_.tightenPath;
+}
+
+const char *AStar::toString(AStarHeuristic heuristic)
+{
+    switch (heuristic)
+    {
+        case AStarHeuristic::Euclidean:
+            return "euclidean";
+        case AStarHeuristic::Octile:
+            return "octile";
+        case AStarHeuristic::Manhattan:
+            return "manhattan";
+        case AStarHeuristic::Auto:
+            break;
+    }
+    return "auto";
+}
+
+bool AStar::setHeuristic(const std::string &heuristic)
+{
+    for (const AStarHeuristic h :
+         {AStarHeuristic::Auto, AStarHeuristic::Euclidean, AStarHeuristic::Octile, AStarHeuristic::Manhattan})
+        if (heuristic == toString(h))
+        {
+            settings_.heuristic = h;
+            return true;
+        }
+    OMPL_ERROR("%s: heuristic must be 'auto', 'euclidean', 'octile' or 'manhattan', got '%s'", getName().c_str(),
+               heuristic.c_str());
+    return false;
+}
+
+std::string AStar::getHeuristic() const
+{
+    return toString(settings_.heuristic);
+}
+
+AStarHeuristic AStar::getEffectiveHeuristic() const
+{
+    return static_cast<const search::LatticeGraph &>(graph()).heuristicUsed();
 }
 
 AStarNeighbors AStar::getEffectiveNeighbors() const

@@ -6,6 +6,7 @@
 
 #include <ompl/util/Console.h>
 
+#include "CheckedParam.h"
 #include "SolveGuard.h"
 #include "search/BestFirstSearch.h"
 
@@ -25,14 +26,14 @@ BestFirstPlanner::BestFirstPlanner(const ob::SpaceInformationPtr &si, const std:
     specs_.provingSolutionNonExistence = false;  // "no path at this resolution" is not a proof
     specs_.canReportIntermediateSolutions = false;
 
-    declareParam<double>("heuristic_weight", this, &BestFirstPlanner::setHeuristicWeight,
-                         &BestFirstPlanner::getHeuristicWeight, "0.:0.1:10.");
-    declareParam<bool>("approximate_solutions", this, &BestFirstPlanner::setApproximateSolutions,
-                       &BestFirstPlanner::getApproximateSolutions, "0,1");
-    declareParam<unsigned int>("goal_samples", this, &BestFirstPlanner::setGoalSamples,
-                               &BestFirstPlanner::getGoalSamples, "1:1:1000");
-    declareParam<unsigned int>("check_substeps", this, &BestFirstPlanner::setCheckSubsteps,
-                               &BestFirstPlanner::getCheckSubsteps, "1:1:32");
+    declareCheckedParam<double>(params(), "heuristic_weight", this, &BestFirstPlanner::setHeuristicWeight,
+                                &BestFirstPlanner::getHeuristicWeight, "0.:0.1:10.");
+    declareCheckedParam<bool>(params(), "approximate_solutions", this, &BestFirstPlanner::setApproximateSolutions,
+                              &BestFirstPlanner::getApproximateSolutions, "0,1");
+    declareCheckedParam<unsigned int>(params(), "goal_samples", this, &BestFirstPlanner::setGoalSamples,
+                                      &BestFirstPlanner::getGoalSamples, "1:1:1000");
+    declareCheckedParam<unsigned int>(params(), "check_substeps", this, &BestFirstPlanner::setCheckSubsteps,
+                                      &BestFirstPlanner::getCheckSubsteps, "1:1:32");
 }
 
 // The graph goes after the derived planner's members (its settings, kinematics): its destructor frees states
@@ -78,14 +79,15 @@ const SolveReport &BestFirstPlanner::lastReport() const
     return report_;
 }
 
-void BestFirstPlanner::setHeuristicWeight(double weight)
+bool BestFirstPlanner::setHeuristicWeight(double weight)
 {
     if (!(weight >= 0.0) || !std::isfinite(weight))
     {
         OMPL_ERROR("%s: heuristic_weight must be >= 0", getName().c_str());
-        return;
+        return false;
     }
     tunables_.heuristicWeight = weight;
+    return true;
 }
 
 double BestFirstPlanner::getHeuristicWeight() const
@@ -93,9 +95,10 @@ double BestFirstPlanner::getHeuristicWeight() const
     return tunables_.heuristicWeight;
 }
 
-void BestFirstPlanner::setApproximateSolutions(bool approximate)
+bool BestFirstPlanner::setApproximateSolutions(bool approximate)
 {
     tunables_.approximateSolutions = approximate;
+    return true;
 }
 
 bool BestFirstPlanner::getApproximateSolutions() const
@@ -103,9 +106,15 @@ bool BestFirstPlanner::getApproximateSolutions() const
     return tunables_.approximateSolutions;
 }
 
-void BestFirstPlanner::setGoalSamples(unsigned int samples)
+bool BestFirstPlanner::setGoalSamples(unsigned int samples)
 {
-    tunables_.goalSamples = std::max(1U, samples);
+    if (samples < 1)
+    {
+        OMPL_ERROR("%s: goal_samples must be at least 1", getName().c_str());
+        return false;
+    }
+    tunables_.goalSamples = samples;
+    return true;
 }
 
 unsigned int BestFirstPlanner::getGoalSamples() const
@@ -113,9 +122,15 @@ unsigned int BestFirstPlanner::getGoalSamples() const
     return tunables_.goalSamples;
 }
 
-void BestFirstPlanner::setCheckSubsteps(unsigned int substeps)
+bool BestFirstPlanner::setCheckSubsteps(unsigned int substeps)
 {
-    tunables_.checkSubsteps = std::clamp(substeps, 1U, 32U);
+    if (substeps < 1 || substeps > 32)
+    {
+        OMPL_ERROR("%s: check_substeps must be 1 to 32, got %u", getName().c_str(), substeps);
+        return false;
+    }
+    tunables_.checkSubsteps = substeps;
+    return true;
 }
 
 unsigned int BestFirstPlanner::getCheckSubsteps() const

@@ -10,6 +10,7 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/tools/config/SelfConfig.h>
 
+#include "CheckedParam.h"
 #include "bezier/CurveShaper.h"
 #include "bezier/CurveSpace.h"
 #include "bezier/CurveTracer.h"
@@ -171,21 +172,29 @@ Bezier::Bezier(const ob::SpaceInformationPtr &si) : BezierCurvePlanner(si, "Bezi
     specs_.provingSolutionNonExistence = false;
     specs_.canReportIntermediateSolutions = false;
 
-    declareParam<unsigned int>("nodes", this, &Bezier::setNodes, &Bezier::getNodes, "2:1:10000");
-    declareParam<double>("resolution", this, &Bezier::setResolution, &Bezier::getResolution, "0.05:0.05:1.");
-    declareParam<unsigned int>("max_degree", this, &Bezier::setMaxDegree, &Bezier::getMaxDegree, "1:1:24");
-    declareParam<unsigned int>("max_iterations", this, &Bezier::setMaxIterations, &Bezier::getMaxIterations,
-                               "0:1:1000");
-    declareParam<double>("shaping_budget", this, &Bezier::setShapingBudget, &Bezier::getShapingBudget, "0.:0.25:16.");
-    declareParam<unsigned int>("segment_degree", this, &Bezier::setSegmentDegree, &Bezier::getSegmentDegree, "3:1:5");
-    declareParam<bool>("use_workspace", this, &Bezier::setUseWorkspace, &Bezier::getUseWorkspace, "0,1");
-    declareParam<double>("range", this, &Bezier::setRange, &Bezier::getRange, "0.:1.:10000.");
-    declareParam<bool>("shortcut", this, &Bezier::setShortcut, &Bezier::getShortcut, "0,1");
-    declareParam<unsigned int>("check_substeps", this, &Bezier::setCheckSubsteps, &Bezier::getCheckSubsteps, "1:1:32");
-    declareParam<unsigned int>("fine_checks", this, &Bezier::setFineChecks, &Bezier::getFineChecks, "0:1:2");
-    declareParam<double>("fine_radius", this, &Bezier::setFineRadius, &Bezier::getFineRadius, "0.:1.:1000.");
-    declareParam<bool>("certify", this, &Bezier::setCertify, &Bezier::getCertify, "0,1");
-    declareParam<bool>("lazy_search", this, &Bezier::setLazySearch, &Bezier::getLazySearch, "0,1");
+    declareCheckedParam<unsigned int>(params(), "nodes", this, &Bezier::setNodes, &Bezier::getNodes, "2:1:10000");
+    declareCheckedParam<double>(params(), "resolution", this, &Bezier::setResolution, &Bezier::getResolution,
+                                "0.05:0.05:1.");
+    declareCheckedParam<unsigned int>(params(), "max_degree", this, &Bezier::setMaxDegree, &Bezier::getMaxDegree,
+                                      "1:1:24");
+    declareCheckedParam<unsigned int>(params(), "max_iterations", this, &Bezier::setMaxIterations,
+                                      &Bezier::getMaxIterations, "0:1:1000");
+    declareCheckedParam<double>(params(), "shaping_budget", this, &Bezier::setShapingBudget, &Bezier::getShapingBudget,
+                                "0.:0.25:16.");
+    declareCheckedParam<unsigned int>(params(), "segment_degree", this, &Bezier::setSegmentDegree,
+                                      &Bezier::getSegmentDegree, "3:1:5");
+    declareCheckedParam<bool>(params(), "use_workspace", this, &Bezier::setUseWorkspace, &Bezier::getUseWorkspace,
+                              "0,1");
+    declareCheckedParam<double>(params(), "range", this, &Bezier::setRange, &Bezier::getRange, "0.:1.:10000.");
+    declareCheckedParam<bool>(params(), "shortcut", this, &Bezier::setShortcut, &Bezier::getShortcut, "0,1");
+    declareCheckedParam<unsigned int>(params(), "check_substeps", this, &Bezier::setCheckSubsteps,
+                                      &Bezier::getCheckSubsteps, "1:1:32");
+    declareCheckedParam<unsigned int>(params(), "fine_checks", this, &Bezier::setFineChecks, &Bezier::getFineChecks,
+                                      "0:1:2");
+    declareCheckedParam<double>(params(), "fine_radius", this, &Bezier::setFineRadius, &Bezier::getFineRadius,
+                                "0.:1.:1000.");
+    declareCheckedParam<bool>(params(), "certify", this, &Bezier::setCertify, &Bezier::getCertify, "0,1");
+    declareCheckedParam<bool>(params(), "lazy_search", this, &Bezier::setLazySearch, &Bezier::getLazySearch, "0,1");
 }
 
 Bezier::~Bezier() = default;
@@ -198,85 +207,89 @@ void Bezier::setSettings(const BezierSettings &settings)
 namespace
 {
 
-/// Stores one setting through withinRanges(), the one place that knows the parameters' ranges.
+/// Stores one setting when withinRanges(), the one place that knows the parameters' ranges, keeps it as given;
+/// false (the settings unchanged) when it would move it.
 template <class T>
-void storeSetting(BezierSettings &settings, T BezierSettings::*field, T value)
+bool storeSetting(BezierSettings &settings, T BezierSettings::*field, T value)
 {
     BezierSettings changed = settings;
     changed.*field = value;
-    settings = withinRanges(changed);
+    if (!(withinRanges(changed).*field == value))
+        return false;
+    settings = changed;
+    return true;
 }
 
 }  // namespace
 
-void Bezier::setNodes(unsigned int value)
+bool Bezier::setNodes(unsigned int value)
 {
-    storeSetting(settings_, &BezierSettings::nodes, value);
+    return storeSetting(settings_, &BezierSettings::nodes, value);
 }
 
-void Bezier::setResolution(double value)
+bool Bezier::setResolution(double value)
 {
-    storeSetting(settings_, &BezierSettings::resolution, value);
+    return storeSetting(settings_, &BezierSettings::resolution, value);
 }
 
-void Bezier::setMaxDegree(unsigned int value)
+bool Bezier::setMaxDegree(unsigned int value)
 {
-    storeSetting(settings_, &BezierSettings::maxDegree, value);
+    return storeSetting(settings_, &BezierSettings::maxDegree, value);
 }
 
-void Bezier::setMaxIterations(unsigned int value)
+bool Bezier::setMaxIterations(unsigned int value)
 {
-    storeSetting(settings_, &BezierSettings::maxIterations, value);
+    return storeSetting(settings_, &BezierSettings::maxIterations, value);
 }
 
-void Bezier::setShapingBudget(double value)
+bool Bezier::setShapingBudget(double value)
 {
-    storeSetting(settings_, &BezierSettings::shapingBudget, value);
+    return storeSetting(settings_, &BezierSettings::shapingBudget, value);
 }
 
-void Bezier::setSegmentDegree(unsigned int value)
+bool Bezier::setSegmentDegree(unsigned int value)
 {
-    storeSetting(settings_, &BezierSettings::segmentDegree, value);
+    return storeSetting(settings_, &BezierSettings::segmentDegree, value);
 }
 
-void Bezier::setUseWorkspace(bool value)
+bool Bezier::setUseWorkspace(bool value)
 {
-    storeSetting(settings_, &BezierSettings::useWorkspace, value);
+    return storeSetting(settings_, &BezierSettings::useWorkspace, value);
 }
 
-void Bezier::setRange(double value)
+bool Bezier::setRange(double value)
 {
-    storeSetting(settings_, &BezierSettings::range, value);
+    return storeSetting(settings_, &BezierSettings::range, value);
 }
 
-void Bezier::setShortcut(bool value)
+bool Bezier::setShortcut(bool value)
 {
-    storeSetting(settings_, &BezierSettings::shortcut, value);
+    return storeSetting(settings_, &BezierSettings::shortcut, value);
 }
 
-void Bezier::setCheckSubsteps(unsigned int value)
+bool Bezier::setCheckSubsteps(unsigned int value)
 {
-    storeSetting(settings_, &BezierSettings::checkSubsteps, value);
+    return storeSetting(settings_, &BezierSettings::checkSubsteps, value);
 }
 
-void Bezier::setFineChecks(unsigned int value)
+bool Bezier::setFineChecks(unsigned int value)
 {
-    storeSetting(settings_, &BezierSettings::fineChecks, value);
+    return storeSetting(settings_, &BezierSettings::fineChecks, value);
 }
 
-void Bezier::setCertify(bool value)
+bool Bezier::setCertify(bool value)
 {
-    storeSetting(settings_, &BezierSettings::certify, value);
+    return storeSetting(settings_, &BezierSettings::certify, value);
 }
 
-void Bezier::setFineRadius(double value)
+bool Bezier::setFineRadius(double value)
 {
-    storeSetting(settings_, &BezierSettings::fineRadius, value);
+    return storeSetting(settings_, &BezierSettings::fineRadius, value);
 }
 
-void Bezier::setLazySearch(bool value)
+bool Bezier::setLazySearch(bool value)
 {
-    storeSetting(settings_, &BezierSettings::lazySearch, value);
+    return storeSetting(settings_, &BezierSettings::lazySearch, value);
 }
 
 void Bezier::setup()

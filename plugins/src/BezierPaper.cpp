@@ -10,6 +10,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 
+#include "CheckedParam.h"
 #include "bezier/CurveTracer.h"
 #include "bezier/FineChecks.h"
 #include "bezier/LastSolve.h"
@@ -97,15 +98,18 @@ BezierPaper::BezierPaper(const ob::SpaceInformationPtr &si) : BezierCurvePlanner
     specs_.provingSolutionNonExistence = false;
     specs_.canReportIntermediateSolutions = false;
 
-    declareParam<unsigned int>("nodes", this, &BezierPaper::setNodes, &BezierPaper::getNodes, "2:1:10000");
-    declareParam<bool>("arc_length_nodes", this, &BezierPaper::setArcLengthNodes, &BezierPaper::getArcLengthNodes,
-                       "0,1");
-    declareParam<double>("resolution", this, &BezierPaper::setResolution, &BezierPaper::getResolution, "0.05:0.05:1.");
-    declareParam<unsigned int>("check_substeps", this, &BezierPaper::setCheckSubsteps, &BezierPaper::getCheckSubsteps,
-                               "1:1:32");
-    declareParam<bool>("use_workspace", this, &BezierPaper::setUseWorkspace, &BezierPaper::getUseWorkspace, "0,1");
-    declareParam<double>("endpoint_tolerance", this, &BezierPaper::setEndpointTolerance,
-                         &BezierPaper::getEndpointTolerance, "0.:0.000001:1.");
+    declareCheckedParam<unsigned int>(params(), "nodes", this, &BezierPaper::setNodes, &BezierPaper::getNodes,
+                                      "2:1:10000");
+    declareCheckedParam<bool>(params(), "arc_length_nodes", this, &BezierPaper::setArcLengthNodes,
+                              &BezierPaper::getArcLengthNodes, "0,1");
+    declareCheckedParam<double>(params(), "resolution", this, &BezierPaper::setResolution, &BezierPaper::getResolution,
+                                "0.05:0.05:1.");
+    declareCheckedParam<unsigned int>(params(), "check_substeps", this, &BezierPaper::setCheckSubsteps,
+                                      &BezierPaper::getCheckSubsteps, "1:1:32");
+    declareCheckedParam<bool>(params(), "use_workspace", this, &BezierPaper::setUseWorkspace,
+                              &BezierPaper::getUseWorkspace, "0,1");
+    declareCheckedParam<double>(params(), "endpoint_tolerance", this, &BezierPaper::setEndpointTolerance,
+                                &BezierPaper::getEndpointTolerance, "0.:0.000001:1.");
 }
 
 BezierPaper::~BezierPaper() = default;
@@ -117,32 +121,43 @@ void BezierPaper::setControlPoints(std::vector<Eigen::VectorXd> points)
 
 void BezierPaper::setSettings(const BezierPaperSettings &settings)
 {
-    setNodes(settings.nodes);
-    setArcLengthNodes(settings.arcLengthNodes);
-    setResolution(settings.resolution);
-    setCheckSubsteps(settings.checkSubsteps);
-    setUseWorkspace(settings.useWorkspace);
-    setEndpointTolerance(settings.endpointTolerance);
+    settings_ = settings;
+    settings_.nodes = std::max(2u, settings.nodes);
+    settings_.resolution = std::min(1.0, std::max(1e-3, settings.resolution));
+    settings_.checkSubsteps = std::min(32u, std::max(1u, settings.checkSubsteps));
+    settings_.endpointTolerance = std::max(0.0, settings.endpointTolerance);
 }
 
-void BezierPaper::setNodes(unsigned int nodes)
+bool BezierPaper::setNodes(unsigned int nodes)
 {
-    settings_.nodes = std::max(2u, nodes);
+    if (nodes < 2)
+        return false;
+    settings_.nodes = nodes;
+    return true;
 }
 
-void BezierPaper::setResolution(double resolution)
+bool BezierPaper::setResolution(double resolution)
 {
-    settings_.resolution = std::min(1.0, std::max(1e-3, resolution));
+    if (!(resolution >= 1e-3 && resolution <= 1.0))
+        return false;
+    settings_.resolution = resolution;
+    return true;
 }
 
-void BezierPaper::setCheckSubsteps(unsigned int substeps)
+bool BezierPaper::setCheckSubsteps(unsigned int substeps)
 {
-    settings_.checkSubsteps = std::min(32u, std::max(1u, substeps));
+    if (substeps < 1 || substeps > 32)
+        return false;
+    settings_.checkSubsteps = substeps;
+    return true;
 }
 
-void BezierPaper::setEndpointTolerance(double tolerance)
+bool BezierPaper::setEndpointTolerance(double tolerance)
 {
-    settings_.endpointTolerance = std::max(0.0, tolerance);
+    if (!(tolerance >= 0.0) || !std::isfinite(tolerance))
+        return false;
+    settings_.endpointTolerance = tolerance;
+    return true;
 }
 
 ob::PlannerStatus BezierPaper::solve(const ob::PlannerTerminationCondition &ptc)

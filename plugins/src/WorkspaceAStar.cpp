@@ -1,11 +1,13 @@
 #include "pathlab/planners/WorkspaceAStar.h"
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <utility>
 
 #include <ompl/util/Console.h>
 
+#include "CheckedParam.h"
 #include "search/WorkspaceGraph.h"
 
 namespace ob = ompl::base;
@@ -19,23 +21,26 @@ WorkspaceAStar::WorkspaceAStar(const ob::SpaceInformationPtr &si, ToolKinematics
     specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
     setGraph(std::make_unique<search::WorkspaceGraph>(*this, pis_, settings_, kinematics_));
 
-    declareParam<double>("resolution", this, &WorkspaceAStar::setResolution, &WorkspaceAStar::getResolution,
-                         "0.:0.001:100.");
-    // The six box bounds have no setter of their own in the API (setWorkspaceBounds() sets both corners).
+    declareCheckedParam<double>(params(), "resolution", this, &WorkspaceAStar::setResolution,
+                                &WorkspaceAStar::getResolution, "0.:0.001:100.");
+    // The six box bounds have no setter of their own in the API (setWorkspaceBounds() sets both corners). Any finite
+    // value is taken (CheckedParam refuses the rest).
     const char *axes[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a)
-    {
-        const std::string minName = std::string("workspace_min_") + axes[a];
-        const std::string maxName = std::string("workspace_max_") + axes[a];
-        params_.declareParam<double>(
-            minName, [this, a](double v) { settings_.workspaceMin[a] = v; },
-            [this, a] { return settings_.workspaceMin[a]; });
-        params_.declareParam<double>(
-            maxName, [this, a](double v) { settings_.workspaceMax[a] = v; },
-            [this, a] { return settings_.workspaceMax[a]; });
-        params_[minName].setRangeSuggestion("-1000.:0.01:1000.");
-        params_[maxName].setRangeSuggestion("-1000.:0.01:1000.");
-    }
+        for (const bool upper : {false, true})
+        {
+            Eigen::Vector3d &corner = upper ? settings_.workspaceMax : settings_.workspaceMin;
+            auto param = std::make_shared<CheckedParam<double>>(
+                std::string(upper ? "workspace_max_" : "workspace_min_") + axes[a],
+                [&corner, a](double v)
+                {
+                    corner[a] = v;
+                    return true;
+                },
+                [&corner, a] { return corner[a]; });
+            param->setRangeSuggestion("-1000.:0.01:1000.");
+            params_.add(param);
+        }
 }
 
 WorkspaceAStar::~WorkspaceAStar() = default;
@@ -68,14 +73,15 @@ const WorkspaceAStarSettings &WorkspaceAStar::getSettings() const
     return settings_;
 }
 
-void WorkspaceAStar::setResolution(double resolution)
+bool WorkspaceAStar::setResolution(double resolution)
 {
     if (!(resolution >= 0.0) || !std::isfinite(resolution))
     {
         OMPL_ERROR("%s: resolution must be >= 0 (0 derives it from the workspace box)", getName().c_str());
-        return;
+        return false;
     }
     settings_.resolution = resolution;
+    return true;
 }
 
 double WorkspaceAStar::getResolution() const

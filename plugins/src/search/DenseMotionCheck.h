@@ -13,6 +13,7 @@
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include "pathlab/planners/ExactMotionValidator.h"
 #include "pathlab/planners/ValidityCertifier.h"
 
 namespace pathlab::planners::search
@@ -24,8 +25,8 @@ namespace pathlab::planners::search
 /// (a Theta* shortcut, a tightened bend, a lattice diagonal) can pass it and still be found in collision by a
 /// re-check at a finer step; PathLab re-checks every path at L / 10 exactly this way (same n, same fractions,
 /// same interpolation), so with substeps 10 a path that passes here passes there. substeps 1 is checkMotion()
-/// alone. When the validity checker is a ValidityCertifier and the motion validator a DiscreteMotionValidator
-/// (whose samples certificates subsume):
+/// alone, and so is any substeps with an ExactMotionValidator. When the validity checker is a ValidityCertifier and
+/// the motion validator a DiscreteMotionValidator (whose samples certificates subsume):
 /// - with a coarseRadius(), a motion without dense samples probes checkMotion()'s samples, and a probe certified
 ///   coarse vouches for the samples within that radius (motionByCoarseProbes());
 /// - with a certifiedRadius() of at least half a step, the dense check certifies checkMotion()'s states instead
@@ -55,6 +56,9 @@ public:
             release();
         si_ = si;
         substeps_ = std::max(1U, substeps);
+        // An exact motion validator leaves nothing between its answers for denser samples to find.
+        if (dynamic_cast<const ExactMotionValidator *>(si->getMotionValidator().get()) != nullptr)
+            substeps_ = 1;
         spacing_ = si->getStateSpace()->getLongestValidSegmentLength() / static_cast<double>(substeps_);
         if (probe_ == nullptr)
             probe_ = si->allocState();

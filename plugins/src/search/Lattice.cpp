@@ -1,9 +1,11 @@
 #include "search/Lattice.h"
 
+#include <charconv>
 #include <sstream>
 
 #include <ompl/base/spaces/SO2StateSpace.h>
 
+#include "pathlab/planners/OccupancyGrid.h"
 #include "search/NodeIndex.h"
 
 namespace ob = ompl::base;
@@ -95,10 +97,25 @@ void boundLatticeSize(const std::vector<Lattice::Dimension> &dims, std::vector<d
         step = std::max(step, hi);
 }
 
-/// The steps from the settings, or derived from the extents; false with @p error when one is not positive.
-bool chooseSteps(const ob::SpaceInformation &si, const AStarSettings &s, const std::vector<Lattice::Dimension> &dims,
-                 std::vector<double> &steps, std::string &error)
+/// The cell size of the occupancy grid @p si plans on (its validity checker is an OccupancyGridValidityChecker and its
+/// space a RealVectorStateSpace of the grid's dimension), or 0.
+double gridCellSize(const ob::SpaceInformation &si)
 {
+    const auto *checker = dynamic_cast<const OccupancyGridValidityChecker *>(si.getStateValidityChecker().get());
+    const auto *space = dynamic_cast<const ob::RealVectorStateSpace *>(si.getStateSpace().get());
+    if (checker == nullptr || space == nullptr || space->getDimension() != checker->grid().dimension())
+        return 0.0;
+    return checker->grid().cellSize();
+}
+
+/// The steps from the settings, or derived (on a grid its cells, else from the extents); false with @p error when
+/// one is not positive. @p rule says which.
+bool chooseSteps(const ob::SpaceInformation &si, const AStarSettings &s, const std::vector<Lattice::Dimension> &dims,
+                 std::vector<double> &steps, std::string &error, std::string &rule)
+{
+    const bool derived = s.resolutions.empty() && s.resolution <= 0.0;
+    rule = !s.resolutions.empty() ? "resolutions" : derived ? "" : "resolution";
+    const double cell = derived ? gridCellSize(si) : 0.0;
     // A host that checks motions more finely than OMPL's default (PathLab: 0.25 % for point robots) wants finer
     // motion checks, not a lattice with 16 times the nodes.
     const double fraction = std::max(si.getStateValidityCheckingResolution(), AStar::kDefaultLatticeFraction);
@@ -109,7 +126,7 @@ bool chooseSteps(const ob::SpaceInformation &si, const AStarSettings &s, const s
         const double extent = d.so2 ? kTwoPi : d.high - d.low;
         double step = !s.resolutions.empty() ? s.resolutions[i] : s.resolution;
         if (step <= 0.0)
-            step = extent > 0.0 ? extent * fraction : 1.0;
+            step = cell > 0.0 ? cell : extent > 0.0 ? extent * fraction : 1.0;
         if (!std::isfinite(step) || step <= 0.0)
         {
             error = "lattice resolution must be positive and finite";
@@ -117,15 +134,25 @@ bool chooseSteps(const ob::SpaceInformation &si, const AStarSettings &s, const s
         }
         steps[i] = step;
     }
-    if (s.resolutions.empty() && s.resolution <= 0.0)
+    if (derived && cell > 0.0)
+        rule = "resolution 0: the occupancy grid's cell size";
+    else if (derived)
+    {
+        std::ostringstream text;
+        text << "resolution 0: " << 100.0 * fraction << "% of each dimension's extent";
+        const std::vector<double> unbounded = steps;
         boundLatticeSize(dims, steps);
+        if (steps != unbounded)
+            text << ", raised to bound the lattice to 2^24 nodes";
+        rule = text.str();
+    }
     return true;
 }
 
 }  // namespace
 
 bool Lattice::analyse(const ob::SpaceInformation &si, const AStarSettings &settings, std::vector<Dimension> &out,
-                      bool &realVectorOnly, std::string &error)
+                      bool &realVectorOnly, std::string &error, std::string *rule)
 {
     out.clear();
     error.clear();
@@ -150,8 +177,11 @@ bool Lattice::analyse(const ob::SpaceInformation &si, const AStarSettings &setti
         return false;
     }
     std::vector<double> steps;
-    if (!chooseSteps(si, settings, out, steps, error))
+    std::string stepRule;
+    if (!chooseSteps(si, settings, out, steps, error, stepRule))
         return false;
+    if (rule != nullptr)
+        *rule = stepRule;
     for (std::size_t i = 0; i < out.size(); ++i)
     {
         Dimension &d = out[i];
@@ -170,7 +200,7 @@ bool Lattice::analyse(const ob::SpaceInformation &si, const AStarSettings &setti
 bool Lattice::analyse(const ob::SpaceInformation &si, const AStarSettings &settings)
 {
     space_ = si.getStateSpace().get();
-    return analyse(si, settings, dims_, realVectorOnly_, error_);
+    return analyse(si, settings, dims_, realVectorOnly_, error_, &rule_);
 }
 
 AStarNeighbors Lattice::effectiveNeighbors(AStarNeighbors neighbors, std::size_t dimensions)
@@ -214,6 +244,19 @@ bool Lattice::anchorAt(const ob::State *anchor, AStarNeighbors neighbors)
     }
     keySpace_ = stride;
     buildOffsets(effectiveNeighbors(neighbors, dims_.size()));
+    keyDeltas_.assign(offsetCount_, 0);
+    offsetLengths_.assign(offsetCount_, 0.0);
+    for (std::size_t o = 0; o < offsetCount_; ++o)
+    {
+        double squares = 0.0;
+        for (std::size_t i = 0; i < dims_.size(); ++i)
+        {
+            const std::int8_t off = offsets_[o * dims_.size() + i];
+            keyDeltas_[o] += off * static_cast<std::int64_t>(dims_[i].stride);
+            squares += off != 0 ? dims_[i].step * dims_[i].step : 0.0;
+        }
+        offsetLengths_[o] = std::sqrt(squares);
+    }
     return true;
 }
 
@@ -252,10 +295,23 @@ void Lattice::buildOffsets(AStarNeighbors neighbors)
 
 std::string Lattice::describeSteps() const
 {
-    std::ostringstream steps;
+    // Every solve() reports its steps: to_chars, not a stream (a stream costs microseconds on a short search).
+    std::string steps;
+    char number[32];
     for (std::size_t i = 0; i < dims_.size(); ++i)
-        steps << (i == 0 ? "" : " ") << dims_[i].step;
-    return steps.str();
+    {
+        const auto end = std::to_chars(number, number + sizeof(number), dims_[i].step, std::chars_format::general, 6);
+        steps.append(i == 0 ? "" : " ").append(number, end.ptr);
+    }
+    return steps;
+}
+
+std::string Lattice::describeCounts() const
+{
+    std::ostringstream counts;
+    for (std::size_t i = 0; i < dims_.size(); ++i)
+        counts << (i == 0 ? "" : "x") << dims_[i].count;
+    return counts.str();
 }
 
 std::vector<std::uint64_t> Lattice::cornersOf(const ob::State *s) const

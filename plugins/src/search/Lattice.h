@@ -38,8 +38,10 @@ public:
     /// Flattens @p si's space into @p out and sets the steps from @p settings (anchor, counts and strides are left
     /// for anchor()). False with @p error set when the space or the settings cannot make a lattice. Static, so const
     /// getters can ask without touching a planner's lattice.
+    /// @p rule, when given: how the steps were chosen ("resolution 0: the occupancy grid's cell size", ...).
     static bool analyse(const ompl::base::SpaceInformation &si, const AStarSettings &settings,
-                        std::vector<Dimension> &out, bool &realVectorOnly, std::string &error);
+                        std::vector<Dimension> &out, bool &realVectorOnly, std::string &error,
+                        std::string *rule = nullptr);
 
     /// "auto" resolved for a space of @p dimensions.
     static AStarNeighbors effectiveNeighbors(AStarNeighbors neighbors, std::size_t dimensions);
@@ -55,6 +57,15 @@ public:
     {
         return error_;
     }
+
+    /// How the last analyse() chose the steps (see the static analyse()).
+    const std::string &stepRule() const
+    {
+        return rule_;
+    }
+
+    /// The nodes per dimension, "101x101", after anchorAt().
+    std::string describeCounts() const;
 
     const std::vector<Dimension> &dimensions() const
     {
@@ -157,6 +168,37 @@ public:
         return true;
     }
 
+    /// Whether every neighbour of the node with indices @p k is on the lattice without wrapping around, so that
+    /// neighbour @p o's key is the node's key plus keyDelta(o) (the search's fast path).
+    bool interior(const std::vector<std::int64_t> &k) const
+    {
+        for (std::size_t i = 0; i < dims_.size(); ++i)
+            if (k[i] < 1 || k[i] + 1 >= dims_[i].count)
+                return false;
+        return true;
+    }
+
+    /// Key of neighbour @p o minus the node's key, for interior() nodes.
+    std::int64_t keyDelta(std::size_t o) const
+    {
+        return keyDeltas_[o];
+    }
+
+    /// Indices of neighbour @p o of the interior() node with indices @p k.
+    void offsetIndices(std::size_t o, const std::vector<std::int64_t> &k, std::vector<std::int64_t> &out) const
+    {
+        const std::int8_t *off = &offsets_[o * dims_.size()];
+        for (std::size_t i = 0; i < dims_.size(); ++i)
+            out[i] = k[i] + off[i];
+    }
+
+    /// Euclidean length of neighbour offset @p o (its steps per dimension), which is the lattice edge's cost in a
+    /// plain RealVectorStateSpace.
+    double offsetLength(std::size_t o) const
+    {
+        return offsetLengths_[o];
+    }
+
     /// Keys of the corners of the lattice cell containing @p s (up to 2^d, without repeats).
     std::vector<std::uint64_t> cornersOf(const ompl::base::State *s) const;
 
@@ -176,8 +218,11 @@ private:
     std::vector<Dimension> dims_;
     bool realVectorOnly_{false};
     std::string error_;
+    std::string rule_;
     std::uint64_t keySpace_{0};
     std::vector<std::int8_t> offsets_;  // neighbour offsets, dims_.size() per neighbour
+    std::vector<std::int64_t> keyDeltas_;
+    std::vector<double> offsetLengths_;
     std::size_t offsetCount_{0};
 };
 

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <typeinfo>
 #include <utility>
 
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include "search/PathTightening.h"
@@ -93,6 +97,12 @@ std::optional<SolveReport> LatticeGraph::begin(const ob::PlannerTerminationCondi
     weight_ = settings_.heuristicWeight;
     anyAngle_ = settings_.anyAngle;
     lazy_ = settings_.lazyEdges;
+    // Tightening's budget is all the step count is for.
+    countSteps_ = anyAngle_ && settings_.tightenPath;
+    // Lattice mode in a plain real-vector space: a lattice edge costs its offset's length (one table look-up, not a
+    // virtual distance call). Any-angle searches keep the distance calls, so their order of equal-cost nodes, and
+    // so their paths, stay as they were.
+    latticeCosts_ = !anyAngle_ && typeid(*si_->getStateSpace()) == typeid(ob::RealVectorStateSpace);
     goal_ = planner_.getProblemDefinition()->getGoal().get();
     goalRegion_ = goal_->hasType(ob::GOAL_REGION) ? dynamic_cast<const ob::GoalRegion *>(goal_) : nullptr;
     if (scratch_ == nullptr)
@@ -120,6 +130,8 @@ std::optional<SolveReport> LatticeGraph::beginGoals()
 {
     // Goal states (when the goal can give them) are joined from the corners of their lattice cells.
     bool explicitGoalStates = false;
+    std::vector<const ob::State *> goalStates;
+    std::vector<std::vector<std::uint64_t>> goalStateCorners;
     for (ob::State *st : validGoalStates(*goal_, explicitGoalStates))
     {
         Node n;
@@ -132,9 +144,34 @@ std::optional<SolveReport> LatticeGraph::beginGoals()
         cornersOf_[id] = lattice_.cornersOf(search_[id].state);
         for (const std::uint64_t key : cornersOf_[id])
             goalCorners_[key].push_back(id);
+        goalStates.push_back(search_[id].state);
+        goalStateCorners.push_back(cornersOf_[id]);
     }
     if (explicitGoalStates && goalCorners_.empty())
         return SolveReport{SolveOutcome::InvalidGoal, "every goal state is invalid or out of bounds"};
+    // Lattice bounds need the goal's states: only GoalState and GoalStates give all of them (sampled states of a
+    // region are some of its states, a bound to them would overestimate).
+    if (!explicitGoalStates)
+        goalStates.clear();
+    std::string error;
+    if (!heuristic_.prepare(*si_, lattice_, settings_.heuristic,
+                            Lattice::effectiveNeighbors(settings_.neighbors, lattice_.size()), anyAngle_, goalStates,
+                            goalStateCorners, goalRegion_ != nullptr ? goalRegion_->getThreshold() : 0.0, error))
+        return SolveReport{SolveOutcome::UnsupportedProblem, error};
+    heuristicUsed_ = heuristic_.chosen();
+    latticeBounds_ = heuristic_.usesLattice();
+    // The goal test by the bound needs the goal to be exactly its states within the threshold (GoalState and
+    // GoalStates, not a subclass that tests more), and no approximate solutions (which rank nodes by distance).
+    const std::type_info &goalType = typeid(*goal_);
+    boundGoalTest_ = latticeBounds_ && !settings_.approximateSolutions &&
+                     (goalType == typeid(ob::GoalState) || goalType == typeid(ob::GoalStates));
+    if (boundGoalTest_)
+    {
+        double smallest = kInf;
+        for (const Lattice::Dimension &d : lattice_.dimensions())
+            smallest = std::min(smallest, d.step);
+        goalReach_ = 2.0 * heuristic_.distanceRatio() * goalRegion_->getThreshold() + 1e-9 * smallest;
+    }
     return std::nullopt;
 }
 
@@ -146,7 +183,7 @@ void LatticeGraph::beginStarts(const std::vector<const ob::State *> &starts)
         n.key = lattice_.keyOf(idx_);
         n.state = copyOf(starts.front());  // exactly the start, not a rounded lattice point
         n.g = 0.0;
-        evaluate(n);
+        evaluate(n, true);
         search_.push(search_.add(n.key, n));
     }
     for (std::size_t i = 1; i < starts.size(); ++i)
@@ -155,7 +192,7 @@ void LatticeGraph::beginStarts(const std::vector<const ob::State *> &starts)
         n.state = copyOf(starts[i]);
         n.kind = Kind::Start;
         n.g = 0.0;
-        evaluate(n);
+        evaluate(n, false);  // off the lattice: its join to a corner may undercut a lattice bound
         const std::uint32_t id = search_.add(n);
         cornersOf_[id] = lattice_.cornersOf(n.state);
         for (const std::uint64_t key : cornersOf_[id])
@@ -184,12 +221,29 @@ ob::State *LatticeGraph::copyOf(const ob::State *source)
     return s;
 }
 
-void LatticeGraph::evaluate(Node &n) const
+void LatticeGraph::evaluate(Node &n, bool latticeNode) const
 {
+    if (latticeNode && boundGoalTest_)
+    {
+        // The lattice bound is at most kappa times the distance to the nearest goal state: beyond the reach no goal
+        // state is within the threshold, and isSatisfied() (a virtual distance call per goal state) can be skipped.
+        double nearest = kInf;
+        const double bound = heuristic_.latticeBound(n.state, &nearest);
+        if (nearest > goalReach_)
+        {
+            n.goal = false;
+            n.goalDistance = nearest;  // only approximate solutions read it, and they turn this test off
+            n.h = weight_ * bound;
+            return;
+        }
+    }
     double d = kInf;
     n.goal = goal_->isSatisfied(n.state, &d);
     n.goalDistance = d;
-    n.h = goalRegion_ != nullptr ? weight_ * std::max(0.0, d - goalRegion_->getThreshold()) : 0.0;
+    double h = goalRegion_ != nullptr ? std::max(0.0, d - goalRegion_->getThreshold()) : 0.0;
+    if (latticeNode && latticeBounds_)
+        h = std::max(h, heuristic_.latticeBound(n.state));  // both are admissible and consistent, so is their max
+    n.h = weight_ * h;
     if (!std::isfinite(n.h))
         n.h = 0.0;
 }
@@ -206,12 +260,12 @@ std::uint32_t LatticeGraph::latticeNode(std::uint64_t key, const std::vector<std
     {
         n.state = copyOf(scratch_);
         n.unchecked = true;
-        evaluate(n);
+        evaluate(n, true);
     }
     else if (si_->isValid(scratch_))
     {
         n.state = copyOf(scratch_);
-        evaluate(n);
+        evaluate(n, true);
     }
     return search_.add(key, n);
 }
@@ -226,17 +280,18 @@ std::uint32_t LatticeGraph::latticeNode(std::uint64_t key)
 
 bool LatticeGraph::motionValid(const ob::State *a, const ob::State *b)
 {
-    searchSteps_ += motionSteps(*si_, search_.dense(), a, b, search_.denseEdges());
+    if (countSteps_)
+        searchSteps_ += motionSteps(*si_, search_.dense(), a, b, search_.denseEdges());
     return search_.motionValid(a, b);
 }
 
-void LatticeGraph::relax(std::uint32_t from, std::uint32_t to)
+void LatticeGraph::relax(std::uint32_t from, std::uint32_t to, double cost)
 {
     const Node &s = search_[from];
     const Node &n = search_[to];
     if (n.closed || n.state == nullptr)
         return;
-    double best = s.g + si_->distance(s.state, n.state);
+    double best = s.g + (cost >= 0.0 ? cost : si_->distance(s.state, n.state));
     std::uint32_t parent = from;
     bool shortcut = false;
     if (anyAngle_ && s.parent != kNoNode)
@@ -365,14 +420,32 @@ bool LatticeGraph::expand(std::uint32_t id, const ob::PlannerTerminationConditio
         return true;
     const std::uint64_t key = search_[id].key;
     lattice_.decode(key, idx_);
+    // Away from the lattice's faces a neighbour's key is the node's plus a fixed delta, and its indices are needed
+    // only when it is new.
+    const bool interior = lattice_.interior(idx_);
     for (std::size_t o = 0; o < lattice_.neighbourCount(); ++o)
     {
         if ((o & kPtcNeighbourMask) == kPtcNeighbourMask && ptc)
             return false;
         std::uint64_t nkey = 0;
-        if (!lattice_.neighbour(o, idx_, nidx_, nkey) || nkey == key)
-            continue;
-        relax(id, latticeNode(nkey, nidx_));
+        std::uint32_t nid = kNoNode;
+        if (interior)
+        {
+            nkey = key + static_cast<std::uint64_t>(lattice_.keyDelta(o));
+            nid = search_.find(nkey);
+            if (nid == kNoNode)
+            {
+                lattice_.offsetIndices(o, idx_, nidx_);
+                nid = latticeNode(nkey, nidx_);
+            }
+        }
+        else
+        {
+            if (!lattice_.neighbour(o, idx_, nidx_, nkey) || nkey == key)
+                continue;
+            nid = latticeNode(nkey, nidx_);
+        }
+        relax(id, nid, latticeCosts_ ? lattice_.offsetLength(o) : -1.0);
     }
     if (!goalCorners_.empty())
         if (auto it = goalCorners_.find(key); it != goalCorners_.end())
@@ -389,6 +462,9 @@ bool LatticeGraph::expand(std::uint32_t id, const ob::PlannerTerminationConditio
 /// or goal join) fails.
 bool LatticeGraph::densePath(std::uint32_t last, std::vector<std::uint32_t> &out) const
 {
+    // Every edge of the chain passed the search's own check (checkMotion()) before its end was expanded; without
+    // dense samples (check_substeps 1, or an ExactMotionValidator) the re-check would repeat it.
+    const bool recheck = search_.dense().substeps() > 1;
     std::vector<std::uint32_t> chain;
     search_.chainTo(last, chain);
     out.assign(1, chain.front());
@@ -401,7 +477,7 @@ bool LatticeGraph::densePath(std::uint32_t last, std::vector<std::uint32_t> &out
             const std::uint32_t u = out.back();
             const std::uint32_t v = pending.back();
             // A goal state on a lattice node would repeat it: zero-length segments are dropped.
-            if (si_->distance(search_[u].state, search_[v].state) <= 0.0 ||
+            if (si_->distance(search_[u].state, search_[v].state) <= 0.0 || !recheck ||
                 search_.dense().valid(search_[u].state, search_[v].state))
             {
                 if (si_->distance(search_[u].state, search_[v].state) > 0.0)
@@ -439,18 +515,23 @@ double LatticeGraph::addApproximatePath(std::uint32_t id, const ob::PlannerTermi
 void LatticeGraph::addPath(const std::vector<std::uint32_t> &ids, bool approximate, double difference,
                            const ob::PlannerTerminationCondition &ptc)
 {
-    std::vector<ob::State *> states;
-    states.reserve(ids.size());
-    for (const std::uint32_t id : ids)
-        states.push_back(si_->cloneState(search_[id].state));
-    if (anyAngle_ && settings_.tightenPath)
-        PathTightener(*si_, search_.dense(), searchSteps_, ptc).tighten(states);
     auto path = std::make_shared<og::PathGeometric>(si_);
-    for (ob::State *s : states)
+    if (anyAngle_ && settings_.tightenPath)
     {
-        path->append(s);
-        si_->freeState(s);
+        std::vector<ob::State *> states;
+        states.reserve(ids.size());
+        for (const std::uint32_t id : ids)
+            states.push_back(si_->cloneState(search_[id].state));
+        PathTightener(*si_, search_.dense(), searchSteps_, ptc).tighten(states);
+        for (ob::State *s : states)
+        {
+            path->append(s);
+            si_->freeState(s);
+        }
     }
+    else
+        for (const std::uint32_t id : ids)
+            path->append(search_[id].state);  // append() copies
     planner_.getProblemDefinition()->addSolutionPath(path, approximate, difference, planner_.getName());
 }
 
@@ -461,6 +542,33 @@ std::string LatticeGraph::describeResolution() const
 
 void LatticeGraph::plannerData(ob::PlannerData &data) const
 {
+    if (lattice_.keySpace() > 0)
+    {
+        data.properties["lattice_steps"] = lattice_.describeSteps();
+        data.properties["lattice_rule"] = lattice_.stepRule();
+        data.properties["lattice_nodes"] = lattice_.describeCounts();
+        data.properties["neighbors"] =
+            Lattice::effectiveNeighbors(settings_.neighbors, lattice_.size()) == AStarNeighbors::Axis ? "axis" : "full";
+        data.properties["heuristic"] = AStar::toString(heuristicUsed_);
+    }
+    else
+    {
+        // No solve yet: the steps the settings give (the node counts depend on the start, which anchors the lattice).
+        std::vector<Lattice::Dimension> dims;
+        bool realVectorOnly = false;
+        std::string error;
+        std::string rule;
+        if (Lattice::analyse(*si_, settings_, dims, realVectorOnly, error, &rule))
+        {
+            std::ostringstream steps;
+            for (std::size_t i = 0; i < dims.size(); ++i)
+                steps << (i == 0 ? "" : " ") << dims[i].step;
+            data.properties["lattice_steps"] = steps.str();
+            data.properties["lattice_rule"] = rule;
+            data.properties["neighbors"] =
+                Lattice::effectiveNeighbors(settings_.neighbors, dims.size()) == AStarNeighbors::Axis ? "axis" : "full";
+        }
+    }
     for (const Node &n : search_.nodes())
     {
         if (!n.closed || n.state == nullptr)

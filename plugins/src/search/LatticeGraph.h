@@ -18,6 +18,7 @@
 #include "pathlab/planners/AStar.h"
 #include "search/BestFirstSearch.h"
 #include "search/Lattice.h"
+#include "search/LatticeHeuristic.h"
 #include "search/StateArena.h"
 
 namespace pathlab::planners::search
@@ -68,7 +69,15 @@ public:
         return search_.expansions();
     }
 
+    /// The expanded nodes, and as properties the lattice and heuristic of the last solve() (before one, the steps
+    /// the settings give): lattice_steps, lattice_rule, lattice_nodes, neighbors, heuristic.
     void plannerData(ompl::base::PlannerData &data) const override;
+
+    /// The heuristic the last solve() used (Auto before one).
+    AStarHeuristic heuristicUsed() const
+    {
+        return heuristicUsed_;
+    }
 
     // ---- the graph BestFirstSearch drives (see BestFirstSearch.h) ---------------------------------------
 
@@ -86,11 +95,13 @@ private:
     std::optional<SolveReport> beginGoals();
     void beginStarts(const std::vector<const ompl::base::State *> &starts);
     ompl::base::State *copyOf(const ompl::base::State *source);
-    void evaluate(Node &n) const;
+    /// Goal test and heuristic of @p n; @p latticeNode: it is a node of the lattice (lattice bounds apply).
+    void evaluate(Node &n, bool latticeNode) const;
     std::uint32_t latticeNode(std::uint64_t key, const std::vector<std::int64_t> &k);
     std::uint32_t latticeNode(std::uint64_t key);
     bool motionValid(const ompl::base::State *a, const ompl::base::State *b);
-    void relax(std::uint32_t from, std::uint32_t to);
+    /// @p cost: of the edge from -> to, or negative to ask the space's distance.
+    void relax(std::uint32_t from, std::uint32_t to, double cost = -1.0);
     void closedPredecessors(std::uint32_t id, std::vector<std::uint32_t> &out);
     bool densePath(std::uint32_t last, std::vector<std::uint32_t> &out) const;
     void addPath(const std::vector<std::uint32_t> &ids, bool approximate, double difference,
@@ -99,6 +110,11 @@ private:
     const AStarSettings &settings_;
 
     Lattice lattice_;
+    LatticeHeuristic heuristic_;
+    AStarHeuristic heuristicUsed_{AStarHeuristic::Auto};
+    bool latticeBounds_{false};  // heuristic_.usesLattice() for the current search
+    bool boundGoalTest_{false};  // lattice nodes beyond goalReach_ of the bound skip isSatisfied() (evaluate())
+    double goalReach_{0.0};
     BestFirstSearch<Node> search_;
     std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> goalCorners_;   // corner key -> goal nodes
     std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> startCorners_;  // corner key -> start nodes
@@ -115,6 +131,8 @@ private:
     double weight_{1.0};
     bool anyAngle_{true};
     bool lazy_{false};
+    bool countSteps_{true};     // searchSteps_ is counted (tightening needs it)
+    bool latticeCosts_{false};  // lattice edges cost Lattice::offsetLength()
 };
 
 }  // namespace pathlab::planners::search

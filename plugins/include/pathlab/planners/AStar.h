@@ -19,21 +19,37 @@ enum class AStarNeighbors
     Auto,  ///< "full" up to 5 dimensions (242 neighbours), "axis" from 6 on (3^6 − 1 = 728 would be) ("auto").
 };
 
+/// The heuristic of AStar's search: a lower bound on the cost from a lattice node to the goal (times heuristic_weight).
+enum class AStarHeuristic
+{
+    Auto,       ///< The tightest admissible one here: Euclidean with any_angle, else Octile on "full", Manhattan on
+                ///< "axis"; Euclidean for a goal region or a space the lattice bounds do not know ("auto").
+    Euclidean,  ///< The goal's distance, GoalRegion::distanceGoal() minus the threshold ("euclidean").
+    Octile,     ///< The cheapest lattice path on the full neighbour set: octile in the plane, its d-dimensional
+                ///< extension otherwise ("octile"). Admissible on both neighbour sets, not with any_angle.
+    Manhattan,  ///< The cheapest lattice path on the axis neighbour set ("manhattan"). Overestimates on "full".
+};
+
 /// Tunables of AStar; each is also an OMPL parameter (name in brackets). The ones every PathLab best-first search
 /// has (heuristic_weight, approximate_solutions, goal_samples, check_substeps) are in BestFirstSettings; for AStar,
-/// the heuristic is the goal's distance, check_substeps also checks every tightening move, a Theta* shortcut that
+/// the heuristic is the `heuristic` setting's (the goal's distance, or a lattice bound), check_substeps also checks
+/// every tightening move, a Theta* shortcut that
 /// fails it is replaced by the lattice edges it stood for (only a failing lattice edge makes the search run again),
 /// and besides the goal_samples joined to the lattice, lattice nodes are tested for membership of the goal region.
 struct AStarSettings : BestFirstSettings
 {
-    /// [resolution] Lattice step in every dimension, in the space's units (radians for SO2). 0 derives it per
-    /// dimension as extent × the space information's state validity checking resolution (the longest valid
-    /// segment fraction, 1% by default), but never finer than 1% (AStar::kDefaultLatticeFraction): 1 unit on a
-    /// 100-unit-wide space. When that lattice would have more than
-    /// kDefaultLatticeNodes nodes (high dimensions: 2000^5 for a 5-DOF arm checked every 0.005 rad), every step
-    /// is raised to at least one common step s chosen so that it has about that many: 0.15 rad for the
-    /// Lab-Volt 5250's joint ranges, where a finer lattice only multiplies the nodes a search must visit. The
-    /// motion between lattice nodes is still checked at the space's own resolution.
+    /// [resolution] Lattice step in every dimension, in the space's units (radians for SO2). 0 derives it:
+    /// - on an OccupancyGrid (the validity checker is an OccupancyGridValidityChecker): the grid's cell size, so
+    ///   that lattice nodes are the cells (anchor the start at a cell centre);
+    /// - otherwise per dimension as extent × the space information's state validity checking resolution (the
+    ///   longest valid segment fraction, 1% by default), but never finer than 1% (AStar::kDefaultLatticeFraction):
+    ///   1 unit on a 100-unit-wide space, 5.12 cells on a 512-cell map, which is not that map's grid. When that
+    ///   lattice would have more than kDefaultLatticeNodes nodes (high dimensions: 2000^5 for a 5-DOF arm checked
+    ///   every 0.005 rad), every step is raised to at least one common step s chosen so that it has about that many:
+    ///   0.15 rad for the Lab-Volt 5250's joint ranges, where a finer lattice only multiplies the nodes a search
+    ///   must visit.
+    /// The motion between lattice nodes is still checked at the space's own resolution. getLatticeResolution()
+    /// and getPlannerData() (properties "lattice_steps", "lattice_nodes") say which lattice was used.
     double resolution{0.0};
     /// [resolutions] Per-dimension steps; overrides `resolution` when non-empty (one value per dimension of
     /// the flattened space, in value order: e.g. x, y, θ for SE2).
@@ -58,6 +74,10 @@ struct AStarSettings : BestFirstSettings
     /// depend on the machine): where checks are dear, as for an arm's long legs, it stops early with a valid,
     /// partly tightened path.
     bool tightenPath{true};
+    /// [heuristic] "auto", "euclidean", "octile" or "manhattan" (AStarHeuristic). auto keeps the search optimal on
+    /// the lattice: with any_angle off and goal states, the octile bound ("full") or Manhattan ("axis") expands
+    /// fewer nodes than the straight-line distance (on Moving AI's arena map, 8-connected: see plugins/README.md).
+    AStarHeuristic heuristic{AStarHeuristic::Auto};
 };
 
 /**
@@ -66,8 +86,9 @@ struct AStarSettings : BestFirstSettings
    A* on a lattice over the problem's own state space: any RealVectorStateSpace, and compound spaces of real
    vectors and SO2 (SE2, ...), SO2 with wrap-around. The lattice is anchored at the start state, so the start
    is a node; other start states and the goal states are joined to the corners of the lattice cell that
-   contains them through checked motions. Edge cost is the space's distance, the heuristic is the goal's
-   distance (GoalRegion::distanceGoal minus the threshold) times a weight. With any_angle on (the default) it
+   contains them through checked motions. Edge cost is the space's distance; the heuristic (`heuristic`) is the
+   goal's distance (GoalRegion::distanceGoal minus the threshold) or, with any_angle off, the cheapest lattice path
+   to the goal states (octile, Manhattan), times a weight. With any_angle on (the default) it
    runs lazy Theta*: a node's parent may be its predecessor's parent when the straight motion between them is
    valid, checked when the node is expanded, so paths follow any direction; with any_angle off it returns the
    lattice-optimal path (for heuristic_weight 1). With tighten_path (default) the any-angle path's bends are then
@@ -79,9 +100,10 @@ struct AStarSettings : BestFirstSettings
    Outcomes (lastReport(); the PlannerStatus rule of SolveOutcome.h): ExactSolution; ApproximateSolution (path to
    the expanded node closest to the goal) only when approximate_solutions is on; otherwise Timeout (TIMEOUT) when
    the termination condition fires first, and NoPathAtResolution (ABORT, "no path at this resolution") when the
-   open list empties: more time would not help there, a finer resolution might. A space that is not made of real
-   vectors and SO2, settings that make no lattice, or a lattice too large for 63-bit keys are UnsupportedProblem
-   (ABORT), with a message naming the cause.
+   open list empties: more time would not help there, a finer resolution might (ABORT, since OMPL 1.5.2 has no
+   status for "no path on this lattice"; lastReport() has the words). A space that is not made of real vectors and
+   SO2, settings that make no lattice, a lattice too large for 63-bit keys, or a lattice heuristic without goal
+   states are UnsupportedProblem (ABORT), with a message naming the cause.
 
    Each solve() is a complete search from scratch (deterministic: the same problem gives the same path), so
    solve/clear/solve and repeated solves return the same result. The termination condition is polled every few
@@ -119,21 +141,27 @@ public:
     void setSettings(const AStarSettings &settings);
     const AStarSettings &getSettings() const;
 
-    void setResolution(double resolution);
+    // Every setter returns false, leaving the setting as it was, for a value it refuses (so does setParam()).
+
+    /// >= 0 and finite.
+    bool setResolution(double resolution);
     double getResolution() const;
-    /// Space-separated per-dimension steps ("1 1 0.05"); "auto" (or empty) to use `resolution`, which
-    /// getResolutions() reports as "auto".
-    void setResolutions(const std::string &resolutions);
+    /// Space-separated per-dimension steps ("1 1 0.05"), each positive; "auto" (or empty) to use `resolution`,
+    /// which getResolutions() reports as "auto".
+    bool setResolutions(const std::string &resolutions);
     std::string getResolutions() const;
     /// "full", "axis" or "auto".
-    void setNeighbors(const std::string &neighbors);
+    bool setNeighbors(const std::string &neighbors);
     std::string getNeighbors() const;
-    void setLazyEdges(bool lazy);
+    bool setLazyEdges(bool lazy);
     bool getLazyEdges() const;
-    void setAnyAngle(bool anyAngle);
+    bool setAnyAngle(bool anyAngle);
     bool getAnyAngle() const;
-    void setTightenPath(bool tighten);
+    bool setTightenPath(bool tighten);
     bool getTightenPath() const;
+    /// "auto", "euclidean", "octile" or "manhattan".
+    bool setHeuristic(const std::string &heuristic);
+    std::string getHeuristic() const;
 
     /// Default lattice size bound (see AStarSettings::resolution).
     static constexpr double kDefaultLatticeNodes = 16777216.0;  // 2^24
@@ -145,6 +173,11 @@ public:
     std::vector<double> getLatticeResolution() const;
     /// Neighbour set the last setup() or solve() used ("auto" resolved).
     AStarNeighbors getEffectiveNeighbors() const;
+    /// Heuristic the last solve() used ("auto" resolved; Auto before any solve()).
+    AStarHeuristic getEffectiveHeuristic() const;
+
+    /// Name of a heuristic as the `heuristic` parameter spells it.
+    static const char *toString(AStarHeuristic heuristic);
 
 private:
     AStarSettings settings_;

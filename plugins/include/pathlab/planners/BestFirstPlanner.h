@@ -67,15 +67,18 @@ public:
     /// Nodes expanded by the last solve() (both searches, when a failed dense check made it search again).
     std::size_t getExpansionCount() const;
 
-    void setHeuristicWeight(double weight);
+    // Every setter returns false, leaving the setting as it was, for a value it refuses (so does setParam()).
+
+    /// >= 0 and finite.
+    bool setHeuristicWeight(double weight);
     double getHeuristicWeight() const;
-    void setApproximateSolutions(bool approximate);
+    bool setApproximateSolutions(bool approximate);
     bool getApproximateSolutions() const;
     /// At least 1.
-    void setGoalSamples(unsigned int samples);
+    bool setGoalSamples(unsigned int samples);
     unsigned int getGoalSamples() const;
     /// 1..32; 1 turns the dense check off.
-    void setCheckSubsteps(unsigned int substeps);
+    bool setCheckSubsteps(unsigned int substeps);
     unsigned int getCheckSubsteps() const;
 
 protected:

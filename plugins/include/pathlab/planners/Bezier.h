@@ -63,72 +63,75 @@ public:
         return settings_;
     }
 
-    void setNodes(unsigned int nodes);
+    // Every parameter setter returns false, leaving the setting as it was, for a value outside the range
+    // withinRanges() enforces (so does setParam()); setSettings() moves values into it instead.
+
+    bool setNodes(unsigned int nodes);
     unsigned int getNodes() const
     {
         return settings_.nodes;
     }
-    void setResolution(double resolution);
+    bool setResolution(double resolution);
     double getResolution() const
     {
         return settings_.resolution;
     }
-    void setMaxDegree(unsigned int degree);
+    bool setMaxDegree(unsigned int degree);
     unsigned int getMaxDegree() const
     {
         return settings_.maxDegree;
     }
-    void setMaxIterations(unsigned int iterations);
+    bool setMaxIterations(unsigned int iterations);
     unsigned int getMaxIterations() const
     {
         return settings_.maxIterations;
     }
-    void setShapingBudget(double budget);
+    bool setShapingBudget(double budget);
     double getShapingBudget() const
     {
         return settings_.shapingBudget;
     }
-    void setSegmentDegree(unsigned int degree);
+    bool setSegmentDegree(unsigned int degree);
     unsigned int getSegmentDegree() const
     {
         return settings_.segmentDegree;
     }
-    void setUseWorkspace(bool useWorkspace);
+    bool setUseWorkspace(bool useWorkspace);
     bool getUseWorkspace() const
     {
         return settings_.useWorkspace;
     }
-    void setRange(double range);
+    bool setRange(double range);
     double getRange() const
     {
         return settings_.range;
     }
-    void setShortcut(bool shortcut);
+    bool setShortcut(bool shortcut);
     bool getShortcut() const
     {
         return settings_.shortcut;
     }
-    void setCheckSubsteps(unsigned int substeps);
+    bool setCheckSubsteps(unsigned int substeps);
     unsigned int getCheckSubsteps() const
     {
         return settings_.checkSubsteps;
     }
-    void setFineChecks(unsigned int where);
+    bool setFineChecks(unsigned int where);
     unsigned int getFineChecks() const
     {
         return settings_.fineChecks;
     }
-    void setCertify(bool certify);
+    bool setCertify(bool certify);
     bool getCertify() const
     {
         return settings_.certify;
     }
-    void setFineRadius(double radius);
+    bool setFineRadius(double radius);
     double getFineRadius() const
     {
         return settings_.fineRadius;
     }
-    void setLazySearch(bool lazy);
+    bool setLazySearch(bool lazy);
     bool getLazySearch() const
     {
         return settings_.lazySearch;

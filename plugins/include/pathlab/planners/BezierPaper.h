@@ -75,38 +75,47 @@ public:
         return settings_;
     }
 
-    void setNodes(unsigned int nodes);
+    // Every parameter setter returns false, leaving the setting as it was, for a value it refuses (so does
+    // setParam()); setSettings() moves values into range instead.
+
+    /// At least 2.
+    bool setNodes(unsigned int nodes);
     unsigned int getNodes() const
     {
         return settings_.nodes;
     }
-    void setArcLengthNodes(bool arcLength)
+    bool setArcLengthNodes(bool arcLength)
     {
         settings_.arcLengthNodes = arcLength;
+        return true;
     }
     bool getArcLengthNodes() const
     {
         return settings_.arcLengthNodes;
     }
-    void setResolution(double resolution);
+    /// 0.001 to 1.
+    bool setResolution(double resolution);
     double getResolution() const
     {
         return settings_.resolution;
     }
-    void setCheckSubsteps(unsigned int substeps);
+    /// 1 to 32.
+    bool setCheckSubsteps(unsigned int substeps);
     unsigned int getCheckSubsteps() const
     {
         return settings_.checkSubsteps;
     }
-    void setUseWorkspace(bool useWorkspace)
+    bool setUseWorkspace(bool useWorkspace)
     {
         settings_.useWorkspace = useWorkspace;
+        return true;
     }
     bool getUseWorkspace() const
     {
         return settings_.useWorkspace;
     }
-    void setEndpointTolerance(double tolerance);
+    /// >= 0.
+    bool setEndpointTolerance(double tolerance);
     double getEndpointTolerance() const
     {
         return settings_.endpointTolerance;

@@ -81,7 +81,8 @@ public:
     void setSettings(const WorkspaceAStarSettings &settings);
     const WorkspaceAStarSettings &getSettings() const;
 
-    void setResolution(double resolution);
+    /// >= 0 and finite; false (unchanged) otherwise, as for every parameter setter (so does setParam()).
+    bool setResolution(double resolution);
     double getResolution() const;
     /// Sets the grid's box (both corners); max <= min on an axis means "derive it".
     void setWorkspaceBounds(const Eigen::Vector3d &min, const Eigen::Vector3d &max);
