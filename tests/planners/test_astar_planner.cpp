@@ -465,8 +465,12 @@ TEST(AStar, ParametersRoundTrip)
     EXPECT_EQ(planner.getLatticeResolution(), (std::vector<double>{0.5, 2.0}));
     EXPECT_TRUE(planner.params().setParam("check_substeps", "4"));
     EXPECT_EQ(planner.getCheckSubsteps(), 4U);
-    planner.setCheckSubsteps(0);
-    EXPECT_EQ(planner.getCheckSubsteps(), 1U);
+    // A value the setter refuses leaves the setting as it was, and setParam() says so (issue 18).
+    EXPECT_FALSE(planner.setCheckSubsteps(0));
+    EXPECT_EQ(planner.getCheckSubsteps(), 4U);
+    EXPECT_FALSE(planner.params().setParam("check_substeps", "0"));
+    EXPECT_FALSE(planner.params().setParam("neighbors", "bogus"));
+    EXPECT_EQ(planner.getNeighbors(), "axis");
     EXPECT_TRUE(planner.params().setParam("neighbors", "auto"));
     EXPECT_EQ(planner.getNeighbors(), "auto");
     EXPECT_EQ(planner.getName(), "AStar");

@@ -280,8 +280,11 @@ TEST(BezierPaperContract, ParametersRoundTripAndOfferRanges)
                                                "resolution", "use_workspace"}));
     EXPECT_TRUE(planner.params().setParam("nodes", "50"));
     EXPECT_EQ(planner.getNodes(), 50u);
-    planner.setNodes(1);
-    EXPECT_EQ(planner.getNodes(), 2u);  // the range's low end
+    // Below the range's low end (2): refused, the setting unchanged, and setParam() says so (issue 18).
+    EXPECT_FALSE(planner.setNodes(1));
+    EXPECT_EQ(planner.getNodes(), 50u);
+    EXPECT_FALSE(planner.params().setParam("nodes", "1"));
+    EXPECT_EQ(planner.getNodes(), 50u);
 }
 
 TEST(BezierPaperContract, AnyGoalItsCurveEndsInIsSolved)
