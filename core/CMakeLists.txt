@@ -14,7 +14,7 @@ target_link_libraries(pathlab_core
 pathlab_set_warnings(pathlab_core)
 
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS pathlab_core EXPORT pathlabTargets
+install(TARGETS pathlab_core EXPORT pathlabCoreTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 # The paper's Table 4 (scenes/paper/table4.csv) is data that the comparison report reads at run time: beside an

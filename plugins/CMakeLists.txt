@@ -26,7 +26,12 @@ target_link_libraries(pathlab_planners PUBLIC ompl::ompl Eigen3::Eigen)
 pathlab_set_warnings(pathlab_planners)
 
 install(DIRECTORY include/ ${CMAKE_CURRENT_BINARY_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS pathlab_planners EXPORT pathlabTargets
+install(TARGETS pathlab_planners EXPORT pathlabPlannersTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# pkg-config for programs that do not use CMake: `pkg-config --cflags --libs pathlab-planners` (OMPL and Eigen
+# come through Requires). The prefix is found from the .pc file's own place, so the install can be moved.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/pathlab-planners.pc.in ${CMAKE_CURRENT_BINARY_DIR}/pathlab-planners.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pathlab-planners.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "pathlab/core/AtomicFile.h"
@@ -14,6 +15,7 @@
 #include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/core/Problem.h"
 #include "pathlab/core/SceneIO.h"
+#include "pathlab/planners/AStar.h"
 
 namespace pathlab::cli
 {
@@ -196,6 +198,14 @@ int runPlanners(bool namesOnly)
         for (const auto &[name, param] : planner->params().getParams())
             std::cout << "    " << name << " = " << param->getValue() << "  (range "
                       << (param->getRangeSuggestion().empty() ? "-" : param->getRangeSuggestion()) << ")\n";
+        // AStar's default lattice depends on the space: show the one it derives here, and how (issue 18).
+        if (dynamic_cast<const planners::AStar *>(planner.get()) != nullptr)
+        {
+            ompl::base::PlannerData data(si);
+            planner->getPlannerData(data);
+            std::cout << "    lattice on this listing's unit square: steps " << data.properties["lattice_steps"] << " ("
+                      << data.properties["lattice_rule"] << "; an OccupancyGrid's checker gives its cell size)\n";
+        }
     }
     for (const auto &error : registry.loadErrors())
         std::cerr << "pathlab: plugin " << error.library << " skipped: " << error.message << "\n";

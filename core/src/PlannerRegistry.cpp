@@ -238,6 +238,28 @@ ob::PlannerPtr PlannerRegistry::allocate(const std::string &name, const ob::Spac
     return planner;
 }
 
+namespace
+{
+
+std::string omplVersionText(int value)
+{
+    return std::to_string(value / 1000000) + "." + std::to_string(value / 1000 % 1000) + "." +
+           std::to_string(value % 1000);
+}
+
+/// Why a plugin of the right ABI version cannot be used with this PathLab's OMPL, or "" (Plugin.h: its planners are
+/// objects of OMPL's C++ classes, whose layout changes between OMPL releases).
+std::string omplMismatch(const PathlabPlannerPlugin &plugin)
+{
+    if (plugin.omplVersion == PATHLAB_PLUGIN_OMPL_VERSION)
+        return {};
+    return "plugin built against OMPL " + omplVersionText(plugin.omplVersion) + ", this PathLab uses OMPL " +
+           omplVersionText(PATHLAB_PLUGIN_OMPL_VERSION) + ": rebuild the plugin against OMPL " +
+           omplVersionText(PATHLAB_PLUGIN_OMPL_VERSION);
+}
+
+}  // namespace
+
 bool PlannerRegistry::loadPlugin(const std::filesystem::path &library)
 {
     std::error_code ec;
@@ -272,6 +294,12 @@ bool PlannerRegistry::loadPlugin(const std::filesystem::path &library)
     {
         errors_.push_back({library, "plugin ABI version " + std::to_string(plugin ? plugin->abiVersion : -1) +
                                         ", this PathLab needs " + std::to_string(PATHLAB_PLUGIN_ABI_VERSION)});
+        dlclose(handle);
+        return false;
+    }
+    if (std::string mismatch = omplMismatch(*plugin); !mismatch.empty())
+    {
+        errors_.push_back({library, mismatch});
         dlclose(handle);
         return false;
     }

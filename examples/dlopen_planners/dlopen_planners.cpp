@@ -2,7 +2,8 @@
 // point, and allocates each planner by name to solve a 2D problem (the unit square with a box in the middle).
 //
 // Usage: dlopen_planners [path/to/libpathlab_planners.so]
-// Without an argument it loads the library of the PathLab package it was built against.
+// Without an argument it loads the library of the PathLab package it was built against: by its soname
+// (libpathlab_planners.so.0) when the package is installed to a standard prefix, else by its full path.
 // Exit status: 0 when the table is readable, every planner is allocated, and every planner that needs nothing
 // beyond OMPL solves the problem with a path that passes PathGeometric::check(); 1 otherwise; 2 on bad usage.
 #include <dlfcn.h>

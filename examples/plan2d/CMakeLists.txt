@@ -5,7 +5,7 @@ project(pathlab_plan2d LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(pathlab 0.1 REQUIRED)
+find_package(pathlab 0.1 REQUIRED COMPONENTS planners)  # OMPL and Eigen only: no FCL, urdfdom, yaml-cpp
 
 add_executable(plan2d plan2d.cpp)
 # pathlab::planners brings OMPL and Eigen with it; nothing else of PathLab is needed.

@@ -17,8 +17,8 @@ namespace
 namespace ob = ompl::base;
 namespace pp = pathlab::planners;
 
-// The allocators are called through a C function pointer by hosts that may not even be C++ programs built
-// with the same compiler flags: an exception must not unwind through them. A planner constructor can throw
+// The allocators are called through a C function pointer, and a C function pointer is no place for an exception to
+// unwind through (the ABI is C++ all the same: Plugin.h says what host and plugin must share). A planner constructor can throw
 // (a null SpaceInformation, std::bad_alloc, an ompl::Exception from a space that is not set up), so every
 // allocator catches, logs through OMPL's output handler (which the host may have redirected) and returns
 // nullptr, which the host reports as "could not be allocated".
@@ -57,8 +57,8 @@ const PathlabPlannerEntry kPlanners[] = {
 
 constexpr int kPlannerCount = static_cast<int>(sizeof(kPlanners) / sizeof(kPlanners[0]));
 
-const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION, "pathlab_planners", "0.1.0", kPlannerCount,
-                                      kPlanners};
+const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION, "pathlab_planners", "0.1.0", kPlannerCount, kPlanners,
+                                      PATHLAB_PLUGIN_OMPL_VERSION};
 
 }  // namespace
 

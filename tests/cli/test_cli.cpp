@@ -163,6 +163,13 @@ TEST_F(CliTest, PlannersListsOmplAndPathLabPlanners)
     for (const char *name : {"RRTConnect  [ompl]", "RRTstar", "PRMstar", "BITstar", "KPIECE1", "FMT"})
         EXPECT_NE(run.output.find(name), std::string::npos) << name;
     EXPECT_NE(run.output.find("range"), std::string::npos);
+    // AStar's default lattice, derived from the space (issue 18).
+    EXPECT_NE(run.output.find("    heuristic = auto  (range auto,euclidean,octile,manhattan)"), std::string::npos)
+        << run.output;
+    EXPECT_NE(run.output.find("    lattice on this listing's unit square: steps 0.01 0.01 (resolution 0: 1% of each "
+                              "dimension's extent"),
+              std::string::npos)
+        << run.output;
 }
 
 // ---- bad input: one line, a non-zero exit code, and a message that says what and where ----

@@ -40,6 +40,7 @@ const fs::path kNotAPlugin = PATHLAB_TEST_NOT_A_PLUGIN;
 const fs::path kNotAPluginDir = PATHLAB_TEST_NOT_A_PLUGIN_DIR;
 const fs::path kWrongAbi = PATHLAB_TEST_WRONG_ABI_PLUGIN;
 const fs::path kWrongAbiDir = PATHLAB_TEST_WRONG_ABI_PLUGIN_DIR;
+const fs::path kWrongOmpl = PATHLAB_TEST_WRONG_OMPL_PLUGIN;
 
 ob::SpaceInformationPtr unitSquare()
 {
@@ -268,6 +269,22 @@ TEST_F(PlannerRegistryTest, WrongAbiVersionIsReportedAndSkipped)
         << errors[0].message;
     EXPECT_EQ(registry.find("WrongAbiPlanner"), nullptr);
     EXPECT_EQ(registry.planners().size(), count);
+}
+
+TEST_F(PlannerRegistryTest, PluginBuiltAgainstAnotherOmplIsRefusedNamingBothVersions)
+{
+    // Plugin.h: the ABI is C++ (shared_ptr, OMPL's classes), so a plugin built against another OMPL cannot work.
+    PlannerRegistry registry;
+    std::size_t count = registry.planners().size();
+    EXPECT_FALSE(registry.loadPlugin(kWrongOmpl));
+    auto errors = errorsFor(registry, kWrongOmpl);
+    ASSERT_EQ(errors.size(), 1u) << describeErrors(registry);
+    EXPECT_EQ(errors[0].message,
+              "plugin built against OMPL 1.6.2, this PathLab uses OMPL 1.5.2: rebuild the plugin "
+              "against OMPL 1.5.2");
+    EXPECT_EQ(registry.find("WrongOmplPlanner"), nullptr);
+    EXPECT_EQ(registry.planners().size(), count);
+    EXPECT_EQ(pathlab_planner_plugin()->omplVersion, PATHLAB_PLUGIN_OMPL_VERSION);
 }
 
 TEST_F(PlannerRegistryTest, MissingFileReportsTheLoadersMessage)

@@ -7,3 +7,8 @@ set_tests_properties(package.find_package_consumer PROPERTIES LABELS package TIM
 add_test(NAME package.examples
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_examples.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(package.examples PROPERTIES LABELS package TIMEOUT 900 RUN_SERIAL TRUE)
+# The planners need only OMPL and Eigen (issue 18): `COMPONENTS planners` with FCL, urdfdom and yaml-cpp hidden
+# from CMake, the pkg-config file, and the dlopen example naming the library by its soname.
+add_test(NAME package.planners_only
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_planners_only.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(package.planners_only PROPERTIES LABELS package TIMEOUT 900 RUN_SERIAL TRUE)

@@ -39,8 +39,14 @@ target_include_directories(pathlab_fixture_wrong_abi PRIVATE
   $<TARGET_PROPERTY:pathlab_planners,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(pathlab_fixture_wrong_abi PRIVATE ompl::ompl)
 
+# (d) A plugin of this ABI version built against another OMPL (its descriptor says so).
+pathlab_fixture_plugin(pathlab_fixture_wrong_ompl wrong_ompl wrong_ompl WrongOmpl.cpp)
+target_include_directories(pathlab_fixture_wrong_ompl PRIVATE
+  $<TARGET_PROPERTY:pathlab_planners,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(pathlab_fixture_wrong_ompl PRIVATE ompl::ompl)
+
 set(PATHLAB_TEST_PLUGIN_TARGETS pathlab_fixture_thirdparty pathlab_fixture_not_a_plugin pathlab_fixture_wrong_abi
-  PARENT_SCOPE)
+  pathlab_fixture_wrong_ompl PARENT_SCOPE)
 # Paths handed to the tests as compile definitions (see tests/CMakeLists.txt).
 set(PATHLAB_TEST_PLUGIN_DEFINITIONS
   PATHLAB_TEST_PLUGIN_DIR="${PATHLAB_TEST_PLUGIN_DIR}"
@@ -50,4 +56,5 @@ set(PATHLAB_TEST_PLUGIN_DEFINITIONS
   PATHLAB_TEST_NOT_A_PLUGIN_DIR="$<TARGET_FILE_DIR:pathlab_fixture_not_a_plugin>"
   PATHLAB_TEST_WRONG_ABI_PLUGIN="$<TARGET_FILE:pathlab_fixture_wrong_abi>"
   PATHLAB_TEST_WRONG_ABI_PLUGIN_DIR="$<TARGET_FILE_DIR:pathlab_fixture_wrong_abi>"
+  PATHLAB_TEST_WRONG_OMPL_PLUGIN="$<TARGET_FILE:pathlab_fixture_wrong_ompl>"
   PARENT_SCOPE)

@@ -161,7 +161,8 @@ const PathlabPlannerEntry kPlanners[] = {
      &allocateStraightLine},
 };
 
-const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION, "thirdparty_planner", "1.0.0", 1, kPlanners};
+const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION, "thirdparty_planner", "1.0.0", 1, kPlanners,
+                                      PATHLAB_PLUGIN_OMPL_VERSION};
 
 }  // namespace
 

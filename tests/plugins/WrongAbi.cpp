@@ -12,7 +12,8 @@ ompl::base::PlannerPtr allocateNothing(const ompl::base::SpaceInformationPtr &)
 
 const PathlabPlannerEntry kPlanners[] = {{"WrongAbiPlanner", "must never be registered", &allocateNothing}};
 
-const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION + 1, "wrong_abi", "0.0.1", 1, kPlanners};
+const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION + 1, "wrong_abi", "0.0.1", 1, kPlanners,
+                                      PATHLAB_PLUGIN_OMPL_VERSION};
 
 }  // namespace
 
