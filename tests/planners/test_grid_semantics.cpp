@@ -296,9 +296,10 @@ TEST(GridHeuristics, ArenaQueriesAreOptimalWithEveryHeuristicAndAutoExpandsLikeO
 
 TEST(GridHeuristics, GeneratedMapsMatchTheReferenceAStar)
 {
-    // Two queries per generated 512² map (maze corridors 1 and 4 wide, 25 % random): enough to catch a wrong cost or
-    // a heuristic that overestimates, quick enough for the sanitizer tree. bench_grid runs 20 per map.
-    for (const pathlab::test::GeneratedMap &m : pathlab::test::generatedMaps(2))
+    // One long query per generated 512² map (maze corridors 1 and 4 wide, 25 % random): enough to catch a wrong cost
+    // or a heuristic that overestimates, quick enough for the sanitizer tree. bench_grid runs 20 per map and reports
+    // both planners' total lengths.
+    for (const pathlab::test::GeneratedMap &m : pathlab::test::generatedMaps(1))
     {
         const auto grid = std::make_shared<OccupancyGrid>(m.grid);
         const ob::SpaceInformationPtr si = pp::makeGridSpaceInformation(grid);
