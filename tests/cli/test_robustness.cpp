@@ -280,6 +280,7 @@ std::map<std::string, Fixture> fixtures()
     // ---- plugin libraries
     commandRow("plugin-not-a-plugin", "PATHLAB_PLUGIN_PATH=FIXTURES/not_a_plugin pathlab planners --names");
     commandRow("plugin-wrong-abi", "PATHLAB_PLUGIN_PATH=FIXTURES/wrong_abi pathlab planners --names");
+    commandRow("plugin-wrong-ompl", "PATHLAB_PLUGIN_PATH=FIXTURES/wrong_ompl pathlab planners --names");
     f["plugin-not-a-library"] = [](const fs::path &dir)
     {
         write(dir / "plugins" / "libgarbage.so", "this is not a shared library\n");
