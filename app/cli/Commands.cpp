@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "pathlab/core/AtomicFile.h"
@@ -15,6 +16,7 @@
 #include "pathlab/core/PlannerRegistry.h"
 #include "pathlab/core/Problem.h"
 #include "pathlab/core/SceneIO.h"
+#include "pathlab/planners/AStar.h"
 
 namespace pathlab::cli
 {
@@ -213,6 +215,14 @@ int runPlanners(bool namesOnly)
             for (const auto &[name, param] : planner->params().getParams())
                 lines << "    " << safe(name) << " = " << safe(param->getValue()) << "  (range "
                       << (param->getRangeSuggestion().empty() ? "-" : safe(param->getRangeSuggestion())) << ")\n";
+            // AStar's default lattice depends on the space: show the one it derives here, and how (issue 18).
+            if (dynamic_cast<const planners::AStar *>(planner.get()) != nullptr)
+            {
+                ompl::base::PlannerData data(si);
+                planner->getPlannerData(data);
+                lines << "    lattice on this listing's unit square: steps " << data.properties["lattice_steps"] << " ("
+                      << data.properties["lattice_rule"] << "; an OccupancyGrid's checker gives its cell size)\n";
+            }
         }
         catch (const std::exception &e)
         {

@@ -25,16 +25,20 @@ namespace
 
 #if BAD_PLUGIN_VARIANT == BAD_PLUGIN_NULL_TABLE
 // A million planners and no list: reading it would crash.
-const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION, "null_table", "1.0", 1000000, nullptr};
+const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION, "null_table", "1.0", 1000000, nullptr,
+                                      PATHLAB_PLUGIN_OMPL_VERSION};
 #elif BAD_PLUGIN_VARIANT == BAD_PLUGIN_THROWING_ALLOCATOR
 const PathlabPlannerEntry kPlanners[] = {{"ThrowingPlanner", "allocator throws", &allocateThrowing}};
-const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION, "throwing_allocator", "1.0", 1, kPlanners};
+const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION, "throwing_allocator", "1.0", 1, kPlanners,
+                                      PATHLAB_PLUGIN_OMPL_VERSION};
 #elif BAD_PLUGIN_VARIANT == BAD_PLUGIN_ESCAPE_NAME
 const PathlabPlannerEntry kPlanners[] = {{"Evil\x1b[31m", "a name with a terminal escape", &allocateNothing}};
-const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION, "escape_name", "1.0", 1, kPlanners};
+const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION, "escape_name", "1.0", 1, kPlanners,
+                                      PATHLAB_PLUGIN_OMPL_VERSION};
 #else
 const PathlabPlannerEntry kPlanners[] = {{"NeverRegistered", "", &allocateNothing}};
-const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION, "throwing_entry", "1.0", 1, kPlanners};
+const PathlabPlannerPlugin kPlugin = {PATHLAB_PLUGIN_ABI_VERSION, "throwing_entry", "1.0", 1, kPlanners,
+                                      PATHLAB_PLUGIN_OMPL_VERSION};
 #endif
 
 }  // namespace

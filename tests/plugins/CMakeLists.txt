@@ -58,8 +58,14 @@ foreach(entry ${bad_plugins})
   list(APPEND bad_plugin_definitions PATHLAB_TEST_${upper}_PLUGIN="$<TARGET_FILE:pathlab_fixture_${name}>")
 endforeach()
 
+# (e) A plugin of this ABI version built against another OMPL (its descriptor says so).
+pathlab_fixture_plugin(pathlab_fixture_wrong_ompl wrong_ompl wrong_ompl WrongOmpl.cpp)
+target_include_directories(pathlab_fixture_wrong_ompl PRIVATE
+  $<TARGET_PROPERTY:pathlab_planners,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(pathlab_fixture_wrong_ompl PRIVATE ompl::ompl)
+
 set(PATHLAB_TEST_PLUGIN_TARGETS pathlab_fixture_thirdparty pathlab_fixture_not_a_plugin pathlab_fixture_wrong_abi
-  ${bad_plugin_targets} PARENT_SCOPE)
+  pathlab_fixture_wrong_ompl ${bad_plugin_targets} PARENT_SCOPE)
 # Paths handed to the tests as compile definitions (see tests/CMakeLists.txt).
 set(PATHLAB_TEST_PLUGIN_DEFINITIONS
   PATHLAB_TEST_PLUGIN_DIR="${PATHLAB_TEST_PLUGIN_DIR}"
@@ -69,5 +75,6 @@ set(PATHLAB_TEST_PLUGIN_DEFINITIONS
   PATHLAB_TEST_NOT_A_PLUGIN_DIR="$<TARGET_FILE_DIR:pathlab_fixture_not_a_plugin>"
   PATHLAB_TEST_WRONG_ABI_PLUGIN="$<TARGET_FILE:pathlab_fixture_wrong_abi>"
   PATHLAB_TEST_WRONG_ABI_PLUGIN_DIR="$<TARGET_FILE_DIR:pathlab_fixture_wrong_abi>"
+  PATHLAB_TEST_WRONG_OMPL_PLUGIN="$<TARGET_FILE:pathlab_fixture_wrong_ompl>"
   ${bad_plugin_definitions}
   PARENT_SCOPE)
