@@ -15,6 +15,9 @@ find_package(fcl 0.7 REQUIRED)          # exports the bare target `fcl`
 find_package(urdfdom REQUIRED)          # urdfdom::urdfdom_model
 find_package(yaml-cpp REQUIRED)         # yaml-cpp
 find_package(CLI11 REQUIRED)            # CLI11::CLI11
+find_package(assimp 5 REQUIRED)         # assimp::assimp (meshes: STL, OBJ, DAE)
+find_package(Qhull REQUIRED)            # Qhull::qhull_r (convex hulls, reentrant C API)
+find_package(tinyxml2 REQUIRED)         # tinyxml2::tinyxml2 (SRDF, package.xml)
 find_package(Threads REQUIRED)
 
 if(PATHLAB_BUILD_GUI)

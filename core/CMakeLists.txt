@@ -1,6 +1,7 @@
 # pathlab_core: robot model and kinematics, FCL collision checking, scene files, OMPL problem set-up.
 # No Qt, no GL.
-# src/*.cpp and the folders of private parts (src/scene/: the scene reader, writer, MoveIt import, geometry).
+# src/*.cpp and the folders of private parts (src/scene/: the scene reader, writer, MoveIt import, geometry;
+# src/robot/: URDF text checks and link geometry; src/mesh/: mesh files through assimp, convex hulls through Qhull).
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(pathlab_core STATIC ${CORE_SOURCES})
 add_library(pathlab::core ALIAS pathlab_core)
@@ -10,7 +11,8 @@ target_include_directories(pathlab_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pathlab_core
   PUBLIC pathlab::planners ompl::ompl Eigen3::Eigen
-  PRIVATE fcl urdfdom::urdfdom_model yaml-cpp Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE fcl urdfdom::urdfdom_model yaml-cpp assimp::assimp Qhull::qhull_r tinyxml2::tinyxml2 Threads::Threads
+          ${CMAKE_DL_LIBS})
 pathlab_set_warnings(pathlab_core)
 
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

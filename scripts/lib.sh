@@ -11,6 +11,7 @@ PATHLAB_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libompl-dev ompl-demos
   libfcl-dev libeigen3-dev liburdfdom-dev liburdfdom-headers-dev libyaml-cpp-dev libcli11-dev
+  libassimp-dev libqhull-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpng-dev
   libosmesa6-dev python3-glad
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev

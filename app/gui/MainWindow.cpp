@@ -59,6 +59,10 @@ QString shapeName(const core::ObstacleGeometry &g)
             return QStringLiteral("sphere");
         case 2:
             return QStringLiteral("cylinder");
+        case 4:
+            return QStringLiteral("mesh");
+        case 5:
+            return QStringLiteral("cone");
         default:
             return QStringLiteral("wall");
     }

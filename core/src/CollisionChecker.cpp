@@ -17,91 +17,23 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "collision/FclObjects.h"
 #include "pathlab/core/Error.h"
 
 namespace pathlab::core
 {
 
+using detail::makeFclGeometry;
+using detail::PlacedObject;
+
 namespace
 {
-
-std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const Shape &shape, double padding)
-{
-    std::shared_ptr<fcl::CollisionGeometryd> geometry;
-    switch (shape.type)
-    {
-        case ShapeType::Box:
-            geometry = std::make_shared<fcl::Boxd>(shape.size.x() + 2 * padding, shape.size.y() + 2 * padding,
-                                                   shape.size.z() + 2 * padding);
-            break;
-        case ShapeType::Sphere:
-            geometry = std::make_shared<fcl::Sphered>(shape.radius + padding);
-            break;
-        case ShapeType::Cylinder:
-            geometry = std::make_shared<fcl::Cylinderd>(shape.radius + padding, shape.length + 2 * padding);
-            break;
-    }
-    geometry->computeLocalAABB();
-    return geometry;
-}
 
 // Tags stored in FCL user data so callbacks can tell robot primitives from obstacles.
 struct ObjectTag
 {
     bool robot = false;
     int index = -1;  // element index (robot) or obstacle index
-};
-
-/// Every FCL object PathLab makes. FCL's computeAABB() bounds a rotated object by the cube around its local
-/// box's bounding sphere: for the 5250's upper arm (45 x 8 x 7.5 cm) that cube is 46 cm wide, and for a wall
-/// turned 68 degrees it spans the whole table, so the broad phase handed near misses to the OBB test and the
-/// narrow phase on most checks. Here the world AABB is the tight box around the rotated local box, and the
-/// world OBB (FCL's own OBBd) is computed once per placement instead of once per pair tested.
-class PlacedObject : public fcl::CollisionObjectd
-{
-public:
-    using fcl::CollisionObjectd::CollisionObjectd;
-
-    /// Sets the pose, the tight world AABB, and forgets the OBB.
-    void place(const Eigen::Isometry3d &pose)
-    {
-        setTransform(pose);
-        const fcl::AABBd &local = collisionGeometry()->aabb_local;
-        const Eigen::Vector3d half = 0.5 * (local.max_ - local.min_);
-        const Eigen::Vector3d centre = pose * local.center();
-        // A sphere's local box is the same in every orientation.
-        const Eigen::Vector3d reach =
-            getNodeType() == fcl::GEOM_SPHERE ? half : Eigen::Vector3d(pose.linear().cwiseAbs() * half);
-        aabb.min_ = centre - reach;
-        aabb.max_ = centre + reach;
-        obbValid_ = false;
-    }
-
-    /// World AABB overlap, inline (FCL's getAABB() and AABB::overlap() are out-of-line calls into libfcl, and
-    /// the self-collision loop asks this for every link pair on every check).
-    bool aabbOverlaps(const PlacedObject &other) const
-    {
-        return (aabb.min_.array() <= other.aabb.max_.array()).all() &&
-               (other.aabb.min_.array() <= aabb.max_.array()).all();
-    }
-
-    /// The geometry's local AABB carried by the pose: an OBB that contains the object.
-    const fcl::OBBd &worldObb() const
-    {
-        if (!obbValid_)
-        {
-            const fcl::AABBd &local = collisionGeometry()->aabb_local;
-            obb_.axis = getRotation();
-            obb_.To = getTransform() * local.center();
-            obb_.extent = 0.5 * (local.max_ - local.min_);
-            obbValid_ = true;
-        }
-        return obb_;
-    }
-
-private:
-    mutable fcl::OBBd obb_;
-    mutable bool obbValid_ = false;
 };
 
 }  // namespace
@@ -211,7 +143,7 @@ void CollisionChecker::buildGeometry(const std::vector<double> *extraPadding)
             e.link = static_cast<int>(l);
             e.origin = g.origin;
             e.geometry =
-                makeGeometry(g.shape, settings_.padding + (extraPadding ? (*extraPadding)[elements_.size()] : 0.0));
+                makeFclGeometry(g.shape, settings_.padding, extraPadding ? (*extraPadding)[elements_.size()] : 0.0);
             e.tag = {true, static_cast<int>(elements_.size())};
             linkElements_[l].push_back(static_cast<int>(elements_.size()));
             elements_.push_back(std::move(e));
@@ -226,7 +158,7 @@ void CollisionChecker::buildGeometry(const std::vector<double> *extraPadding)
     for (std::size_t i = 0; i < obstacles_.size(); ++i)
     {
         fcl_->tags[i] = {false, static_cast<int>(i)};
-        auto object = std::make_unique<PlacedObject>(makeGeometry(obstacles_[i].shape, 0.0));
+        auto object = std::make_unique<PlacedObject>(makeFclGeometry(obstacles_[i].shape, 0.0));
         object->place(obstacles_[i].pose);
         object->setUserData(&fcl_->tags[i]);
         batch.push_back(object.get());
@@ -247,24 +179,54 @@ std::vector<double> CollisionChecker::elementMotionBounds() const
     const auto &joints = robot_->joints();
     std::vector<double> bounds;
     bounds.reserve(elements_.size());
+    std::vector<double> direct(joints.size(), 0.0);    // per joint: the lever of the element's own chain
+    std::vector<double> mimicked(joints.size(), 0.0);  // per master joint: the levers of mimic joints
     for (const Element &e : elements_)
     {
         const fcl::AABBd &box = e.geometry->aabb_local;
-        double reach = e.origin.translation().norm() + 0.5 * (box.max_ - box.min_).norm();
+        // The farthest point of the geometry from the element's frame: a corner of its local box (a mesh's box
+        // need not be centred on its frame; a primitive's is, and then this is half the diagonal).
+        double corner = 0.0;
+        for (int c = 0; c < 8; ++c)
+            corner = std::max(corner,
+                              Eigen::Vector3d(c & 1 ? box.max_.x() : box.min_.x(), c & 2 ? box.max_.y() : box.min_.y(),
+                                              c & 4 ? box.max_.z() : box.min_.z())
+                                  .norm());
+        const bool centred = box.center().norm() == 0.0;
+        double reach = e.origin.translation().norm() + (centred ? 0.5 * (box.max_ - box.min_).norm() : corner);
         double sum = 0.0;
+        std::fill(direct.begin(), direct.end(), 0.0);
+        std::fill(mimicked.begin(), mimicked.end(), 0.0);
+        bool anyMimic = false;
         for (int l = e.link; l >= 0; l = links[static_cast<std::size_t>(l)].parent)
         {
             const Link &link = links[static_cast<std::size_t>(l)];
-            if (link.joint >= 0)
+            const int driver = link.joint >= 0 ? link.joint : link.mimicOf;
+            if (driver >= 0)
             {
-                const auto j = static_cast<std::size_t>(link.joint);
-                const double lever = link.prismatic ? 1.0 : reach;
-                sum += lever * lever;
+                const auto j = static_cast<std::size_t>(driver);
+                const double scale = link.joint >= 0 ? 1.0 : std::abs(link.mimicMultiplier);
+                const double lever = (link.prismatic ? 1.0 : reach) * scale;
+                if (link.joint >= 0)
+                {
+                    sum += lever * lever;
+                    direct[j] += lever;
+                }
+                else
+                {
+                    mimicked[j] += lever;
+                    anyMimic = true;
+                }
                 if (link.prismatic)
-                    reach += std::max(std::abs(joints[j].lower), std::abs(joints[j].upper));
+                    reach += scale * std::max(std::abs(joints[j].lower), std::abs(joints[j].upper)) +
+                             (link.joint >= 0 ? 0.0 : std::abs(link.mimicOffset));
             }
             reach += link.jointOrigin.translation().norm();
         }
+        // A mimic joint moves with its master: their levers add before squaring, (a + b)^2 = a^2 + 2ab + b^2.
+        if (anyMimic)
+            for (std::size_t j = 0; j < joints.size(); ++j)
+                sum += mimicked[j] * mimicked[j] + 2.0 * direct[j] * mimicked[j];
         bounds.push_back(std::sqrt(sum));
     }
     return bounds;
@@ -702,7 +664,7 @@ void CollisionChecker::computeSelfCollisionPairs()
             }
             candidates.push_back({a, b});
         }
-    if (candidates.empty() || robot_->dof() == 0)
+    if (candidates.empty() || robot_->dof() == 0 || !settings_.sampleMatrix)
     {
         selfPairs_ = candidates;
         return;
@@ -728,6 +690,9 @@ void CollisionChecker::computeSelfCollisionPairs()
         put(link.parent);
         put(link.joint);
         put(link.prismatic);
+        put(link.mimicOf);
+        put(link.mimicMultiplier);
+        put(link.mimicOffset);
         for (int i = 0; i < 16; ++i)
             put(link.jointOrigin.matrix().data()[i]);
         for (int i = 0; i < 3; ++i)
@@ -739,6 +704,18 @@ void CollisionChecker::computeSelfCollisionPairs()
                 put(g.shape.size[i]);
             put(g.shape.radius);
             put(g.shape.length);
+            if (g.shape.mesh)
+            {
+                key += g.shape.mesh->path.string();
+                put(g.shape.convexHull);
+                put(g.shape.mesh->vertexCount());
+                for (int i = 0; i < 3; ++i)
+                {
+                    put(g.shape.mesh->scale[i]);
+                    put(g.shape.mesh->bounds.min()[i]);
+                    put(g.shape.mesh->bounds.max()[i]);
+                }
+            }
             for (int i = 0; i < 16; ++i)
                 put(g.origin.matrix().data()[i]);
         }

@@ -9,6 +9,7 @@
 
 #include "pathlab/core/Error.h"
 #include "pathlab/core/Kinematics.h"
+#include "pathlab/core/PlanningGroup.h"
 #include "pathlab/core/SceneIO.h"
 #include "pathlab/core/ToolKinematics5250.h"
 
@@ -233,16 +234,19 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
     }
     else
     {
-        const UrdfRobot &urdf = *scene->urdfRobot();
-        try
-        {
-            p.robot_ = std::make_shared<RobotModel>(RobotModel::loadUrdfFile(urdf.urdfPath, urdf.toolLink));
-        }
-        catch (const Error &e)
-        {
-            throw Error(sceneLocation(*scene, scene->robot.mark, "robot.urdf", e.what()));
-        }
+        // URDF with meshes, SRDF and planning group (PlanningGroup.h): robot_ plans for the group's joints.
+        SceneRobotModel loaded = loadSceneRobot(*scene, *scene->urdfRobot());
+        p.robot_ = loaded.planning;
+        p.fullRobot_ = loaded.full;
+        p.group_ = std::move(loaded.group);
+        if (loaded.srdf)
+            p.srdf_ = std::make_shared<const SrdfModel>(std::move(*loaded.srdf));
         p.toolKinematics_ = makeToolKinematics(p.robot_);
+    }
+    if (!p.fullRobot_)
+    {
+        p.fullRobot_ = p.robot_;
+        p.group_ = makePlanningGroup(*p.robot_, nullptr, "", {}, scene->sourceName);
     }
 
     // Collision.
@@ -250,6 +254,13 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
     collisionSettings.padding = scene->planning.padding.value_or(0.0);
     // A point robot has one link: nothing to check against itself.
     collisionSettings.selfCollision = !p.pointRobot_;
+    if (p.srdf_)
+    {
+        // MoveIt's rule: the SRDF's disabled pairs are the whole list (adjacent links stay disabled too).
+        collisionSettings.sampleMatrix = false;
+        for (const SrdfDisabledPair &pair : p.srdf_->disabledPairs)
+            collisionSettings.disabledPairs.emplace_back(pair.link1, pair.link2);
+    }
     p.collision_ = std::make_shared<CollisionChecker>(p.robot_, collisionObstacles(*scene), collisionSettings);
 
     // OMPL space and validity.
@@ -287,7 +298,21 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
             throw Error(sceneLocation(*scene, {}, field, "missing: the scene needs a " + std::string(field)));
         const auto &joints = p.robot_->joints();
         std::vector<std::vector<double>> candidates;
-        if (const auto *jt = std::get_if<JointTarget>(&target->value))
+        if (const auto *state = std::get_if<NamedStateTarget>(&target->value))
+        {
+            if (!p.srdf_)
+                throw Error(sceneLocation(*scene, target->mark, std::string(field) + ".state",
+                                          "named states come from an SRDF; the robot has none (robot: {srdf: ...})"));
+            try
+            {
+                candidates.push_back(groupStateValues(*p.fullRobot_, *p.srdf_, p.group_, state->name));
+            }
+            catch (const Error &e)
+            {
+                throw Error(sceneLocation(*scene, target->mark, std::string(field) + ".state", e.what()));
+            }
+        }
+        else if (const auto *jt = std::get_if<JointTarget>(&target->value))
         {
             if (p.pointRobot_)
                 throw Error(sceneLocation(*scene, target->mark, field,

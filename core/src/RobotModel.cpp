@@ -2,392 +2,188 @@
 #include "pathlab/core/SceneIO.h"
 
 #include <algorithm>
-#include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
 #include <map>
-#include <mutex>
-#include <sstream>
-#include <string_view>
+#include <string>
 
-#include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "pathlab/core/Error.h"
-#include "pathlab/core/Log.h"
+#include "robot/UrdfGeometry.h"
+#include "robot/UrdfText.h"
 
 namespace pathlab::core
 {
 
+using namespace detail;
+
 namespace
 {
 
-constexpr const char *kAccelerationAttribute = "pathlab:acceleration";
-
-/// Attributes whose values are numbers (or lists of numbers) somewhere in URDF. They are checked before
-/// urdfdom sees the text so a NaN, an infinity or a typo is reported with its line and column, which
-/// urdfdom cannot do.
-bool isNumericAttribute(const std::string &name)
+/// An actuated joint's variable: type, axis, limits, velocity and acceleration, checked.
+JointInfo readJointInfo(const urdf::Joint &uj, const std::string &childLink, const XmlFacts &facts,
+                        const std::string &source)
 {
-    static const char *const kNames[] = {"xyz",
-                                         "rpy",
-                                         "size",
-                                         "radius",
-                                         "length",
-                                         "lower",
-                                         "upper",
-                                         "velocity",
-                                         "effort",
-                                         "value",
-                                         "ixx",
-                                         "ixy",
-                                         "ixz",
-                                         "iyy",
-                                         "iyz",
-                                         "izz",
-                                         "rgba",
-                                         "damping",
-                                         "friction",
-                                         "k_position",
-                                         "k_velocity",
-                                         "soft_lower_limit",
-                                         "soft_upper_limit",
-                                         "rising",
-                                         "falling",
-                                         "multiplier",
-                                         "offset",
-                                         kAccelerationAttribute};
-    return std::any_of(std::begin(kNames), std::end(kNames), [&](const char *n) { return name == n; });
+    const std::string field = "joint '" + uj.name + "'";
+    JointInfo info;
+    info.name = uj.name;
+    info.childLink = childLink;
+    info.continuous = uj.type == urdf::Joint::CONTINUOUS;
+    if (info.continuous)
+    {
+        info.lower = -M_PI;
+        info.upper = M_PI;
+    }
+    else
+    {
+        if (!uj.limits)
+            throw Error(formatLocation(source, 0, 0, field, "has no <limit>"));
+        info.lower = uj.limits->lower;
+        info.upper = uj.limits->upper;
+        if (!std::isfinite(info.lower) || !std::isfinite(info.upper))
+            throw Error(formatLocation(source, 0, 0, field + " <limit>", "limits must be finite"));
+        if (info.lower > info.upper)
+            throw Error(formatLocation(source, 0, 0, field + " <limit>",
+                                       "lower (" + std::to_string(info.lower) + ") is above upper (" +
+                                           std::to_string(info.upper) + ")"));
+    }
+    if (uj.limits)
+        info.velocity = uj.limits->velocity;
+    if (!std::isfinite(info.velocity) || info.velocity < 0.0)
+        throw Error(formatLocation(source, 0, 0, field + " <limit velocity>", "must be a finite number >= 0"));
+    const auto acc = facts.acceleration.find(uj.name);
+    info.accelerationFromUrdf = acc != facts.acceleration.end();
+    info.acceleration = info.accelerationFromUrdf ? acc->second : kDefaultAccelerationPerVelocity * info.velocity;
+    return info;
 }
 
-std::string describe(const TiXmlElement *element, const std::string &context, const std::string &attribute)
+/// The joint above @p link (its origin, axis and type) into @p link; an actuated, non-mimic joint also becomes
+/// a variable in @p joints. Mimic joints are recorded in @p mimics (link index -> master name) and resolved
+/// once every joint is known.
+void readParentJoint(const urdf::Joint &uj, Link &link, std::vector<JointInfo> &joints,
+                     std::map<int, std::string> &mimics, int linkIndex, const XmlFacts &facts,
+                     const std::string &source)
 {
-    std::string field = context.empty() ? std::string() : context + " ";
-    return field + "<" + element->ValueStr() + " " + attribute + ">";
-}
-
-/// Parses one number of an attribute value; false for anything that is not a plain finite number.
-bool parseFinite(const std::string &token, double &value)
-{
-    const char *begin = token.c_str();
-    char *end = nullptr;
-    errno = 0;
-    value = std::strtod(begin, &end);
-    return end != begin && *end == '\0' && std::isfinite(value) && errno != ERANGE;
-}
-
-/// What the text scan learns that urdfdom does not keep.
-struct XmlFacts
-{
-    std::map<std::string, int> jointOrder;       ///< joint name -> position in the file
-    std::map<std::string, double> acceleration;  ///< joint name -> pathlab:acceleration
-};
-
-class XmlScanner
-{
-public:
-    XmlScanner(const std::string &source, XmlFacts &facts) : source_(source), facts_(facts) {}
-
-    /// Checks the URDF core (links, joints, materials). Other top-level elements (gazebo, transmission,
-    /// ros2_control) have their own vocabularies and are left alone.
-    void scanRobot(const TiXmlElement *robot)
-    {
-        for (const TiXmlElement *child = robot->FirstChildElement(); child; child = child->NextSiblingElement())
-        {
-            const std::string tag = child->ValueStr();
-            if (tag == "link" || tag == "joint" || tag == "material")
-                scan(child, "");
-            if (tag == "joint")
-            {
-                const char *name = child->Attribute("name");
-                scanJoint(child, "joint '" + std::string(name ? name : "") + "'", name ? name : "");
-            }
-        }
-    }
-
-private:
-    void scan(const TiXmlElement *element, const std::string &context)
-    {
-        std::string here = context;
-        const std::string tag = element->ValueStr();
-        const char *name = element->Attribute("name");
-        if (here.empty())
-            here = tag + " '" + (name ? name : "") + "'";
-
-        checkNumbers(element, here);
-        if (tag == "mesh")
-            fail(element, here, "mesh geometry is not supported; use box, cylinder or sphere primitives");
-        for (const TiXmlElement *child = element->FirstChildElement(); child; child = child->NextSiblingElement())
-            scan(child, here);
-    }
-
-    [[noreturn]] void fail(const TiXmlBase *node, const std::string &field, const std::string &what) const
-    {
-        throw Error(formatLocation(source_, node->Row(), node->Column(), field, what));
-    }
-
-    void checkNumbers(const TiXmlElement *element, const std::string &context) const
-    {
-        for (const TiXmlAttribute *a = element->FirstAttribute(); a; a = a->Next())
-        {
-            if (!isNumericAttribute(a->NameTStr()))
-                continue;
-            std::istringstream tokens(a->ValueStr());
-            std::string token;
-            int count = 0;
-            while (tokens >> token)
-            {
-                double value = 0.0;
-                ++count;
-                if (!parseFinite(token, value))
-                    fail(element, describe(element, context, a->NameTStr()), "'" + token + "' is not a finite number");
-            }
-            const std::string &name = a->NameTStr();
-            const int expected = name == "xyz" || name == "rpy" || name == "size" ? 3 : name == "rgba" ? 4 : 1;
-            if (count != expected)
-                fail(element, describe(element, context, name),
-                     "expected " + std::to_string(expected) + (expected == 1 ? " number" : " numbers") + ", got " +
-                         std::to_string(count));
-        }
-    }
-
-    void scanJoint(const TiXmlElement *joint, const std::string &context, const std::string &name)
-    {
-        facts_.jointOrder.emplace(name, static_cast<int>(facts_.jointOrder.size()));
-        const char *type = joint->Attribute("type");
-        const std::string jointType = type ? type : "";
-        const TiXmlElement *limit = joint->FirstChildElement("limit");
-        if ((jointType == "revolute" || jointType == "prismatic") && !limit)
-            fail(joint, context, jointType + " joint has no <limit> (lower, upper, velocity and effort are required)");
-        if (limit)
-        {
-            // urdfdom requires both on every <limit>; saying so here gives the line and the joint.
-            for (const char *required : {"velocity", "effort"})
-                if (!limit->Attribute(required))
-                    fail(limit, context + " <limit>", std::string("missing attribute '") + required + "'");
-            if (const char *acc = limit->Attribute(kAccelerationAttribute))
-            {
-                double value = 0.0;
-                parseFinite(acc, value);  // finiteness already checked by checkNumbers
-                if (value <= 0.0)
-                    fail(limit, describe(limit, context, kAccelerationAttribute), "must be positive");
-                facts_.acceleration[name] = value;
-            }
-        }
-    }
-
-    const std::string &source_;
-    XmlFacts &facts_;
-};
-
-/// Collects urdfdom's console_bridge messages during one parse, so a failure becomes one Error line
-/// instead of several lines on stderr. console_bridge's handler is process-wide, hence the mutex.
-class ConsoleCapture : public console_bridge::OutputHandler
-{
-public:
-    void log(const std::string &text, console_bridge::LogLevel level, const char *, int) override
-    {
-        std::string line = text;
-        while (!line.empty() && (line.back() == '\n' || line.back() == ' '))
-            line.pop_back();
-        if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
-            errors.push_back(line);
-        else if (level == console_bridge::CONSOLE_BRIDGE_LOG_WARN)
-            warnings.push_back(line);
-    }
-    std::vector<std::string> errors;
-    std::vector<std::string> warnings;
-};
-
-std::mutex &consoleMutex()
-{
-    static std::mutex m;
-    return m;
-}
-
-urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string &xml, const std::string &source)
-{
-    ConsoleCapture capture;
-    urdf::ModelInterfaceSharedPtr model;
-    std::string exceptionText;
-    {
-        std::lock_guard<std::mutex> lock(consoleMutex());
-        console_bridge::useOutputHandler(&capture);
-        try
-        {
-            model = urdf::parseURDF(xml);
-        }
-        catch (const std::exception &e)
-        {
-            exceptionText = e.what();
-        }
-        console_bridge::restorePreviousOutputHandler();
-    }
-    for (const auto &w : capture.warnings)
-        log(LogLevel::Warning, source + ": urdfdom: " + w);
-    if (!model)
-    {
-        // urdfdom reports from the innermost parser outwards ("joint limit: no effort", then which joint):
-        // keep them all, in order, on one line.
-        std::string why;
-        for (const auto &e : capture.errors)
-            if (why.find(e) == std::string::npos)
-                why += (why.empty() ? "" : "; ") + e;
-        if (why.empty())
-            why = !exceptionText.empty() ? exceptionText : "urdfdom rejected the model";
-        throw Error(formatLocation(source, 0, 0, "", "invalid URDF: " + why));
-    }
-    return model;
-}
-
-Eigen::Isometry3d toIsometry(const urdf::Pose &pose)
-{
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    Eigen::Quaterniond q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
-    t.linear() = q.normalized().toRotationMatrix();
-    t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-    return t;
-}
-
-bool isFinite(const Eigen::Isometry3d &t)
-{
-    return t.matrix().allFinite();
-}
-
-LinkGeometry toGeometry(const urdf::GeometrySharedPtr &geometry, const urdf::Pose &origin, const std::string &source,
-                        const std::string &field)
-{
-    if (!geometry)
-        throw Error(formatLocation(source, 0, 0, field, "has no geometry"));
-    LinkGeometry out;
-    out.origin = toIsometry(origin);
-    switch (geometry->type)
-    {
-        case urdf::Geometry::BOX:
-        {
-            const auto &box = static_cast<const urdf::Box &>(*geometry);
-            out.shape.type = ShapeType::Box;
-            out.shape.size = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
-            if (!(out.shape.size.minCoeff() > 0.0))
-                throw Error(formatLocation(source, 0, 0, field + " box", "sizes must be positive"));
-            break;
-        }
-        case urdf::Geometry::SPHERE:
-            out.shape.type = ShapeType::Sphere;
-            out.shape.radius = static_cast<const urdf::Sphere &>(*geometry).radius;
-            if (!(out.shape.radius > 0.0))
-                throw Error(formatLocation(source, 0, 0, field + " sphere", "radius must be positive"));
-            break;
-        case urdf::Geometry::CYLINDER:
-        {
-            const auto &cylinder = static_cast<const urdf::Cylinder &>(*geometry);
-            out.shape.type = ShapeType::Cylinder;
-            out.shape.radius = cylinder.radius;
-            out.shape.length = cylinder.length;
-            if (!(out.shape.radius > 0.0) || !(out.shape.length > 0.0))
-                throw Error(formatLocation(source, 0, 0, field + " cylinder", "radius and length must be positive"));
-            break;
-        }
-        default:
-            throw Error(formatLocation(source, 0, 0, field,
-                                       "mesh geometry is not supported; use box, cylinder or sphere primitives"));
-    }
-    if (!isFinite(out.origin))
+    const std::string field = "joint '" + uj.name + "'";
+    link.jointName = uj.name;
+    link.jointOrigin = toIsometry(uj.parent_to_joint_origin_transform);
+    if (!isFinite(link.jointOrigin))
         throw Error(formatLocation(source, 0, 0, field + " origin", "not a finite pose"));
-    return out;
+    const Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
+    switch (uj.type)
+    {
+        case urdf::Joint::FIXED:
+            return;
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS:
+        case urdf::Joint::PRISMATIC:
+            break;
+        case urdf::Joint::FLOATING:
+            throw Error(formatLocation(source, 0, 0, field,
+                                       "floating joints are not supported (PathLab plans fixed-base robots; make the "
+                                       "joint fixed)"));
+        case urdf::Joint::PLANAR:
+            throw Error(formatLocation(source, 0, 0, field, "planar joints are not supported"));
+        default:
+            throw Error(formatLocation(source, 0, 0, field, "unknown joint type"));
+    }
+    if (!axis.allFinite() || axis.norm() < 1e-12)
+        throw Error(formatLocation(source, 0, 0, field + " axis", "must be a non-zero vector"));
+    link.axis = axis.normalized();
+    link.prismatic = uj.type == urdf::Joint::PRISMATIC;
+    if (uj.mimic)
+    {
+        link.mimicMultiplier = uj.mimic->multiplier;
+        link.mimicOffset = uj.mimic->offset;
+        if (!std::isfinite(link.mimicMultiplier) || !std::isfinite(link.mimicOffset))
+            throw Error(formatLocation(source, 0, 0, field + " <mimic>", "multiplier and offset must be finite"));
+        mimics[linkIndex] = uj.mimic->joint_name;
+        return;
+    }
+    link.joint = static_cast<int>(joints.size());
+    joints.push_back(readJointInfo(uj, link.name, facts, source));
 }
 
-/// Refuses text TinyXML must not see: too large, or elements nested deeper than kMaxUrdfNesting (TinyXML
-/// recurses once per level and would overflow the stack). Counts `<name ...>` opens and `</name>` closes,
-/// skipping comments, CDATA, declarations and quoted attribute values; TinyXML then checks everything else.
-void checkUrdfText(const std::string &xml, const std::string &source)
+/// Points each mimic link at its master's variable, following mimics of mimics (multipliers and offsets
+/// composed). @throws Error for an unknown master, a master that is fixed, or a cycle.
+void resolveMimics(std::vector<Link> &links, const std::map<int, std::string> &mimics, const std::string &source)
 {
-    if (xml.size() > kMaxUrdfBytes)
-        throw Error(formatLocation(source, 0, 0, "",
-                                   "URDF is too large (over " + std::to_string(kMaxUrdfBytes / (1024 * 1024)) +
-                                       " MiB); refused"));
-    int depth = 0;
-    int line = 1;
-    int column = 1;
-    std::size_t i = 0;
-    auto step = [&]
+    auto linkOfJoint = [&](const std::string &name)
     {
-        if (xml[i] == '\n')
-        {
-            ++line;
-            column = 1;
-        }
-        else
-            ++column;
-        ++i;
+        for (std::size_t i = 0; i < links.size(); ++i)
+            if (links[i].jointName == name)
+                return static_cast<int>(i);
+        return -1;
     };
-    auto skipPast = [&](std::string_view end)
+    for (const auto &[linkIndex, masterName] : mimics)
     {
-        while (i < xml.size() && xml.compare(i, end.size(), end) != 0)
-            step();
-        for (std::size_t k = 0; k < end.size() && i < xml.size(); ++k)
-            step();
-    };
-    while (i < xml.size())
-    {
-        if (xml[i] != '<')
+        Link &link = links[static_cast<std::size_t>(linkIndex)];
+        const std::string field = "joint '" + link.jointName + "' <mimic>";
+        double multiplier = link.mimicMultiplier;
+        double offset = link.mimicOffset;
+        std::string name = masterName;
+        for (std::size_t hops = 0;; ++hops)
         {
-            step();
-            continue;
-        }
-        const int openLine = line;
-        const int openColumn = column;
-        if (xml.compare(i, 4, "<!--") == 0)
-            skipPast("-->");
-        else if (xml.compare(i, 9, "<![CDATA[") == 0)
-            skipPast("]]>");
-        else if (xml.compare(i, 2, "<?") == 0)
-            skipPast("?>");
-        else if (xml.compare(i, 2, "<!") == 0 || xml.compare(i, 2, "</") == 0)
-        {
-            const bool close = xml[i + 1] == '/';
-            skipPast(">");
-            if (close && depth > 0)
-                --depth;
-        }
-        else
-        {
-            char quote = 0;
-            char last = 0;
-            step();
-            while (i < xml.size() && (quote != 0 || xml[i] != '>'))
+            const int master = linkOfJoint(name);
+            if (master < 0)
+                throw Error(formatLocation(source, 0, 0, field, "names joint '" + name + "', which the URDF lacks"));
+            const Link &m = links[static_cast<std::size_t>(master)];
+            if (m.joint >= 0)
             {
-                if (quote == 0 && (xml[i] == '"' || xml[i] == '\''))
-                    quote = xml[i];
-                else if (xml[i] == quote)
-                    quote = 0;
-                if (!std::isspace(static_cast<unsigned char>(xml[i])))
-                    last = xml[i];
-                step();
+                link.mimicOf = m.joint;
+                break;
             }
-            if (i < xml.size())
-                step();
-            if (last != '/' && ++depth > kMaxUrdfNesting)
-                throw Error(formatLocation(source, openLine, openColumn, "",
-                                           "elements nested deeper than " + std::to_string(kMaxUrdfNesting) +
-                                               " levels; refused"));
+            const auto next = mimics.find(master);
+            if (next == mimics.end())
+                throw Error(
+                    formatLocation(source, 0, 0, field, "joint '" + name + "' is fixed; it cannot be mimicked"));
+            if (hops > links.size())
+                throw Error(formatLocation(source, 0, 0, field, "mimic joints form a cycle"));
+            // value = multiplier * (m.multiplier * q + m.offset) + offset
+            offset += multiplier * m.mimicOffset;
+            multiplier *= m.mimicMultiplier;
+            name = next->second;
         }
+        link.mimicMultiplier = multiplier;
+        link.mimicOffset = offset;
+    }
+}
+
+/// The link's collision and visual elements (meshes read through the options).
+void readLinkGeometry(const urdf::Link &ul, Link &link, const std::string &source, const UrdfLoadOptions &options)
+{
+    GeometryContext context{source, "link '" + ul.name + "' <collision>", &options, true};
+    for (const auto &c : ul.collision_array)
+        if (c)
+            link.collision.push_back(toGeometry(c->geometry, c->origin, context));
+    context.field = "link '" + ul.name + "' <visual>";
+    context.collision = false;
+    for (const auto &v : ul.visual_array)
+    {
+        if (!v || (!options.visualMeshes && v->geometry && v->geometry->type == urdf::Geometry::MESH))
+            continue;
+        LinkGeometry g = toGeometry(v->geometry, v->origin, context);
+        if (v->material)
+        {
+            const urdf::Color &c = v->material->color;
+            g.rgba = Eigen::Vector4f(c.r, c.g, c.b, c.a);
+            g.hasMaterial = true;
+        }
+        link.visual.push_back(std::move(g));
     }
 }
 
 }  // namespace
 
-RobotModel RobotModel::loadUrdfFile(const std::filesystem::path &path, const std::string &toolLink)
+RobotModel RobotModel::loadUrdfFile(const std::filesystem::path &path, const std::string &toolLink,
+                                    const UrdfLoadOptions &options)
 {
     const std::string source = path.string();
     std::error_code ec;
     // "cannot read URDF file: no such file", "...: is a directory", "...: not a regular file", size limit.
     const std::string text = readTextFile(path, "URDF file");
-    RobotModel model = loadUrdfString(text, toolLink, source);
+    RobotModel model = loadUrdfString(text, toolLink, source, options);
     model.urdfPath_ = std::filesystem::absolute(path, ec).lexically_normal();
     if (ec)
         model.urdfPath_ = path;
@@ -395,7 +191,7 @@ RobotModel RobotModel::loadUrdfFile(const std::filesystem::path &path, const std
 }
 
 RobotModel RobotModel::loadUrdfString(const std::string &xml, const std::string &toolLink,
-                                      const std::string &sourceName)
+                                      const std::string &sourceName, const UrdfLoadOptions &options)
 {
     const std::string &source = sourceName;
 
@@ -411,9 +207,9 @@ RobotModel RobotModel::loadUrdfString(const std::string &xml, const std::string 
         throw Error(formatLocation(source, robotXml ? robotXml->Row() : 0, robotXml ? robotXml->Column() : 0, "",
                                    "not a URDF: the root element must be <robot>"));
 
-    // 2. Our own checks with locations: numbers, meshes, limits; and the PathLab extension attribute.
+    // 2. Our own checks with locations: numbers, limits; and the PathLab extension attribute.
     XmlFacts facts;
-    XmlScanner(source, facts).scanRobot(robotXml);
+    scanUrdf(robotXml, source, facts);
 
     // 3. urdfdom builds the tree (and checks names, parents, cycles).
     urdf::ModelInterfaceSharedPtr urdfModel = parseWithUrdfdom(xml, source);
@@ -438,98 +234,20 @@ RobotModel RobotModel::loadUrdfString(const std::string &xml, const std::string 
         const auto it = facts.jointOrder.find(child->parent_joint ? child->parent_joint->name : "");
         return it == facts.jointOrder.end() ? 0 : it->second;
     };
+    std::map<int, std::string> mimics;
     while (!stack.empty())
     {
         Pending item = stack.back();
         stack.pop_back();
         const urdf::Link &ul = *item.link;
+        const int index = static_cast<int>(model.links_.size());
 
         Link link;
         link.name = ul.name;
         link.parent = item.parent;
         if (item.parent >= 0)
-        {
-            const urdf::JointSharedPtr &uj = ul.parent_joint;
-            const std::string field = "joint '" + uj->name + "'";
-            link.jointName = uj->name;
-            link.jointOrigin = toIsometry(uj->parent_to_joint_origin_transform);
-            if (!isFinite(link.jointOrigin))
-                throw Error(formatLocation(source, 0, 0, field + " origin", "not a finite pose"));
-            Eigen::Vector3d axis(uj->axis.x, uj->axis.y, uj->axis.z);
-            switch (uj->type)
-            {
-                case urdf::Joint::FIXED:
-                    break;
-                case urdf::Joint::REVOLUTE:
-                case urdf::Joint::CONTINUOUS:
-                case urdf::Joint::PRISMATIC:
-                {
-                    if (!axis.allFinite() || axis.norm() < 1e-12)
-                        throw Error(formatLocation(source, 0, 0, field + " axis", "must be a non-zero vector"));
-                    link.axis = axis.normalized();
-                    link.prismatic = uj->type == urdf::Joint::PRISMATIC;
-                    JointInfo info;
-                    info.name = uj->name;
-                    info.childLink = ul.name;
-                    info.continuous = uj->type == urdf::Joint::CONTINUOUS;
-                    if (info.continuous)
-                    {
-                        info.lower = -M_PI;
-                        info.upper = M_PI;
-                    }
-                    else
-                    {
-                        if (!uj->limits)
-                            throw Error(formatLocation(source, 0, 0, field, "has no <limit>"));
-                        info.lower = uj->limits->lower;
-                        info.upper = uj->limits->upper;
-                        if (!std::isfinite(info.lower) || !std::isfinite(info.upper))
-                            throw Error(formatLocation(source, 0, 0, field + " <limit>", "limits must be finite"));
-                        if (info.lower > info.upper)
-                            throw Error(formatLocation(source, 0, 0, field + " <limit>",
-                                                       "lower (" + std::to_string(info.lower) + ") is above upper (" +
-                                                           std::to_string(info.upper) + ")"));
-                    }
-                    if (uj->limits)
-                        info.velocity = uj->limits->velocity;
-                    if (!std::isfinite(info.velocity) || info.velocity < 0.0)
-                        throw Error(
-                            formatLocation(source, 0, 0, field + " <limit velocity>", "must be a finite number >= 0"));
-                    const auto acc = facts.acceleration.find(uj->name);
-                    info.accelerationFromUrdf = acc != facts.acceleration.end();
-                    info.acceleration =
-                        info.accelerationFromUrdf ? acc->second : kDefaultAccelerationPerVelocity * info.velocity;
-                    link.joint = static_cast<int>(model.joints_.size());
-                    model.joints_.push_back(std::move(info));
-                    break;
-                }
-                case urdf::Joint::FLOATING:
-                    throw Error(formatLocation(source, 0, 0, field, "floating joints are not supported"));
-                case urdf::Joint::PLANAR:
-                    throw Error(formatLocation(source, 0, 0, field, "planar joints are not supported"));
-                default:
-                    throw Error(formatLocation(source, 0, 0, field, "unknown joint type"));
-            }
-        }
-
-        const std::string linkField = "link '" + ul.name + "'";
-        for (const auto &c : ul.collision_array)
-            if (c)
-                link.collision.push_back(toGeometry(c->geometry, c->origin, source, linkField + " <collision>"));
-        for (const auto &v : ul.visual_array)
-        {
-            if (!v)
-                continue;
-            LinkGeometry g = toGeometry(v->geometry, v->origin, source, linkField + " <visual>");
-            if (v->material)
-            {
-                const urdf::Color &c = v->material->color;
-                g.rgba = Eigen::Vector4f(c.r, c.g, c.b, c.a);
-            }
-            link.visual.push_back(std::move(g));
-        }
-
-        const int index = static_cast<int>(model.links_.size());
+            readParentJoint(*ul.parent_joint, link, model.joints_, mimics, index, facts, source);
+        readLinkGeometry(ul, link, source, options);
         model.links_.push_back(std::move(link));
 
         // Push children in reverse file order so the first child in the file is visited first.
@@ -539,21 +257,94 @@ RobotModel RobotModel::loadUrdfString(const std::string &xml, const std::string 
         for (const auto &child : children)
             stack.push_back({child, index});
     }
+    resolveMimics(model.links_, mimics, source);
 
-    model.toolLink_ = model.linkIndex(toolLink);
-    if (model.toolLink_ < 0)
+    model.setToolLink(toolLink.empty() ? model.links_.front().name : toolLink);
+    return model;
+}
+
+void RobotModel::setToolLink(const std::string &toolLink)
+{
+    toolLink_ = linkIndex(toolLink);
+    if (toolLink_ < 0)
     {
         std::string names;
-        for (const auto &l : model.links_)
+        for (const auto &l : links_)
             names += (names.empty() ? "" : ", ") + l.name;
-        throw Error(formatLocation(source, 0, 0, "", "tool link '" + toolLink + "' not found (links: " + names + ")"));
+        throw Error(
+            formatLocation(sourceName_, 0, 0, "", "tool link '" + toolLink + "' not found (links: " + names + ")"));
     }
-    for (int l = model.toolLink_; l >= 0; l = model.links_[static_cast<std::size_t>(l)].parent)
-        model.toolChain_.push_back(l);
-    std::reverse(model.toolChain_.begin(), model.toolChain_.end());
+    toolChain_.clear();
+    for (int l = toolLink_; l >= 0; l = links_[static_cast<std::size_t>(l)].parent)
+        toolChain_.push_back(l);
+    std::reverse(toolChain_.begin(), toolChain_.end());
+    buildKinematics();
+}
 
-    model.buildKinematics();
-    return model;
+RobotModel RobotModel::withToolLink(const std::string &link) const
+{
+    RobotModel out = *this;
+    out.setToolLink(link);
+    return out;
+}
+
+RobotModel RobotModel::restrictedTo(const std::vector<int> &variables, const std::vector<double> &configuration) const
+{
+    if (configuration.size() != joints_.size())
+        throw Error(formatLocation(sourceName_, 0, 0, "",
+                                   "restrictedTo: expected " + std::to_string(joints_.size()) + " joint values, got " +
+                                       std::to_string(configuration.size())));
+    std::vector<int> newIndex(joints_.size(), -1);
+    for (int v : variables)
+    {
+        if (v < 0 || static_cast<std::size_t>(v) >= joints_.size())
+            throw Error(formatLocation(sourceName_, 0, 0, "", "restrictedTo: no joint " + std::to_string(v)));
+        newIndex[static_cast<std::size_t>(v)] = 0;
+    }
+    RobotModel out = *this;
+    out.joints_.clear();
+    for (std::size_t j = 0; j < joints_.size(); ++j)
+        if (newIndex[j] >= 0)
+        {
+            newIndex[j] = static_cast<int>(out.joints_.size());
+            out.joints_.push_back(joints_[j]);
+        }
+    for (Link &link : out.links_)
+    {
+        const int source = link.joint >= 0 ? link.joint : link.mimicOf;
+        if (source < 0)
+            continue;
+        const auto s = static_cast<std::size_t>(source);
+        if (newIndex[s] >= 0)
+        {
+            (link.joint >= 0 ? link.joint : link.mimicOf) = newIndex[s];
+            continue;
+        }
+        // Frozen: the joint's motion at its value becomes part of the fixed origin.
+        const double value =
+            link.joint >= 0 ? configuration[s] : link.mimicMultiplier * configuration[s] + link.mimicOffset;
+        Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+        if (link.prismatic)
+            motion.translation() = link.axis * value;
+        else
+            motion.linear() = Eigen::AngleAxisd(value, link.axis).toRotationMatrix();
+        link.jointOrigin = link.jointOrigin * motion;
+        link.joint = -1;
+        link.mimicOf = -1;
+        link.frozen = true;
+        link.frozenValue = value;
+    }
+    out.buildKinematics();
+    return out;
+}
+
+std::vector<double> RobotModel::defaultConfiguration() const
+{
+    std::vector<double> q;
+    q.reserve(joints_.size());
+    for (const JointInfo &j : joints_)
+        q.push_back(j.continuous || (j.lower <= 0.0 && 0.0 <= j.upper) ? 0.0 : 0.5 * (j.lower + j.upper));
+    return q;
 }
 
 int RobotModel::linkIndex(const std::string &name) const
@@ -576,12 +367,15 @@ void RobotModel::buildKinematics()
 {
     auto setMotion = [](FkStep &step, const Link &link)
     {
-        step.joint = link.joint;
-        if (link.joint < 0)
+        step.joint = link.joint >= 0 ? link.joint : link.mimicOf;
+        if (step.joint < 0)
         {
             step.motion = Motion::Fixed;
             return;
         }
+        step.mimic = link.joint < 0;
+        step.multiplier = link.mimicMultiplier;
+        step.offset = link.mimicOffset;
         step.axis = link.axis;
         if (link.prismatic)
         {
@@ -626,7 +420,7 @@ void RobotModel::buildKinematics()
         const Link &link = links_[static_cast<std::size_t>(toolChain_[k])];
         folded = folded * link.jointOrigin;
         pending = true;
-        if (link.joint >= 0)
+        if (link.joint >= 0 || link.mimicOf >= 0)
         {
             FkStep step;
             setFixed(step, folded);
@@ -663,7 +457,7 @@ inline void RobotModel::applyStep(const FkStep &step, const double *q, Eigen::Ma
         case Motion::RotZ:
         {
             // r * R_k(a) changes only the two columns orthogonal to axis k.
-            const double a = step.sign * q[step.joint];
+            const double a = step.sign * valueOf(step, q);
             const double c = std::cos(a);
             const double s = std::sin(a);
             const int i = step.motion == Motion::RotX ? 1 : step.motion == Motion::RotY ? 2 : 0;
@@ -675,10 +469,10 @@ inline void RobotModel::applyStep(const FkStep &step, const double *q, Eigen::Ma
             return;
         }
         case Motion::RotAxis:
-            r = r * Eigen::AngleAxisd(q[step.joint], step.axis).toRotationMatrix();
+            r = r * Eigen::AngleAxisd(valueOf(step, q), step.axis).toRotationMatrix();
             return;
         case Motion::Translate:
-            t.noalias() += r * (step.axis * q[step.joint]);
+            t.noalias() += r * (step.axis * valueOf(step, q));
             return;
     }
 }
@@ -740,7 +534,7 @@ Eigen::Vector3d RobotModel::toolPosition(const double *q) const
     {
         t += step.translation;
         if (step.motion == Motion::Translate)
-            t += step.axis * q[step.joint];
+            t += step.axis * valueOf(step, q);
     }
     return t;
 }

@@ -21,7 +21,16 @@ render::Primitive primitive(const core::Shape &shape, const Eigen::Isometry3d &p
             return render::makeBox(shape.size, pose, color);
         case core::ShapeType::Sphere:
             return render::makeSphere(shape.radius, pose, color);
+        case core::ShapeType::Mesh:
+        {
+            // Until the renderer draws triangles (RobotModel exposes them: LinkGeometry), a mesh is its bounding box.
+            const Eigen::AlignedBox3d &b = shape.mesh->bounds;
+            Eigen::Isometry3d centred = pose;
+            centred.translate(b.center());
+            return render::makeBox(b.sizes(), centred, color);
+        }
         case core::ShapeType::Cylinder:
+        case core::ShapeType::Cone:
             break;
     }
     return render::makeCylinder(shape.radius, shape.length, pose, color);
@@ -115,6 +124,10 @@ render::Scene makeRenderScene(const core::PlanningProblem &problem, const std::v
             p = render::makeSphere(sphere->radius, pose, color);
         else if (const auto *cylinder = std::get_if<core::CylinderShape>(&o.geometry))
             p = render::makeCylinder(cylinder->radius, cylinder->length, pose, color);
+        else if (const auto *cone = std::get_if<core::ConeShape>(&o.geometry))
+            p = render::makeCylinder(cone->radius, cone->length, pose, color);
+        else if (const auto *mesh = std::get_if<core::MeshShape>(&o.geometry))
+            p = primitive(core::meshShape(coreScene, o, *mesh), pose, color);
         else
         {
             const auto &wall = std::get<core::WallShape>(o.geometry);

@@ -1,5 +1,9 @@
 #include "pathlab/core/SceneGeometry.h"
 
+#include "pathlab/core/Error.h"
+#include "pathlab/core/Mesh.h"
+#include "pathlab/core/SceneIO.h"
+
 #include <cmath>
 
 namespace pathlab::core
@@ -41,6 +45,36 @@ WallBox wallBox(const WallShape &wall, double planarHeight)
     return box;
 }
 
+Shape meshShape(const Scene &scene, const SceneObstacle &obstacle, const MeshShape &mesh)
+{
+    Shape shape;
+    shape.type = ShapeType::Mesh;
+    shape.meshUri = mesh.file;
+    const std::string what = "obstacle '" + obstacle.name + "' mesh";
+    try
+    {
+        if (mesh.file.empty())
+        {
+            std::vector<Eigen::Vector3d> vertices;
+            for (const Eigen::Vector3d &v : mesh.vertices)
+                vertices.push_back(v.cwiseProduct(mesh.scale));
+            shape.mesh = meshFromTriangles(vertices, mesh.triangles, what);
+        }
+        else
+            shape.mesh = loadMesh(mesh.path, mesh.scale, what);
+        if (mesh.convexHull)
+        {
+            shape.mesh = convexHull(*shape.mesh, what);
+            shape.convexHull = true;
+        }
+    }
+    catch (const Error &e)
+    {
+        throw Error(sceneLocation(scene, obstacle.mark, "obstacle '" + obstacle.name + "'", e.what()));
+    }
+    return shape;
+}
+
 std::vector<Obstacle> collisionObstacles(const Scene &scene)
 {
     std::vector<Obstacle> out;
@@ -66,6 +100,14 @@ std::vector<Obstacle> collisionObstacles(const Scene &scene)
             c.shape.radius = cy->radius;
             c.shape.length = cy->length;
         }
+        else if (const auto *cone = std::get_if<ConeShape>(&o.geometry))
+        {
+            c.shape.type = ShapeType::Cone;
+            c.shape.radius = cone->radius;
+            c.shape.length = cone->length;
+        }
+        else if (const auto *m = std::get_if<MeshShape>(&o.geometry))
+            c.shape = meshShape(scene, o, *m);
         else
         {
             const WallBox w = wallBox(std::get<WallShape>(o.geometry));

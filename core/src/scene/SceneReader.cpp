@@ -57,28 +57,81 @@ SceneUnits readUnits(const Context &ctx, const Field &f)
     return units;
 }
 
-std::filesystem::path resolveUrdf(const std::string &urdf, const std::filesystem::path &baseDir)
+/// A file the scene names (`package://`, `file://`, absolute, or relative to the scene file), resolved.
+std::filesystem::path resolveFile(const Context &ctx, const Field &f, const std::string &written)
 {
-    std::filesystem::path p(urdf);
-    if (p.is_relative())
+    std::filesystem::path base = ctx.baseDir;
+    if (base.empty() || base.is_relative())
     {
-        std::filesystem::path base = baseDir;
-        if (base.empty() || base.is_relative())
-        {
-            std::error_code ec;
-            const std::filesystem::path cwd = std::filesystem::current_path(ec);
-            base = ec ? base : cwd / base;
-        }
-        p = base / p;
+        std::error_code ec;
+        const std::filesystem::path cwd = std::filesystem::current_path(ec);
+        base = ec ? base : cwd / base;
     }
-    return p.lexically_normal();
+    try
+    {
+        return ctx.packages.resolve(written, base / "scene", f.path);
+    }
+    catch (const Error &e)
+    {
+        // PackagePath names the folder as its referrer; the scene names the file, line and field instead.
+        std::string why = e.what();
+        const std::string prefix = (base / "scene").string() + ": " + f.path + ": ";
+        if (why.compare(0, prefix.size(), prefix) == 0)
+            why = why.substr(prefix.size());
+        ctx.fail(f, why);
+    }
 }
 
-SceneRobot readRobot(Context &ctx, const Field &f, const std::filesystem::path &baseDir)
+std::vector<JointValue> readJointValues(const Context &ctx, const Field &f)
+{
+    if (!f.node.IsMap())
+        ctx.fail(f, "expected a mapping of joint names to values ({name: value}), got " + describe(f.node));
+    if (f.node.size() > kMaxJoints)
+        ctx.fail(f, "too many joints (limit " + std::to_string(kMaxJoints) + ")");
+    std::vector<JointValue> out;
+    for (auto it = f.node.begin(); it != f.node.end(); ++it)
+    {
+        const Field key{it->first, it->first.Mark(), f.path};
+        const std::string name = readName(ctx, key);
+        for (const JointValue &j : out)
+            if (j.name == name)
+                ctx.fail(key, "joint " + quote(name) + " is given twice");
+        out.push_back(
+            {name, readNumber(ctx, Field{it->second, it->second.Mark(), childPath(f.path, name)}, Quantity::Angle)});
+    }
+    return out;
+}
+
+UrdfRobot readUrdfRobot(Context &ctx, const MapView &map, const Field &urdf)
+{
+    UrdfRobot r;
+    r.urdf = readName(ctx, urdf);
+    r.urdfPath = resolveFile(ctx, urdf, r.urdf);
+    if (auto tool = map.get("tool_link"))
+        r.toolLink = readName(ctx, *tool);
+    if (auto srdf = map.get("srdf"))
+    {
+        r.srdf = readName(ctx, *srdf);
+        r.srdfPath = resolveFile(ctx, *srdf, r.srdf);
+    }
+    if (auto group = map.get("group"))
+    {
+        if (r.srdf.empty())
+            ctx.fail(*group, "a planning group needs an SRDF (robot: {srdf: ...})");
+        r.group = readName(ctx, *group);
+    }
+    if (auto hull = map.get("convex_hull"))
+        r.convexHull = readBool(ctx, *hull);
+    if (auto joints = map.get("joints"))
+        r.joints = readJointValues(ctx, *joints);
+    return r;
+}
+
+SceneRobot readRobot(Context &ctx, const Field &f)
 {
     SceneRobot robot;
     robot.mark = markOf(f);
-    const MapView map(ctx, f, {"urdf", "tool_link", "point", "radius"});
+    const MapView map(ctx, f, {"urdf", "srdf", "group", "tool_link", "convex_hull", "joints", "point", "radius"});
     const Field *urdf = map.find("urdf");
     const Field *point = map.find("point");
     if (urdf != nullptr && point != nullptr)
@@ -89,16 +142,12 @@ SceneRobot readRobot(Context &ctx, const Field &f, const std::filesystem::path &
     {
         if (const Field *radius = map.find("radius"))
             ctx.fail(*radius, "only point robots have a radius");
-        UrdfRobot r;
-        r.urdf = readName(ctx, *urdf);
-        r.urdfPath = resolveUrdf(r.urdf, baseDir);
-        if (auto tool = map.get("tool_link"))
-            r.toolLink = readName(ctx, *tool);
-        robot.model = r;
+        robot.model = readUrdfRobot(ctx, map, *urdf);
         return robot;
     }
-    if (const Field *tool = map.find("tool_link"))
-        ctx.fail(*tool, "only URDF robots have a tool link");
+    for (const char *key : {"tool_link", "srdf", "group", "convex_hull", "joints"})
+        if (const Field *field = map.find(key))
+            ctx.fail(*field, std::string("only URDF robots have ") + (std::string(key) == "joints" ? "joints" : key));
     PointRobot r;
     r.dimension = static_cast<int>(readInteger(ctx, *point, 2, 3));
     ctx.point = true;
@@ -107,6 +156,16 @@ SceneRobot readRobot(Context &ctx, const Field &f, const std::filesystem::path &
         r.radius = readScalarNumber(ctx, *radius, Quantity::Length, Sign::NonNegative);
     robot.model = r;
     return robot;
+}
+
+std::vector<std::string> readPackages(const Context &ctx, const Field &f)
+{
+    if (!f.node.IsSequence())
+        ctx.fail(f, "expected a list of folders, got " + describe(f.node));
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < f.node.size(); ++i)
+        out.push_back(readName(ctx, Field{f.node[i], f.node[i].Mark(), f.path + "[" + std::to_string(i) + "]"}));
+    return out;
 }
 
 WorkspaceBounds readBounds(const Context &ctx, const Field &f)
@@ -129,7 +188,67 @@ WorkspaceBounds readBounds(const Context &ctx, const Field &f)
     return bounds;
 }
 
-const std::vector<std::string> kShapeKeys = {"box", "sphere", "cylinder", "wall"};
+const std::vector<std::string> kShapeKeys = {"box", "sphere", "cylinder", "wall", "mesh", "cone"};
+
+constexpr std::size_t kMaxInlineVertices = 1000000;
+
+MeshShape readMesh(const Context &ctx, const Field &f)
+{
+    const MapView map(ctx, f, {"file", "scale", "convex_hull", "vertices", "triangles"});
+    MeshShape m;
+    const Field *file = map.find("file");
+    const Field *vertices = map.find("vertices");
+    if ((file != nullptr) == (vertices != nullptr))
+        ctx.fail(f, "a mesh is a file ({file: ...}) or inline triangles ({vertices: [...], triangles: [...]})");
+    if (auto scale = map.get("scale"))
+    {
+        if (scale->node.IsSequence())
+        {
+            const std::vector<double> v = readNumbers(ctx, *scale, Quantity::Plain, {3}, Sign::Positive);
+            m.scale = {v[0], v[1], v[2]};
+        }
+        else
+            m.scale = Eigen::Vector3d::Constant(readScalarNumber(ctx, *scale, Quantity::Plain, Sign::Positive));
+    }
+    if (auto hull = map.get("convex_hull"))
+        m.convexHull = readBool(ctx, *hull);
+    if (file != nullptr)
+    {
+        if (const Field *t = map.find("triangles"))
+            ctx.fail(*t, "a mesh file has its own triangles");
+        m.file = readName(ctx, *file);
+        m.path = resolveFile(ctx, *file, m.file);
+        return m;
+    }
+    if (!vertices->node.IsSequence() || vertices->node.size() < 3 || vertices->node.size() > kMaxInlineVertices)
+        ctx.fail(*vertices, "expected a list of 3 to " + std::to_string(kMaxInlineVertices) + " points, got " +
+                                describe(vertices->node));
+    for (std::size_t i = 0; i < vertices->node.size(); ++i)
+    {
+        const YAML::Node n = vertices->node[i];
+        const std::vector<double> v =
+            readNumbers(ctx, Field{n, n.Mark(), vertices->path + "[" + std::to_string(i) + "]"}, Quantity::Length, {3});
+        m.vertices.emplace_back(v[0], v[1], v[2]);
+    }
+    const Field triangles = map.require("triangles");
+    if (!triangles.node.IsSequence() || triangles.node.size() == 0 || triangles.node.size() > kMaxInlineVertices)
+        ctx.fail(triangles, "expected a list of 1 to " + std::to_string(kMaxInlineVertices) +
+                                " triangles (three vertex indices each), got " + describe(triangles.node));
+    for (std::size_t i = 0; i < triangles.node.size(); ++i)
+    {
+        const YAML::Node n = triangles.node[i];
+        const Field tf{n, n.Mark(), triangles.path + "[" + std::to_string(i) + "]"};
+        if (!n.IsSequence() || n.size() != 3)
+            ctx.fail(tf, "expected three vertex indices, got " + describe(n));
+        std::array<std::uint32_t, 3> t{};
+        for (std::size_t k = 0; k < 3; ++k)
+            t[k] = static_cast<std::uint32_t>(
+                readInteger(ctx, Field{n[k], n[k].Mark(), tf.path + "[" + std::to_string(k) + "]"}, 0,
+                            static_cast<long long>(m.vertices.size()) - 1));
+        m.triangles.push_back(t);
+    }
+    return m;
+}
 
 ObstacleGeometry readGeometry(const Context &ctx, const std::string &kind, const Field &f)
 {
@@ -143,6 +262,16 @@ ObstacleGeometry readGeometry(const Context &ctx, const std::string &kind, const
     {
         const MapView map(ctx, f, {"radius"});
         return SphereShape{readScalarNumber(ctx, map.require("radius"), Quantity::Length, Sign::Positive)};
+    }
+    if (kind == "mesh")
+        return readMesh(ctx, f);
+    if (kind == "cone")
+    {
+        const MapView map(ctx, f, {"radius", "length"});
+        ConeShape c;
+        c.radius = readScalarNumber(ctx, map.require("radius"), Quantity::Length, Sign::Positive);
+        c.length = readScalarNumber(ctx, map.require("length"), Quantity::Length, Sign::Positive);
+        return c;
     }
     if (kind == "cylinder")
     {
@@ -171,7 +300,8 @@ SceneObstacle readObstacle(const Context &ctx, const Field &f, std::size_t index
 {
     SceneObstacle o;
     o.mark = markOf(f);
-    const MapView map(ctx, f, {"name", "box", "sphere", "cylinder", "wall", "position", "rpy", "color"}, kShapeKeys);
+    const MapView map(ctx, f, {"name", "box", "sphere", "cylinder", "wall", "mesh", "cone", "position", "rpy", "color"},
+                      kShapeKeys);
     if (auto name = map.get("name"))
         o.name = readName(ctx, *name);
     else
@@ -247,7 +377,16 @@ SceneTarget readTarget(const Context &ctx, const Field &f)
 {
     SceneTarget target;
     target.mark = markOf(f);
-    const MapView map(ctx, f, {"joints", "tool", "position"});
+    const MapView map(ctx, f, {"joints", "tool", "position", "state"});
+    if (const Field *state = map.find("state"))
+    {
+        if (ctx.point)
+            ctx.fail(*state, "a point robot has no named states");
+        if (map.has("joints") || map.has("tool") || map.has("position"))
+            ctx.fail(f, "give a named state alone ({state: NAME})");
+        target.value = NamedStateTarget{readName(ctx, *state)};
+        return target;
+    }
     const Field *joints = map.find("joints");
     const Field *tool = map.find("tool");
     const Field *position = map.find("position");
@@ -356,9 +495,9 @@ Scene parseScene(const std::string &yamlText, const std::string &sourceName, con
     const Field rootField{root, root.Mark(), ""};
     if (!root.IsMap())
         ctx.fail(rootField, "a scene file is a mapping (name:, robot:, obstacles: ...), got " + describe(root));
-    const MapView map(
-        ctx, rootField,
-        {"name", "description", "units", "robot", "bounds", "obstacles", "start", "goal", "bezier", "planning"});
+    const MapView map(ctx, rootField,
+                      {"name", "description", "units", "packages", "robot", "bounds", "obstacles", "start", "goal",
+                       "bezier", "planning"});
 
     Scene scene;
     scene.sourceName = sourceName;
@@ -371,8 +510,12 @@ Scene parseScene(const std::string &yamlText, const std::string &sourceName, con
         scene.name = map.has("name") ? readName(ctx, *map.find("name")) : defaultSceneName(sourceName);
         if (auto d = map.get("description"))
             scene.description = d->node.IsNull() ? std::string() : readString(ctx, *d);
+        ctx.baseDir = baseDir;
+        if (auto packages = map.get("packages"))
+            scene.packages = readPackages(ctx, *packages);
+        ctx.packages = PackagePath::fromEnvironment(scene.packageFolders());
         const Field robotField = map.require("robot");
-        scene.robot = readRobot(ctx, robotField, baseDir);
+        scene.robot = readRobot(ctx, robotField);
         if (auto bounds = map.get("bounds"))
             scene.bounds = readBounds(ctx, *bounds);
         else if (ctx.point)

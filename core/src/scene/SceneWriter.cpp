@@ -214,6 +214,13 @@ public:
         }
         out += std::string("units: {length: ") + lengthUnitName(units_.length) +
                ", angle: " + angleUnitName(units_.angle) + "}\n";
+        if (!scene_.packages.empty())
+        {
+            out += "packages: [";
+            for (std::size_t i = 0; i < scene_.packages.size(); ++i)
+                out += (i > 0 ? ", " : "") + yamlString(scene_.packages[i]);
+            out += "]\n";
+        }
         out += "robot: " + robot() + "\n";
         if (scene_.bounds)
             out += "bounds: {min: " + point(scene_.bounds->min) + ", max: " + point(scene_.bounds->max) + "}\n";
@@ -250,7 +257,22 @@ private:
             if (r->urdf.empty())
                 throw Error(formatLocation(scene_.sourceName, 0, 0, "robot.urdf",
                                            "no URDF path set; set the scene's robot before saving"));
-            return "{urdf: " + yamlString(r->urdf) + ", tool_link: " + yamlString(r->toolLink) + "}";
+            std::string s = "{urdf: " + yamlString(r->urdf);
+            if (!r->srdf.empty())
+                s += ", srdf: " + yamlString(r->srdf);
+            if (!r->group.empty())
+                s += ", group: " + yamlString(r->group);
+            s += ", tool_link: " + yamlString(r->toolLink);
+            if (r->convexHull)
+                s += ", convex_hull: true";
+            if (!r->joints.empty())
+            {
+                s += ", joints: {";
+                for (std::size_t i = 0; i < r->joints.size(); ++i)
+                    s += (i > 0 ? ", " : "") + yamlString(r->joints[i].name) + ": " + angle(r->joints[i].value);
+                s += "}";
+            }
+            return s + "}";
         }
         const PointRobot &p = *scene_.pointRobot();
         std::string s = "{point: " + std::to_string(p.dimension);
@@ -269,6 +291,10 @@ private:
             s += "sphere: {radius: " + length(sp->radius) + "}";
         else if (const auto *c = std::get_if<CylinderShape>(&o.geometry))
             s += "cylinder: {radius: " + length(c->radius) + ", length: " + length(c->length) + "}";
+        else if (const auto *cone = std::get_if<ConeShape>(&o.geometry))
+            s += "cone: {radius: " + length(cone->radius) + ", length: " + length(cone->length) + "}";
+        else if (const auto *m = std::get_if<MeshShape>(&o.geometry))
+            s += mesh(*m);
         else
         {
             const auto &w = std::get<WallShape>(o.geometry);
@@ -294,8 +320,36 @@ private:
         return s + "}";
     }
 
+    std::string mesh(const MeshShape &m) const
+    {
+        std::string s = "mesh: {";
+        if (!m.file.empty())
+            s += "file: " + yamlString(m.file);
+        else
+        {
+            s += "vertices: [";
+            for (std::size_t i = 0; i < m.vertices.size(); ++i)
+                s += std::string(i > 0 ? ", " : "") + "[" + length(m.vertices[i].x()) + ", " +
+                     length(m.vertices[i].y()) + ", " + length(m.vertices[i].z()) + "]";
+            s += "], triangles: [";
+            for (std::size_t i = 0; i < m.triangles.size(); ++i)
+                s += std::string(i > 0 ? ", " : "") + "[" + std::to_string(m.triangles[i][0]) + ", " +
+                     std::to_string(m.triangles[i][1]) + ", " + std::to_string(m.triangles[i][2]) + "]";
+            s += "]";
+        }
+        if (m.scale != Eigen::Vector3d::Ones())
+            s += m.scale.x() == m.scale.y() && m.scale.y() == m.scale.z() ?
+                     ", scale: " + plain(m.scale.x()) :
+                     ", scale: [" + plain(m.scale.x()) + ", " + plain(m.scale.y()) + ", " + plain(m.scale.z()) + "]";
+        if (m.convexHull)
+            s += ", convex_hull: true";
+        return s + "}";
+    }
+
     std::string target(const SceneTarget &t) const
     {
+        if (const auto *state = std::get_if<NamedStateTarget>(&t.value))
+            return "{state: " + yamlString(state->name) + "}";
         if (const auto *j = std::get_if<JointTarget>(&t.value))
         {
             std::string s = "{joints: [";
@@ -363,20 +417,31 @@ void saveScene(const Scene &scene, const std::filesystem::path &file, const Scen
     if (ec)
         absDir = dir;
 
-    // A relative URDF path stays valid when the scene is saved somewhere else.
+    // Relative file names (URDF, SRDF, meshes, package folders) stay valid when the scene is saved elsewhere.
     Scene copy = scene;
+    const std::filesystem::path oldBase = scene.baseDir.lexically_normal();
+    auto rebase = [&](std::string &written, const std::filesystem::path &resolved)
+    {
+        const std::filesystem::path path(written);
+        if (!written.empty() && path.is_relative() && written.find("://") == std::string::npos && !resolved.empty() &&
+            resolved.is_absolute() && oldBase != absDir)
+        {
+            const std::filesystem::path rel = resolved.lexically_relative(absDir);
+            if (!rel.empty())
+                written = rel.generic_string();
+        }
+    };
     if (auto *r = std::get_if<UrdfRobot>(&copy.robot.model))
     {
-        const std::filesystem::path written(r->urdf);
-        const std::filesystem::path oldBase = scene.baseDir.lexically_normal();
-        if (!r->urdf.empty() && written.is_relative() && !r->urdfPath.empty() && r->urdfPath.is_absolute() &&
-            oldBase != absDir)
-        {
-            const std::filesystem::path rel = r->urdfPath.lexically_relative(absDir);
-            if (!rel.empty())
-                r->urdf = rel.generic_string();
-        }
+        rebase(r->urdf, r->urdfPath);
+        rebase(r->srdf, r->srdfPath);
     }
+    for (SceneObstacle &o : copy.obstacles)
+        if (auto *m = std::get_if<MeshShape>(&o.geometry))
+            rebase(m->file, m->path);
+    const std::vector<std::filesystem::path> folders = scene.packageFolders();
+    for (std::size_t i = 0; i < copy.packages.size(); ++i)
+        rebase(copy.packages[i], folders[i]);
     writeFileAtomically(file, emitScene(copy), writer);
 }
 

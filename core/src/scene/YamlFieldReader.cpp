@@ -192,6 +192,19 @@ std::string readName(const Context &ctx, const Field &f)
     return s;
 }
 
+bool readBool(const Context &ctx, const Field &f)
+{
+    if (f.node.IsScalar() && f.node.Tag() != "!")
+    {
+        const std::string text = trim(f.node.Scalar());
+        if (text == "true")
+            return true;
+        if (text == "false")
+            return false;
+    }
+    ctx.fail(f, "expected true or false, got " + describe(f.node));
+}
+
 long long readInteger(const Context &ctx, const Field &f, long long lo, long long hi)
 {
     const std::string range = std::to_string(lo) + " to " + std::to_string(hi);

@@ -5,6 +5,7 @@
 // "file:line:column: field: what". Schema-free: SceneReader.cpp says which fields a scene has.
 
 #include <cstddef>
+#include <filesystem>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@
 #include "SceneQuantity.h"
 #include "YamlDocument.h"
 #include "pathlab/core/Error.h"
+#include "pathlab/core/PackagePath.h"
 #include "pathlab/core/Scene.h"
 
 namespace pathlab::core::detail
@@ -42,6 +44,9 @@ struct Context
     SceneUnits units;
     bool point = false;  // point robot
     int pointDimension = 0;
+    /// Where `package://` and relative file names in the scene are found (the scene's `packages:` first).
+    PackagePath packages;
+    std::filesystem::path baseDir;  // the scene file's folder
 
     bool planar() const
     {
@@ -108,6 +113,9 @@ std::string readString(const Context &ctx, const Field &f);
 
 /// Reads a one-line, non-blank name.
 std::string readName(const Context &ctx, const Field &f);
+
+/// Reads `true` or `false`.
+bool readBool(const Context &ctx, const Field &f);
 
 /// Reads an integer in [lo, hi].
 long long readInteger(const Context &ctx, const Field &f, long long lo, long long hi);

@@ -15,7 +15,7 @@
 namespace pathlab::core
 {
 
-/// A static obstacle in the robot's root frame (metres).
+/// A static obstacle in the robot's root frame (metres): a primitive, a cone or a mesh (Shape).
 struct Obstacle
 {
     std::string name;
@@ -43,10 +43,13 @@ struct DisabledPair
 /// How the checker is built.
 struct CollisionSettings
 {
-    double padding = 0.0;                ///< m added around every robot collision primitive
-    bool selfCollision = true;           ///< check non-adjacent link pairs
-    int selfCollisionSamples = 10000;    ///< configurations sampled to find never/always pairs
-    unsigned int selfCollisionSeed = 1;  ///< fixed, so the matrix is the same on every run
+    double padding = 0.0;              ///< m added around every robot collision primitive
+    bool selfCollision = true;         ///< check non-adjacent link pairs
+    int selfCollisionSamples = 10000;  ///< configurations sampled to find never/always pairs
+    /// Sample the self-collision matrix (never/always pairs). False: every pair that is not adjacent or
+    /// declared is checked, as when an SRDF's disabled pairs are the whole list (MoveIt's rule).
+    bool sampleMatrix = true;
+    unsigned int selfCollisionSeed = 1;                              ///< fixed, so the matrix is the same on every run
     std::vector<std::pair<std::string, std::string>> disabledPairs;  ///< declared by the user
 };
 

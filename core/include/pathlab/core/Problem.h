@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// A scene turned into an OMPL problem: the robot, its FCL collision checker, a joint state space with the
-/// URDF's bounds, a SimpleSetup with start and goal resolved to joint values.
+/// A scene turned into an OMPL problem: the robot (its planning group's joints), its FCL collision checker, a joint
+/// state space with the URDF's bounds, a SimpleSetup with start and goal resolved to joint values.
 
 #include <filesystem>
 #include <memory>
@@ -13,6 +13,7 @@
 
 #include "pathlab/core/CollisionChecker.h"
 #include "pathlab/core/OmplGlue.h"
+#include "pathlab/core/PlanningGroup.h"
 #include "pathlab/core/RobotModel.h"
 #include "pathlab/core/Scene.h"
 #include "pathlab/planners/ToolKinematics.h"
@@ -53,6 +54,9 @@ public:
     {
         return *scene_;
     }
+    /// The robot as planned: its joints() are the planning joints (the SRDF group's; every joint without an
+    /// SRDF), every other joint frozen at its held value (RobotModel::restrictedTo()). States, the collision
+    /// checker, forward kinematics and paths all use these joints.
     const RobotModel &robot() const
     {
         return *robot_;
@@ -60,6 +64,33 @@ public:
     std::shared_ptr<const RobotModel> robotPtr() const
     {
         return robot_;
+    }
+    /// The robot with every joint (mimic joints excepted, which follow their master): what fullConfiguration()
+    /// values are for.
+    const RobotModel &fullRobot() const
+    {
+        return *fullRobot_;
+    }
+    std::shared_ptr<const RobotModel> fullRobotPtr() const
+    {
+        return fullRobot_;
+    }
+    /// Planning joints (indices in fullRobot().joints()) and the values of the others.
+    const PlanningGroup &planningGroup() const
+    {
+        return group_;
+    }
+    /// The whole robot's configuration (fullRobot().dof() values) for planning values @p q (robot().dof()).
+    std::vector<double> fullConfiguration(const double *q) const
+    {
+        std::vector<double> full(fullRobot_->dof());
+        group_.expand(q, full.data());
+        return full;
+    }
+    /// The SRDF, or nullptr without one.
+    const SrdfModel *srdf() const
+    {
+        return srdf_.get();
     }
     const CollisionChecker &collision() const
     {
@@ -135,6 +166,9 @@ private:
 
     std::shared_ptr<const Scene> scene_;
     std::shared_ptr<const RobotModel> robot_;
+    std::shared_ptr<const RobotModel> fullRobot_;
+    PlanningGroup group_;
+    std::shared_ptr<const SrdfModel> srdf_;
     std::shared_ptr<const CollisionChecker> collision_;
     ompl::base::SpaceInformationPtr si_;
     std::shared_ptr<FclStateValidityChecker> validity_;

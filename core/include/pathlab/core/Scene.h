@@ -10,6 +10,8 @@
 ///
 /// Planar scenes (a `point: 2` robot) use the same 3-vectors with z = 0.
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -52,14 +54,33 @@ struct SourceMark
     }
 };
 
-/// A robot described by a URDF file (`robot: {urdf: ..., tool_link: tcp}`).
+/// A joint held at a value (`robot: {joints: {panda_finger_joint1: 0.035}}`): a joint outside the planning group.
+struct JointValue
+{
+    std::string name;
+    double value = 0.0;  ///< rad (m for prismatic joints)
+    bool operator==(const JointValue &) const = default;
+};
+
+/// A robot described by a URDF file (`robot: {urdf: ..., srdf: ..., group: panda_arm, tool_link: tcp}`).
 struct UrdfRobot
 {
     std::string urdf;                ///< the path as written in the file (relative to the scene file, or absolute)
     std::filesystem::path urdfPath;  ///< @ref urdf resolved against the scene file's folder, absolute and normal
-    std::string toolLink = "tcp";    ///< link whose origin is the tool point
+    /// Link whose origin is the tool point. With an SRDF and no `tool_link` (the default "tcp" naming no link),
+    /// the planning group's tip.
+    std::string toolLink = "tcp";
+    std::string srdf;                ///< as written; empty: no SRDF (the whole robot plans, sampled collision matrix)
+    std::filesystem::path srdfPath;  ///< @ref srdf resolved like the URDF
+    std::string group;               ///< SRDF planning group; empty: the SRDF's first group
+    bool convexHull = false;         ///< collision meshes collide as their convex hulls
+    std::vector<JointValue> joints;  ///< values of joints outside the group (others: 0, or mid-range)
 
-    bool operator==(const UrdfRobot &) const = default;
+    bool operator==(const UrdfRobot &o) const
+    {
+        return urdf == o.urdf && urdfPath == o.urdfPath && toolLink == o.toolLink && srdf == o.srdf &&
+               group == o.group && convexHull == o.convexHull && joints == o.joints;
+    }
 };
 
 /// A point (or ball) robot moving in the plane (`point: 2`) or in space (`point: 3`).
@@ -128,8 +149,34 @@ struct WallShape
     bool operator==(const WallShape &) const = default;
 };
 
+/// A cone centred on the obstacle frame with its axis along local z, apex towards +z (FCL and MoveIt) (m).
+struct ConeShape
+{
+    double radius = 0.0;
+    double length = 0.0;
+    bool operator==(const ConeShape &) const = default;
+};
+
+/// A triangle mesh in the obstacle frame: a file (`mesh: {file: ..., scale: ...}`: STL, OBJ or DAE; `package://`,
+/// `file://` or a path relative to the scene file), or triangles written in the scene (an imported MoveIt mesh).
+struct MeshShape
+{
+    std::string file;                                 ///< as written; empty for an inline mesh
+    std::filesystem::path path;                       ///< @ref file resolved (provenance: not compared)
+    Eigen::Vector3d scale = Eigen::Vector3d::Ones();  ///< per axis, unitless (a file's numbers are metres)
+    std::vector<Eigen::Vector3d> vertices;            ///< inline mesh, m
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    bool convexHull = false;  ///< collide with the convex hull
+
+    bool operator==(const MeshShape &o) const
+    {
+        return file == o.file && scale == o.scale && vertices == o.vertices && triangles == o.triangles &&
+               convexHull == o.convexHull;
+    }
+};
+
 /// One of the obstacle shapes a scene file can hold.
-using ObstacleGeometry = std::variant<BoxShape, SphereShape, CylinderShape, WallShape>;
+using ObstacleGeometry = std::variant<BoxShape, SphereShape, CylinderShape, WallShape, MeshShape, ConeShape>;
 
 /// A static obstacle of a scene (named SceneObstacle because collision's `Obstacle` is the placed FCL-ready
 /// primitive; collisionObstacles() in SceneGeometry.h converts).
@@ -162,6 +209,13 @@ struct ToolTarget
     bool operator==(const ToolTarget &) const = default;
 };
 
+/// Start or goal given as a named state of the SRDF planning group (`{state: ready}`).
+struct NamedStateTarget
+{
+    std::string name;
+    bool operator==(const NamedStateTarget &) const = default;
+};
+
 /// Start or goal of a point robot (m; z = 0 in planar scenes).
 struct PointTarget
 {
@@ -172,7 +226,7 @@ struct PointTarget
 /// A start or goal as written in the scene file (unresolved).
 struct SceneTarget
 {
-    std::variant<JointTarget, ToolTarget, PointTarget> value;
+    std::variant<JointTarget, ToolTarget, PointTarget, NamedStateTarget> value;
     SourceMark mark;  ///< the `start:` / `goal:` value
 
     bool operator==(const SceneTarget &) const = default;
@@ -216,11 +270,25 @@ struct Scene
     std::optional<SceneTarget> goal;
     std::optional<BezierSpec> bezier;
     ScenePlanning planning;
+    /// Folders searched first for `package://` URIs (`packages: [...]`), as written: relative to the scene file.
+    std::vector<std::string> packages;
 
     /// Name of the file the scene came from, as used in error messages ("scenes/paper/x.yaml"); provenance.
     std::string sourceName;
     /// Folder relative URDF paths were resolved against; provenance.
     std::filesystem::path baseDir;
+
+    /// @ref packages resolved against baseDir, then the environment's package path (PackagePath.h's order).
+    std::vector<std::filesystem::path> packageFolders() const
+    {
+        std::vector<std::filesystem::path> out;
+        for (const std::string &p : packages)
+        {
+            std::filesystem::path folder(p);
+            out.push_back((folder.is_relative() ? baseDir / folder : folder).lexically_normal());
+        }
+        return out;
+    }
 
     /// True for a `point: 2` robot: the scene lives in the x-y plane.
     bool planar() const
@@ -242,7 +310,7 @@ struct Scene
     {
         return name == other.name && description == other.description && units == other.units && robot == other.robot &&
                bounds == other.bounds && obstacles == other.obstacles && start == other.start && goal == other.goal &&
-               bezier == other.bezier && planning == other.planning;
+               bezier == other.bezier && planning == other.planning && packages == other.packages;
     }
 };
 

@@ -33,7 +33,13 @@ struct WallBox
 };
 WallBox wallBox(const WallShape &wall, double planarHeight = 2.0);
 
-/// The scene's obstacles as collision-checker obstacles (walls become boxes via wallBox()), in order.
+/// A mesh obstacle's collision shape: the file read through loadMesh() (once per process) or the inline
+/// triangles, scaled, and its convex hull when asked for.
+/// @throws Error citing the scene file, the obstacle's line and name, and the mesh file.
+Shape meshShape(const Scene &scene, const SceneObstacle &obstacle, const MeshShape &mesh);
+
+/// The scene's obstacles as collision-checker obstacles (walls become boxes via wallBox(), meshes are read), in
+/// order. @throws Error for a mesh that cannot be read (meshShape()).
 std::vector<Obstacle> collisionObstacles(const Scene &scene);
 
 }  // namespace pathlab::core
