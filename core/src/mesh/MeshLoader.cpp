@@ -176,8 +176,15 @@ std::shared_ptr<const TriangleMesh> readMesh(const std::filesystem::path &file, 
     if (!scene)
     {
         const std::string why = importer.GetErrorString();
+        // assimp's words for a file that parses but holds no geometry.
+        if (why.find("No output meshes") != std::string::npos || why.find("no meshes") != std::string::npos)
+            fail(file, what, "the mesh has no triangles (assimp: " + why + ")");
         fail(file, what, "cannot read mesh: " + (why.empty() ? std::string("assimp found nothing to read") : why));
     }
+    // A file without geometry (a DAE with only nodes) comes back "incomplete", with a placeholder mesh of
+    // degenerate triangles that assimp makes up.
+    if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
+        fail(file, what, "the mesh has no triangles");
     auto mesh = std::make_shared<TriangleMesh>();
     mesh->path = file;
     mesh->scale = scale;

@@ -1,5 +1,5 @@
 // The MoveIt `.scene` importer (PlanningScene::saveGeometryToStream's text, old and new layouts): tokens with
-// their places, poses as quaternions, boxes, spheres and cylinders; every obstacle placed in the world frame.
+// their places, poses as quaternions, boxes, spheres, cylinders, cones and meshes; every obstacle placed in the world frame.
 
 #include <algorithm>
 #include <array>
@@ -33,6 +33,7 @@ namespace
 {
 
 constexpr std::size_t kMaxMoveItShapes = 100000;
+constexpr std::size_t kMaxMoveItMeshVertices = 1000000;
 
 /// Whitespace-separated tokens with their line and column, plus MoveIt's "rest of the line" reads.
 class MoveItReader
@@ -191,11 +192,41 @@ Eigen::Isometry3d readMoveItPose(MoveItReader &in, const std::string &field)
     return pose;
 }
 
+/// geometric_shapes' saveAsText() mesh: vertex and triangle counts, then x y z per vertex and i j k per triangle.
+MeshShape readMoveItMesh(MoveItReader &in, const std::string &field)
+{
+    const std::size_t vertices = in.count(field, "the vertex count", kMaxMoveItMeshVertices);
+    const std::size_t triangles = in.count(field, "the triangle count", kMaxMoveItMeshVertices);
+    if (vertices < 3 || triangles == 0)
+    {
+        const auto t = in.next();
+        in.fail(t ? t->line : 0, 0, field, "a mesh needs at least 3 vertices and 1 triangle");
+    }
+    MeshShape m;
+    m.vertices.reserve(vertices);
+    for (std::size_t v = 0; v < vertices; ++v)
+    {
+        const std::string f = field + ".vertices[" + std::to_string(v) + "]";
+        const double x = in.number(f, "vertex x");
+        const double y = in.number(f, "vertex y");
+        m.vertices.emplace_back(x, y, in.number(f, "vertex z"));
+    }
+    for (std::size_t t = 0; t < triangles; ++t)
+    {
+        const std::string f = field + ".triangles[" + std::to_string(t) + "]";
+        std::array<std::uint32_t, 3> tri{};
+        for (std::size_t k = 0; k < 3; ++k)
+            tri[k] = static_cast<std::uint32_t>(in.count(f, "a vertex index", vertices - 1));
+        m.triangles.push_back(tri);
+    }
+    return m;
+}
+
 /// One shape of an object: its type and size, its pose (composed with the object's), its colour.
 SceneObstacle readMoveItShape(MoveItReader &in, const MoveItReader::Token &marker, const std::string &shapeField,
                               const Eigen::Isometry3d &objectPose)
 {
-    const auto type = in.require(shapeField, "a shape type (box, sphere or cylinder)");
+    const auto type = in.require(shapeField, "a shape type (box, sphere, cylinder, cone or mesh)");
     SceneObstacle o;
     o.mark = SourceMark{marker.line, marker.column};
     if (type.text == "box")
@@ -215,12 +246,21 @@ SceneObstacle readMoveItShape(MoveItReader &in, const MoveItReader::Token &marke
         c.length = in.number(shapeField + ".cylinder", "cylinder length", Sign::Positive);
         o.geometry = c;
     }
-    else if (type.text == "cone" || type.text == "mesh" || type.text == "plane" || type.text == "octree")
+    else if (type.text == "cone")
+    {
+        ConeShape c;
+        c.radius = in.number(shapeField + ".cone", "cone radius", Sign::Positive);
+        c.length = in.number(shapeField + ".cone", "cone length", Sign::Positive);
+        o.geometry = c;
+    }
+    else if (type.text == "mesh")
+        o.geometry = readMoveItMesh(in, shapeField + ".mesh");
+    else if (type.text == "plane" || type.text == "octree")
         in.fail(type.line, type.column, shapeField,
-                "shape type " + quote(type.text) + " is not supported (only box, sphere and cylinder)");
+                "shape type " + quote(type.text) + " is not supported (only box, sphere, cylinder, cone and mesh)");
     else
         in.fail(type.line, type.column, shapeField,
-                "unknown shape type " + quote(type.text) + " (expected box, sphere or cylinder)");
+                "unknown shape type " + quote(type.text) + " (expected box, sphere, cylinder, cone or mesh)");
 
     const Eigen::Isometry3d shapePose = readMoveItPose(in, shapeField + ".pose");
     const Eigen::Isometry3d world = objectPose * shapePose;

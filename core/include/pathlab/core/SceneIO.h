@@ -71,7 +71,8 @@ void saveScene(const Scene &scene, const std::filesystem::path &file, const Scen
 
 /// Imports a MoveIt `.scene` text file (PlanningScene::saveGeometryToStream), both the old layout (shape
 /// count right after `* name`) and the newer one (object pose first, subframes after the shapes). Boxes,
-/// spheres and cylinders are supported; other shapes are refused. MoveIt's metres and quaternions become
+/// spheres, cylinders, cones and meshes (geometric_shapes' text: counts, vertices, triangles; they become inline
+/// mesh obstacles) are supported; planes and octrees are refused. MoveIt's metres and quaternions become
 /// SI positions and URDF roll-pitch-yaw; the scene's units are set to m and rad.
 ///
 /// An object with one shape becomes one obstacle named like the object; an object with n > 1 shapes becomes
