@@ -1,9 +1,12 @@
 #include "Commands.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <variant>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/RandomNumbers.h>
@@ -51,6 +54,51 @@ std::vector<std::pair<std::string, std::string>> parseParams(const std::vector<s
     return out;
 }
 
+/// What `pathlab check` says about a URDF robot: its files, its planning group, the joints it holds, and the
+/// meshes of every link with their triangle counts.
+void printRobotFiles(const core::PlanningProblem &problem)
+{
+    if (const core::UrdfRobot *urdf = problem.scene().urdfRobot())
+    {
+        std::cout << "urdf      " << urdf->urdfPath.string() << "\n";
+        if (!urdf->srdf.empty())
+            std::cout << "srdf      " << urdf->srdfPath.string() << "\n";
+    }
+    const core::RobotModel &full = problem.fullRobot();
+    const core::PlanningGroup &group = problem.planningGroup();
+    std::cout << "group     " << (group.name.empty() ? std::string("(whole robot, no SRDF)") : group.name) << ": "
+              << group.joints.size() << " planning joints";
+    for (std::size_t i = 0; i < group.joints.size(); ++i)
+        std::cout << (i ? ", " : " (") << full.joints()[static_cast<std::size_t>(group.joints[i])].name;
+    std::cout << (group.joints.empty() ? "" : ")") << "\n";
+    bool anyHeld = false;
+    for (std::size_t j = 0; j < full.dof(); ++j)
+    {
+        if (std::find(group.joints.begin(), group.joints.end(), static_cast<int>(j)) != group.joints.end())
+            continue;
+        std::cout << (anyHeld ? ", " : "held      ") << full.joints()[j].name << " = " << group.held[j];
+        anyHeld = true;
+    }
+    if (anyHeld)
+        std::cout << "\n";
+    for (const core::Link &link : full.links())
+    {
+        auto meshes = [&](const char *kind, const std::vector<core::LinkGeometry> &elements)
+        {
+            for (const core::LinkGeometry &g : elements)
+            {
+                if (g.shape.type != core::ShapeType::Mesh || !g.shape.mesh)
+                    continue;
+                std::cout << "  link '" << link.name << "' " << kind << ": " << g.shape.meshUri << " -> "
+                          << g.shape.mesh->path.string() << ", " << g.shape.mesh->triangleCount() << " triangles"
+                          << (g.shape.convexHull ? " (collides as its convex hull)" : "") << "\n";
+            }
+        };
+        meshes("collision", link.collision);
+        meshes("visual", link.visual);
+    }
+}
+
 }  // namespace
 
 int runCheck(const CheckOptions &options)
@@ -63,10 +111,16 @@ int runCheck(const CheckOptions &options)
     if (!problem.pointRobot())
         std::cout << ", tool link '" << problem.robot().links()[problem.robot().toolLink()].name << "'";
     std::cout << "\n";
+    if (!problem.pointRobot())
+        printRobotFiles(problem);
     std::cout << "obstacles " << scene.obstacles.size();
     for (const auto &o : scene.obstacles)
         std::cout << (&o == &scene.obstacles.front() ? ": " : ", ") << o.name;
     std::cout << "\n";
+    for (const auto &o : scene.obstacles)
+        if (const auto *mesh = std::get_if<core::MeshShape>(&o.geometry); mesh && !mesh->file.empty())
+            std::cout << "  obstacle '" << o.name << "': " << mesh->file << " -> " << mesh->path.string()
+                      << (mesh->convexHull ? " (convex hull)" : "") << "\n";
     if (!problem.pointRobot())
         std::cout << "self-collision pairs checked: " << problem.collision().selfCheckedPairs().size()
                   << ", disabled: " << problem.collision().disabledPairs().size() << "\n";
@@ -95,6 +149,39 @@ int runCheck(const CheckOptions &options)
     endpoint("goal      ", problem.goal(), problem.goalStatus());
     std::cout << (problem.usable() ? "usable\n" : "NOT usable\n");
     return problem.usable() ? 0 : 1;
+}
+
+int runImport(const ImportOptions &options)
+{
+    namespace fs = std::filesystem;
+    core::Scene scene = core::importMoveItScene(options.moveitScene);
+    // Paths as the user typed them, relative to the working folder; saveScene() rewrites them relative to --out.
+    const fs::path here = fs::current_path();
+    auto absoluteOf = [&](const std::string &p)
+    {
+        return (here / p).lexically_normal();
+    };
+    core::UrdfRobot robot;
+    robot.urdf = options.robot;
+    robot.urdfPath = absoluteOf(options.robot);
+    robot.srdf = options.srdf;
+    if (!options.srdf.empty())
+        robot.srdfPath = absoluteOf(options.srdf);
+    robot.group = options.group;
+    if (!options.toolLink.empty())
+        robot.toolLink = options.toolLink;
+    scene.robot.model = robot;
+    scene.packages = options.packages;
+    scene.baseDir = here;
+    scene.sourceName = options.out;
+    if (!options.start.empty())
+        scene.start = core::SceneTarget{core::NamedStateTarget{options.start}, {}};
+    if (!options.goal.empty())
+        scene.goal = core::SceneTarget{core::NamedStateTarget{options.goal}, {}};
+    core::saveScene(scene, options.out);
+    std::cout << "wrote " << options.out << ": " << scene.obstacles.size() << " obstacles from " << options.moveitScene
+              << ", robot " << options.robot << "\n";
+    return 0;
 }
 
 int runPlan(const PlanOptions &options)

@@ -18,6 +18,20 @@ struct CheckOptions
     std::string scene;
 };
 
+/// `pathlab import FILE.scene --robot URDF [--srdf F] [--group G] [--package DIR] [--start S --goal S] --out Y`.
+struct ImportOptions
+{
+    std::string moveitScene;
+    std::string robot;
+    std::string srdf;
+    std::string group;
+    std::vector<std::string> packages;
+    std::string start;  ///< SRDF group state; empty: no start written
+    std::string goal;
+    std::string toolLink;
+    std::string out;
+};
+
 struct PlanOptions
 {
     std::string scene;
@@ -38,6 +52,7 @@ struct RenderOptions
     std::string out;
     std::string size = "1280x720";
     std::string view;
+    std::string geometry = "visual";  ///< the robot's "visual" or "collision" geometry
 };
 
 struct DemoOptions
@@ -73,6 +88,8 @@ struct MergeOptions
 };
 
 int runCheck(const CheckOptions &options);
+/// Imports a MoveIt `.scene` file with a robot into a scene file; prints what it wrote.
+int runImport(const ImportOptions &options);
 int runRender(const RenderOptions &options);
 int runCompare(const CompareOptions &options);
 int runMerge(const MergeOptions &options);

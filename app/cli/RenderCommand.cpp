@@ -1,4 +1,4 @@
-// `pathlab render SCENE [--result r.json ...] --out image.png [--size WxH] [--view iso]`
+// `pathlab render SCENE [--result r.json ...] --out image.png [--size WxH] [--view iso] [--geometry collision]`
 #include <cstdio>
 
 #include "Commands.h"
@@ -26,6 +26,8 @@ int runRender(const RenderOptions &options)
     }
     const auto [width, height] = parseSize(options.size);
     view::ViewOptions viewOptions;
+    viewOptions.robotGeometry =
+        options.geometry == "collision" ? view::RobotGeometry::Collision : view::RobotGeometry::Visual;
     // Show what `check` would complain about: colliding links and obstacles are highlighted.
     for (const auto *status : {&problem.startStatus(), &problem.goalStatus()})
         for (const auto &pair : status->collision.pairs)

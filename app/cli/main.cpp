@@ -43,6 +43,18 @@ int main(int argc, char **argv)
     auto *checkCmd = app.add_subcommand("check", "Check a scene: robot, obstacles, start and goal validity");
     checkCmd->add_option("scene", check.scene, "Scene file (YAML)")->required();
 
+    cli::ImportOptions importOpts;
+    auto *importCmd = app.add_subcommand("import", "Import a MoveIt .scene file with a robot into a scene file");
+    importCmd->add_option("moveit_scene", importOpts.moveitScene, "MoveIt planning scene (.scene text)")->required();
+    importCmd->add_option("--robot", importOpts.robot, "Robot URDF")->required();
+    importCmd->add_option("--srdf", importOpts.srdf, "Robot SRDF (planning groups, group states, disabled pairs)");
+    importCmd->add_option("--group", importOpts.group, "SRDF planning group (default: the SRDF's first)");
+    importCmd->add_option("--package", importOpts.packages, "Folder searched for package:// files (repeatable)");
+    importCmd->add_option("--start", importOpts.start, "Start: an SRDF group state");
+    importCmd->add_option("--goal", importOpts.goal, "Goal: an SRDF group state");
+    importCmd->add_option("--tool-link", importOpts.toolLink, "Tool link (default: tcp, or the group's tip)");
+    importCmd->add_option("--out", importOpts.out, "Scene file to write (YAML)")->required();
+
     cli::PlanOptions planOpts;
     auto *planCmd = app.add_subcommand("plan", "Plan one path in a scene");
     planCmd->add_option("scene", planOpts.scene, "Scene file (YAML)")->required();
@@ -65,6 +77,9 @@ int main(int argc, char **argv)
     renderCmd->add_option("--out", renderOpts.out, "PNG file to write")->required();
     renderCmd->add_option("--size", renderOpts.size, "Image size WIDTHxHEIGHT")->capture_default_str();
     renderCmd->add_option("--view", renderOpts.view, "Camera: iso, top, front or side (default iso; planar: top)");
+    renderCmd->add_option("--geometry", renderOpts.geometry, "Robot geometry drawn: visual or collision")
+        ->check(CLI::IsMember({"visual", "collision"}))
+        ->capture_default_str();
 
     cli::DemoOptions demo;
     auto *demoCmd = app.add_subcommand("demo", "Check and plan every scene with RRTConnect; print a table");
@@ -118,6 +133,8 @@ int main(int argc, char **argv)
     {
         if (*checkCmd)
             return cli::runCheck(check);
+        if (*importCmd)
+            return cli::runImport(importOpts);
         if (*planCmd)
             return cli::runPlan(planOpts);
         if (*demoCmd)

@@ -310,6 +310,11 @@ void MainWindow::buildActions()
     QAction *fit = viewMenu_->addAction(tr("Fit to &scene"), this, [this]() { viewport_->fitToScene(); });
     fit->setShortcut(QKeySequence(Qt::Key_F));
     viewBar->addAction(fit);
+    // Issue 15: the robot drawn as the collision checker sees it instead of its visual meshes.
+    showCollisionAction_ = viewMenu_->addAction(tr("Show &collision geometry"));
+    showCollisionAction_->setCheckable(true);
+    showCollisionAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_G));
+    connect(showCollisionAction_, &QAction::toggled, this, [this]() { refreshView(false); });
     viewMenu_->addSeparator();
     for (QDockWidget *d : docks())
         viewMenu_->addAction(d->toggleViewAction());
@@ -469,6 +474,8 @@ void MainWindow::refreshView(bool fit)
     if (!problem)
         return;
     view::ViewOptions options;
+    if (showCollisionAction_ && showCollisionAction_->isChecked())
+        options.robotGeometry = view::RobotGeometry::Collision;
     std::vector<view::PathView> paths;
     const auto &result = document_->planResult();
     if (result && !result->jointPath.empty())

@@ -121,6 +121,7 @@ private:
     QTimer *autosave_ = nullptr;
     QAction *duplicateAction_ = nullptr;
     QAction *deleteAction_ = nullptr;
+    QAction *showCollisionAction_ = nullptr;  ///< View > Show collision geometry
     Selection selection_;
     bool prompts_ = true;
     bool updatingTree_ = false;

@@ -204,6 +204,27 @@ std::map<std::string, Fixture> fixtures()
                     "<link name=\"tcp\"><collision><geometry><mesh filename=\"missing/hand.stl\"/></geometry>"
                     "</collision></link>");
             });
+    // Issue 15: bad mesh files, each copied from tests/data/meshes next to the URDF that names it.
+    auto meshRow = [&f](const std::string &id, const std::string &dataFile, const std::string &uri)
+    {
+        f[id] = [dataFile, uri](const fs::path &dir)
+        {
+            if (!dataFile.empty())
+                fs::copy_file(fs::path(PATHLAB_TEST_DATA_DIR) / "meshes" / dataFile, dir / fs::path(uri).filename());
+            write(dir / "r.urdf", replaced(kUrdf, "<link name=\"tcp\"/>",
+                                           "<link name=\"tcp\"><collision><geometry><mesh filename=\"" + uri +
+                                               "\"/></geometry></collision></link>"));
+            write(dir / "s.yaml", kArmScene);
+            return std::string("pathlab check DIR/s.yaml");
+        };
+    };
+    meshRow("mesh-corrupt-stl", "corrupt.stl", "corrupt.stl");
+    meshRow("mesh-empty-stl", "empty.stl", "empty.stl");
+    meshRow("mesh-billion-triangles", "billion_triangles.stl", "billion_triangles.stl");
+    meshRow("mesh-dae-no-triangles", "no_triangles.dae", "no_triangles.dae");
+    meshRow("mesh-unsupported-format", "box.ply", "box.ply");
+    meshRow("mesh-unresolved-package", "", "package://nowhere_description/meshes/hand.stl");
+    urdfRow("urdf-floating-joint", [] { return replaced(kUrdf, "type=\"revolute\"", "type=\"floating\""); });
     urdfRow("urdf-nan-limit", [] { return replaced(kUrdf, "lower=\"-1\"", "lower=\"nan\""); });
     urdfRow("urdf-inverted-limits",
             [] { return replaced(kUrdf, "lower=\"-1\" upper=\"1\"", "lower=\"1\" upper=\"-1\""); });

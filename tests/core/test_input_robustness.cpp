@@ -71,7 +71,10 @@ std::map<std::string, Fixture> fixtures()
     moveit("moveit-nan", [] { return replaced(kMoveIt, "0.05\n", "nan\n"); });
     moveit("moveit-negative-size", [] { return replaced(kMoveIt, "1.2 0.8 0.04", "1.2 -0.8 0.04"); });
     moveit("moveit-unknown-shape", [] { return replaced(kMoveIt, "sphere", "blob"); });
-    moveit("moveit-mesh", [] { return replaced(kMoveIt, "sphere", "mesh"); });
+    moveit("moveit-plane", [] { return replaced(kMoveIt, "sphere", "plane"); });
+    // A mesh triangle naming vertex 7 of 3.
+    moveit("moveit-mesh-bad-index",
+           [] { return replaced(kMoveIt, "sphere\n0.05", "mesh\n3 1\n0 0 0\n1 0 0\n0 1 0\n0 1 7"); });
     moveit("moveit-huge-count", [] { return replaced(kMoveIt, "* table\n1\n", "* table\n99999999999\n"); });
     moveit("moveit-zero-quaternion", [] { return replaced(kMoveIt, "0.5 0 0.38\n0 0 0 1", "0.5 0 0.38\n0 0 0 0"); });
     f["moveit-missing"] = [](const fs::path &)

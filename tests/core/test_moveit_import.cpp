@@ -104,9 +104,9 @@ TEST(SceneIO, MoveItErrorsNameTheLine)
 
     // Shapes we do not take, and unknown ones.
     bad = good;
-    bad.replace(bad.find("sphere"), 6, "mesh");
-    m = importError(write("mesh.scene", bad));
-    EXPECT_ERROR(m, (dir.path() / "mesh.scene").string() + ":11:1: ball.shapes[0]: ");
+    bad.replace(bad.find("sphere"), 6, "plane");
+    m = importError(write("plane.scene", bad));
+    EXPECT_ERROR(m, (dir.path() / "plane.scene").string() + ":11:1: ball.shapes[0]: ");
     EXPECT_CONTAINS(m, "not supported");
     bad = good;
     bad.replace(bad.find("sphere"), 6, "blob");

@@ -15,6 +15,8 @@ foreach(t ${RENDER_TESTS})
     PATHLAB_RENDER_OUTPUT_DIR="${PATHLAB_RENDER_OUTPUT_DIR}")
   list(APPEND RENDER_TEST_TARGETS ${stem})
 endforeach()
+# The Panda baselines draw a real problem through the view layer (makeRenderScene), meshes and all.
+target_link_libraries(test_render_panda PRIVATE pathlab::view pathlab::core)
 
 # A program that draws through OSMesa must not also load libGL (STYLE.md section 1): libGL's dispatch would
 # route GL calls away from the OSMesa context. Checked with ldd on every render test and on the CLI.

@@ -68,6 +68,14 @@ Bounds sceneBounds(const Scene &scene, bool includeGrid)
             case Shape::Cylinder:
                 extendByBox(bounds, p.pose, Eigen::Vector3d(p.radius, p.radius, 0.5 * p.length));
                 break;
+            case Shape::Mesh:
+                if (p.mesh && !p.mesh->bounds.isEmpty())
+                {
+                    Eigen::Isometry3d centred = p.pose;
+                    centred.translate(p.mesh->bounds.center());
+                    extendByBox(bounds, centred, 0.5 * p.mesh->bounds.sizes());
+                }
+                break;
         }
     }
     for (const Polyline &line : scene.polylines)

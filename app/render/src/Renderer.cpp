@@ -6,6 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
+#include <memory>
+#include <set>
 #include <string_view>
 #include <utility>
 
@@ -132,6 +135,9 @@ struct Renderer::Impl
     GpuMesh cube;
     GpuMesh sphere;
     GpuMesh cylinder;
+    /// Triangle meshes uploaded so far, holding their owner so a key is never reused while it is cached; pruned to
+    /// the current scene's meshes by setScene().
+    std::map<const TriangleMesh *, std::pair<std::shared_ptr<const TriangleMesh>, GpuMesh>> triangleMeshes;
     GLuint lineVao = 0;
     GLuint lineVbo = 0;
     GLuint pointVao = 0;
@@ -289,6 +295,9 @@ struct Renderer::Impl
         deleteMesh(cube);
         deleteMesh(sphere);
         deleteMesh(cylinder);
+        for (auto &entry : triangleMeshes)
+            deleteMesh(entry.second.second);
+        triangleMeshes.clear();
         for (GLuint *p : {&lineVao, &pointVao, &overlayVao, &emptyVao})
         {
             gl.DeleteVertexArrays(1, p);
@@ -342,6 +351,7 @@ struct Renderer::Impl
 
     void uploadScene()
     {
+        pruneTriangleMeshes(scene);
         std::vector<float> lineXyz;
         std::vector<float> pointXyz;
         addGrid(lineXyz);
@@ -439,18 +449,51 @@ struct Renderer::Impl
         gl.Enable(GL_DEPTH_TEST);
     }
 
-    const GpuMesh &meshOf(Shape shape) const
+    const GpuMesh &meshOf(const Primitive &p)
     {
-        switch (shape)
+        switch (p.shape)
         {
             case Shape::Sphere:
                 return sphere;
             case Shape::Cylinder:
                 return cylinder;
+            case Shape::Mesh:
+                return triangleMeshOf(p.mesh);
             case Shape::Box:
                 break;
         }
         return cube;
+    }
+
+    const GpuMesh &triangleMeshOf(const std::shared_ptr<const TriangleMesh> &m)
+    {
+        auto [at, added] = triangleMeshes.try_emplace(m.get());
+        if (added)
+        {
+            at->second.first = m;
+            mesh::MeshData data{m->vertices, m->indices};
+            at->second.second = upload(data);
+        }
+        return at->second.second;
+    }
+
+    /// Drops the GPU copies of meshes @p next no longer draws (with the context current: from uploadScene()).
+    void pruneTriangleMeshes(const Scene &next)
+    {
+        std::set<const TriangleMesh *> used;
+        for (const Primitive &p : next.primitives)
+            if (p.mesh)
+                used.insert(p.mesh.get());
+        for (auto at = triangleMeshes.begin(); at != triangleMeshes.end();)
+        {
+            if (used.count(at->first) != 0U)
+            {
+                ++at;
+                continue;
+            }
+            deleteMesh(at->second.second);
+            at = triangleMeshes.erase(at);
+        }
     }
 
     static Eigen::Vector3d scaleOf(const Primitive &p)
@@ -461,6 +504,8 @@ struct Renderer::Impl
                 return Eigen::Vector3d::Constant(p.radius);
             case Shape::Cylinder:
                 return Eigen::Vector3d(p.radius, p.radius, p.length);
+            case Shape::Mesh:
+                return Eigen::Vector3d::Ones();
             case Shape::Box:
                 break;
         }
@@ -486,7 +531,9 @@ struct Renderer::Impl
         gl.UniformMatrix3fv(uniform(meshProgram, "uNormalMatrix"), 1, GL_FALSE, normalMatrix.data());
         setColor(meshProgram, "uColor", color);
         gl.Uniform1f(uniform(meshProgram, "uHighlight"), p.highlighted ? 0.55F : 0.0F);
-        const GpuMesh &m = meshOf(p.shape);
+        if (p.shape == Shape::Mesh && (!p.mesh || p.mesh->indices.empty()))
+            return;
+        const GpuMesh &m = meshOf(p);
         gl.BindVertexArray(m.vao);
         gl.DrawElements(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_INT, nullptr);
     }

@@ -44,6 +44,16 @@ Primitive makeCylinder(double radius, double length, const Eigen::Isometry3d &po
     return p;
 }
 
+Primitive makeMesh(std::shared_ptr<const TriangleMesh> mesh, const Eigen::Isometry3d &pose, Rgba color)
+{
+    Primitive p;
+    p.shape = Shape::Mesh;
+    p.mesh = std::move(mesh);
+    p.pose = pose;
+    p.color = color;
+    return p;
+}
+
 Polyline makeControlPolygon(std::vector<Eigen::Vector3d> points, Rgba color, std::string label)
 {
     Polyline line;

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <utility>
 
 #include "pathlab/core/Error.h"
 #include "pathlab/core/SceneIO.h"
@@ -13,27 +17,57 @@ namespace pathlab::view
 namespace
 {
 
-render::Primitive primitive(const core::Shape &shape, const Eigen::Isometry3d &pose, render::Rgba color)
+/// The render copy of one part of a core mesh, made once per part and shared by every frame that draws it (the GPU
+/// copy is keyed by it). Holds the core mesh, so a key is never reused while cached.
+std::shared_ptr<const render::TriangleMesh> renderMeshOf(const std::shared_ptr<const core::TriangleMesh> &mesh,
+                                                         std::size_t part)
+{
+    using Key = std::pair<const core::TriangleMesh *, std::size_t>;
+    static std::mutex mutex;
+    static std::map<Key, std::pair<std::shared_ptr<const core::TriangleMesh>, std::shared_ptr<render::TriangleMesh>>>
+        cache;
+    const std::lock_guard<std::mutex> lock(mutex);
+    auto [at, added] = cache.try_emplace(Key{mesh.get(), part});
+    if (added)
+    {
+        const core::MeshPart &p = mesh->parts[part];
+        auto out = std::make_shared<render::TriangleMesh>();
+        out->vertices.reserve(6 * p.positions.size());
+        for (std::size_t v = 0; v < p.positions.size(); ++v)
+        {
+            out->vertices.insert(out->vertices.end(), p.positions[v].data(), p.positions[v].data() + 3);
+            out->vertices.insert(out->vertices.end(), p.normals[v].data(), p.normals[v].data() + 3);
+            out->bounds.extend(p.positions[v].cast<double>());
+        }
+        out->indices = p.indices;
+        at->second = {mesh, std::move(out)};
+    }
+    return at->second.second;
+}
+
+/// A shape as render primitives: one for a primitive, one per part (each in its own colour) for a mesh.
+/// @p partColor gives a mesh part's colour (the file's material, else the element's).
+template <typename PartColor>
+void appendShape(std::vector<render::Primitive> &out, const core::Shape &shape, const Eigen::Isometry3d &pose,
+                 render::Rgba color, PartColor partColor)
 {
     switch (shape.type)
     {
         case core::ShapeType::Box:
-            return render::makeBox(shape.size, pose, color);
+            out.push_back(render::makeBox(shape.size, pose, color));
+            return;
         case core::ShapeType::Sphere:
-            return render::makeSphere(shape.radius, pose, color);
+            out.push_back(render::makeSphere(shape.radius, pose, color));
+            return;
         case core::ShapeType::Mesh:
-        {
-            // Until the renderer draws triangles (RobotModel exposes them: LinkGeometry), a mesh is its bounding box.
-            const Eigen::AlignedBox3d &b = shape.mesh->bounds;
-            Eigen::Isometry3d centred = pose;
-            centred.translate(b.center());
-            return render::makeBox(b.sizes(), centred, color);
-        }
+            for (std::size_t i = 0; shape.mesh && i < shape.mesh->parts.size(); ++i)
+                out.push_back(render::makeMesh(renderMeshOf(shape.mesh, i), pose, partColor(shape.mesh->parts[i])));
+            return;
         case core::ShapeType::Cylinder:
         case core::ShapeType::Cone:
             break;
     }
-    return render::makeCylinder(shape.radius, shape.length, pose, color);
+    out.push_back(render::makeCylinder(shape.radius, shape.length, pose, color));
 }
 
 render::Rgba fromCore(const Eigen::Vector4f &c)
@@ -41,9 +75,9 @@ render::Rgba fromCore(const Eigen::Vector4f &c)
     return {c[0], c[1], c[2], c[3]};
 }
 
-// The robot at configuration q, one primitive per visual element.
+// The robot at configuration q: one primitive per element (per part of a mesh) of the geometry @p shown.
 void addRobot(render::Scene &scene, const core::PlanningProblem &problem, const std::vector<double> &q, bool ghost,
-              render::Rgba ghostColor, const std::vector<std::string> &highlight)
+              render::Rgba ghostColor, const std::vector<std::string> &highlight, RobotGeometry shown)
 {
     const core::RobotModel &robot = problem.robot();
     std::vector<Eigen::Isometry3d> poses(robot.links().size());
@@ -52,16 +86,22 @@ void addRobot(render::Scene &scene, const core::PlanningProblem &problem, const 
     {
         const core::Link &link = robot.links()[l];
         const bool lit = std::find(highlight.begin(), highlight.end(), link.name) != highlight.end();
-        for (const core::LinkGeometry &g : link.visual.empty() ? link.collision : link.visual)
+        const bool visual = shown == RobotGeometry::Visual && !link.visual.empty();
+        for (const core::LinkGeometry &g : visual ? link.visual : link.collision)
         {
             core::Shape shape = g.shape;
             if (problem.pointRobot() && shape.type == core::ShapeType::Sphere)
                 shape.radius = std::max(shape.radius, 0.008);  // a true point would be invisible
-            render::Primitive p = primitive(shape, poses[l] * g.origin, ghost ? ghostColor : fromCore(g.rgba));
-            p.ghost = ghost;
-            p.highlighted = lit;
-            p.name = link.name;
-            scene.primitives.push_back(p);
+            const std::size_t first = scene.primitives.size();
+            appendShape(scene.primitives, shape, poses[l] * g.origin, ghost ? ghostColor : fromCore(g.rgba),
+                        [&](const core::MeshPart &part) { return ghost ? ghostColor : fromCore(g.colorOf(part)); });
+            for (std::size_t i = first; i < scene.primitives.size(); ++i)
+            {
+                render::Primitive &p = scene.primitives[i];
+                p.ghost = ghost;
+                p.highlighted = lit;
+                p.name = link.name;
+            }
         }
     }
 }
@@ -127,7 +167,19 @@ render::Scene makeRenderScene(const core::PlanningProblem &problem, const std::v
         else if (const auto *cone = std::get_if<core::ConeShape>(&o.geometry))
             p = render::makeCylinder(cone->radius, cone->length, pose, color);
         else if (const auto *mesh = std::get_if<core::MeshShape>(&o.geometry))
-            p = primitive(core::meshShape(coreScene, o, *mesh), pose, color);
+        {
+            // One primitive per part, all in the obstacle's colour.
+            std::vector<render::Primitive> parts;
+            appendShape(parts, core::meshShape(coreScene, o, *mesh), pose, color,
+                        [&](const core::MeshPart &) { return color; });
+            for (render::Primitive &part : parts)
+            {
+                part.highlighted = lit;
+                part.name = o.name;
+                scene.primitives.push_back(std::move(part));
+            }
+            continue;
+        }
         else
         {
             const auto &wall = std::get<core::WallShape>(o.geometry);
@@ -167,11 +219,11 @@ render::Scene makeRenderScene(const core::PlanningProblem &problem, const std::v
     {
         const std::vector<double> &shown = options.robotAt ? *options.robotAt : problem.start();
         if (options.robotAtStart || options.robotAt)
-            addRobot(scene, problem, shown, false, {}, options.highlightLinks);
+            addRobot(scene, problem, shown, false, {}, options.highlightLinks, options.robotGeometry);
         if (options.ghosts)
         {
-            addRobot(scene, problem, problem.start(), true, render::rgb(0x43a047, 0.30F), {});
-            addRobot(scene, problem, problem.goal(), true, render::rgb(0x8e24aa, 0.30F), {});
+            addRobot(scene, problem, problem.start(), true, render::rgb(0x43a047, 0.30F), {}, options.robotGeometry);
+            addRobot(scene, problem, problem.goal(), true, render::rgb(0x8e24aa, 0.30F), {}, options.robotGeometry);
             scene.legend.entries.push_back({"start", render::rgb(0x43a047), render::LegendSwatch::Square});
             scene.legend.entries.push_back({"goal", render::rgb(0x8e24aa), render::LegendSwatch::Square});
         }

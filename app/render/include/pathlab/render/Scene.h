@@ -11,6 +11,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,16 +48,27 @@ enum class Shape
 {
     Box,
     Sphere,
-    Cylinder
+    Cylinder,
+    Mesh  ///< Primitive::mesh's triangles
 };
 
-/// A box, sphere or cylinder, centred on its pose (URDF, FCL and MoveIt conventions).
+/// Triangles with per-vertex normals in their own frame (a robot link's visual mesh), uploaded to the GPU once per
+/// object and drawn as often as primitives refer to it: share one between frames and primitives.
+struct TriangleMesh
+{
+    std::vector<float> vertices;         ///< x y z nx ny nz per vertex; normals unit length
+    std::vector<std::uint32_t> indices;  ///< three per triangle, counter-clockwise seen from outside
+    Eigen::AlignedBox3d bounds;          ///< of every vertex (camera framing)
+};
+
+/// A box, sphere or cylinder centred on its pose (URDF, FCL and MoveIt conventions), or a triangle mesh placed by it.
 struct Primitive
 {
     Shape shape = Shape::Box;
     Eigen::Vector3d size = Eigen::Vector3d::Constant(0.1);  ///< Box: full edge lengths along local x, y, z
     double radius = 0.05;                                   ///< Sphere and Cylinder
     double length = 0.1;                                    ///< Cylinder: along local z
+    std::shared_ptr<const TriangleMesh> mesh;               ///< Mesh: the triangles (unscaled: the pose places them)
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     Rgba color = rgb(0xb0b4bc);
     /// Translucent ghost (start and goal poses): drawn after all opaque geometry, back to front, without
@@ -76,6 +88,8 @@ Primitive makeBox(const Eigen::Vector3d &size, const Eigen::Isometry3d &pose, Rg
 Primitive makeSphere(double radius, const Eigen::Isometry3d &pose, Rgba color);
 /// A cylinder of @p radius and @p length along the pose's local z.
 Primitive makeCylinder(double radius, double length, const Eigen::Isometry3d &pose, Rgba color);
+/// The triangles of @p mesh placed by @p pose.
+Primitive makeMesh(std::shared_ptr<const TriangleMesh> mesh, const Eigen::Isometry3d &pose, Rgba color);
 
 /// A connected line through points (a planner's tool path), drawn with a constant width in pixels and round
 /// joins. With markers it is the Bézier control polygon: see makeControlPolygon().

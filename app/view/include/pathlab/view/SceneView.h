@@ -22,9 +22,17 @@ struct PathView
     std::optional<render::Rgba> color;           ///< default: the planner's palette colour
 };
 
+/// Which of a robot's geometries a picture shows.
+enum class RobotGeometry
+{
+    Visual,    ///< URDF `<visual>` elements (meshes with their normals and colours); links without any: collision
+    Collision  ///< URDF `<collision>` elements: what the collision checker sees
+};
+
 /// What to put in the picture.
 struct ViewOptions
 {
+    RobotGeometry robotGeometry = RobotGeometry::Visual;
     bool robotAtStart = true;                    ///< the arm drawn solid at the start configuration
     std::optional<std::vector<double>> robotAt;  ///< or at this configuration (animation, scrubbing)
     bool ghosts = true;                          ///< translucent start and goal poses
