@@ -15,6 +15,7 @@
 #include "pathlab/core/Error.h"
 #include "pathlab/core/Planning.h"
 #include "pathlab/core/PlannerRegistry.h"
+#include "pathlab/core/PlanningGroup.h"
 #include "pathlab/core/Problem.h"
 #include "pathlab/core/SceneIO.h"
 
@@ -178,9 +179,11 @@ int runImport(const ImportOptions &options)
         scene.start = core::SceneTarget{core::NamedStateTarget{options.start}, {}};
     if (!options.goal.empty())
         scene.goal = core::SceneTarget{core::NamedStateTarget{options.goal}, {}};
+    // Refuse a robot that does not load (URDF, meshes, SRDF, group) before anything is written.
+    const core::SceneRobotModel loaded = core::loadSceneRobot(scene, robot);
     core::saveScene(scene, options.out);
     std::cout << "wrote " << options.out << ": " << scene.obstacles.size() << " obstacles from " << options.moveitScene
-              << ", robot " << options.robot << "\n";
+              << ", robot " << options.robot << " (" << loaded.group.joints.size() << " planning joints)\n";
     return 0;
 }
 
