@@ -13,6 +13,7 @@
 
 #include "pathlab/core/Comparison.h"
 #include "pathlab/core/Error.h"
+#include "pathlab/core/Mesh.h"
 #include "pathlab/core/RobotModel.h"
 #include "pathlab/core/SceneIO.h"
 
@@ -209,7 +210,7 @@ TEST_F(FuzzRegressions, HugeUrdfIsRefusedBeforeParsing)
 TEST_F(FuzzRegressions, SavedInputsKeepTheContract)
 {
     int replayed = 0;
-    for (const std::string reader : {"scene", "moveit", "urdf", "comparison"})
+    for (const std::string reader : {"scene", "moveit", "urdf", "comparison", "mesh"})
     {
         const fs::path folder = kRegressions / reader;
         if (!fs::is_directory(folder))
@@ -226,6 +227,8 @@ TEST_F(FuzzRegressions, SavedInputsKeepTheContract)
                     (void)importMoveItScene(entry.path());
                 else if (reader == "urdf")
                     (void)RobotModel::loadUrdfString(text, "tcp", "fuzz.urdf");
+                else if (reader == "mesh")
+                    (void)convexHull(*loadMesh(entry.path(), Eigen::Vector3d::Ones(), "fuzz"), "fuzz");
                 else
                 {
                     const ComparisonSpec spec = readComparisonFile(entry.path());

@@ -21,13 +21,17 @@ file(GLOB_RECURSE moveit_seeds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.
   ${PATHLAB_TEST_DATA_DIR}/scenes/*.scene)
 file(GLOB_RECURSE urdf_seeds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.urdf)
 file(GLOB_RECURSE comparison_seeds CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.cfg)
+# Mesh seeds: the test meshes and the Panda's collision STLs (fuzz_mesh.cpp tells the formats apart by content).
+file(GLOB mesh_seeds CONFIGURE_DEPENDS ${PATHLAB_TEST_DATA_DIR}/meshes/*.stl ${PATHLAB_TEST_DATA_DIR}/meshes/*.obj
+  ${PATHLAB_TEST_DATA_DIR}/meshes/*.dae ${PROJECT_SOURCE_DIR}/scenes/robots/panda_description/meshes/collision/*.stl)
 file(COPY ${scene_seeds} DESTINATION ${corpus}/scene)
 file(COPY ${moveit_seeds} DESTINATION ${corpus}/moveit)
 file(COPY ${urdf_seeds} DESTINATION ${corpus}/urdf)
 file(COPY ${comparison_seeds} DESTINATION ${corpus}/comparison)
+file(COPY ${mesh_seeds} DESTINATION ${corpus}/mesh)
 
 # name, longest input (bytes)
-set(harnesses scene:16384 moveit:8192 urdf:32768 comparison:4096)
+set(harnesses scene:16384 moveit:8192 urdf:32768 comparison:4096 mesh:65536)
 foreach(entry ${harnesses})
   string(REPLACE ":" ";" entry ${entry})
   list(GET entry 0 name)
