@@ -618,6 +618,75 @@ double CollisionChecker::clearance(const double *q) const
     return distance(q).distance;
 }
 
+namespace
+{
+
+/// Everything the sampled self-collision matrix depends on, as bytes: the key of its per-process cache.
+std::string selfCollisionMatrixKey(const RobotModel &robot, const CollisionSettings &settings, int samples,
+                                   const std::vector<std::pair<int, int>> &candidates)
+{
+    const auto &links = robot.links();
+    const auto &joints = robot.joints();
+    std::string key;
+    auto put = [&key](const auto &value)
+    {
+        key.append(reinterpret_cast<const char *>(&value), sizeof value);
+    };
+    put(settings.padding);
+    put(samples);
+    put(settings.selfCollisionSeed);
+    for (const Link &link : links)
+    {
+        key += link.name;
+        put(link.parent);
+        put(link.joint);
+        put(link.prismatic);
+        put(link.mimicOf);
+        put(link.mimicMultiplier);
+        put(link.mimicOffset);
+        for (int i = 0; i < 16; ++i)
+            put(link.jointOrigin.matrix().data()[i]);
+        for (int i = 0; i < 3; ++i)
+            put(link.axis[i]);
+        for (const LinkGeometry &g : link.collision)
+        {
+            put(g.shape.type);
+            for (int i = 0; i < 3; ++i)
+                put(g.shape.size[i]);
+            put(g.shape.radius);
+            put(g.shape.length);
+            if (g.shape.mesh)
+            {
+                key += g.shape.mesh->path.string();
+                put(g.shape.convexHull);
+                put(g.shape.mesh->vertexCount());
+                for (int i = 0; i < 3; ++i)
+                {
+                    put(g.shape.mesh->scale[i]);
+                    put(g.shape.mesh->bounds.min()[i]);
+                    put(g.shape.mesh->bounds.max()[i]);
+                }
+            }
+            for (int i = 0; i < 16; ++i)
+                put(g.origin.matrix().data()[i]);
+        }
+    }
+    for (const JointInfo &j : joints)
+    {
+        put(j.continuous);
+        put(j.lower);
+        put(j.upper);
+    }
+    for (const auto &[a, b] : candidates)
+    {
+        put(a);
+        put(b);
+    }
+    return key;
+}
+
+}  // namespace
+
 void CollisionChecker::computeSelfCollisionPairs()
 {
     const auto &links = robot_->links();
@@ -676,61 +745,7 @@ void CollisionChecker::computeSelfCollisionPairs()
     // process, keyed by everything that enters them.
     const auto &joints = robot_->joints();
     const int samples = std::max(1, settings_.selfCollisionSamples);
-    std::string key;
-    auto put = [&key](const auto &value)
-    {
-        key.append(reinterpret_cast<const char *>(&value), sizeof value);
-    };
-    put(settings_.padding);
-    put(samples);
-    put(settings_.selfCollisionSeed);
-    for (const Link &link : links)
-    {
-        key += link.name;
-        put(link.parent);
-        put(link.joint);
-        put(link.prismatic);
-        put(link.mimicOf);
-        put(link.mimicMultiplier);
-        put(link.mimicOffset);
-        for (int i = 0; i < 16; ++i)
-            put(link.jointOrigin.matrix().data()[i]);
-        for (int i = 0; i < 3; ++i)
-            put(link.axis[i]);
-        for (const LinkGeometry &g : link.collision)
-        {
-            put(g.shape.type);
-            for (int i = 0; i < 3; ++i)
-                put(g.shape.size[i]);
-            put(g.shape.radius);
-            put(g.shape.length);
-            if (g.shape.mesh)
-            {
-                key += g.shape.mesh->path.string();
-                put(g.shape.convexHull);
-                put(g.shape.mesh->vertexCount());
-                for (int i = 0; i < 3; ++i)
-                {
-                    put(g.shape.mesh->scale[i]);
-                    put(g.shape.mesh->bounds.min()[i]);
-                    put(g.shape.mesh->bounds.max()[i]);
-                }
-            }
-            for (int i = 0; i < 16; ++i)
-                put(g.origin.matrix().data()[i]);
-        }
-    }
-    for (const JointInfo &j : joints)
-    {
-        put(j.continuous);
-        put(j.lower);
-        put(j.upper);
-    }
-    for (const auto &[a, b] : candidates)
-    {
-        put(a);
-        put(b);
-    }
+    const std::string key = selfCollisionMatrixKey(*robot_, settings_, samples, candidates);
     static std::mutex cacheMutex;
     static std::map<std::string, std::vector<int>> cache;
     std::vector<int> hits;

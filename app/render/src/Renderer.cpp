@@ -1,3 +1,4 @@
+// Over 800 lines: Renderer::Impl owns the GL objects its uploads and draw passes all share; a split would expose them.
 #include "pathlab/render/Renderer.h"
 
 #include <glad/gl.h>

@@ -106,48 +106,9 @@ void addRobot(render::Scene &scene, const core::PlanningProblem &problem, const 
     }
 }
 
-}  // namespace
-
-render::Rgba plannerColor(const std::string &label)
+// The scene's obstacles, one primitive each (one per part for a mesh). Planar scenes draw walls as floor slabs.
+void addObstacles(render::Scene &scene, const core::Scene &coreScene, const ViewOptions &options, bool planar)
 {
-    const charts::Rgba c = charts::plannerColor(label);  // the plots' palette: one colour per planner everywhere
-    return {c.r, c.g, c.b, c.a};
-}
-
-std::vector<Eigen::Vector3d> toolTrace(const core::PlanningProblem &problem,
-                                       const std::vector<std::vector<double>> &jointPath)
-{
-    std::vector<Eigen::Vector3d> out;
-    if (jointPath.empty())
-        return out;
-    const double step = problem.motionStep();
-    out.push_back(problem.toolPoint(jointPath.front().data()));
-    std::vector<double> q(jointPath.front().size());
-    for (std::size_t s = 0; s + 1 < jointPath.size(); ++s)
-    {
-        double d = 0.0;
-        for (std::size_t j = 0; j < q.size(); ++j)
-            d += std::pow(jointPath[s + 1][j] - jointPath[s][j], 2);
-        const int n = std::max(1, static_cast<int>(std::ceil(std::sqrt(d) / step)));
-        for (int k = 1; k <= n; ++k)
-        {
-            const double t = static_cast<double>(k) / n;
-            for (std::size_t j = 0; j < q.size(); ++j)
-                q[j] = jointPath[s][j] + t * (jointPath[s + 1][j] - jointPath[s][j]);
-            out.push_back(problem.toolPoint(q.data()));
-        }
-    }
-    return out;
-}
-
-render::Scene makeRenderScene(const core::PlanningProblem &problem, const std::vector<PathView> &paths,
-                              const ViewOptions &options)
-{
-    const core::Scene &coreScene = problem.scene();
-    render::Scene scene;
-    const bool planar = problem.pointRobot() && problem.workspaceDimension() == 2;
-
-    // Obstacles.
     const render::Rgba obstacleColor = render::rgb(0xc8553d);
     for (const core::SceneObstacle &o : coreScene.obstacles)
     {
@@ -195,6 +156,50 @@ render::Scene makeRenderScene(const core::PlanningProblem &problem, const std::v
         p.name = o.name;
         scene.primitives.push_back(p);
     }
+}
+
+}  // namespace
+
+render::Rgba plannerColor(const std::string &label)
+{
+    const charts::Rgba c = charts::plannerColor(label);  // the plots' palette: one colour per planner everywhere
+    return {c.r, c.g, c.b, c.a};
+}
+
+std::vector<Eigen::Vector3d> toolTrace(const core::PlanningProblem &problem,
+                                       const std::vector<std::vector<double>> &jointPath)
+{
+    std::vector<Eigen::Vector3d> out;
+    if (jointPath.empty())
+        return out;
+    const double step = problem.motionStep();
+    out.push_back(problem.toolPoint(jointPath.front().data()));
+    std::vector<double> q(jointPath.front().size());
+    for (std::size_t s = 0; s + 1 < jointPath.size(); ++s)
+    {
+        double d = 0.0;
+        for (std::size_t j = 0; j < q.size(); ++j)
+            d += std::pow(jointPath[s + 1][j] - jointPath[s][j], 2);
+        const int n = std::max(1, static_cast<int>(std::ceil(std::sqrt(d) / step)));
+        for (int k = 1; k <= n; ++k)
+        {
+            const double t = static_cast<double>(k) / n;
+            for (std::size_t j = 0; j < q.size(); ++j)
+                q[j] = jointPath[s][j] + t * (jointPath[s + 1][j] - jointPath[s][j]);
+            out.push_back(problem.toolPoint(q.data()));
+        }
+    }
+    return out;
+}
+
+render::Scene makeRenderScene(const core::PlanningProblem &problem, const std::vector<PathView> &paths,
+                              const ViewOptions &options)
+{
+    const core::Scene &coreScene = problem.scene();
+    render::Scene scene;
+    const bool planar = problem.pointRobot() && problem.workspaceDimension() == 2;
+
+    addObstacles(scene, coreScene, options, planar);
 
     // Robot, start and goal.
     if (problem.pointRobot())
