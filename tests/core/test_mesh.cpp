@@ -185,8 +185,10 @@ TEST(ConvexHull, OfABoxIsTheBoxAndOfAConcaveShapeFillsIt)
     // frame: in the notch, 0.3 m from the mesh and inside its hull (x + y < 1.2).
     concave.pose.translation() = Eigen::Vector3d(0.0, -0.5, -0.1);
     convex.pose = concave.pose;
-    CollisionChecker withMesh(robot, {concave}, {.selfCollision = false});
-    CollisionChecker withHull(robot, {convex}, {.selfCollision = false});
+    CollisionSettings noSelf;
+    noSelf.selfCollision = false;
+    CollisionChecker withMesh(robot, {concave}, noSelf);
+    CollisionChecker withHull(robot, {convex}, noSelf);
     const double inNotch = 0.5;
     EXPECT_FALSE(withMesh.inCollision(&inNotch));
     EXPECT_TRUE(withHull.inCollision(&inNotch));
@@ -207,7 +209,8 @@ TEST(MeshCollision, StlBoxAgreesWithPrimitiveBoxOnTenThousandStates)
     Obstacle mesh{"box", {}, pose};
     mesh.shape.type = ShapeType::Mesh;
     mesh.shape.mesh = loadMesh(kMeshes / "box_binary.stl", Eigen::Vector3d(2.0, 2.0, 1.0), "box");
-    const CollisionSettings settings{.selfCollision = false};
+    CollisionSettings settings;
+    settings.selfCollision = false;
     CollisionChecker a(robot, {primitive}, settings);
     CollisionChecker b(robot, {mesh}, settings);
 

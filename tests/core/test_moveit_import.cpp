@@ -58,7 +58,10 @@ TEST(SceneIO, ImportsMoveItSceneNewFormatWithObjectPoses)
 
     // An imported scene, given a robot, saves and reloads like any other.
     Scene withRobot = s;
-    withRobot.robot.model = UrdfRobot{"arm.urdf", (kData / "arm.urdf").lexically_normal(), "tcp"};
+    UrdfRobot arm;
+    arm.urdf = "arm.urdf";
+    arm.urdfPath = (kData / "arm.urdf").lexically_normal();
+    withRobot.robot.model = arm;
     withRobot.baseDir = kData;
     expectRoundTrip(withRobot);
 }

@@ -267,6 +267,9 @@ std::shared_ptr<fcl::CollisionGeometryd> fclShape(const Shape &s)
             return std::make_shared<fcl::Sphered>(s.radius);
         case ShapeType::Cylinder:
             return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
+        case ShapeType::Mesh:  // the robots of these tests have primitives only
+        case ShapeType::Cone:
+            break;
     }
     return nullptr;
 }
