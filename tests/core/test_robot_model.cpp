@@ -615,6 +615,7 @@ TEST(RobotModelErrors, MissingToolLink)
     EXPECT_NE(real.find("tool link 'gripper_tip'"), std::string::npos) << real;
 }
 
+// Issue 15: meshes are read now; one that cannot be found names the file, the link, the element and the URI.
 TEST(RobotModelErrors, MeshGeometry)
 {
     const std::string xml = minimalUrdf(R"(
@@ -624,10 +625,12 @@ TEST(RobotModelErrors, MeshGeometry)
   </link>
   <joint name="j1" type="fixed"><parent link="base"/><child link="arm"/></joint>
 )");
-    const std::string msg = errorOf([&] { RobotModel::loadUrdfString(xml, "arm", "mesh.urdf"); });
-    EXPECT_EQ(msg.rfind("mesh.urdf:6:", 0), 0u) << msg;
-    EXPECT_NE(msg.find("link 'arm'"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("mesh geometry is not supported"), std::string::npos) << msg;
+    UrdfLoadOptions options;
+    options.packages = PackagePath{};  // no folders, whatever the environment says
+    const std::string msg = errorOf([&] { RobotModel::loadUrdfString(xml, "arm", "mesh.urdf", options); });
+    EXPECT_EQ(msg.rfind("mesh.urdf: link 'arm' <visual> mesh: cannot resolve 'package://x/arm.stl': no package 'x'", 0),
+              0u)
+        << msg;
 }
 
 TEST(RobotModelErrors, RevoluteWithoutLimits)
