@@ -238,13 +238,13 @@ TEST(SceneBadInput, UnknownNestedKey)
 TEST(SceneBadInput, UnknownObstacleType)
 {
     EXPECT_ERROR(
-        parseError(kArmHead + "obstacles:\n  - {name: a, cone: {radius: 1, length: 2}, position: [0, 0, 0]}\n"),
-        "bad.yaml:5:15: obstacles[0]: unknown obstacle type 'cone' (expected box, sphere, cylinder or wall)");
+        parseError(kArmHead + "obstacles:\n  - {name: a, torus: {radius: 1, length: 2}, position: [0, 0, 0]}\n"),
+        "bad.yaml:5:15: obstacles[0]: unknown obstacle type 'torus' (expected box, sphere, cylinder, wall, mesh or cone)");
     EXPECT_CONTAINS(
         parseError(kArmHead + "obstacles:\n  - {name: a, cylindre: {radius: 1, length: 2}, position: [0, 0, 0]}\n"),
         "(did you mean 'cylinder'?)");
     EXPECT_ERROR(parseError(kArmHead + "obstacles:\n  - {name: a, position: [0, 0, 0]}\n"),
-                 "bad.yaml:5:5: obstacles[0]: expected one shape: box, sphere, cylinder or wall");
+                 "bad.yaml:5:5: obstacles[0]: expected one shape: box, sphere, cylinder, wall, mesh or cone");
     EXPECT_ERROR(
         parseError(kArmHead +
                    "obstacles:\n  - {name: a, box: {size: [1, 1, 1]}, sphere: {radius: 1}, position: [0, 0, 0]}\n"),
