@@ -61,6 +61,7 @@ Validators makeValidators()
 struct CommandLine
 {
     cli::CheckOptions check;
+    cli::ImportOptions importing;
     cli::PlanOptions plan;
     cli::RenderOptions render;
     cli::DemoOptions demo;
@@ -77,6 +78,18 @@ void addCheckPlanRender(CLI::App &app, CommandLine &c, const Validators &v)
     auto *check = app.add_subcommand("check", "Check a scene: robot, obstacles, start and goal validity");
     check->add_option("scene", c.check.scene, "Scene file (YAML)")->required();
     c.commands.emplace_back(check, [&c] { return cli::runCheck(c.check); });
+
+    auto *importCmd = app.add_subcommand("import", "Import a MoveIt .scene file with a robot into a scene file");
+    importCmd->add_option("moveit_scene", c.importing.moveitScene, "MoveIt planning scene (.scene text)")->required();
+    importCmd->add_option("--robot", c.importing.robot, "Robot URDF")->required();
+    importCmd->add_option("--srdf", c.importing.srdf, "Robot SRDF (planning groups, group states, disabled pairs)");
+    importCmd->add_option("--group", c.importing.group, "SRDF planning group (default: the SRDF's first)");
+    importCmd->add_option("--package", c.importing.packages, "Folder searched for package:// files (repeatable)");
+    importCmd->add_option("--start", c.importing.start, "Start: an SRDF group state");
+    importCmd->add_option("--goal", c.importing.goal, "Goal: an SRDF group state");
+    importCmd->add_option("--tool-link", c.importing.toolLink, "Tool link (default: tcp, or the group's tip)");
+    importCmd->add_option("--out", c.importing.out, "Scene file to write (YAML)")->required()->check(v.nonEmptyPath);
+    c.commands.emplace_back(importCmd, [&c] { return cli::runImport(c.importing); });
 
     auto *plan = app.add_subcommand("plan", "Plan one path in a scene");
     plan->add_option("scene", c.plan.scene, "Scene file (YAML)")->required();
@@ -97,6 +110,9 @@ void addCheckPlanRender(CLI::App &app, CommandLine &c, const Validators &v)
     render->add_option("--out", c.render.out, "PNG file to write")->required()->check(v.nonEmptyPath);
     render->add_option("--size", c.render.size, "Image size WIDTHxHEIGHT")->capture_default_str();
     render->add_option("--view", c.render.view, "Camera: iso, top, front or side (default iso; planar: top)");
+    render->add_option("--geometry", c.render.geometry, "Robot geometry drawn: visual or collision")
+        ->check(CLI::IsMember({"visual", "collision"}))
+        ->capture_default_str();
     c.commands.emplace_back(render, [&c] { return cli::runRender(c.render); });
 
     auto *demo = app.add_subcommand("demo", "Check and plan every scene with RRTConnect; print a table");
