@@ -89,10 +89,17 @@ int runCheck(const CheckOptions &options)
                 std::cout << ", clearance " << problem.toSceneLength(d.distance) << " " << problem.lengthUnitName()
                           << " (" << d.link << " to " << d.obstacle << ")";
         }
+        // Which IK branch or seed gave a tool target's configuration (or why it is only reachable in collision).
+        if (!status.ik.empty())
+            std::cout << "\n          " << status.ik;
         std::cout << "\n";
     };
     endpoint("start     ", problem.start(), problem.startStatus());
     endpoint("goal      ", problem.goal(), problem.goalStatus());
+    if (problem.toolPoseGoal())
+        std::cout << "goal pose " << problem.goalSolutions().size()
+                  << " collision-free IK solutions: sampling planners draw from them (and find more), PathLab's "
+                     "planners plan to them\n";
     std::cout << (problem.usable() ? "usable\n" : "NOT usable\n");
     return problem.usable() ? 0 : 1;
 }

@@ -10,7 +10,6 @@
 #include <QtCore/QDir>
 #include <QtCore/QFileInfo>
 #include <QtCore/QStandardPaths>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Error.h"
@@ -445,16 +444,12 @@ bool SceneDocument::setEndpointTool(Endpoint endpoint, const Eigen::Vector3d &to
     ompl::base::State *seed = si->allocState();
     ompl::base::State *result = si->allocState();
     const std::vector<double> current = endpointJoints(endpoint);
-    auto *seedValues = seed->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-    for (std::size_t i = 0; i < current.size(); ++i)
-        seedValues[i] = current[i];
+    if (current.size() == problem_->jointLayout().size())
+        problem_->jointLayout().write(current.data(), seed);
     const bool ok = problem_->toolKinematics()->inverse(toolPoint, current.empty() ? nullptr : seed, result);
     std::vector<double> q;
     if (ok)
-    {
-        const auto *values = result->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-        q.assign(values, values + problem_->robot().dof());
-    }
+        q = problem_->jointLayout().values(result);
     si->freeState(seed);
     si->freeState(result);
     if (!ok)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 
@@ -48,12 +47,7 @@ void addRunMetrics(const PlanningProblem &problem, const og::SimpleSetup &setup,
         return;
     }
     const auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
-    const unsigned int dof = problem.spaceInformation()->getStateDimension();
-    for (std::size_t i = 0; i < path->getStateCount(); ++i)
-    {
-        const double *v = path->getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
-        record.jointPath.emplace_back(v, v + dof);
-    }
+    record.jointPath = jointPathOf(problem.jointLayout(), *path);
     const PathMetrics m = computeMetrics(problem, record.jointPath);
     properties["joint path length REAL"] = formatNumber(m.jointPathLength);
     properties["tool path length REAL"] = formatNumber(m.toolPathLengthMm);
@@ -81,6 +75,7 @@ RunRecord runCell(const PlanningProblem &problem, const ComparisonSpec &spec, co
     ob::PlannerPtr planner = PlannerRegistry::global().allocate(config.planner, problem.spaceInformation());
     configurePlanner(problem, *planner);
     applyPlannerParams(*planner, config.params);
+    problem.setGoalFor(*setup, *planner);
     // BIT* names its default k-nearest variant "kBITstar" and refuses (with a warning per run) to be renamed
     // "BITstar", a name OMPL keeps for the r-disc variant; records carry the label either way.
     if (planner->getName() != "k" + config.label)

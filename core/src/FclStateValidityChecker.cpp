@@ -3,14 +3,13 @@
 #include <cmath>
 
 #include <ompl/base/SpaceInformation.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 namespace pathlab::core
 {
 
 FclStateValidityChecker::FclStateValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                                  std::shared_ptr<const CollisionChecker> checker)
-  : ompl::base::StateValidityChecker(si), checker_(std::move(checker))
+  : ompl::base::StateValidityChecker(si), checker_(std::move(checker)), layout_(*si->getStateSpace())
 {
     specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
     specs_.hasValidDirectionComputation = false;
@@ -21,7 +20,7 @@ bool FclStateValidityChecker::isValid(const ompl::base::State *state) const
     checks_.fetch_add(1, std::memory_order_relaxed);
     if (!si_->satisfiesBounds(state))
         return false;
-    return !checker_->inCollision(state->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+    return !checker_->inCollision(JointValues(layout_, state).data());
 }
 
 void FclStateValidityChecker::enableCertification(double radius, double coarseRadius)
@@ -48,7 +47,7 @@ bool FclStateValidityChecker::certifyCoarse(const ompl::base::State *state) cons
         return false;
     checks_.fetch_add(1, std::memory_order_relaxed);
     return si_->satisfiesBounds(state) &&
-           !grownCoarse_->inCollision(state->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+           !grownCoarse_->inCollision(JointValues(layout_, state).data());
 }
 
 FclStateValidityChecker::Certainty FclStateValidityChecker::certifyCoarseOrCheck(const ompl::base::State *state) const
@@ -69,7 +68,7 @@ FclStateValidityChecker::Certainty FclStateValidityChecker::certifyWith(const Co
     checks_.fetch_add(1, std::memory_order_relaxed);
     if (!si_->satisfiesBounds(state))
         return Certainty::Invalid;
-    switch (grown->certify(state->as<ompl::base::RealVectorStateSpace::StateType>()->values))
+    switch (grown->certify(JointValues(layout_, state).data()))
     {
         case CollisionChecker::Certification::Colliding:
             return Certainty::Invalid;
@@ -83,12 +82,13 @@ FclStateValidityChecker::Certainty FclStateValidityChecker::certifyWith(const Co
 
 double FclStateValidityChecker::clearance(const ompl::base::State *state) const
 {
-    return checker_->clearance(state->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+    return checker_->clearance(JointValues(layout_, state).data());
 }
 
 std::string FclStateValidityChecker::describeCollision(const ompl::base::State *state) const
 {
-    const double *q = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    const JointValues values(layout_, state);
+    const double *q = values.data();
     const auto &joints = checker_->robot().joints();
     for (std::size_t i = 0; i < joints.size(); ++i)
         if (!joints[i].continuous && (q[i] < joints[i].lower || q[i] > joints[i].upper))

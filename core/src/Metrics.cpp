@@ -5,9 +5,9 @@
 #include <fstream>
 #include <sstream>
 
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "pathlab/core/Error.h"
+#include "pathlab/core/JointStateSpace.h"
 
 namespace pathlab::core
 {
@@ -183,6 +183,7 @@ std::vector<Eigen::Vector3d> resampleByArcLength(const std::vector<Eigen::Vector
 og::PathGeometric toOmplPath(const ob::SpaceInformationPtr &si, const std::vector<std::vector<double>> &path)
 {
     const unsigned int dim = si->getStateDimension();
+    const JointStateLayout layout(*si->getStateSpace());
     og::PathGeometric out(si);
     ob::State *state = si->allocState();
     for (std::size_t i = 0; i < path.size(); ++i)
@@ -193,8 +194,7 @@ og::PathGeometric toOmplPath(const ob::SpaceInformationPtr &si, const std::vecto
             throw Error("waypoint " + std::to_string(i) + " has " + std::to_string(path[i].size()) +
                         " values, the state space " + std::to_string(dim));
         }
-        auto *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
-        std::copy(path[i].begin(), path[i].end(), values);
+        layout.write(path[i].data(), state);
         out.append(state);  // copies
     }
     si->freeState(state);
@@ -248,9 +248,11 @@ double peakCurvature(const std::vector<Eigen::Vector3d> &points, double spacing)
     return peak;
 }
 
-PathMetrics computeMetrics(const PlanningProblem &problem, const std::vector<std::vector<double>> &jointPath,
+PathMetrics computeMetrics(const PlanningProblem &problem, const std::vector<std::vector<double>> &wrappedPath,
                            const MetricsSettings &settings)
 {
+    // Every metric below takes straight lines between waypoints: continuous joints go the short way round.
+    const std::vector<Vec> jointPath = unwrapJointPath(wrappedPath, continuousJoints(problem.robot()));
     PathMetrics m;
     m.waypoints = jointPath.size();
     if (jointPath.empty())

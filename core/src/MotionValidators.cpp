@@ -1,7 +1,6 @@
 #include "pathlab/core/MotionValidators.h"
 
 #include <ompl/base/SpaceInformation.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 namespace pathlab::core
 {
@@ -44,7 +43,7 @@ SweptSphereMotionValidator::SweptSphereMotionValidator(const ompl::base::SpaceIn
 
 Eigen::Vector3d SweptSphereMotionValidator::centre(const ompl::base::State *state) const
 {
-    return validity_->checker().robot().toolPosition(state->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+    return validity_->checker().robot().toolPosition(JointValues(validity_->layout(), state).data());
 }
 
 bool SweptSphereMotionValidator::sweepFree(const ompl::base::State *s1, const ompl::base::State *s2) const

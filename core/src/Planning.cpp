@@ -6,7 +6,6 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 #include <yaml-cpp/yaml.h>
@@ -134,10 +133,12 @@ void configurePlanner(const PlanningProblem &problem, ob::Planner &planner)
     }
 }
 
-std::string recheckPath(const PlanningProblem &problem, const std::vector<std::vector<double>> &path, int subdivisions)
+std::string recheckPath(const PlanningProblem &problem, const std::vector<std::vector<double>> &pathIn, int subdivisions)
 {
-    if (path.empty())
+    if (pathIn.empty())
         return "empty path";
+    // Continuous joints the short way round, as the planners moved them.
+    const std::vector<std::vector<double>> path = unwrapJointPath(pathIn, continuousJoints(problem.robot()));
     const double step = problem.motionStep() / std::max(1, subdivisions);
     const auto &joints = problem.robot().joints();
     std::vector<double> q(joints.size());
@@ -194,6 +195,7 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
     ob::PlannerPtr planner = PlannerRegistry::global().allocate(request.planner, problem.spaceInformation());
     configurePlanner(problem, *planner);
     applyPlannerParams(*planner, request.params);
+    problem.setGoalFor(*setup, *planner);
     setup->setPlanner(planner);
     setup->setup();
     if (seeding)
@@ -228,11 +230,9 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
     {
         ob::PlannerData data(problem.spaceInformation());
         planner->getPlannerData(data);
-        const unsigned int dof = problem.spaceInformation()->getStateDimension();
         for (unsigned int v = 0; v < data.numVertices(); ++v)
         {
-            const double *q = data.getVertex(v).getState()->as<ob::RealVectorStateSpace::StateType>()->values;
-            result.graphVertices.emplace_back(q, q + dof);
+            result.graphVertices.push_back(problem.jointLayout().values(data.getVertex(v).getState()));
             std::vector<unsigned int> out;
             data.getEdges(v, out);
             for (unsigned int w : out)
@@ -252,20 +252,17 @@ PlanResult plan(const PlanningProblem &problem, const PlanRequest &request)
     }
     og::PathGeometric &path = setup->getSolutionPath();
     result.length = path.length();
-    const unsigned int dof = problem.spaceInformation()->getStateDimension();
-    for (std::size_t i = 0; i < path.getStateCount(); ++i)
-    {
-        const double *v = path.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values;
-        result.jointPath.emplace_back(v, v + dof);
-        result.toolPath.push_back(problem.toolPoint(v));
-    }
+    // Continuous joints unwrapped: straight lines between the waypoints are the path OMPL planned.
+    result.jointPath = jointPathOf(problem.jointLayout(), path);
+    for (const std::vector<double> &q : result.jointPath)
+        result.toolPath.push_back(problem.toolPoint(q.data()));
     // Tool path length through a densified copy: straight joint segments curve in the workspace.
     og::PathGeometric dense(path);
     dense.interpolate();
     Eigen::Vector3d previous = Eigen::Vector3d::Zero();
     for (std::size_t i = 0; i < dense.getStateCount(); ++i)
     {
-        Eigen::Vector3d p = problem.toolPoint(dense.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values);
+        Eigen::Vector3d p = problem.toolPoint(JointValues(problem.jointLayout(), dense.getState(i)).data());
         if (i > 0)
             result.toolPathLength += (p - previous).norm();
         previous = p;

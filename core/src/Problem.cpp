@@ -4,13 +4,16 @@
 #include <cmath>
 #include <sstream>
 
+#include <ompl/base/goals/GoalStates.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "pathlab/core/Error.h"
 #include "pathlab/core/Kinematics.h"
 #include "pathlab/core/SceneIO.h"
 #include "pathlab/core/ToolKinematics5250.h"
+#include "pathlab/planners/SolveOutcome.h"
+#include "pathlab/core/ToolPoseGoal.h"
+#include "ToolTargets.h"
 
 namespace pathlab::core
 {
@@ -43,132 +46,69 @@ std::string number(double x)
 class PointToolKinematics : public planners::ToolKinematics
 {
 public:
-    explicit PointToolKinematics(unsigned int dimension) : dimension_(dimension) {}
+    PointToolKinematics(unsigned int dimension, JointStateLayout layout) : dimension_(dimension), layout_(std::move(layout))
+    {
+    }
     unsigned int workspaceDimension() const override
     {
         return dimension_;
     }
     Eigen::Vector3d forward(const ob::State *state) const override
     {
-        const double *v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+        const JointValues v(layout_, state);
         return {v[0], v[1], dimension_ == 3 ? v[2] : 0.0};
     }
     bool inverse(const Eigen::Vector3d &point, const ob::State *, ob::State *result) const override
     {
-        double *v = result->as<ob::RealVectorStateSpace::StateType>()->values;
-        for (unsigned int i = 0; i < dimension_; ++i)
-            v[i] = point[i];
+        layout_.write(point.data(), result);
         return true;
     }
 
 private:
     unsigned int dimension_;
+    JointStateLayout layout_;
 };
 
 // Tool-point kinematics of a URDF arm that is not 5250-shaped: damped least squares from the seed.
 class NumericalToolKinematics : public planners::ToolKinematics
 {
 public:
-    explicit NumericalToolKinematics(std::shared_ptr<const RobotModel> robot) : ik_(robot), robot_(std::move(robot)) {}
+    explicit NumericalToolKinematics(std::shared_ptr<const RobotModel> robot)
+      : ik_(robot), robot_(std::move(robot)), layout_(JointStateLayout::of(*robot_))
+    {
+    }
     unsigned int workspaceDimension() const override
     {
         return 3;
     }
     Eigen::Vector3d forward(const ob::State *state) const override
     {
-        return robot_->toolPosition(state->as<ob::RealVectorStateSpace::StateType>()->values);
+        return robot_->toolPosition(JointValues(layout_, state).data());
     }
     bool inverse(const Eigen::Vector3d &point, const ob::State *seed, ob::State *result) const override
     {
         const std::size_t n = robot_->dof();
         Eigen::VectorXd start = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
         if (seed)
-            start = Eigen::Map<const Eigen::VectorXd>(seed->as<ob::RealVectorStateSpace::StateType>()->values,
-                                                      static_cast<Eigen::Index>(n));
+            start = Eigen::Map<const Eigen::VectorXd>(JointValues(layout_, seed).data(), static_cast<Eigen::Index>(n));
         NumericalIkResult r = ik_.solvePosition(point, start);
         if (!r.converged)
             return false;
-        double *out = result->as<ob::RealVectorStateSpace::StateType>()->values;
-        for (std::size_t i = 0; i < n; ++i)
-            out[i] = r.q[static_cast<Eigen::Index>(i)];
+        layout_.write(r.q.data(), result);
         return true;
     }
 
 private:
     NumericalIk ik_;
     std::shared_ptr<const RobotModel> robot_;
+    JointStateLayout layout_;
 };
-
-bool is5250Shaped(const RobotModel &robot)
-{
-    try
-    {
-        LabVolt5250Kinematics kinematics(robot);
-        return true;
-    }
-    catch (const Error &)
-    {
-        return false;
-    }
-}
 
 planners::ToolKinematicsPtr makeToolKinematics(const std::shared_ptr<const RobotModel> &robot)
 {
-    if (is5250Shaped(*robot))
+    if (detail::is5250Shaped(*robot))
         return std::make_shared<LabVolt5250ToolKinematics>(robot);
     return std::make_shared<NumericalToolKinematics>(robot);
-}
-
-// Every configuration reaching a tool target, best first; empty with the reason in *why when none.
-std::vector<std::vector<double>> toolTargetConfigurations(const std::shared_ptr<const RobotModel> &robot,
-                                                          const ToolTarget &target, std::string *why)
-{
-    std::vector<std::vector<double>> out;
-    if (!is5250Shaped(*robot))
-    {
-        // Other arms: position only, by damped least squares from the zero pose.
-        if (target.pitch || target.roll)
-        {
-            *why = "tool pitch and roll targets need the closed-form kinematics of a 5250-shaped arm; robot '" +
-                   robot->name() + "' is not one (give the position only, or joints)";
-            return out;
-        }
-        NumericalIk ik(robot);
-        NumericalIkResult r = ik.solvePosition(target.position, Eigen::VectorXd::Zero(robot->dof()));
-        if (!r.converged)
-            *why = "out of reach: numerical IK stopped " + number(r.positionError * 1000.0) + " mm from the target";
-        else
-            out.emplace_back(r.q.data(), r.q.data() + r.q.size());
-        return out;
-    }
-    LabVolt5250Kinematics kinematics(*robot);
-    LabVolt5250Kinematics::Result result;
-    if (target.pitch)
-    {
-        LabVolt5250Kinematics::Target t;
-        t.position = target.position;
-        t.pitch = *target.pitch;
-        t.roll = target.roll.value_or(0.0);
-        result = kinematics.solve(t);
-    }
-    else
-    {
-        LabVolt5250Kinematics::PositionOptions options;
-        options.roll = target.roll.value_or(0.0);
-        result = kinematics.solvePosition(target.position, options);
-    }
-    if (!result.ok())
-    {
-        *why = std::string(ikFailureName(result.failure)) + ": " + result.message;
-        return out;
-    }
-    for (const auto &solution : result)
-    {
-        std::vector<double> q(robot->dof(), 0.0);
-        kinematics.toModel(solution.q, q.data());
-        out.push_back(std::move(q));
-    }
-    return out;
 }
 
 }  // namespace
@@ -229,7 +169,8 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
         p.robot_ = std::make_shared<RobotModel>(RobotModel::loadUrdfString(
             pointRobotUrdf(point->dimension, scene->bounds->min, scene->bounds->max, point->radius), "point",
             scene->sourceName + " (point robot)"));
-        p.toolKinematics_ = std::make_shared<PointToolKinematics>(p.workspaceDimension_);
+        p.toolKinematics_ =
+            std::make_shared<PointToolKinematics>(p.workspaceDimension_, JointStateLayout::of(*p.robot_));
     }
     else
     {
@@ -287,6 +228,7 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
             throw Error(sceneLocation(*scene, {}, field, "missing: the scene needs a " + std::string(field)));
         const auto &joints = p.robot_->joints();
         std::vector<std::vector<double>> candidates;
+        std::vector<std::string> notes;  // per candidate: how inverse kinematics found it
         if (const auto *jt = std::get_if<JointTarget>(&target->value))
         {
             if (p.pointRobot_)
@@ -330,19 +272,42 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
             if (p.pointRobot_)
                 throw Error(sceneLocation(*scene, target->mark, field,
                                           "a point robot's " + std::string(field) + " is a position"));
+            // The goal's numerical IK starts from the start configuration: the solution nearest to it comes first.
+            const bool goal = &q == &p.goal_;
+            const std::vector<double> seed = goal && p.start_.size() == joints.size() ? p.start_ : std::vector<double>(joints.size(), 0.0);
             std::string why;
-            candidates = toolTargetConfigurations(p.robot_, tt, &why);
-            if (candidates.empty())
+            detail::ToolTargetSolutions solved = detail::solveToolTarget(p.robot_, p.collision_, tt, seed, &why);
+            if (solved.candidates.empty() && solved.ik.failure == ToolIkFailure::InCollision)
+            {
+                q = solved.ik.collidingSolution;
+                status.valid = false;
+                status.collision = p.collision_->check(q.data(), CollisionQuery{true, true});
+                status.message = sceneLocation(*scene, target->mark, field,
+                                               "in collision: " + status.collision.describe() + " (" + why + ")");
+                status.ik = "numerical IK: " + why;
+                return;
+            }
+            if (solved.candidates.empty())
                 throw Error(sceneLocation(*scene, target->mark, std::string(field) + ".tool", why));
+            candidates = std::move(solved.candidates);
+            notes = std::move(solved.notes);
+            if (goal && solved.numerical)
+            {
+                p.goalSolutions_ = candidates;
+                p.goalIk_ = solved.solver;
+                p.goalTarget_ = solved.target;
+                p.goalRuns_ = solved.ik.attempts;
+            }
         }
         // The first collision-free candidate wins; if all collide, report the first.
-        for (const auto &c : candidates)
+        for (std::size_t i = 0; i < candidates.size(); ++i)
         {
+            const std::vector<double> &c = candidates[i];
             CollisionReport report = p.collision_->check(c.data(), CollisionQuery{true, true});
             if (!report.collision)
             {
                 q = c;
-                status = {true, {}, {}};
+                status = {true, {}, {}, i < notes.size() ? notes[i] : std::string()};
                 return;
             }
             if (q.empty())
@@ -351,6 +316,7 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
                 status.valid = false;
                 status.collision = report;
                 status.message = sceneLocation(*scene, target->mark, field, "in collision: " + report.describe());
+                status.ik = i < notes.size() ? notes[i] : std::string();
             }
         }
         if (candidates.size() > 1)
@@ -358,6 +324,16 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
     };
     resolve(scene->start, "start", p.start_, p.startStatus_);
     resolve(scene->goal, "goal", p.goal_, p.goalStatus_);
+    if (p.goalSolutions_.empty() || !p.goalStatus_.valid)
+        p.goalSolutions_ = {p.goal_};
+    // Continuous joints as the state space holds them, in [-π, π) (forward kinematics is the same).
+    std::vector<std::vector<double> *> configurations{&p.start_, &p.goal_};
+    for (std::vector<double> &q : p.goalSolutions_)
+        configurations.push_back(&q);
+    for (std::vector<double> *q : configurations)
+        for (std::size_t j = 0; j < q->size() && j < p.robot_->dof(); ++j)
+            if (p.robot_->joints()[j].continuous)
+                (*q)[j] = wrapAngle((*q)[j]);
     return p;
 }
 
@@ -365,15 +341,28 @@ og::SimpleSetupPtr PlanningProblem::makeSetup() const
 {
     auto setup = std::make_shared<og::SimpleSetup>(si_);
     ob::ScopedState<> start(si_->getStateSpace()), goal(si_->getStateSpace());
-    for (std::size_t i = 0; i < start_.size(); ++i)
-    {
-        start[i] = start_[i];
-        goal[i] = goal_[i];
-    }
+    jointLayout().write(start_.data(), start.get());
+    jointLayout().write(goal_.data(), goal.get());
     setup->setStartAndGoalStates(start, goal);
+    if (goalIk_)
+        setup->setGoal(std::make_shared<ToolPoseGoal>(si_, goalIk_, goalTarget_, start_, goalSolutions_, goalRuns_));
     // Path length, stated: the optimizing planners would default to it anyway, some with a warning per run.
     setup->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si_));
     return setup;
+}
+
+void PlanningProblem::setGoalFor(og::SimpleSetup &setup, const ob::Planner &planner) const
+{
+    if (!goalIk_ || dynamic_cast<const planners::OutcomeReporter *>(&planner) == nullptr)
+        return;
+    auto states = std::make_shared<ob::GoalStates>(si_);
+    ob::ScopedState<> s(si_->getStateSpace());
+    for (const std::vector<double> &q : goalSolutions_)
+    {
+        jointLayout().write(q.data(), s.get());
+        states->addState(s);
+    }
+    setup.setGoal(states);
 }
 
 Eigen::Vector3d PlanningProblem::toolPoint(const double *q) const

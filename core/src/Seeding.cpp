@@ -1,6 +1,7 @@
 #include "pathlab/core/Seeding.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -44,6 +45,35 @@ public:
     }
 };
 
+class SeededSO2Sampler : public ompl::base::SO2StateSampler
+{
+public:
+    SeededSO2Sampler(const ompl::base::StateSpace *space, std::uint32_t seed) : ompl::base::SO2StateSampler(space)
+    {
+        rng_.setLocalSeed(seed);
+    }
+};
+
+/// A sampler of @p space seeded with @p seed: real vectors, or a compound of real vectors and SO2 angles (the joint
+/// space of a robot with continuous joints), each part seeded from @p seed and its index.
+ompl::base::StateSamplerPtr seededSampler(const ompl::base::StateSpace *space, std::uint32_t seed)
+{
+    const auto *compound = dynamic_cast<const ompl::base::CompoundStateSpace *>(space);
+    if (compound == nullptr)
+        return std::make_shared<SeededRealVectorSampler>(space, seed);
+    auto sampler = std::make_shared<ompl::base::CompoundStateSampler>(space);
+    for (unsigned int i = 0; i < compound->getSubspaceCount(); ++i)
+    {
+        const ompl::base::StateSpace *sub = compound->getSubspace(i).get();
+        const std::uint32_t partSeed = mix((std::uint64_t{seed} << 32) ^ (i + 1));
+        if (dynamic_cast<const ompl::base::SO2StateSpace *>(sub) != nullptr)
+            sampler->addSampler(std::make_shared<SeededSO2Sampler>(sub, partSeed), compound->getSubspaceWeight(i));
+        else
+            sampler->addSampler(seededSampler(sub, partSeed), compound->getSubspaceWeight(i));
+    }
+    return sampler;
+}
+
 }  // namespace
 
 SeedScope::SeedScope(std::uint32_t seed, SamplerSeeding samplers) : lock_(seedMutex())
@@ -80,7 +110,7 @@ void useSeededSamplers(ompl::base::StateSpace &space)
             if (tlsStream == nullptr)
                 return s->allocDefaultStateSampler();
             const std::uint64_t n = tlsStream->next++;
-            return std::make_shared<SeededRealVectorSampler>(s, mix((std::uint64_t{tlsStream->seed} << 32) ^ n));
+            return seededSampler(s, mix((std::uint64_t{tlsStream->seed} << 32) ^ n));
         });
 }
 

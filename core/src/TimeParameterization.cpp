@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "pathlab/core/Error.h"
+#include "pathlab/core/JointStateSpace.h"
 #include "pathlab/core/RobotModel.h"
 
 namespace pathlab::core
@@ -57,6 +58,9 @@ void validate(const std::vector<Vec> &path, const JointLimits &limits, const Tim
     if (limits.acceleration.size() != dof)
         throw Error("time parameterization: " + std::to_string(dof) + " velocity limits but " +
                     std::to_string(limits.acceleration.size()) + " acceleration limits");
+    if (!limits.continuous.empty() && limits.continuous.size() != dof)
+        throw Error("time parameterization: " + std::to_string(dof) + " velocity limits but " +
+                    std::to_string(limits.continuous.size()) + " continuous-joint flags");
     for (std::size_t j = 0; j < dof; ++j)
     {
         if (!(limits.velocity[j] > 0.0) || !std::isfinite(limits.velocity[j]))
@@ -407,6 +411,7 @@ JointLimits jointLimits(const RobotModel &robot)
     {
         limits.velocity.push_back(j.velocity);
         limits.acceleration.push_back(j.acceleration);
+        limits.continuous.push_back(j.continuous);
     }
     return limits;
 }
@@ -420,10 +425,12 @@ double trapezoidDuration(double distance, double velocity, double acceleration)
     return 2.0 * std::sqrt(distance / acceleration);
 }
 
-Trajectory timeParameterize(const std::vector<std::vector<double>> &path, const JointLimits &limits,
+Trajectory timeParameterize(const std::vector<std::vector<double>> &wrappedPath, const JointLimits &limits,
                             const TimingSettings &settings)
 {
-    validate(path, limits, settings);
+    validate(wrappedPath, limits, settings);
+    // Continuous joints move the short way round between waypoints, as the planners interpolated them.
+    const std::vector<Vec> path = unwrapJointPath(wrappedPath, limits.continuous);
     const std::size_t dof = limits.velocity.size();
     Trajectory trajectory;
 

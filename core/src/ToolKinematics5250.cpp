@@ -1,6 +1,8 @@
 #include "pathlab/core/ToolKinematics5250.h"
 
 #include <algorithm>
+#include <optional>
+#include <vector>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
@@ -11,16 +13,6 @@ namespace pathlab::core
 
 namespace
 {
-
-const double *valuesOf(const ompl::base::State *state)
-{
-    return state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-}
-
-double *valuesOf(ompl::base::State *state)
-{
-    return state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-}
 
 const RobotModel &checked(const std::shared_ptr<const RobotModel> &model)
 {
@@ -33,13 +25,14 @@ const RobotModel &checked(const std::shared_ptr<const RobotModel> &model)
 
 LabVolt5250ToolKinematics::LabVolt5250ToolKinematics(std::shared_ptr<const RobotModel> model,
                                                      ToolKinematics5250Settings settings)
-  : model_(std::move(model)), kinematics_(checked(model_)), settings_(settings)
+  : model_(std::move(model)), kinematics_(checked(model_)), settings_(settings),
+    layout_(JointStateLayout::of(*model_))
 {
 }
 
 Eigen::Vector3d LabVolt5250ToolKinematics::forward(const ompl::base::State *state) const
 {
-    return model_->toolPosition(valuesOf(state));
+    return model_->toolPosition(JointValues(layout_, state).data());
 }
 
 bool LabVolt5250ToolKinematics::inverse(const Eigen::Vector3d &point, const ompl::base::State *seed,
@@ -47,7 +40,10 @@ bool LabVolt5250ToolKinematics::inverse(const Eigen::Vector3d &point, const ompl
 {
     using K = LabVolt5250Kinematics;
     K::Joints seedJoints{};
-    const double *seedValues = seed ? valuesOf(seed) : nullptr;
+    std::optional<JointValues> seedRead;
+    if (seed)
+        seedRead.emplace(layout_, seed);
+    const double *seedValues = seedRead ? seedRead->data() : nullptr;
     if (seedValues)
         seedJoints = kinematics_.fromModel(seedValues);
 
@@ -78,7 +74,16 @@ bool LabVolt5250ToolKinematics::inverse(const Eigen::Vector3d &point, const ompl
 
     // Position-only results come best first; a fixed pitch needs the explicit nearest-to-seed choice.
     const int chosen = seedValues ? K::nearest(solutions, seedJoints) : 0;
-    double *out = valuesOf(result);
+    // Contiguous states are written in place (seed and result may be one state); others through a copy.
+    std::vector<double> copy;
+    double *out = nullptr;
+    if (layout_.contiguous())
+        out = result->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    else
+    {
+        copy.resize(model_->dof());
+        out = copy.data();
+    }
     const std::size_t dof = model_->dof();
     // Joints off the 5-axis chain (none on the 5250) keep the seed's values.
     if (seedValues && seedValues != out)
@@ -86,6 +91,8 @@ bool LabVolt5250ToolKinematics::inverse(const Eigen::Vector3d &point, const ompl
     else if (!seedValues)
         std::fill(out, out + dof, 0.0);
     kinematics_.toModel(solutions[static_cast<std::size_t>(chosen)].q, out);
+    if (!layout_.contiguous())
+        layout_.write(out, result);
     return true;
 }
 

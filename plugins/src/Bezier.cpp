@@ -327,8 +327,8 @@ SolveOutcome Bezier::plan(const ob::PlannerTerminationCondition &ptc)
                                  {BezierFailureKind::InvalidInput, "no valid goal state", {}});
 
     // Curve spaces: the workspace where the tool point fixes the configuration up to the branch (and the
-    // kinematics are not the identity, where both are the same), else joint space, which any
-    // RealVectorStateSpace allows.
+    // kinematics are not the identity, where both are the same), else joint space, which any space of real
+    // vectors and SO2 angles allows (SO2 values turn the short way).
     const bool workspaceCurves =
         useWorkspace() && bezier::planInWorkspace(*si_, *kinematics_, starts.front(), goals.front());
     last.curveInWorkspace = workspaceCurves;

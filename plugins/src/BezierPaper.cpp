@@ -179,7 +179,7 @@ SolveOutcome BezierPaper::plan(const ob::PlannerTerminationCondition &ptc)
     const BezierCurve curve(points);
     last.curve = PiecewiseBezier({curve});
     last.stats.method = BezierMethod::PaperCurve;
-    const double startGap = (tracer.space().pointOf(start) - points.front()).norm();
+    const double startGap = (tracer.space().pointOf(start, &points.front()) - points.front()).norm();
     if (startGap > settings_.endpointTolerance)
     {
         std::ostringstream msg;
@@ -226,7 +226,7 @@ SolveOutcome BezierPaper::plan(const ob::PlannerTerminationCondition &ptc)
         {
             ob::State *g = goalStore.push();
             sampleable->sampleGoal(g);
-            if ((tracer.space().pointOf(g) - points.back()).norm() <= settings_.endpointTolerance)
+            if ((tracer.space().pointOf(g, &points.back()) - points.back()).norm() <= settings_.endpointTolerance)
                 goalState = g;
         }
         if (!goalState || !tracer.closeToGoal(states, goalState, goal))

@@ -101,8 +101,9 @@ SolveOutcome BezierSmoother::run(const og::PathGeometric &input, og::PathGeometr
                            {BezierFailureKind::InvalidInput, std::move(why), {}});
     };
     const bool workspace = kinematics_ && settings_.useWorkspace;
-    if (!workspace && si_->getStateSpace()->getType() != ob::STATE_SPACE_REAL_VECTOR)
-        return refuse("joint-space curves need a RealVectorStateSpace (set tool kinematics for other spaces)");
+    if (!workspace && !bezier::CurveSpace::jointCurvesPossible(*si_->getStateSpace()))
+        return refuse("joint-space curves need a space of real vectors and SO2 angles (set tool kinematics for other "
+                      "spaces)");
     if (input.getStateCount() < 2)
         return refuse("the path to smooth needs at least two states");
     if (!sampler_)

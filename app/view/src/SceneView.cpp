@@ -66,8 +66,11 @@ render::Rgba plannerColor(const std::string &label)
 }
 
 std::vector<Eigen::Vector3d> toolTrace(const core::PlanningProblem &problem,
-                                       const std::vector<std::vector<double>> &jointPath)
+                                       const std::vector<std::vector<double>> &wrappedPath)
 {
+    // Continuous joints the short way round, as planned (a path read from a file may hold them wrapped).
+    const std::vector<std::vector<double>> jointPath =
+        core::unwrapJointPath(wrappedPath, core::continuousJoints(problem.robot()));
     std::vector<Eigen::Vector3d> out;
     if (jointPath.empty())
         return out;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 namespace pathlab::core
 {
 
@@ -19,6 +21,15 @@ Eigen::Vector3d rotationToRpy(const Eigen::Matrix3d &r)
     if (std::hypot(r(2, 1), r(2, 2)) < 1e-12)
         return {0.0, pitch, std::atan2(-r(0, 1), r(1, 1))};  // gimbal lock: put all of the turn in yaw
     return {std::atan2(r(2, 1), r(2, 2)), pitch, std::atan2(r(1, 0), r(0, 0))};
+}
+
+Eigen::Matrix3d ToolOrientation::rotation() const
+{
+    if (quaternion)
+        return Eigen::Quaterniond((*quaternion)[3], (*quaternion)[0], (*quaternion)[1], (*quaternion)[2])
+            .normalized()
+            .toRotationMatrix();
+    return rpy ? rpyToRotation(*rpy) : Eigen::Matrix3d::Identity();
 }
 
 Eigen::Isometry3d obstaclePose(const SceneObstacle &obstacle)

@@ -2,6 +2,7 @@
 // (docs/scene-format.md). One function per section of the file, in the file's order; the located-YAML
 // machinery they use is YamlFieldReader.h.
 
+#include <cmath>
 #include <cstddef>
 #include <filesystem>
 #include <limits>
@@ -243,6 +244,54 @@ std::vector<SceneObstacle> readObstacles(const Context &ctx, const Field &f)
     return out;
 }
 
+/// `orientation: {rpy: [r, p, y]}` or `{quaternion: [x, y, z, w]}`.
+ToolOrientation readOrientation(const Context &ctx, const Field &f)
+{
+    const MapView map(ctx, f, {"rpy", "quaternion"});
+    const Field *rpy = map.find("rpy");
+    const Field *quaternion = map.find("quaternion");
+    if ((rpy == nullptr) == (quaternion == nullptr))
+        ctx.fail(f, "expected {rpy: [roll, pitch, yaw]} or {quaternion: [x, y, z, w]}, exactly one of them");
+    ToolOrientation o;
+    if (rpy != nullptr)
+    {
+        const std::vector<double> v = readNumbers(ctx, *rpy, Quantity::Angle, {3}, Sign::Any, "roll, pitch, yaw");
+        o.rpy = Eigen::Vector3d(v[0], v[1], v[2]);
+        return o;
+    }
+    const std::vector<double> v = readNumbers(ctx, *quaternion, Quantity::Plain, {4}, Sign::Any, "x, y, z, w");
+    const Eigen::Vector4d q(v[0], v[1], v[2], v[3]);
+    // Quaternions typed with a few digits are off unit norm by rounding; anything further is a mistake.
+    if (!(std::abs(q.norm() - 1.0) <= 1e-3))
+        ctx.fail(*quaternion, "expected a unit quaternion [x, y, z, w], its norm is " + std::to_string(q.norm()));
+    o.quaternion = q;  // as written, so that saving writes it back; rotation() normalizes
+    return o;
+}
+
+/// `tool: {position: [...], pitch, roll, orientation, position_tolerance, orientation_tolerance}`.
+ToolTarget readToolTarget(const Context &ctx, const Field &f)
+{
+    const MapView toolMap(
+        ctx, f, {"position", "pitch", "roll", "orientation", "position_tolerance", "orientation_tolerance"});
+    ToolTarget t;
+    t.position = readPoint(ctx, toolMap.require("position"));
+    if (auto pitch = toolMap.get("pitch"))
+        t.pitch = readScalarNumber(ctx, *pitch, Quantity::Angle, Sign::Any);
+    if (auto roll = toolMap.get("roll"))
+        t.roll = readScalarNumber(ctx, *roll, Quantity::Angle, Sign::Any);
+    if (auto orientation = toolMap.get("orientation"))
+    {
+        if (t.pitch || t.roll)
+            ctx.fail(*orientation, "give an orientation or the 5250's pitch and roll, not both");
+        t.orientation = readOrientation(ctx, *orientation);
+    }
+    if (auto tolerance = toolMap.get("position_tolerance"))
+        t.positionTolerance = readScalarNumber(ctx, *tolerance, Quantity::Length, Sign::Positive);
+    if (auto tolerance = toolMap.get("orientation_tolerance"))
+        t.orientationTolerance = readScalarNumber(ctx, *tolerance, Quantity::Angle, Sign::Positive);
+    return t;
+}
+
 SceneTarget readTarget(const Context &ctx, const Field &f)
 {
     SceneTarget target;
@@ -282,14 +331,7 @@ SceneTarget readTarget(const Context &ctx, const Field &f)
         target.value = j;
         return target;
     }
-    const MapView toolMap(ctx, *tool, {"position", "pitch", "roll"});
-    ToolTarget t;
-    t.position = readPoint(ctx, toolMap.require("position"));
-    if (auto pitch = toolMap.get("pitch"))
-        t.pitch = readScalarNumber(ctx, *pitch, Quantity::Angle, Sign::Any);
-    if (auto roll = toolMap.get("roll"))
-        t.roll = readScalarNumber(ctx, *roll, Quantity::Angle, Sign::Any);
-    target.value = t;
+    target.value = readToolTarget(ctx, *tool);
     return target;
 }
 

@@ -310,6 +310,19 @@ private:
                 s += ", pitch: " + angle(*tool->pitch);
             if (tool->roll)
                 s += ", roll: " + angle(*tool->roll);
+            if (tool->orientation && tool->orientation->rpy)
+                s += ", orientation: {rpy: [" + angle(tool->orientation->rpy->x()) + ", " +
+                     angle(tool->orientation->rpy->y()) + ", " + angle(tool->orientation->rpy->z()) + "]}";
+            else if (tool->orientation && tool->orientation->quaternion)
+            {
+                const Eigen::Vector4d &q = *tool->orientation->quaternion;
+                s += ", orientation: {quaternion: [" + plain(q[0]) + ", " + plain(q[1]) + ", " + plain(q[2]) + ", " +
+                     plain(q[3]) + "]}";
+            }
+            if (tool->positionTolerance)
+                s += ", position_tolerance: " + length(*tool->positionTolerance);
+            if (tool->orientationTolerance)
+                s += ", orientation_tolerance: " + angle(*tool->orientationTolerance);
             return s + "}}";
         }
         return "{position: " + point(std::get<PointTarget>(t.value).position) + "}";

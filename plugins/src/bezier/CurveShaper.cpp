@@ -32,7 +32,7 @@ bool CurveShaper::shape(const ob::State *start, const ob::State *goal, BezierCur
     const BezierSettings &settings = checks_.settings();
     const CurveSpace &space = tracer_.space();
     const Vec s = space.pointOf(start);
-    const Vec g = space.pointOf(goal);
+    const Vec g = space.pointOf(goal, &s);  // SO2 values: the short way from the start
     BezierCurve best = BezierCurve::line(s, g);
     if (space.workspace())
         tracer_.setWorkspaceScale((g - s).norm());
@@ -130,7 +130,7 @@ CurveShaper::Round CurveShaper::propose(const ob::State *start, const BezierCurv
             ++count;
             BezierCurve candidate = best;
             push(candidate, {issue.lambdaBegin, lambda, issue.lambdaEnd},
-                 (space.pointOf(sample_) - p) * (1.25 + 0.25 * stalls));
+                 (space.pointOf(sample_, &p) - p) * (1.25 + 0.25 * stalls));
             // A curve much longer than the straight one costs more to check than a detour; rings only grow
             // from here.
             if (polylineLength(candidate, 8) > kMaxStretch * lineLength)

@@ -1,6 +1,8 @@
 #pragma once
 // Where a Bezier planner's curves live: joint space, or the workspace of the tool kinematics.
 
+#include <vector>
+
 #include <Eigen/Core>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -10,26 +12,23 @@
 namespace pathlab::planners::bezier
 {
 
-/// Where control points live: the joint values of a RealVectorStateSpace, or the tool points of
-/// ToolKinematics (then nodes become states through inverse kinematics seeded with the previous node).
+/// Where control points live: the joint values of a joint space (a RealVectorStateSpace, or a compound of
+/// RealVector and SO2 subspaces), or the tool points of ToolKinematics (then nodes become states through inverse
+/// kinematics seeded with the previous node).
+///
+/// SO2 values wrap around: a joint curve lives in their unwrapped coordinates, so pointOf() takes the point a
+/// value should stay near (the curve's previous point) and returns the SO2 values within π of it; stateOf()
+/// wraps them back into [-π, π). A joint curve between two states therefore turns the short way round.
 class CurveSpace
 {
 public:
     using Vec = Eigen::VectorXd;
 
-    CurveSpace(const ompl::base::SpaceInformation *si, const ToolKinematics *kinematics)
-      : si_(si), kinematics_(kinematics)
-    {
-        if (kinematics_)
-            dimension_ = kinematics_->workspaceDimension() <= 2 ? 2u : 3u;
-        else
-        {
-            dimension_ = si_->getStateDimension();
-            const auto &bounds = si_->getStateSpace()->as<ompl::base::RealVectorStateSpace>()->getBounds();
-            low_ = Eigen::Map<const Vec>(bounds.low.data(), dimension_);
-            high_ = Eigen::Map<const Vec>(bounds.high.data(), dimension_);
-        }
-    }
+    CurveSpace(const ompl::base::SpaceInformation *si, const ToolKinematics *kinematics);
+
+    /// True when joint curves can live in @p space: a RealVectorStateSpace, or a compound of RealVector and SO2
+    /// subspaces (nested compounds too).
+    static bool jointCurvesPossible(const ompl::base::StateSpace &space);
 
     bool workspace() const
     {
@@ -40,14 +39,19 @@ public:
         return dimension_;
     }
 
-    Vec pointOf(const ompl::base::State *state) const
+    /// The curve coordinates of @p state. Joint curves in a space with SO2 values: with @p near, each SO2 value
+    /// is unwrapped to within π of near's.
+    Vec pointOf(const ompl::base::State *state, const Vec *near = nullptr) const
     {
         if (kinematics_)
             return kinematics_->forward(state).head(dimension_);
-        return Eigen::Map<const Vec>(state->as<ompl::base::RealVectorStateSpace::StateType>()->values, dimension_);
+        if (realVector_)
+            return Eigen::Map<const Vec>(state->as<ompl::base::RealVectorStateSpace::StateType>()->values, dimension_);
+        return wrappedPointOf(state, near);
     }
 
-    /// Joint curves: the point's values, exactly. Workspace curves: inverse kinematics nearest to @p seed.
+    /// Joint curves: the point's values, exactly (SO2 values wrapped). Workspace curves: inverse kinematics
+    /// nearest to @p seed.
     bool stateOf(const Eigen::Ref<const Vec> &point, const ompl::base::State *seed, ompl::base::State *out) const
     {
         if (kinematics_)
@@ -56,12 +60,16 @@ public:
             p.head(dimension_) = point;
             return kinematics_->inverse(p, seed, out);
         }
-        Eigen::Map<Vec>(out->as<ompl::base::RealVectorStateSpace::StateType>()->values, dimension_) = point;
+        if (realVector_)
+            Eigen::Map<Vec>(out->as<ompl::base::RealVectorStateSpace::StateType>()->values, dimension_) = point;
+        else
+            setWrapped(point, out);
         return true;
     }
 
-    /// Joint curves: clamps a control point into the bounds. A curve lies in the convex hull of its control
-    /// points and the bounds are a box, so a curve with clamped control points never leaves the bounds.
+    /// Joint curves: clamps a control point into the bounds (SO2 values have none). A curve lies in the convex
+    /// hull of its control points and the bounds are a box, so a curve with clamped control points never leaves
+    /// the bounds.
     void clamp(Eigen::Ref<Vec> point) const
     {
         if (!kinematics_)
@@ -69,14 +77,19 @@ public:
     }
 
 private:
+    Vec wrappedPointOf(const ompl::base::State *state, const Vec *near) const;
+    void setWrapped(const Eigen::Ref<const Vec> &point, ompl::base::State *out) const;
+
     const ompl::base::SpaceInformation *si_;
     const ToolKinematics *kinematics_;
     unsigned int dimension_ = 0;
+    bool realVector_ = false;
+    std::vector<bool> so2_;  ///< joint curves in a compound space: per value, an SO2 angle
     Vec low_, high_;
 };
 
 /// Whether the curves of the Bezier planner and the smoother live in the workspace of @p kinematics: always
-/// for a space that is no RealVectorStateSpace (joint curves need one), else where the tool point fixes the
+/// for a space joint curves cannot live in (CurveSpace::jointCurvesPossible()), else where the tool point fixes the
 /// configuration up to the branch (no more joints than tool coordinates) and the kinematics are not the
 /// identity (probed at @p a, @p b and the bounds' corners and centre).
 bool planInWorkspace(const ompl::base::SpaceInformation &si, const ToolKinematics &kinematics,

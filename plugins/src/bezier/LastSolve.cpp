@@ -43,10 +43,11 @@ SolveOutcome checkProblem(const std::string &who, SolveRecord &record, const ob:
     if (!pdef || !pdef->getGoal())
         return record.fail(who, SolveOutcome::UnrecognizedGoal,
                            {BezierFailureKind::InvalidInput, "no problem definition or goal", {}});
-    if (!workspaceCurves && si.getStateSpace()->getType() != ob::STATE_SPACE_REAL_VECTOR)
+    if (!workspaceCurves && !CurveSpace::jointCurvesPossible(*si.getStateSpace()))
         return record.fail(who, SolveOutcome::UnsupportedProblem,
                            {BezierFailureKind::InvalidInput,
-                            "joint-space curves need a RealVectorStateSpace (set tool kinematics for other spaces)",
+                            "joint-space curves need a space of real vectors and SO2 angles (set tool kinematics for "
+                            "other spaces)",
                             {}});
     return SolveOutcome::None;
 }

@@ -48,7 +48,8 @@ struct LastSolve
 
 /// The checks every Bezier planner's solve() starts with: a problem definition with a goal
 /// (UnrecognizedGoal), and a state space its curves can live in: workspace curves (@p workspaceCurves) or a
-/// RealVectorStateSpace (UnsupportedProblem). Returns None when both hold, else the outcome it recorded.
+/// space of real vectors and SO2 angles (UnsupportedProblem). Returns None when both hold, else the outcome it
+/// recorded.
 SolveOutcome checkProblem(const std::string &who, SolveRecord &record, const ompl::base::ProblemDefinitionPtr &pdef,
                           const ompl::base::SpaceInformation &si, bool workspaceCurves);
 

@@ -104,7 +104,7 @@ public:
         const CurveSpace &space = fitter_.tracer_.space();
         for (const ob::State *s : input)
         {
-            Vec p = space.pointOf(s);
+            Vec p = space.pointOf(s, w_.empty() ? nullptr : &w_.back());  // SO2 values: the short way
             if (!w_.empty() && (p - w_.back()).norm() <= 1e-12)
                 continue;
             w_.push_back(std::move(p));
@@ -317,7 +317,7 @@ private:
                 split.emplace(j, nullptr);
                 continue;
             }
-            const Vec q = space.pointOf(bad);
+            const Vec q = space.pointOf(bad, &w_[j]);
             split.emplace(distanceToSegment(q, w_[j - 1], w_[j]) <= distanceToSegment(q, w_[j], w_[j + 1]) ? j - 1 : j,
                           bad);
         }
@@ -346,7 +346,7 @@ private:
             edgeChecked_[e] = checked;
             edgeChecked_.insert(edgeChecked_.begin() + static_cast<std::ptrdiff_t>(e + 1), checked);
             states_.insert(states_.begin() + static_cast<std::ptrdiff_t>(e + 1), inserted);
-            w_.insert(w_.begin() + static_cast<std::ptrdiff_t>(e + 1), fitter_.tracer_.space().pointOf(inserted));
+            w_.insert(w_.begin() + static_cast<std::ptrdiff_t>(e + 1), fitter_.tracer_.space().pointOf(inserted, &w_[e]));
             alpha_.insert(alpha_.begin() + static_cast<std::ptrdiff_t>(e + 1), 0.5);
         }
         recyclePieces();

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// FCL-backed OMPL state validity checking for a RobotModel whose joints form a RealVectorStateSpace.
+/// FCL-backed OMPL state validity checking for a RobotModel's joint state space (JointStateSpace.h).
 
 #include <atomic>
 #include <cstdint>
@@ -10,6 +10,7 @@
 #include <ompl/base/StateValidityChecker.h>
 
 #include "pathlab/core/CollisionChecker.h"
+#include "pathlab/core/JointStateSpace.h"
 #include "pathlab/planners/CollisionDescriber.h"
 #include "pathlab/planners/ValidityCertifier.h"
 
@@ -62,6 +63,11 @@ public:
     {
         return *checker_;
     }
+    /// How this checker reads joint values from states.
+    const JointStateLayout &layout() const
+    {
+        return layout_;
+    }
     std::uint64_t checkCount() const
     {
         return checks_.load(std::memory_order_relaxed);
@@ -81,6 +87,7 @@ private:
     Certainty certifyWith(const CollisionChecker *grown, const ompl::base::State *state) const;
 
     std::shared_ptr<const CollisionChecker> checker_;
+    JointStateLayout layout_;
     std::shared_ptr<const CollisionChecker> grown_;        // for certify()
     std::shared_ptr<const CollisionChecker> grownCoarse_;  // for certifyCoarse() and certifyCoarseOrCheck()
     double certifiedRadius_ = 0.0;

@@ -15,6 +15,7 @@
 #include "pathlab/core/OmplGlue.h"
 #include "pathlab/core/RobotModel.h"
 #include "pathlab/core/Scene.h"
+#include "pathlab/core/ToolIk.h"
 #include "pathlab/planners/ToolKinematics.h"
 
 namespace pathlab::core
@@ -34,6 +35,10 @@ struct EndpointStatus
     bool valid = false;
     std::string message;  ///< why not, citing the scene file (empty when valid)
     CollisionReport collision;
+    /// How inverse kinematics resolved a tool target: the 5250's branch ("closed-form IK, front reach, elbow up
+    /// (branch 1 of 4)") or the numerical IK's seed ("numerical IK from random start 3 (solution 1 of 8
+    /// collision-free in 9 runs)"), or why it is only reachable in collision. Empty for joint and point targets.
+    std::string ik;
 };
 
 /// A scene as an OMPL problem. Built by PlanningProblem::fromScene(); cheap to pass around (shared parts).
@@ -65,8 +70,15 @@ public:
     {
         return *collision_;
     }
-    /// A fresh SimpleSetup for this problem (its own planner slot; shares space, checker and endpoints).
+    /// A fresh SimpleSetup for this problem (its own planner slot; shares space, checker and endpoints). The goal
+    /// is the goal() state, except for a tool goal solved by numerical IK (arms other than the 5250): then a
+    /// ToolPoseGoal, from which sampling planners draw IK solutions (call setGoalFor() once the planner is known).
     ompl::geometric::SimpleSetupPtr makeSetup() const;
+    /// Gives @p setup the goal form @p planner works with. For a tool goal solved by numerical IK, PathLab's
+    /// planners (AStar, WorkspaceAStar, Bezier, BezierPaper: every planners::OutcomeReporter) get the solved goal
+    /// states (goalSolutions()) as an ompl::base::GoalStates; every other planner keeps the ToolPoseGoal. Any
+    /// other goal is left as makeSetup() made it.
+    void setGoalFor(ompl::geometric::SimpleSetup &setup, const ompl::base::Planner &planner) const;
     const ompl::base::SpaceInformationPtr &spaceInformation() const
     {
         return si_;
@@ -74,6 +86,12 @@ public:
     const std::shared_ptr<FclStateValidityChecker> &validityChecker() const
     {
         return validity_;
+    }
+    /// How states of spaceInformation() hold joint values: the one conversion between states and joint vectors
+    /// (continuous joints are SO2 angles, see JointStateSpace.h).
+    const JointStateLayout &jointLayout() const
+    {
+        return validity_->layout();
     }
 
     const std::vector<double> &start() const
@@ -83,6 +101,17 @@ public:
     const std::vector<double> &goal() const
     {
         return goal_;
+    }
+    /// Every collision-free goal configuration found: goal() first, then the other numerical-IK solutions of a
+    /// tool goal (nearest to the start first). Just goal() for joint goals and the 5250.
+    const std::vector<std::vector<double>> &goalSolutions() const
+    {
+        return goalSolutions_;
+    }
+    /// True when the goal is a tool target solved by numerical IK, planned towards as a ToolPoseGoal.
+    bool toolPoseGoal() const
+    {
+        return goalIk_ != nullptr;
     }
     const EndpointStatus &startStatus() const
     {
@@ -141,6 +170,10 @@ private:
     planners::ToolKinematicsPtr toolKinematics_;
     std::vector<double> start_;
     std::vector<double> goal_;
+    std::vector<std::vector<double>> goalSolutions_;
+    std::shared_ptr<const ToolIk> goalIk_;  ///< numerical tool goals: the solver that found goalSolutions_
+    ToolPoseTarget goalTarget_;
+    int goalRuns_ = 0;  ///< IK runs goalSolutions_ took (a ToolPoseGoal continues after them)
     EndpointStatus startStatus_;
     EndpointStatus goalStatus_;
     bool pointRobot_ = false;

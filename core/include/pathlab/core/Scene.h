@@ -152,15 +152,38 @@ struct JointTarget
     bool operator==(const JointTarget &) const = default;
 };
 
-/// Start or goal given as a tool point, optionally with tool pitch and roll; resolved by inverse kinematics.
-/// Without a pitch, the IK searches one (position-only IK).
+/// A tool orientation as written (`orientation: {rpy: [r, p, y]}` or `{quaternion: [x, y, z, w]}`): exactly one
+/// of the two is set.
+struct ToolOrientation
+{
+    /// rad; URDF convention: R = Rz(yaw) Ry(pitch) Rx(roll), about the robot root's fixed axes
+    std::optional<Eigen::Vector3d> rpy;
+    /// x, y, z, w (ROS order), as written: the reader takes norms within 1e-3 of 1, rotation() normalizes
+    std::optional<Eigen::Vector4d> quaternion;
+
+    /// The rotation of the tool link's frame in the robot's root frame.
+    Eigen::Matrix3d rotation() const;
+    bool operator==(const ToolOrientation &) const = default;
+};
+
+/// Start or goal given as a tool point, optionally with an orientation (any arm) or with the 5250's tool pitch and
+/// roll; resolved by inverse kinematics. Position only (no orientation, no pitch): the IK chooses one (the 5250's
+/// searches a pitch). The tolerances say how far a goal configuration's tool pose may be from the target.
 struct ToolTarget
 {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, robot root frame
-    std::optional<double> pitch;                         ///< rad
-    std::optional<double> roll;                          ///< rad
+    std::optional<double> pitch;                         ///< rad (5250-shaped arms)
+    std::optional<double> roll;                          ///< rad (5250-shaped arms)
+    std::optional<ToolOrientation> orientation{};        ///< the tool link's orientation (any arm)
+    std::optional<double> positionTolerance{};           ///< m, > 0; default kDefaultGoalPositionTolerance
+    std::optional<double> orientationTolerance{};        ///< rad, > 0; default kDefaultGoalOrientationTolerance
     bool operator==(const ToolTarget &) const = default;
 };
+
+/// Default `position_tolerance` of a tool target (m): MoveIt's goal position tolerance.
+inline constexpr double kDefaultGoalPositionTolerance = 1e-4;
+/// Default `orientation_tolerance` of a tool target (rad): MoveIt's goal orientation tolerance.
+inline constexpr double kDefaultGoalOrientationTolerance = 1e-3;
 
 /// Start or goal of a point robot (m; z = 0 in planar scenes).
 struct PointTarget

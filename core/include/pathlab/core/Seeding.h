@@ -57,8 +57,9 @@ private:
     Stream *previous_ = nullptr;      // the thread's stream before this scope (nested scopes)
 };
 
-/// Installs a sampler allocator on @p space: RealVectorStateSampler seeded from the calling thread's SeedScope
-/// stream when one is active, else from OMPL's generator as usual. Sampler construction is serialized with
+/// Installs a sampler allocator on @p space: RealVectorStateSampler (a joint space with continuous joints: a
+/// CompoundStateSampler of real-vector and SO2 samplers) seeded from the calling thread's SeedScope stream when
+/// one is active, else from OMPL's generator as usual. Sampler construction is serialized with
 /// SeedScope's locked part, so unseeded threads cannot shift a seeded thread's draws.
 void useSeededSamplers(ompl::base::StateSpace &space);
 

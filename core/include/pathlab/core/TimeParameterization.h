@@ -28,6 +28,9 @@ struct JointLimits
 {
     std::vector<double> velocity;      ///< rad/s (prismatic joints, point robots: m/s); > 0
     std::vector<double> acceleration;  ///< rad/s² (prismatic joints, point robots: m/s²); > 0
+    /// Per joint: true for a continuous joint, whose moves between waypoints take the short way round (±π at
+    /// most; unwrapJointPath() in JointStateSpace.h). Empty: none is.
+    std::vector<bool> continuous{};  // {}: aggregates that set only the limits need not mention it
 };
 
 /// The robot's limits: velocity from the URDF `<limit velocity>`, acceleration from JointInfo::acceleration
@@ -76,7 +79,8 @@ struct Trajectory
     std::size_t stops = 0;  ///< waypoints other than start and goal where the robot is at rest
 };
 
-/// Times @p path (waypoints of limits.velocity.size() values each) under @p limits.
+/// Times @p path (waypoints of limits.velocity.size() values each) under @p limits. Continuous joints
+/// (JointLimits::continuous) are unwrapped first; the trajectory's q holds the unwrapped values.
 /// Zero-length segments (repeated waypoints) are skipped. A path of one waypoint, or one that does not move,
 /// gives a single sample at t = 0 with duration 0.
 /// @throws Error for an empty path, waypoints of the wrong size, non-positive or non-finite limits, or

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "pathlab/core/JointStateSpace.h"
 #include "pathlab/core/Kinematics.h"
 #include "pathlab/core/RobotModel.h"
 #include "pathlab/planners/ToolKinematics.h"
@@ -25,7 +26,7 @@ struct ToolKinematics5250Settings
 
 /// Tool-point kinematics of the Lab-Volt 5250 for workspace planners.
 ///
-/// The OMPL state is a ompl::base::RealVectorStateSpace::StateType whose values[i] is joint i of
+/// The OMPL state is one of makeJointStateSpace(model)'s, read through its JointStateLayout: joint i of
 /// RobotModel::joints(), in radians. forward() is the URDF's forward kinematics of the tool link;
 /// inverse() is the closed-form IK: position-only (pitch searched) or at the fixed pitch, returning the
 /// branch nearest to the seed in joint space (the roll, which does not move the tool point, is kept from
@@ -62,6 +63,7 @@ private:
     std::shared_ptr<const RobotModel> model_;
     LabVolt5250Kinematics kinematics_;
     ToolKinematics5250Settings settings_;
+    JointStateLayout layout_;
 };
 
 }  // namespace pathlab::core
