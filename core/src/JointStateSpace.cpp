@@ -89,8 +89,8 @@ public:
             const ob::StateSpace *sub = compound->getSubspace(c).get();
             if (const auto *rv = dynamic_cast<const ob::RealVectorStateSpace *>(sub))
                 for (unsigned int k = 0; k < rv->getDimension() && i < dimension_; ++k, ++i)
-                    cellSizes_[i] = (rv->getBounds().high[k] - rv->getBounds().low[k]) /
-                                    ompl::magic::PROJECTION_DIMENSION_SPLITS;
+                    cellSizes_[i] =
+                        (rv->getBounds().high[k] - rv->getBounds().low[k]) / ompl::magic::PROJECTION_DIMENSION_SPLITS;
             else
                 ++i;  // SO2: a turn
         }
@@ -109,6 +109,21 @@ private:
     JointStateLayout layout_;
     unsigned int dimension_ = 0;
     ob::ProjectionMatrix matrix_;
+};
+
+/// A continuous joint's SO2 space. OMPL 1.5.2's SO2 interpolation can land exactly on π (3.0 to -3.0 halfway),
+/// which its own satisfiesBounds() rejects (the range is [-π, π)): every motion through the halfway point of such
+/// a pair would be invalid. This one wraps π to -π, the same angle.
+class JointSO2StateSpace : public ob::SO2StateSpace
+{
+public:
+    void interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const override
+    {
+        ob::SO2StateSpace::interpolate(from, to, t, state);
+        double &v = state->as<StateType>()->value;
+        if (v >= M_PI)
+            v -= kTwoPi;
+    }
 };
 
 /// The space of robots with continuous joints: SO2 subspaces for them, real vectors for runs of the others, and
@@ -153,7 +168,7 @@ ob::StateSpacePtr wrappedJointStateSpace(const RobotModel &robot)
     {
         if (joints[i].continuous)
         {
-            auto so2 = std::make_shared<ob::SO2StateSpace>();
+            auto so2 = std::make_shared<JointSO2StateSpace>();
             so2->setName(joints[i].name);
             space->addSubspace(so2, 1.0);
             ++i;
@@ -266,8 +281,8 @@ void JointStateLayout::gather(const ob::State *state, double *out) const
     {
         const Slot &s = slots_[i];
         const ob::State *part = compound->components[s.component];
-        out[i] = s.so2 ? part->as<ob::SO2StateSpace::StateType>()->value
-                       : part->as<ob::RealVectorStateSpace::StateType>()->values[s.index];
+        out[i] = s.so2 ? part->as<ob::SO2StateSpace::StateType>()->value :
+                         part->as<ob::RealVectorStateSpace::StateType>()->values[s.index];
     }
 }
 

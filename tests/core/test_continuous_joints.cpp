@@ -104,6 +104,8 @@ TEST(ContinuousJoints, AreSo2SubspacesWithEuclideanJointDistance)
     ob::ScopedState<> mid(space);
     space->interpolate(a.get(), b.get(), 0.5, mid.get());
     EXPECT_NEAR(std::abs(p.jointLayout().values(mid.get())[0]), M_PI, 1e-12);
+    EXPECT_TRUE(space->satisfiesBounds(mid.get())) << "OMPL's SO2 lands on π there, outside its [-π, π)";
+    EXPECT_TRUE(p.spaceInformation()->checkMotion(a.get(), b.get())) << "nothing is in the short way's way";
     // Extent: π for the SO2 (the farthest two angles are apart), the URDF ranges for the others.
     EXPECT_NEAR(space->getMaximumExtent(), std::sqrt(M_PI * M_PI + 3.0 * 3.0 + 5.0 * 5.0 + 4.0 * 4.0), 1e-12);
     // Writing wraps into [-π, π), and bounds hold for every wrapped value.
@@ -172,6 +174,14 @@ TEST(ContinuousJoints, RrtConnectTurnsTheShortWay)
     ASSERT_TRUE(raw.solved) << raw.status;
     EXPECT_TRUE(raw.recheckValid) << raw.recheckMessage;
     EXPECT_LT(raw.length, 6.0) << "the long way alone is 6.0 rad";
+    // It ends one turn up from -3.0, so it wound round through ±π, never through 0 (the post).
+    ASSERT_GE(raw.jointPath.size(), 2u);
+    EXPECT_NEAR(raw.jointPath.back()[0], -3.0 + 2.0 * M_PI, 1e-9);
+    for (const auto &q : raw.jointPath)
+    {
+        EXPECT_GT(q[0], 0.0);
+        EXPECT_LT(q[0], 2.0 * M_PI);
+    }
     const PlanResult simplified = planWith("RRTConnect", true);
     ASSERT_TRUE(simplified.solved) << simplified.status;
     EXPECT_NEAR(simplified.length, kShortWay, 0.01);
@@ -201,7 +211,7 @@ TEST(ContinuousJoints, MetricsOfAWrappedPathEqualThoseOfTheSameTurnAwayFromPi)
     const PathMetrics plain = computeMetrics(p, {{1.0, -0.3, 0.6, -0.3}, {1.0 + kShortWay, -0.3, 0.6, -0.3}}, settings);
     EXPECT_NEAR(wrapped.jointPathLength, kShortWay, 1e-12);
     EXPECT_NEAR(wrapped.toolPathLengthMm, plain.toolPathLengthMm, 1e-6);
-    EXPECT_NEAR(wrapped.smoothness, plain.smoothness, 1e-9);
+    EXPECT_NEAR(wrapped.smoothness, plain.smoothness, 1e-8) << "both straight: rounding noise only";
     EXPECT_NEAR(wrapped.peakCurvature, plain.peakCurvature, 1e-6 * plain.peakCurvature);
     EXPECT_GT(wrapped.peakCurvature, 0.0) << "the tool point moves on a circle about the base axis";
     EXPECT_NEAR(wrapped.traversalTime, plain.traversalTime, 1e-9);
