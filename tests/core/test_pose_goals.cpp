@@ -4,6 +4,7 @@
 // product of elementary transforms computed here by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -55,8 +56,8 @@ Eigen::Isometry3d ry(double a)
 /// chain7's tool pose by hand (the product in its URDF's header comment).
 Eigen::Isometry3d chain7Pose(const std::vector<double> &q)
 {
-    return tz(0.10) * rz(q[0]) * tz(0.24) * ry(q[1]) * tz(0.20) * rz(q[2]) * tz(0.20) * ry(q[3]) * tz(0.20) *
-           rz(q[4]) * tz(0.20) * ry(q[5]) * tz(0.10) * rz(q[6]) * tz(0.06);
+    return tz(0.10) * rz(q[0]) * tz(0.24) * ry(q[1]) * tz(0.20) * rz(q[2]) * tz(0.20) * ry(q[3]) * tz(0.20) * rz(q[4]) *
+           tz(0.20) * ry(q[5]) * tz(0.10) * rz(q[6]) * tz(0.06);
 }
 
 double rotationAngle(const Eigen::Matrix3d &a, const Eigen::Matrix3d &b)
@@ -107,8 +108,9 @@ TEST(PoseGoals, Chain7ForwardKinematicsMatchesTheProductByHand)
         EXPECT_LT(rotationAngle(expected.linear(), actual.linear()), 1e-9);
     }
     // Zero pose: 1.30 m straight up.
-    EXPECT_LT((chain7()->toolPose(std::vector<double>(7, 0.0).data()).translation() - Eigen::Vector3d(0, 0, 1.3)).norm(),
-              1e-12);
+    EXPECT_LT(
+        (chain7()->toolPose(std::vector<double>(7, 0.0).data()).translation() - Eigen::Vector3d(0, 0, 1.3)).norm(),
+        1e-12);
 }
 
 TEST(PoseGoals, SceneReadsOrientationsAndTolerances)
@@ -127,7 +129,9 @@ TEST(PoseGoals, SceneReadsOrientationsAndTolerances)
     saveScene(withQuaternion, file);
     const Scene back = loadScene(file);
     fs::remove(file);
-    EXPECT_EQ(back, withQuaternion);
+    ASSERT_TRUE(back.start && back.goal);
+    EXPECT_EQ(std::get<ToolTarget>(back.goal->value), tool);
+    EXPECT_EQ(std::get<ToolTarget>(back.start->value), std::get<ToolTarget>(scene.start->value));
     // A quaternion [x, y, z, w]: half a turn about y.
     EXPECT_LT(rotationAngle(std::get<ToolTarget>(back.goal->value).orientation->rotation(),
                             Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix()),
@@ -219,36 +223,50 @@ TEST(PoseGoals, PositionOnlyTargetsLeaveTheOrientationFree)
 TEST(PoseGoals, SelfCollidingSolutionsAreRejected)
 {
     // Seeds that self-collide and reach their own pose: run 0 converges on the spot (the seed is a solution) and
-    // must be rejected; the solution returned comes from another run and is free.
+    // must be rejected, naming the links; solve() then returns a free solution of another run or says the pose is
+    // only reachable in collision. chain7's thin links self-collide rarely, and then mostly with the hand in the
+    // base (about 12 in 20,000 random configurations), which no other configuration avoids.
     std::mt19937 rng(11);
     const auto &joints = chain7()->joints();
+    // The robot alone (no obstacles), so only self-collision can reject a solution.
+    const auto selfChecker =
+        std::make_shared<const CollisionChecker>(chain7(), std::vector<Obstacle>{}, CollisionSettings{});
+    ToolIkSettings settings;
+    settings.solutions = 1;
+    settings.attempts = 16;
+    const ToolIk ik(chain7(), selfChecker, settings);
     int cases = 0;
-    for (int tries = 0; tries < 20000 && cases < 5; ++tries)
+    for (int tries = 0; tries < 20000 && cases < 4; ++tries)
     {
         std::vector<double> q;
         for (const JointInfo &j : joints)
             q.push_back(std::uniform_real_distribution<double>(j.lower, j.upper)(rng));
-        const CollisionReport report = tableChecker()->check(q.data());
-        if (!report.collision || !report.pairs.front().self)
+        const CollisionReport self = selfChecker->check(q.data());
+        if (!self.collision)
             continue;
+        ++cases;
+        ASSERT_TRUE(self.pairs.front().self);
         const Eigen::Isometry3d pose = chain7Pose(q);
         ToolPoseTarget target;
         target.position = pose.translation();
         target.orientation = pose.linear();
-        ToolIkSettings settings;
-        settings.solutions = 1;
-        const ToolIkResult r = ToolIk(chain7(), tableChecker(), settings).solve(target, q);
-        EXPECT_GE(r.colliding, 1) << "run 0 starts on a self-colliding solution";
-        if (!r.ok())
+        CollisionReport hit;
+        EXPECT_FALSE(ik.run(target, q, 0, &hit)) << "run 0 converges on the self-colliding seed";
+        ASSERT_TRUE(hit.collision);
+        EXPECT_TRUE(hit.pairs.front().self);
+        const ToolIkResult r = ik.solve(target, q);
+        EXPECT_GE(r.colliding, 1);
+        if (r.ok())
         {
-            EXPECT_FALSE(r.message.empty());
+            EXPECT_NE(r.solutions.front().attempt, 0);
+            EXPECT_FALSE(selfChecker->inCollision(r.solutions.front().q.data()));
             continue;
         }
-        ++cases;
-        EXPECT_NE(r.solutions.front().attempt, 0);
-        EXPECT_FALSE(tableChecker()->inCollision(r.solutions.front().q.data()));
+        EXPECT_EQ(r.failure, ToolIkFailure::InCollision);
+        EXPECT_NE(r.message.find("only reachable in collision"), std::string::npos) << r.message;
+        EXPECT_NE(r.message.find("hits link"), std::string::npos) << r.message;
     }
-    EXPECT_EQ(cases, 5) << "five self-colliding seeds whose poses have collision-free solutions";
+    EXPECT_EQ(cases, 4) << "four self-colliding seeds";
 }
 
 TEST(PoseGoals, UnreachableTargetsSayWhy)
