@@ -101,6 +101,14 @@ CurveSpace::CurveSpace(const ob::SpaceInformation *si, const ToolKinematics *kin
     }
     dimension_ = si_->getStateDimension();
     realVector_ = si_->getStateSpace()->getType() == ob::STATE_SPACE_REAL_VECTOR;
+    if (realVector_)
+    {
+        // Every joint bounded (no continuous joint): the bounds as they are, without flatten()'s vectors.
+        const auto &bounds = si_->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+        low_ = Eigen::Map<const Vec>(bounds.low.data(), dimension_);
+        high_ = Eigen::Map<const Vec>(bounds.high.data(), dimension_);
+        return;
+    }
     std::vector<double> low, high;
     if (!flatten(*si_->getStateSpace(), low, high, so2_) || low.size() != dimension_)
     {
