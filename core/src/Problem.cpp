@@ -11,8 +11,9 @@
 #include "pathlab/core/Kinematics.h"
 #include "pathlab/core/SceneIO.h"
 #include "pathlab/core/ToolKinematics5250.h"
-#include "pathlab/planners/SolveOutcome.h"
 #include "pathlab/core/ToolPoseGoal.h"
+#include "pathlab/core/Units.h"
+#include "pathlab/planners/SolveOutcome.h"
 #include "ToolTargets.h"
 
 namespace pathlab::core
@@ -46,7 +47,8 @@ std::string number(double x)
 class PointToolKinematics : public planners::ToolKinematics
 {
 public:
-    PointToolKinematics(unsigned int dimension, JointStateLayout layout) : dimension_(dimension), layout_(std::move(layout))
+    PointToolKinematics(unsigned int dimension, JointStateLayout layout)
+      : dimension_(dimension), layout_(std::move(layout))
     {
     }
     unsigned int workspaceDimension() const override
@@ -274,7 +276,8 @@ PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
                                           "a point robot's " + std::string(field) + " is a position"));
             // The goal's numerical IK starts from the start configuration: the solution nearest to it comes first.
             const bool goal = &q == &p.goal_;
-            const std::vector<double> seed = goal && p.start_.size() == joints.size() ? p.start_ : std::vector<double>(joints.size(), 0.0);
+            const std::vector<double> seed =
+                goal && p.start_.size() == joints.size() ? p.start_ : std::vector<double>(joints.size(), 0.0);
             std::string why;
             detail::ToolTargetSolutions solved = detail::solveToolTarget(p.robot_, p.collision_, tt, seed, &why);
             if (solved.candidates.empty() && solved.ik.failure == ToolIkFailure::InCollision)
@@ -377,30 +380,12 @@ double PlanningProblem::motionStep() const
 
 std::string PlanningProblem::lengthUnitName() const
 {
-    switch (scene_->units.length)
-    {
-        case LengthUnit::Millimetre:
-            return "mm";
-        case LengthUnit::Centimetre:
-            return "cm";
-        case LengthUnit::Metre:
-            break;
-    }
-    return "m";
+    return core::lengthUnitName(scene_->units.length);
 }
 
 double PlanningProblem::toSceneLength(double metres) const
 {
-    switch (scene_->units.length)
-    {
-        case LengthUnit::Millimetre:
-            return metres * 1000.0;
-        case LengthUnit::Centimetre:
-            return metres * 100.0;
-        case LengthUnit::Metre:
-            break;
-    }
-    return metres;
+    return lengthFromSi(metres, scene_->units.length);
 }
 
 }  // namespace pathlab::core
