@@ -149,6 +149,8 @@ PlanningProblem PlanningProblem::load(const std::filesystem::path &sceneFile)
     return fromScene(loadScene(sceneFile));
 }
 
+// Over the 120-line rule: robot, collision, OMPL space and the endpoint resolver (a lambda over all three) in one
+// pass; splitting along those seams is still to do (issue 15).
 PlanningProblem PlanningProblem::fromScene(const Scene &sceneIn)
 {
     PlanningProblem p;
