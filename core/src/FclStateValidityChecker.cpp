@@ -46,8 +46,7 @@ bool FclStateValidityChecker::certifyCoarse(const ompl::base::State *state) cons
     if (!grownCoarse_)
         return false;
     checks_.fetch_add(1, std::memory_order_relaxed);
-    return si_->satisfiesBounds(state) &&
-           !grownCoarse_->inCollision(JointValues(layout_, state).data());
+    return si_->satisfiesBounds(state) && !grownCoarse_->inCollision(JointValues(layout_, state).data());
 }
 
 FclStateValidityChecker::Certainty FclStateValidityChecker::certifyCoarseOrCheck(const ompl::base::State *state) const

@@ -5,7 +5,6 @@
 #include <fstream>
 #include <sstream>
 
-
 #include "pathlab/core/Error.h"
 #include "pathlab/core/JointStateSpace.h"
 

@@ -134,7 +134,8 @@ void configurePlanner(const PlanningProblem &problem, ob::Planner &planner)
     }
 }
 
-std::string recheckPath(const PlanningProblem &problem, const std::vector<std::vector<double>> &pathIn, int subdivisions)
+std::string recheckPath(const PlanningProblem &problem, const std::vector<std::vector<double>> &pathIn,
+                        int subdivisions)
 {
     if (pathIn.empty())
         return "empty path";

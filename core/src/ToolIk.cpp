@@ -117,13 +117,14 @@ ToolIk::RunResult ToolIk::runIk(const ToolPoseTarget &target, const std::vector<
     s.orientationTolerance = std::min(s.orientationTolerance, 0.01 * target.orientationTolerance);
     const NumericalIk ik(robot_, s);
     const std::vector<double> startValues = attempt == 0 ? seed : randomStart(attempt);
-    const Eigen::VectorXd start = Eigen::Map<const Eigen::VectorXd>(startValues.data(),
-                                                                    static_cast<Eigen::Index>(startValues.size()));
+    const Eigen::VectorXd start =
+        Eigen::Map<const Eigen::VectorXd>(startValues.data(), static_cast<Eigen::Index>(startValues.size()));
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = target.position;
     if (target.orientation)
         pose.linear() = *target.orientation;
-    const NumericalIkResult r = target.orientation ? ik.solvePose(pose, start) : ik.solvePosition(target.position, start);
+    const NumericalIkResult r =
+        target.orientation ? ik.solvePose(pose, start) : ik.solvePosition(target.position, start);
     RunResult out;
     out.q.assign(r.q.data(), r.q.data() + r.q.size());
     // Judged by the target's own measure, so the caller and the goal region agree on what "reached" means.
@@ -191,8 +192,9 @@ ToolIkResult ToolIk::solve(const ToolPoseTarget &target, const std::vector<doubl
                 continue;
             }
         }
-        const bool seen = std::any_of(result.solutions.begin(), result.solutions.end(), [&](const ToolIkSolution &s)
-                                      { return jointDistance(s.q, r.q) < settings_.distinctDistance; });
+        const bool seen =
+            std::any_of(result.solutions.begin(), result.solutions.end(),
+                        [&](const ToolIkSolution &s) { return jointDistance(s.q, r.q) < settings_.distinctDistance; });
         if (!seen)
             result.solutions.push_back({std::move(r.q), attempt, r.positionError, r.orientationError});
     }

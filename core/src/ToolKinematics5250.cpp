@@ -25,8 +25,7 @@ const RobotModel &checked(const std::shared_ptr<const RobotModel> &model)
 
 LabVolt5250ToolKinematics::LabVolt5250ToolKinematics(std::shared_ptr<const RobotModel> model,
                                                      ToolKinematics5250Settings settings)
-  : model_(std::move(model)), kinematics_(checked(model_)), settings_(settings),
-    layout_(JointStateLayout::of(*model_))
+  : model_(std::move(model)), kinematics_(checked(model_)), settings_(settings), layout_(JointStateLayout::of(*model_))
 {
 }
 

@@ -20,15 +20,15 @@ constexpr int kRunsPerRefill = 4;
 ToolPoseGoal::ToolPoseGoal(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const ToolIk> ik,
                            ToolPoseTarget target, std::vector<double> seed, std::vector<std::vector<double>> solutions,
                            int firstRun, std::size_t maxSolutions, int maxRuns)
-  : ompl::base::GoalSampleableRegion(si),
-    ik_(std::move(ik)),
-    target_(std::move(target)),
-    seed_(std::move(seed)),
-    layout_(*si->getStateSpace()),
-    maxSolutions_(maxSolutions),
-    maxRuns_(maxRuns),
-    solutions_(std::move(solutions)),
-    nextRun_(firstRun)
+  : ompl::base::GoalSampleableRegion(si)
+  , ik_(std::move(ik))
+  , target_(std::move(target))
+  , seed_(std::move(seed))
+  , layout_(*si->getStateSpace())
+  , maxSolutions_(maxSolutions)
+  , maxRuns_(maxRuns)
+  , solutions_(std::move(solutions))
+  , nextRun_(firstRun)
 {
     if (!ik_ || solutions_.empty())
         throw Error("ToolPoseGoal: needs inverse kinematics and at least one solution");
@@ -65,7 +65,8 @@ bool ToolPoseGoal::findAnother() const
         std::optional<ToolIkSolution> found = ik_->run(target_, seed_, nextRun_++);
         if (!found)
             continue;
-        const bool seen = std::any_of(solutions_.begin(), solutions_.end(), [&](const std::vector<double> &s)
+        const bool seen = std::any_of(solutions_.begin(), solutions_.end(),
+                                      [&](const std::vector<double> &s)
                                       { return ik_->jointDistance(s, found->q) < ik_->settings().distinctDistance; });
         if (!seen)
         {

@@ -102,8 +102,9 @@ SolveOutcome BezierSmoother::run(const og::PathGeometric &input, og::PathGeometr
     };
     const bool workspace = kinematics_ && settings_.useWorkspace;
     if (!workspace && !bezier::CurveSpace::jointCurvesPossible(*si_->getStateSpace()))
-        return refuse("joint-space curves need a space of real vectors and SO2 angles (set tool kinematics for other "
-                      "spaces)");
+        return refuse(
+            "joint-space curves need a space of real vectors and SO2 angles (set tool kinematics for other "
+            "spaces)");
     if (input.getStateCount() < 2)
         return refuse("the path to smooth needs at least two states");
     if (!sampler_)

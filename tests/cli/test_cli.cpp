@@ -256,6 +256,38 @@ TEST_F(CliTest, UnreachableToolTargetSaysWhy)
     EXPECT_NE(run.output.find("reach"), std::string::npos) << run.output;
 }
 
+TEST_F(CliTest, CheckSaysWhichIkBranchOrSeed)
+{
+    // The 5250: the closed-form branch of a tool target.
+    std::string file =
+        armScene("branch", "{tool: {position: [400, 0, 300], pitch: 0}}", "{joints: [0, 45, -30, 0, 0]}");
+    CliRun run = pathlab("check " + file);
+    EXPECT_EQ(run.code, 0) << run.output;
+    EXPECT_NE(run.output.find("closed-form IK, "), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("(branch "), std::string::npos) << run.output;
+    // Any other arm: the numerical IK's seed, and the goal region's solutions.
+    const std::string chain7 = std::string(PATHLAB_SOURCE_DIR) + "/tests/data/scenes/chain7_table.yaml";
+    run = pathlab("check " + chain7);
+    EXPECT_EQ(run.code, 0) << run.output;
+    EXPECT_NE(run.output.find("numerical IK from "), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("collision-free IK solutions"), std::string::npos) << run.output;
+}
+
+TEST_F(CliTest, CheckSaysWhenATargetIsOnlyReachableInCollision)
+{
+    // chain7's tool point inside the block: every IK solution collides, and check names what it hits.
+    const std::string urdf = std::string(PATHLAB_SOURCE_DIR) + "/tests/data/robots/chain7.urdf";
+    std::string file = write("inside.yaml", "name: inside\nrobot: {urdf: " + urdf +
+                                                ", tool_link: tcp}\nobstacles:\n  - {name: block, box: {size: [0.2, "
+                                                "0.2, 0.3]}, position: [0.5, 0, 0.15]}\nstart: {joints: [0, 0, 0, 0, "
+                                                "0, 0, 0]}\ngoal: {tool: {position: [0.5, 0, 0.2]}}\n");
+    CliRun run = pathlab("check " + file);
+    EXPECT_EQ(run.code, 1) << run.output;
+    EXPECT_NE(run.output.find("only reachable in collision"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("'block'"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("NOT usable"), std::string::npos) << run.output;
+}
+
 TEST_F(CliTest, UrdfWithoutToolLink)
 {
     std::string file = write("tool.yaml", "name: tool\nrobot: {urdf: " + kUrdf +

@@ -271,8 +271,8 @@ ToolOrientation readOrientation(const Context &ctx, const Field &f)
 /// `tool: {position: [...], pitch, roll, orientation, position_tolerance, orientation_tolerance}`.
 ToolTarget readToolTarget(const Context &ctx, const Field &f)
 {
-    const MapView toolMap(
-        ctx, f, {"position", "pitch", "roll", "orientation", "position_tolerance", "orientation_tolerance"});
+    const MapView toolMap(ctx, f,
+                          {"position", "pitch", "roll", "orientation", "position_tolerance", "orientation_tolerance"});
     ToolTarget t;
     t.position = readPoint(ctx, toolMap.require("position"));
     if (auto pitch = toolMap.get("pitch"))

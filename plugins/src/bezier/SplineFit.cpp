@@ -346,7 +346,8 @@ private:
             edgeChecked_[e] = checked;
             edgeChecked_.insert(edgeChecked_.begin() + static_cast<std::ptrdiff_t>(e + 1), checked);
             states_.insert(states_.begin() + static_cast<std::ptrdiff_t>(e + 1), inserted);
-            w_.insert(w_.begin() + static_cast<std::ptrdiff_t>(e + 1), fitter_.tracer_.space().pointOf(inserted, &w_[e]));
+            w_.insert(w_.begin() + static_cast<std::ptrdiff_t>(e + 1),
+                      fitter_.tracer_.space().pointOf(inserted, &w_[e]));
             alpha_.insert(alpha_.begin() + static_cast<std::ptrdiff_t>(e + 1), 0.5);
         }
         recyclePieces();

@@ -150,6 +150,7 @@ std::vector<std::vector<double>> unwrapJointPath(const std::vector<std::vector<d
                                                  const std::vector<bool> &wraps);
 
 /// The joint vectors of @p path's states, read through @p layout and unwrapped.
-std::vector<std::vector<double>> jointPathOf(const JointStateLayout &layout, const ompl::geometric::PathGeometric &path);
+std::vector<std::vector<double>> jointPathOf(const JointStateLayout &layout,
+                                             const ompl::geometric::PathGeometric &path);
 
 }  // namespace pathlab::core

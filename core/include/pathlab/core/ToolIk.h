@@ -24,8 +24,8 @@ namespace pathlab::core
 /// default). Without an orientation the tool may point anywhere.
 struct ToolPoseTarget
 {
-    Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, robot root frame
-    std::optional<Eigen::Matrix3d> orientation;          ///< the tool link's rotation in the root frame
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();              ///< m, robot root frame
+    std::optional<Eigen::Matrix3d> orientation;                      ///< the tool link's rotation in the root frame
     double positionTolerance = kDefaultGoalPositionTolerance;        ///< m, > 0
     double orientationTolerance = kDefaultGoalOrientationTolerance;  ///< rad, > 0
 
