@@ -259,8 +259,7 @@ TEST_F(CliTest, UnreachableToolTargetSaysWhy)
 TEST_F(CliTest, CheckSaysWhichIkBranchOrSeed)
 {
     // The 5250: the closed-form branch of a tool target.
-    std::string file =
-        armScene("branch", "{tool: {position: [400, 0, 300], pitch: 0}}", "{joints: [0, 45, -30, 0, 0]}");
+    std::string file = armScene("branch", "{tool: {position: [350, 100, 250]}}", "{joints: [0, 45, -30, 0, 0]}");
     CliRun run = pathlab("check " + file);
     EXPECT_EQ(run.code, 0) << run.output;
     EXPECT_NE(run.output.find("closed-form IK, "), std::string::npos) << run.output;
