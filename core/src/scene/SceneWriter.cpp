@@ -1,5 +1,7 @@
 // The scene writer: a Scene as YAML in its own units, keys in the documented order, vectors in flow style,
-// numbers in the shortest form that reads back to the same SI value; and saving it atomically.
+// numbers in the shortest form that reads back to the same SI value (or, with a tolerance, to within it); and
+// saving it atomically, keeping what the replaced file's author wrote for the parts that did not change
+// (SceneTextMerge.cpp).
 
 #include <algorithm>
 #include <array>
@@ -16,6 +18,7 @@
 
 #include "../TextHelpers.h"
 #include "SceneQuantity.h"
+#include "SceneTextMerge.h"
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/SceneIO.h"
@@ -35,8 +38,9 @@ namespace
 /// doubles away from fromSi(si): the neighbours are tried too. A value computed in SI (a GUI edit) may have
 /// no file value that converts back exactly (x mm reads as x / 1000 m, and not every double is such a
 /// quotient): it is written as the nearest 17-digit value, which reads back within one ulp and is exact from
-/// then on.
-std::string formatNumber(double si, Quantity q, const SceneUnits &units)
+/// then on. With @p tolerance > 0 (SI) the shortest decimal within it of @p si is written instead: the float
+/// noise of computed values goes (205.00000000000006 mm is written 205).
+std::string formatNumber(double si, Quantity q, const SceneUnits &units, double tolerance = 0.0)
 {
     if (si == 0.0)
         return "0";
@@ -65,7 +69,8 @@ std::string formatNumber(double si, Quantity q, const SceneUnits &units)
             const auto format = (a >= 1e-5 && a < 1e15) ? std::chars_format::fixed : std::chars_format::general;
             const auto result = std::to_chars(out.data(), out.data() + out.size(), *rounded, format);
             std::string text(out.data(), result.ptr);
-            if (toSi(*rounded, q, units) == si)
+            const double back = toSi(*rounded, q, units);
+            if (back == si || (tolerance > 0.0 && std::abs(back - si) <= tolerance))
                 return text;
             if (digits == 17 && fallback.empty())
                 fallback = text;
@@ -180,15 +185,18 @@ std::string yamlDescription(const std::string &s)
 class Emitter
 {
 public:
-    explicit Emitter(const Scene &scene) : scene_(scene), units_(scene.units), planar_(scene.planar()) {}
+    Emitter(const Scene &scene, const SceneWriteOptions &options)
+      : scene_(scene), units_(scene.units), planar_(scene.planar()), options_(options)
+    {
+    }
 
     std::string length(double v) const
     {
-        return formatNumber(v, Quantity::Length, units_);
+        return formatNumber(v, Quantity::Length, units_, options_.lengthTolerance);
     }
     std::string angle(double v) const
     {
-        return formatNumber(v, Quantity::Angle, units_);
+        return formatNumber(v, Quantity::Angle, units_, options_.angleTolerance);
     }
     static std::string plain(double v)
     {
@@ -203,42 +211,48 @@ public:
         return "[" + length(p.x()) + ", " + length(p.y()) + ", " + length(p.z()) + "]";
     }
 
-    std::string run() const
+    /// Each top-level key with its text ("key: value\n", the value's own lines included), in the documented
+    /// order; the obstacles also entry by entry ("  - {...}\n").
+    detail::EmittedScene blocks() const
     {
-        std::string out;
-        out += "name: " + yamlString(scene_.name) + "\n";
+        detail::EmittedScene out;
+        auto add = [&](const char *key, const std::string &text)
+        {
+            out.blocks.push_back({key, text});
+        };
+        add("name", "name: " + yamlString(scene_.name) + "\n");
         if (!scene_.description.empty())
         {
             const std::string d = yamlDescription(scene_.description);
-            out += "description: " + d + (d.back() == '\n' ? "" : "\n");  // a literal block ends its own line
+            add("description", "description: " + d + (d.back() == '\n' ? "" : "\n"));  // a block ends its line
         }
-        out += std::string("units: {length: ") + lengthUnitName(units_.length) +
-               ", angle: " + angleUnitName(units_.angle) + "}\n";
-        out += "robot: " + robot() + "\n";
+        add("units", std::string("units: {length: ") + lengthUnitName(units_.length) +
+                         ", angle: " + angleUnitName(units_.angle) + "}\n");
+        add("robot", "robot: " + robot() + "\n");
         if (scene_.bounds)
-            out += "bounds: {min: " + point(scene_.bounds->min) + ", max: " + point(scene_.bounds->max) + "}\n";
-        if (scene_.obstacles.empty())
-            out += "obstacles: []\n";
-        else
+            add("bounds", "bounds: {min: " + point(scene_.bounds->min) + ", max: " + point(scene_.bounds->max) + "}\n");
+        std::string obstacles = scene_.obstacles.empty() ? "obstacles: []\n" : "obstacles:\n";
+        for (const SceneObstacle &o : scene_.obstacles)
         {
-            out += "obstacles:\n";
-            for (const SceneObstacle &o : scene_.obstacles)
-                out += "  - " + obstacle(o) + "\n";
+            out.obstacleEntries.push_back("  - " + obstacle(o) + "\n");
+            out.obstacleNames.push_back(o.name);
+            obstacles += out.obstacleEntries.back();
         }
+        add("obstacles", obstacles);
         if (scene_.start)
-            out += "start: " + target(*scene_.start) + "\n";
+            add("start", "start: " + target(*scene_.start) + "\n");
         if (scene_.goal)
-            out += "goal: " + target(*scene_.goal) + "\n";
+            add("goal", "goal: " + target(*scene_.goal) + "\n");
         if (scene_.bezier)
         {
-            out += "bezier: {control_points: [";
+            std::string b = "bezier: {control_points: [";
             for (std::size_t i = 0; i < scene_.bezier->controlPoints.size(); ++i)
-                out += (i > 0 ? ", " : "") + point(scene_.bezier->controlPoints[i]);
-            out += "]}\n";
+                b += (i > 0 ? ", " : "") + point(scene_.bezier->controlPoints[i]);
+            add("bezier", b + "]}\n");
         }
         const std::string planning = planningSettings();
         if (!planning.empty())
-            out += "planning: {" + planning + "}\n";
+            add("planning", "planning: {" + planning + "}\n");
         return out;
     }
 
@@ -338,23 +352,70 @@ private:
     const Scene &scene_;
     SceneUnits units_;
     bool planar_;
+    const SceneWriteOptions &options_;
 };
+
+std::string concatenated(const detail::EmittedScene &scene)
+{
+    std::string out;
+    for (const auto &block : scene.blocks)
+        out += block.text;
+    return out;
+}
 
 }  // namespace
 
 std::string emitScene(const Scene &scene)
 {
-    return Emitter(scene).run();
+    return emitScene(scene, SceneWriteOptions{});
+}
+
+std::string emitScene(const Scene &scene, const SceneWriteOptions &options)
+{
+    const detail::EmittedScene next = Emitter(scene, options).blocks();
+    if (options.previousText)
+    {
+        // The replaced file's text, read as the scene it held (relative paths as seen from its own folder).
+        std::optional<detail::EmittedScene> previous;
+        try
+        {
+            const Scene before = parseScene(*options.previousText, scene.sourceName, scene.baseDir);
+            previous = Emitter(before, options).blocks();
+        }
+        catch (const std::exception &)
+        {
+            // Not a scene any more (edited outside): only its header comment can be kept.
+        }
+        const std::string merged = detail::mergeSceneText(*options.previousText, previous ? &*previous : nullptr, next);
+        // The merge works on text; it must never change what the file says. Read back, it must write exactly
+        // what the scene writes, or the fresh text is saved (under the old header comment when there is one).
+        try
+        {
+            if (concatenated(Emitter(parseScene(merged, scene.sourceName, scene.baseDir), options).blocks()) ==
+                concatenated(next))
+                return merged;
+        }
+        catch (const std::exception &)
+        {
+        }
+        return detail::mergeSceneText(*options.previousText, nullptr, next);
+    }
+    return concatenated(next);
 }
 
 void saveScene(const Scene &scene, const std::filesystem::path &file)
 {
-    saveScene(scene, file, {});
+    saveScene(scene, file, SceneWriteOptions{}, {});
 }
 
 void saveScene(const Scene &scene, const std::filesystem::path &file, const SceneFileWriter &writer)
 {
-    const std::string name = file.string();
+    saveScene(scene, file, SceneWriteOptions{}, writer);
+}
+
+void saveScene(const Scene &scene, const std::filesystem::path &file, const SceneWriteOptions &options,
+               const SceneFileWriter &writer)
+{
     std::error_code ec;
     std::filesystem::path dir = file.parent_path();
     if (dir.empty())
@@ -377,7 +438,7 @@ void saveScene(const Scene &scene, const std::filesystem::path &file, const Scen
                 r->urdf = rel.generic_string();
         }
     }
-    writeFileAtomically(file, emitScene(copy), writer);
+    writeFileAtomically(file, emitScene(copy, options), writer);
 }
 
 }  // namespace pathlab::core

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -55,6 +56,27 @@ Scene parseScene(const std::string &yamlText, const std::string &sourceName, con
 /// @throws Error when the scene cannot be written (a URDF robot without a URDF path).
 std::string emitScene(const Scene &scene);
 
+/// How emitScene() and saveScene() write a scene beyond the defaults (the exact shortest round trip, a fresh
+/// text). The desktop app saves with both set: values as a user would type them, and the file's comments kept.
+struct SceneWriteOptions
+{
+    /// Largest change (m) a length may take to be written shorter. 0: the exact shortest round trip. Values
+    /// computed in SI (a midpoint, a drag, inverse kinematics) carry float noise that no one typed
+    /// (205.00000000000006 mm); 1e-7 m writes that as 205 and moves nothing measurably.
+    double lengthTolerance = 0.0;
+    /// The same for angles (rad).
+    double angleTolerance = 0.0;
+    /// The text of the file the scene came from (read from the scene's baseDir), when there is one. The new
+    /// text keeps its header comment, its top-level key order, and verbatim (comments and layout included)
+    /// every top-level part, and every obstacle entry, whose written form did not change; changed parts are
+    /// written fresh where they were, keeping the comment lines above them, and new parts go where the
+    /// documented order puts them. A text that is not a valid scene keeps only its header comment.
+    std::optional<std::string> previousText;
+};
+
+/// emitScene() with options (tolerances, the previous text to keep comments and layout from).
+std::string emitScene(const Scene &scene, const SceneWriteOptions &options);
+
 /// Writes bytes to an open file descriptor and throws on failure (AtomicFile.h's FileWriter); tests inject a
 /// failing one.
 using SceneFileWriter = FileWriter;
@@ -68,6 +90,10 @@ void saveScene(const Scene &scene, const std::filesystem::path &file);
 
 /// saveScene() with an injected writer (tests simulate a full disk or an interrupted write with it).
 void saveScene(const Scene &scene, const std::filesystem::path &file, const SceneFileWriter &writer);
+
+/// saveScene() writing with @p options (SceneWriteOptions); @p writer may be empty (the default writer).
+void saveScene(const Scene &scene, const std::filesystem::path &file, const SceneWriteOptions &options,
+               const SceneFileWriter &writer = {});
 
 /// Imports a MoveIt `.scene` text file (PlanningScene::saveGeometryToStream), both the old layout (shape
 /// count right after `* name`) and the newer one (object pose first, subframes after the shapes). Boxes,
