@@ -27,6 +27,7 @@
 #include "pathlab/core/SceneIO.h"
 #include "pathlab/view/SceneView.h"
 
+#include <cstdio>
 #include <fstream>
 
 namespace pathlab::gui
@@ -782,6 +783,28 @@ void MainWindow::rebuildRecentMenu()
                         })
             ->setToolTip(path);
     recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+bool MainWindow::openStartupScene(const QString &file)
+{
+    bool opened = false;
+    if (!file.isEmpty())
+        opened = openFile(file.toStdString());
+    const auto first = scenesFolder() / "paper" / "bezier_case1.yaml";
+    if (!opened && fs::exists(first))
+        opened = openFile(first);
+    if (opened)
+        return true;
+    try
+    {
+        document_->newScene();
+        return true;
+    }
+    catch (const std::exception &e)
+    {
+        std::fprintf(stderr, "pathlab-gui: error: %s\n", e.what());  // the window is about to go
+        return false;
+    }
 }
 
 void MainWindow::offerRecovery()

@@ -70,6 +70,9 @@ public:
     {
         return selection_;
     }
+    /// What the app opens at start-up: the scene named on the command line (@p file, may be empty), else the
+    /// paper's first case, else a new scene. False when not even a new scene could be made (no robot).
+    bool openStartupScene(const QString &file);
     /// Offers the autosave copy of an earlier session, if there is one.
     void offerRecovery();
     /// Tests turn modal dialogs off: questions take their default answer and errors go to the log.

@@ -122,6 +122,7 @@ QWidget *PropertyPanel::buildObstaclePage()
     for (int i = 0; i < 3; ++i)
     {
         rpy_[i] = new QDoubleSpinBox(page);
+        rpy_[i]->setObjectName(QStringLiteral("rpy%1").arg(i));
         rpy_[i]->setRange(-180.0, 180.0);
         rpy_[i]->setDecimals(1);
         rpy_[i]->setSuffix(QStringLiteral(" °"));
@@ -158,6 +159,7 @@ QWidget *PropertyPanel::buildEndpointPage()
         form->addRow(tr("Tool %1").arg(QLatin1String(axes[i])), tool_[i]);
     }
     ikStatus_ = new QLabel(toolBox);
+    ikStatus_->setObjectName(QStringLiteral("ikStatus"));
     ikStatus_->setWordWrap(true);
     form->addRow(ikStatus_);
     form->addRow(hint(tr("Ctrl+drag in the view moves the tool target; the arm follows by inverse kinematics.")));

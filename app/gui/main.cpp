@@ -1,7 +1,6 @@
 // pathlab-gui [SCENE]: the PathLab desktop app (docs/gui.md).
 // Exit codes: 0 normal, 2 usage error, 3 no scene could be opened (not even a new one: the robot is missing).
 #include <cstdio>
-#include <filesystem>
 
 #include <QtWidgets/QApplication>
 
@@ -26,26 +25,7 @@ int main(int argc, char **argv)
     window.show();
     // An autosave copy means the last session ended without saving: offer it before anything else.
     window.offerRecovery();
-    if (window.document()->problem() == nullptr)
-    {
-        bool opened = false;
-        if (args.size() == 2)
-            opened = window.openFile(args[1].toStdString());
-        const auto first = pathlab::gui::scenesFolder() / "paper" / "bezier_case1.yaml";
-        if (!opened && std::filesystem::exists(first))
-            opened = window.openFile(first);
-        if (!opened)
-        {
-            try
-            {
-                window.document()->newScene();
-            }
-            catch (const std::exception &e)
-            {
-                std::fprintf(stderr, "pathlab-gui: error: %s\n", e.what());
-                return 3;
-            }
-        }
-    }
+    if (window.document()->problem() == nullptr && !window.openStartupScene(args.size() == 2 ? args[1] : QString()))
+        return 3;
     return QApplication::exec();
 }

@@ -1,6 +1,8 @@
 // SceneDocument: opening, editing through the undo stack, joint edits with collision feedback, saving and
 // reopening, autosave recovery, MoveIt import, and errors that name the file. No display needed.
 #include <fstream>
+#include <regex>
+#include <sstream>
 
 #include <QtTest/QSignalSpy>
 #include <QtTest/QTest>
@@ -12,6 +14,19 @@
 
 using namespace pathlab;
 using namespace pathlab::gui;
+
+namespace
+{
+
+std::string readText(const std::filesystem::path &file)
+{
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+}  // namespace
 
 class DocumentTest : public QObject
 {
@@ -263,6 +278,103 @@ private slots:
         QVERIFY(doc.problem()->usable());
         QVERIFY(doc.filePath().empty());
         QVERIFY(!doc.isModified());
+    }
+
+    // Issue 19, item 6: the bundled scenes are references; a save must never overwrite one.
+    void bundledScenesAreReadOnly()
+    {
+        const std::filesystem::path paper = test::paperScene("bezier_case1");
+        const std::string before = readText(paper);
+        SceneDocument doc;
+        doc.open(paper);
+        doc.addObstacle(ShapeKind::Box);
+        bool refused = false;
+        try
+        {
+            doc.save();
+        }
+        catch (const core::Error &e)
+        {
+            refused = QString(e.what()).contains(QStringLiteral("Save As"));
+        }
+        const bool untouched = readText(paper) == before;
+        if (!untouched)
+            std::ofstream(paper, std::ios::binary) << before;  // put the reference scene back
+        QVERIFY2(untouched, "saving a bundled scene overwrote it");
+        QVERIFY(refused);
+        QVERIFY(doc.isModified());
+        // Save As elsewhere works, and the copy is an ordinary file.
+        QTemporaryDir dir;
+        const std::filesystem::path copy = std::filesystem::path(dir.path().toStdString()) / "mine.yaml";
+        doc.saveAs(copy);
+        doc.addObstacle(ShapeKind::Sphere);
+        doc.save();
+        QCOMPARE(core::loadScene(copy).obstacles.size(), std::size_t(4));
+    }
+
+    // Issue 19, item 7: a save keeps the file's comments, untouched lines and typed numbers.
+    void saveKeepsWhatTheUserWrote()
+    {
+        QTemporaryDir dir;
+        const std::filesystem::path file = std::filesystem::path(dir.path().toStdString()) / "case1.yaml";
+        std::string text = readText(test::paperScene("bezier_case1"));
+        const std::string robots = (std::filesystem::path(PATHLAB_SOURCE_DIR) / "scenes" / "robots").string();
+        text.replace(text.find("../robots"), 9, robots);
+        std::ofstream(file, std::ios::binary) << text;
+        SceneDocument doc;
+        doc.open(file);
+        doc.duplicateObstacle(1);  // computed in metres: 162.5 mm + an offset
+        doc.addObstacle(ShapeKind::Box);
+        doc.save();
+        const std::string saved = readText(file);
+        QVERIFY2(saved.rfind("# Paper, Table 1", 0) == 0, saved.c_str());
+        QVERIFY2(saved.find("  - {name: obstacle1, box: {size: [40, 40, 40]}, position: [302.5, 180, 180]}\n") !=
+                     std::string::npos,
+                 saved.c_str());
+        // No float noise: every number has at most 4 decimals (0.1 um in mm).
+        QVERIFY2(!std::regex_search(saved, std::regex("[0-9]\\.[0-9]{5,}")), saved.c_str());
+        QVERIFY(!doc.isModified());
+        QVERIFY(core::loadScene(file) == doc.scene());
+    }
+
+    void newSceneSavesARelativeRobotPath()
+    {
+        QTemporaryDir dir;
+        SceneDocument doc;
+        doc.newScene();
+        const std::filesystem::path file = std::filesystem::path(dir.path().toStdString()) / "sub" / "new.yaml";
+        std::filesystem::create_directories(file.parent_path());
+        doc.saveAs(file);
+        const core::Scene saved = core::loadScene(file);
+        const auto *robot = saved.urdfRobot();
+        QVERIFY(robot != nullptr);
+        QVERIFY2(std::filesystem::path(robot->urdf).is_relative(), robot->urdf.c_str());
+        QVERIFY(std::filesystem::exists(robot->urdfPath));
+    }
+
+    // Issue 19, item 10: added obstacles do not overlap each other, and sit at round numbers.
+    void addedObstaclesDoNotOverlap()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("bezier_case1"));
+        for (int i = 0; i < 6; ++i)
+            doc.addObstacle(ShapeKind::Box);
+        const auto &obstacles = doc.scene().obstacles;
+        for (std::size_t a = 2; a < obstacles.size(); ++a)
+        {
+            const Eigen::Vector3d p = obstacles[a].position * 1000.0;  // mm
+            QVERIFY2((p - p.array().round().matrix()).norm() < 1e-6, qPrintable(QString::number(p.x(), 'g', 17)));
+            for (std::size_t b = 0; b < obstacles.size(); ++b)
+                if (a != b)
+                {
+                    // 40 mm cubes overlap unless their centres are 40 mm apart along some axis.
+                    const double gap = (obstacles[a].position - obstacles[b].position).cwiseAbs().maxCoeff();
+                    QVERIFY2(gap >= 0.04 - 1e-9, qPrintable(QStringLiteral("%1 and %2: %3 mm")
+                                                                .arg(QString::fromStdString(obstacles[a].name),
+                                                                     QString::fromStdString(obstacles[b].name))
+                                                                .arg(gap * 1000)));
+                }
+        }
     }
 };
 

@@ -14,6 +14,7 @@
 #include <QtWidgets/QComboBox>
 #include <QtWidgets/QDoubleSpinBox>
 #include <QtWidgets/QLineEdit>
+#include <QtWidgets/QPushButton>
 #include <QtWidgets/QTableWidget>
 
 #include "ComparePanel.h"
@@ -334,6 +335,30 @@ private slots:
         QVERIFY(panel.controller()->wasCancelled());
         const int rows = panel.statisticsTable()->item(0, kColRuns)->text().toInt();
         QVERIFY(rows >= 1 && rows < 50);
+        QVERIFY(panel.statusText().contains(QStringLiteral("Cancelled")));
+    }
+
+    // Issue 19, item 10: a cancelled comparison says that it waits for the run under way, and for how long at
+    // most; Cancel cannot be pressed twice.
+    void compareCancelSaysWhatItWaitsFor()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("astar_case1"));
+        ComparePanel panel(&doc);
+        panel.setCheckedPlanners({QStringLiteral("RRTstar")});
+        panel.setRuns(3);
+        panel.setTimeLimit(1.5);
+        QSignalSpy finished(panel.controller(), &CompareController::comparisonFinished);
+        panel.run();
+        QVERIFY(panel.controller()->isRunning());
+        auto *cancel = panel.findChild<QPushButton *>(QStringLiteral("cancelCompare"));
+        QVERIFY(cancel != nullptr && cancel->isEnabled());
+        panel.cancel();
+        QVERIFY2(panel.statusText().contains(QStringLiteral("current run")) &&
+                     panel.statusText().contains(QStringLiteral("1.5 s")),
+                 qPrintable(panel.statusText()));
+        QVERIFY(!cancel->isEnabled());
+        QVERIFY(finished.wait(10000));
         QVERIFY(panel.statusText().contains(QStringLiteral("Cancelled")));
     }
 

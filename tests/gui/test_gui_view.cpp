@@ -1,9 +1,26 @@
 // The viewport's geometry without GL: the ray through a pixel passes through the world point that projects
-// there, ray-primitive intersection (picking) and ray-plane intersection (dragging).
+// there, ray-primitive intersection (picking) and ray-plane intersection (dragging); and the colours every view
+// uses (one palette for plots and 3D views, red kept for collisions).
+#include <QtGui/QColor>
 #include <QtTest/QTest>
 
 #include "GuiTestSupport.h"
 #include "Viewport.h"
+#include "pathlab/charts/Palette.h"
+#include "pathlab/view/SceneView.h"
+
+namespace
+{
+
+// True for a colour a user reads as the collision red (0xe53935): a saturated hue within 25 degrees of red.
+bool readsAsRed(float r, float g, float b)
+{
+    const QColor c = QColor::fromRgbF(r, g, b);
+    const int hue = c.hsvHue();
+    return c.hsvSaturationF() > 0.45F && c.valueF() > 0.35F && (hue <= 25 || hue >= 335);
+}
+
+}  // namespace
 
 using namespace pathlab;
 using namespace pathlab::gui;
@@ -57,6 +74,30 @@ private slots:
         QVERIFY(hit && (*hit - Eigen::Vector3d(0.3, 0.2, 0.1)).norm() < 1e-12);
         const Ray flat{Eigen::Vector3d(0, 0, 1), Eigen::Vector3d::UnitX()};
         QVERIFY(!intersectPlane(flat, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ()));
+    }
+
+    // Issue 19, item 9: red means a collision, and the plots and the 3D views agree on every planner colour.
+    void paletteKeepsRedForCollisions()
+    {
+        QVERIFY(readsAsRed(0.898F, 0.224F, 0.208F));  // the collision red itself: the check can fail
+        for (std::size_t i = 0; i < charts::kPaletteSize; ++i)
+        {
+            const charts::Rgba c = charts::paletteColor(i);
+            const render::Rgba r = render::paletteColor(i);
+            QVERIFY2(c.r == r.r && c.g == r.g && c.b == r.b, qPrintable(QString::number(i)));
+            QVERIFY2(!readsAsRed(c.r, c.g, c.b), qPrintable(QStringLiteral("palette colour %1 reads as red").arg(i)));
+        }
+        for (const char *planner : {"RRTstar", "KPIECE1", "PRM", "EST", "SBL", "LazyPRMstar"})
+        {
+            const render::Rgba c = view::plannerColor(planner);
+            QVERIFY2(!readsAsRed(c.r, c.g, c.b), planner);
+        }
+        // Obstacles are not drawn in collision red either.
+        const auto problem = core::PlanningProblem::load(test::paperScene("bezier_case1"));
+        const render::Scene scene = view::makeRenderScene(problem, {});
+        for (const render::Primitive &p : scene.primitives)
+            if (p.name == "obstacle1")
+                QVERIFY2(!readsAsRed(p.color.r, p.color.g, p.color.b), "obstacles read as colliding");
     }
 };
 
