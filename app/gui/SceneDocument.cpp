@@ -3,6 +3,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <type_traits>
+#include <variant>
 #include <fstream>
 #include <sstream>
 
@@ -204,10 +207,12 @@ void SceneDocument::newScene()
     scene.units = {core::LengthUnit::Millimetre, core::AngleUnit::Degree};
     core::UrdfRobot robot;
     robot.urdfPath = scenesFolder() / "robots" / "labvolt5250" / "labvolt5250.urdf";
-    robot.urdf = robot.urdfPath.string();
+    scene.baseDir = fs::current_path();
+    // Relative to baseDir, so a save rewrites it relative to the scene file's folder (core::saveScene).
+    const fs::path relative = robot.urdfPath.lexically_relative(scene.baseDir);
+    robot.urdf = relative.empty() ? robot.urdfPath.string() : relative.generic_string();
     robot.toolLink = "tcp";
     scene.robot.model = robot;
-    scene.baseDir = fs::current_path();
     // The paper's first case's start and goal tool points, gripper down: a reachable pair to start from.
     core::ToolTarget start{Eigen::Vector3d(0.2625, 0.080, 0.130), -M_PI / 2, std::nullopt};
     core::ToolTarget goal{Eigen::Vector3d(0.3625, 0.280, 0.280), -M_PI / 2, std::nullopt};
@@ -227,11 +232,45 @@ void SceneDocument::open(const fs::path &file)
     replaceDocument(std::move(scene), fs::absolute(file).lexically_normal());
 }
 
+bool isBundledScene(const fs::path &file)
+{
+    std::error_code ec;
+    const fs::path bundled = fs::weakly_canonical(scenesFolder(), ec);
+    const fs::path target = fs::weakly_canonical(fs::absolute(file), ec);
+    const fs::path rel = target.lexically_relative(bundled);
+    return !rel.empty() && *rel.begin() != "..";
+}
+
+namespace
+{
+
+// Saves @p scene to @p file keeping what the user wrote there: the old text's comments, key order and untouched
+// parts, and numbers as typed (computed values within 0.1 um or 1e-9 rad of a short decimal are written short).
+void saveKeepingText(const core::Scene &scene, const fs::path &file)
+{
+    if (isBundledScene(file))
+        throw core::Error(file.string() +
+                          ": a scene bundled with PathLab is a reference and is never overwritten; use Save As to "
+                          "keep your changes in a copy");
+    core::SceneWriteOptions options;
+    options.lengthTolerance = 1e-7;
+    options.angleTolerance = 1e-9;
+    if (std::ifstream in(file, std::ios::binary); in)
+    {
+        std::stringstream text;
+        text << in.rdbuf();
+        options.previousText = text.str();
+    }
+    core::saveScene(scene, file, options);
+}
+
+}  // namespace
+
 void SceneDocument::save()
 {
     if (path_.empty())
         throw core::Error("save: the scene has no file yet (use Save As)");
-    core::saveScene(scene_, path_);
+    saveKeepingText(scene_, path_);
     syncWithSavedFile();
     undo_.setClean();
     removeAutosave();
@@ -241,7 +280,7 @@ void SceneDocument::save()
 void SceneDocument::saveAs(const fs::path &file)
 {
     const fs::path target = fs::absolute(file).lexically_normal();
-    core::saveScene(scene_, target);
+    saveKeepingText(scene_, target);
     path_ = target;
     syncWithSavedFile();
     undo_.setClean();
@@ -332,10 +371,9 @@ int SceneDocument::addObstacle(ShapeKind kind)
         if (a && b)
             where = 0.5 * (*a + *b);
     }
-    // Each added obstacle a little beside the previous one, so several adds are visible.
-    where.x() += 0.5 * size * static_cast<double>(scene_.obstacles.size() % 5);
     if (scene_.planar())
         where.z() = 0.0;
+    where = freePlace(where, size);
     const char *stem = "box";
     switch (kind)
     {
@@ -356,6 +394,56 @@ int SceneDocument::addObstacle(ShapeKind kind)
     next.obstacles.push_back(o);
     applyScene(next, tr("Add %1").arg(QString::fromStdString(o.name)));
     return static_cast<int>(scene_.obstacles.size()) - 1;
+}
+
+namespace
+{
+
+// Half the side of an axis-aligned cube around the obstacle's position that holds it (m).
+double halfExtent(const core::SceneObstacle &o)
+{
+    const bool turned = !o.rpy.isZero();
+    return std::visit(
+        [turned](const auto &g) -> double
+        {
+            using G = std::decay_t<decltype(g)>;
+            if constexpr (std::is_same_v<G, core::BoxShape>)
+                return turned ? 0.5 * g.size.norm() : 0.5 * g.size.maxCoeff();
+            else if constexpr (std::is_same_v<G, core::SphereShape>)
+                return g.radius;
+            else if constexpr (std::is_same_v<G, core::CylinderShape>)
+                return turned ? std::hypot(g.radius, 0.5 * g.length) : std::max(g.radius, 0.5 * g.length);
+            else
+                return std::max(g.from.norm(), g.to.norm()) + g.thickness + g.height;
+        },
+        o.geometry);
+}
+
+}  // namespace
+
+Eigen::Vector3d SceneDocument::freePlace(const Eigen::Vector3d &wanted, double size) const
+{
+    // On a grid of whole millimetres (what a user would type), stepping outwards from the wanted place in the
+    // horizontal plane until a cube of @p size there touches no obstacle.
+    const double step = std::max(0.001, std::ceil(size * 1000.0) / 1000.0);
+    const Eigen::Vector3d centre = (wanted * 1000.0).array().round().matrix() / 1000.0;
+    auto isFree = [&](const Eigen::Vector3d &p)
+    {
+        return std::all_of(scene_.obstacles.begin(), scene_.obstacles.end(),
+                           [&](const core::SceneObstacle &o)
+                           { return (p - o.position).cwiseAbs().maxCoeff() >= 0.5 * size + halfExtent(o) - 1e-9; });
+    };
+    for (int ring = 0; ring < 20; ++ring)
+        for (int dy = -ring; dy <= ring; ++dy)
+            for (int dx = -ring; dx <= ring; ++dx)
+            {
+                if (std::max(std::abs(dx), std::abs(dy)) != ring)
+                    continue;
+                const Eigen::Vector3d p = centre + step * Eigen::Vector3d(dx, dy, 0.0);
+                if (isFree(p))
+                    return p;
+            }
+    return centre;
 }
 
 int SceneDocument::duplicateObstacle(int index)

@@ -183,6 +183,8 @@ private:
     void syncWithSavedFile();
     void replaceDocument(const core::Scene &scene, std::filesystem::path path);
     std::string uniqueObstacleName(const std::string &stem) const;
+    /// The place nearest @p wanted, on a whole-millimetre grid, where a cube of @p size overlaps no obstacle.
+    Eigen::Vector3d freePlace(const Eigen::Vector3d &wanted, double size) const;
 
     core::Scene scene_;
     QUndoStack undo_;
@@ -200,5 +202,8 @@ private:
 /// Folder of the scenes shipped with PathLab (`scenes/`): beside the installed binary
 /// (`../share/pathlab/scenes`) or in the source tree for a build-tree binary.
 std::filesystem::path scenesFolder();
+
+/// True for a file inside scenesFolder(): a reference scene that the app opens but never overwrites.
+bool isBundledScene(const std::filesystem::path &file);
 
 }  // namespace pathlab::gui
