@@ -95,6 +95,7 @@ QWidget *PropertyPanel::buildObstaclePage()
 {
     auto *page = new QWidget(this);
     auto *form = new QFormLayout(page);
+    obstacleForm_ = form;
     obstacleName_ = new QLineEdit(page);
     obstacleName_->setObjectName(QStringLiteral("obstacleName"));
     connect(obstacleName_, &QLineEdit::editingFinished, this, [this]() { commitObstacle(0); });
@@ -229,14 +230,20 @@ void PropertyPanel::rebuildSliders()
         auto *h = new QHBoxLayout(row);
         h->setContentsMargins(0, 0, 0, 0);
         auto *name = new QLabel(QString::fromStdString(info.name), row);
-        name->setMinimumWidth(70);
+        name->setMinimumWidth(60);
         auto *slider = new QSlider(Qt::Horizontal, row);
         slider->setObjectName(QStringLiteral("joint%1").arg(j));
         slider->setRange(0, kSliderSteps);
-        slider->setMinimumWidth(120);
-        auto *value = new QLabel(row);
-        value->setMinimumWidth(72);
-        value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        slider->setMinimumWidth(60);
+        // The value typed beside its slider (degrees; point robots: the scene's length unit).
+        auto *value = new QDoubleSpinBox(row);
+        value->setObjectName(QStringLiteral("jointValue%1").arg(j));
+        value->setKeyboardTracking(false);
+        value->setDecimals(problem->pointRobot() ? 2 : 1);
+        const double scale = problem->pointRobot() ? lengthScale(document_->scene()) : kDeg;
+        value->setRange(info.lower * scale, info.upper * scale);
+        value->setSuffix(problem->pointRobot() ? QStringLiteral(" ") + lengthUnitName(document_->scene()) :
+                                                 QStringLiteral(" °"));
         h->addWidget(name);
         h->addWidget(slider, 1);
         h->addWidget(value);
@@ -245,171 +252,195 @@ void PropertyPanel::rebuildSliders()
         sliderLabels_.push_back(value);
         connect(slider, &QSlider::valueChanged, this, [this]() { commitSliders(); });
         connect(slider, &QSlider::sliderReleased, this, [this]() { ++mergeSession_; });
+        connect(value, &QDoubleSpinBox::valueChanged, this, [this, j]() { commitJointValue(j); });
     }
 }
 
 void PropertyPanel::refresh()
 {
     updating_ = true;
-    const core::Scene &scene = document_->scene();
-    const double scale = lengthScale(scene);
-    const QString unit = QStringLiteral(" ") + lengthUnitName(scene);
-    const auto problem = document_->problem();
     switch (selection_.kind)
     {
         case Selection::Kind::None:
             pages_->setCurrentIndex(kEmpty);
             break;
         case Selection::Kind::Robot:
-        {
-            pages_->setCurrentIndex(kRobot);
-            sceneName_->setText(QString::fromStdString(scene.name));
-            QString info;
-            if (const auto *urdf = scene.urdfRobot())
-                info = tr("URDF robot: %1\nTool link: %2")
-                           .arg(QString::fromStdString(urdf->urdf), QString::fromStdString(urdf->toolLink));
-            else if (const auto *p = scene.pointRobot())
-                info = tr("Point robot in %1-D, radius %2%3").arg(p->dimension).arg(p->radius * scale).arg(unit);
-            if (problem)
-            {
-                info += tr("\n%1 joints:").arg(problem->robot().dof());
-                for (const auto &j : problem->robot().joints())
-                    info += QStringLiteral("\n  %1  [%2, %3]")
-                                .arg(QString::fromStdString(j.name))
-                                .arg(problem->pointRobot() ? j.lower * scale : j.lower * kDeg, 0, 'f', 1)
-                                .arg(problem->pointRobot() ? j.upper * scale : j.upper * kDeg, 0, 'f', 1);
-            }
-            if (!document_->problemError().isEmpty())
-                info += tr("\n\nThe scene cannot be planned: %1").arg(document_->problemError());
-            robotInfo_->setText(info);
+            refreshRobotPage();
             break;
-        }
         case Selection::Kind::Obstacle:
-        {
-            if (selection_.index < 0 || selection_.index >= static_cast<int>(scene.obstacles.size()))
-            {
-                selection_ = {};
-                pages_->setCurrentIndex(kEmpty);
-                break;
-            }
-            pages_->setCurrentIndex(kObstacle);
-            const core::SceneObstacle &o = scene.obstacles[static_cast<std::size_t>(selection_.index)];
-            obstacleName_->setText(QString::fromStdString(o.name));
-            Eigen::Vector3d size = Eigen::Vector3d::Zero();
-            QString labels[3];
-            int shown = 0;
-            if (const auto *box = std::get_if<core::BoxShape>(&o.geometry))
-            {
-                obstacleShape_->setText(tr("Box"));
-                size = box->size;
-                labels[0] = tr("Size x");
-                labels[1] = tr("Size y");
-                labels[2] = tr("Size z");
-                shown = 3;
-            }
-            else if (const auto *s = std::get_if<core::SphereShape>(&o.geometry))
-            {
-                obstacleShape_->setText(tr("Sphere"));
-                size.x() = s->radius;
-                labels[0] = tr("Radius");
-                shown = 1;
-            }
-            else if (const auto *c = std::get_if<core::CylinderShape>(&o.geometry))
-            {
-                obstacleShape_->setText(tr("Cylinder (axis along local z)"));
-                size = Eigen::Vector3d(c->radius, c->length, 0.0);
-                labels[0] = tr("Radius");
-                labels[1] = tr("Length");
-                shown = 2;
-            }
-            else
-            {
-                const auto &w = std::get<core::WallShape>(o.geometry);
-                obstacleShape_->setText(tr("Wall (%1, %2) to (%3, %4)")
-                                            .arg(w.from.x() * scale)
-                                            .arg(w.from.y() * scale)
-                                            .arg(w.to.x() * scale)
-                                            .arg(w.to.y() * scale));
-                size = Eigen::Vector3d(w.thickness, w.height, 0.0);
-                labels[0] = tr("Thickness");
-                labels[1] = tr("Height");
-                shown = scene.planar() ? 1 : 2;
-            }
-            for (int i = 0; i < 3; ++i)
-            {
-                size_[i]->setVisible(i < shown);
-                sizeLabel_[i]->setVisible(i < shown);
-                sizeLabel_[i]->setText(labels[i]);
-                size_[i]->setSuffix(unit);
-                size_[i]->setValue(size[i] * scale);
-                position_[i]->setSuffix(unit);
-                position_[i]->setValue(o.position[i] * scale);
-                position_[i]->setEnabled(!(scene.planar() && i == 2));
-                rpy_[i]->setValue(o.rpy[i] * kDeg);
-            }
+            refreshObstaclePage();
             break;
-        }
         case Selection::Kind::Start:
         case Selection::Kind::Goal:
-        {
-            pages_->setCurrentIndex(kEndpoint);
-            const Endpoint endpoint = selection_.kind == Selection::Kind::Start ? Endpoint::Start : Endpoint::Goal;
-            jointsBox_->setTitle(endpoint == Endpoint::Start ? tr("Start joints") : tr("Goal joints"));
-            if (!problem)
-                break;
-            if (sliders_.size() != problem->robot().dof())
-                rebuildSliders();
-            const std::vector<double> q = document_->endpointJoints(endpoint);
-            for (std::size_t j = 0; j < sliders_.size() && j < q.size(); ++j)
-            {
-                const core::JointInfo &info = problem->robot().joints()[j];
-                const double t = (q[j] - info.lower) / std::max(info.upper - info.lower, 1e-12);
-                sliders_[j]->setValue(static_cast<int>(std::lround(t * kSliderSteps)));
-                sliderLabels_[j]->setText(problem->pointRobot() ?
-                                              QStringLiteral("%1%2").arg(q[j] * scale, 0, 'f', 1).arg(unit) :
-                                              QStringLiteral("%1 °").arg(q[j] * kDeg, 0, 'f', 1));
-            }
-            const core::CollisionReport report = document_->checkConfiguration(q);
-            if (q.empty())
-                collision_->setText(QString());
-            else if (report.collision)
-                collision_->setText(QStringLiteral("<span style='color:#c62828'><b>In collision:</b> %1</span>")
-                                        .arg(QString::fromStdString(report.describe()).toHtmlEscaped()));
-            else
-                collision_->setText(QStringLiteral("<span style='color:#2e7d32'><b>Collision-free</b></span>"));
-            if (!q.empty())
-            {
-                const Eigen::Vector3d tool = problem->toolPoint(q.data());
-                for (int i = 0; i < 3; ++i)
-                {
-                    tool_[i]->setSuffix(unit);
-                    tool_[i]->setValue(tool[i] * scale);
-                    tool_[i]->setEnabled(!(scene.planar() && i == 2));
-                }
-            }
+            refreshEndpointPage();
             break;
-        }
         case Selection::Kind::ControlPoint:
-        {
-            if (!scene.bezier || selection_.index < 0 ||
-                selection_.index >= static_cast<int>(scene.bezier->controlPoints.size()))
-            {
-                selection_ = {};
-                pages_->setCurrentIndex(kEmpty);
-                break;
-            }
-            pages_->setCurrentIndex(kPoint);
-            pointTitle_->setText(tr("<b>Bézier control point P%1</b>").arg(selection_.index));
-            const Eigen::Vector3d &p = scene.bezier->controlPoints[static_cast<std::size_t>(selection_.index)];
-            for (int i = 0; i < 3; ++i)
-            {
-                point_[i]->setSuffix(unit);
-                point_[i]->setValue(p[i] * scale);
-            }
+            refreshPointPage();
             break;
-        }
     }
     updating_ = false;
+}
+
+void PropertyPanel::refreshRobotPage()
+{
+    const core::Scene &scene = document_->scene();
+    const double scale = lengthScale(scene);
+    const QString unit = QStringLiteral(" ") + lengthUnitName(scene);
+    const auto problem = document_->problem();
+    pages_->setCurrentIndex(kRobot);
+    sceneName_->setText(QString::fromStdString(scene.name));
+    QString info;
+    if (const auto *urdf = scene.urdfRobot())
+        info = tr("URDF robot: %1\nTool link: %2")
+                   .arg(QString::fromStdString(urdf->urdf), QString::fromStdString(urdf->toolLink));
+    else if (const auto *p = scene.pointRobot())
+        info = tr("Point robot in %1-D, radius %2%3").arg(p->dimension).arg(p->radius * scale).arg(unit);
+    if (problem)
+    {
+        info += tr("\n%1 joints:").arg(problem->robot().dof());
+        for (const auto &j : problem->robot().joints())
+            info += QStringLiteral("\n  %1  [%2, %3]")
+                        .arg(QString::fromStdString(j.name))
+                        .arg(problem->pointRobot() ? j.lower * scale : j.lower * kDeg, 0, 'f', 1)
+                        .arg(problem->pointRobot() ? j.upper * scale : j.upper * kDeg, 0, 'f', 1);
+    }
+    if (!document_->problemError().isEmpty())
+        info += tr("\n\nThe scene cannot be planned: %1").arg(document_->problemError());
+    robotInfo_->setText(info);
+}
+
+void PropertyPanel::refreshObstaclePage()
+{
+    const core::Scene &scene = document_->scene();
+    const double scale = lengthScale(scene);
+    const QString unit = QStringLiteral(" ") + lengthUnitName(scene);
+    if (selection_.index < 0 || selection_.index >= static_cast<int>(scene.obstacles.size()))
+    {
+        selection_ = {};
+        pages_->setCurrentIndex(kEmpty);
+        return;
+    }
+    pages_->setCurrentIndex(kObstacle);
+    const core::SceneObstacle &o = scene.obstacles[static_cast<std::size_t>(selection_.index)];
+    obstacleName_->setText(QString::fromStdString(o.name));
+    Eigen::Vector3d size = Eigen::Vector3d::Zero();
+    QString labels[3];
+    int shown = 0;
+    if (const auto *box = std::get_if<core::BoxShape>(&o.geometry))
+    {
+        obstacleShape_->setText(tr("Box"));
+        size = box->size;
+        labels[0] = tr("Size x");
+        labels[1] = tr("Size y");
+        labels[2] = tr("Size z");
+        shown = 3;
+    }
+    else if (const auto *s = std::get_if<core::SphereShape>(&o.geometry))
+    {
+        obstacleShape_->setText(tr("Sphere"));
+        size.x() = s->radius;
+        labels[0] = tr("Radius");
+        shown = 1;
+    }
+    else if (const auto *c = std::get_if<core::CylinderShape>(&o.geometry))
+    {
+        obstacleShape_->setText(tr("Cylinder (axis along local z)"));
+        size = Eigen::Vector3d(c->radius, c->length, 0.0);
+        labels[0] = tr("Radius");
+        labels[1] = tr("Length");
+        shown = 2;
+    }
+    else
+    {
+        const auto &w = std::get<core::WallShape>(o.geometry);
+        obstacleShape_->setText(tr("Wall (%1, %2) to (%3, %4)")
+                                    .arg(w.from.x() * scale)
+                                    .arg(w.from.y() * scale)
+                                    .arg(w.to.x() * scale)
+                                    .arg(w.to.y() * scale));
+        size = Eigen::Vector3d(w.thickness, w.height, 0.0);
+        labels[0] = tr("Thickness");
+        labels[1] = tr("Height");
+        shown = scene.planar() ? 1 : 2;
+    }
+    // A sphere looks the same however it is turned: no roll, pitch and yaw to edit.
+    const bool turnable = !std::holds_alternative<core::SphereShape>(o.geometry);
+    for (int i = 0; i < 3; ++i)
+    {
+        obstacleForm_->setRowVisible(size_[i], i < shown);
+        obstacleForm_->setRowVisible(rpy_[i], turnable);
+        sizeLabel_[i]->setText(labels[i]);
+        size_[i]->setSuffix(unit);
+        size_[i]->setValue(size[i] * scale);
+        position_[i]->setSuffix(unit);
+        position_[i]->setValue(o.position[i] * scale);
+        position_[i]->setEnabled(!(scene.planar() && i == 2));
+        rpy_[i]->setValue(o.rpy[i] * kDeg);
+    }
+}
+
+void PropertyPanel::refreshEndpointPage()
+{
+    const core::Scene &scene = document_->scene();
+    const double scale = lengthScale(scene);
+    const QString unit = QStringLiteral(" ") + lengthUnitName(scene);
+    const auto problem = document_->problem();
+    pages_->setCurrentIndex(kEndpoint);
+    const Endpoint endpoint = selection_.kind == Selection::Kind::Start ? Endpoint::Start : Endpoint::Goal;
+    jointsBox_->setTitle(endpoint == Endpoint::Start ? tr("Start joints") : tr("Goal joints"));
+    ikStatus_->clear();  // a refused tool target is news only until the next change
+    if (!problem)
+        return;
+    if (sliders_.size() != problem->robot().dof())
+        rebuildSliders();
+    const std::vector<double> q = document_->endpointJoints(endpoint);
+    for (std::size_t j = 0; j < sliders_.size() && j < q.size(); ++j)
+    {
+        const core::JointInfo &info = problem->robot().joints()[j];
+        const double t = (q[j] - info.lower) / std::max(info.upper - info.lower, 1e-12);
+        sliders_[j]->setValue(static_cast<int>(std::lround(t * kSliderSteps)));
+        sliderLabels_[j]->setValue(q[j] * (problem->pointRobot() ? scale : kDeg));
+    }
+    const core::CollisionReport report = document_->checkConfiguration(q);
+    if (q.empty())
+        collision_->setText(QString());
+    else if (report.collision)
+        collision_->setText(QStringLiteral("<span style='color:#c62828'><b>In collision:</b> %1</span>")
+                                .arg(QString::fromStdString(report.describe()).toHtmlEscaped()));
+    else
+        collision_->setText(QStringLiteral("<span style='color:#2e7d32'><b>Collision-free</b></span>"));
+    if (!q.empty())
+    {
+        const Eigen::Vector3d tool = problem->toolPoint(q.data());
+        for (int i = 0; i < 3; ++i)
+        {
+            tool_[i]->setSuffix(unit);
+            tool_[i]->setValue(tool[i] * scale);
+            tool_[i]->setEnabled(!(scene.planar() && i == 2));
+        }
+    }
+}
+
+void PropertyPanel::refreshPointPage()
+{
+    const core::Scene &scene = document_->scene();
+    const double scale = lengthScale(scene);
+    const QString unit = QStringLiteral(" ") + lengthUnitName(scene);
+    if (!scene.bezier || selection_.index < 0 ||
+        selection_.index >= static_cast<int>(scene.bezier->controlPoints.size()))
+    {
+        selection_ = {};
+        pages_->setCurrentIndex(kEmpty);
+        return;
+    }
+    pages_->setCurrentIndex(kPoint);
+    pointTitle_->setText(tr("<b>Bézier control point P%1</b>").arg(selection_.index));
+    const Eigen::Vector3d &p = scene.bezier->controlPoints[static_cast<std::size_t>(selection_.index)];
+    for (int i = 0; i < 3; ++i)
+    {
+        point_[i]->setSuffix(unit);
+        point_[i]->setValue(p[i] * scale);
+    }
 }
 
 void PropertyPanel::commitObstacle(int field)
@@ -483,11 +514,33 @@ void PropertyPanel::commitToolTarget()
     const Eigen::Vector3d p(tool_[0]->value() / scale, tool_[1]->value() / scale, tool_[2]->value() / scale);
     const Endpoint endpoint = selection_.kind == Selection::Kind::Start ? Endpoint::Start : Endpoint::Goal;
     if (document_->setEndpointTool(endpoint, p))
-        ikStatus_->setText(QString());
-    else
-        ikStatus_->setText(
-            tr("<span style='color:#c62828'>No joint configuration within the limits reaches this "
-               "point.</span>"));
+        return;
+    // Refused: the fields go back to the endpoint that is, and the message says what was refused.
+    const QString unit = lengthUnitName(document_->scene());
+    refresh();
+    ikStatus_->setText(tr("<span style='color:#c62828'>(%1, %2, %3) %4 is out of reach: no joint configuration "
+                          "within the limits reaches it.</span>")
+                           .arg(p.x() * scale, 0, 'g', 6)
+                           .arg(p.y() * scale, 0, 'g', 6)
+                           .arg(p.z() * scale, 0, 'g', 6)
+                           .arg(unit));
+}
+
+void PropertyPanel::commitJointValue(std::size_t joint)
+{
+    if (updating_ || joint >= sliders_.size() ||
+        (selection_.kind != Selection::Kind::Start && selection_.kind != Selection::Kind::Goal))
+        return;
+    const auto problem = document_->problem();
+    if (!problem)
+        return;
+    const Endpoint endpoint = selection_.kind == Selection::Kind::Start ? Endpoint::Start : Endpoint::Goal;
+    std::vector<double> q = document_->endpointJoints(endpoint);
+    if (q.size() != sliders_.size())
+        return;
+    q[joint] = sliderLabels_[joint]->value() / (problem->pointRobot() ? lengthScale(document_->scene()) : kDeg);
+    document_->setEndpointJoints(endpoint, q, 100000 + mergeSession_ * 2 + (endpoint == Endpoint::Goal ? 1 : 0));
+    ++mergeSession_;  // each typed value is its own undo step
 }
 
 void PropertyPanel::commitControlPoint()

@@ -17,6 +17,7 @@ QT_FORWARD_DECLARE_CLASS(QDoubleSpinBox)
 QT_FORWARD_DECLARE_CLASS(QSlider)
 QT_FORWARD_DECLARE_CLASS(QVBoxLayout)
 QT_FORWARD_DECLARE_CLASS(QGroupBox)
+QT_FORWARD_DECLARE_CLASS(QFormLayout)
 
 namespace pathlab::gui
 {
@@ -53,6 +54,11 @@ private:
     void commitObstacle(int field);
     void commitSliders();
     void commitToolTarget();
+    void commitJointValue(std::size_t joint);
+    void refreshRobotPage();
+    void refreshObstaclePage();
+    void refreshEndpointPage();
+    void refreshPointPage();
     void commitControlPoint();
     QDoubleSpinBox *lengthSpin();
 
@@ -67,6 +73,7 @@ private:
     QLineEdit *sceneName_ = nullptr;
     QLabel *robotInfo_ = nullptr;
     // Obstacle page.
+    QFormLayout *obstacleForm_ = nullptr;
     QLineEdit *obstacleName_ = nullptr;
     QLabel *obstacleShape_ = nullptr;
     QDoubleSpinBox *size_[3] = {};
@@ -77,7 +84,7 @@ private:
     QGroupBox *jointsBox_ = nullptr;
     QVBoxLayout *slidersLayout_ = nullptr;
     std::vector<QSlider *> sliders_;
-    std::vector<QLabel *> sliderLabels_;
+    std::vector<QDoubleSpinBox *> sliderLabels_;  ///< the typed value beside each slider
     QLabel *collision_ = nullptr;
     QDoubleSpinBox *tool_[3] = {};
     QLabel *ikStatus_ = nullptr;
