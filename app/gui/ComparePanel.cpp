@@ -81,8 +81,37 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     auto *splitter = new QSplitter(Qt::Horizontal, this);
     layout->addWidget(splitter);
 
+    splitter->addWidget(buildSetup(splitter));
+    splitter->addWidget(buildResults(splitter));
+    splitter->setStretchFactor(0, 2);
+    splitter->setStretchFactor(1, 5);
+    addRegistryRows();
+    QSettings settings;
+    runs_->setValue(settings.value(QStringLiteral("compare/runs"), 10).toInt());
+    time_->setValue(settings.value(QStringLiteral("compare/timeLimit"), 1.0).toDouble());
+
+    connect(runButton_, &QPushButton::clicked, this, &ComparePanel::run);
+    connect(cancelButton_, &QPushButton::clicked, this, &ComparePanel::cancel);
+    connect(exportButton_, &QPushButton::clicked, this, &ComparePanel::exportRequested);
+    connect(metric_, &QComboBox::currentIndexChanged, this, &ComparePanel::updateChart);
+    connect(showBest_, &QCheckBox::toggled, this, &ComparePanel::bestPathsChanged);
+    connect(controller_, &CompareController::runFinished, this, &ComparePanel::onRunFinished);
+    connect(controller_, &CompareController::comparisonFinished, this, &ComparePanel::onComparisonFinished);
+    connect(controller_, &CompareController::comparisonFailed, this,
+            [this](const QString &message) {
+                status_->setText(QStringLiteral("<span style='color:#c62828'>%1</span>").arg(message.toHtmlEscaped()));
+            });
+    // Results belong to the scene they were computed on: a new file clears them, an edit marks them stale.
+    connect(document_, &SceneDocument::documentReplaced, this, &ComparePanel::clearResults);
+    connect(document_, &SceneDocument::sceneChanged, this, &ComparePanel::updateStaleness);
+    updateButtons();
+    updateChart();
+}
+
+QWidget *ComparePanel::buildSetup(QWidget *parent)
+{
     // Left: what to compare.
-    auto *setup = new QWidget(splitter);
+    auto *setup = new QWidget(parent);
     auto *setupLayout = new QVBoxLayout(setup);
     setupLayout->setContentsMargins(0, 0, 0, 0);
     auto *configBox = new QGroupBox(tr("Planner configurations"), setup);
@@ -152,10 +181,14 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     status_->setWordWrap(true);
     grid->addWidget(status_, 3, 0, 1, 4);
     setupLayout->addWidget(runBox);
-    splitter->addWidget(setup);
+    setup->setMinimumWidth(360);
+    return setup;
+}
 
+QWidget *ComparePanel::buildResults(QWidget *parent)
+{
     // Right: results.
-    auto *results = new QSplitter(Qt::Vertical, splitter);
+    auto *results = new QSplitter(Qt::Vertical, parent);
     stats_ = new QTableWidget(0, kColumnCount, results);
     stats_->setObjectName(QStringLiteral("statsTable"));
     stats_->setHorizontalHeaderLabels({tr("Planner"), tr("Runs"), tr("Success"), tr("Time (s)\nmedian [Q1–Q3]"),
@@ -165,8 +198,11 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     stats_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     stats_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     stats_->horizontalHeader()->setStretchLastSection(true);
-    stats_->setMinimumHeight(110);
     stats_->verticalHeader()->setDefaultSectionSize(stats_->fontMetrics().height() + 6);
+    // Room for four planners (the usual comparison) without scrolling; the chart takes the rest.
+    const int tableHeight = 2 * stats_->fontMetrics().height() + 12 +
+                            4 * stats_->verticalHeader()->defaultSectionSize() + 2 * stats_->frameWidth() + 4;
+    stats_->setMinimumHeight(tableHeight);
     results->addWidget(stats_);
     auto *chartPane = new QWidget(results);
     auto *chartLayout = new QVBoxLayout(chartPane);
@@ -192,19 +228,18 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     chart_ = new QChartView(chartPane);
     chart_->setObjectName(QStringLiteral("chartView"));
     chart_->setRenderHint(QPainter::Antialiasing);
-    chart_->setMinimumHeight(180);
+    chart_->setMinimumHeight(140);
     chartLayout->addWidget(chart_, 1);
     results->addWidget(chartPane);
-    results->setStretchFactor(0, 1);
-    results->setStretchFactor(1, 2);
-    splitter->addWidget(results);
-    setup->setMinimumWidth(420);
-    results->setSizes({150, 300});
-    splitter->setStretchFactor(0, 2);
-    splitter->setStretchFactor(1, 5);
+    results->setStretchFactor(0, 0);
+    results->setStretchFactor(1, 1);
+    return results;
+}
 
+void ComparePanel::addRegistryRows()
+{
     // Every planner of the registry, PathLab's first; the default comparison's planners ticked.
-    QSettings settings;
+    const QSettings settings;
     QStringList checked = settings.value(QStringLiteral("compare/planners")).toStringList();
     if (checked.isEmpty())
         checked = {QStringLiteral("AStar"), QStringLiteral("RRTConnect")};
@@ -219,22 +254,6 @@ ComparePanel::ComparePanel(SceneDocument *document, QWidget *parent)
     configs_->setColumnWidth(kCfgLabel, 115);
     configs_->setColumnWidth(kCfgPlanner, 105);
     configs_->setColumnWidth(kCfgTime, 58);
-    runs_->setValue(settings.value(QStringLiteral("compare/runs"), 10).toInt());
-    time_->setValue(settings.value(QStringLiteral("compare/timeLimit"), 1.0).toDouble());
-
-    connect(runButton_, &QPushButton::clicked, this, &ComparePanel::run);
-    connect(cancelButton_, &QPushButton::clicked, this, &ComparePanel::cancel);
-    connect(exportButton_, &QPushButton::clicked, this, &ComparePanel::exportRequested);
-    connect(metric_, &QComboBox::currentIndexChanged, this, &ComparePanel::updateChart);
-    connect(showBest_, &QCheckBox::toggled, this, &ComparePanel::bestPathsChanged);
-    connect(controller_, &CompareController::runFinished, this, &ComparePanel::onRunFinished);
-    connect(controller_, &CompareController::comparisonFinished, this, &ComparePanel::onComparisonFinished);
-    connect(controller_, &CompareController::comparisonFailed, this,
-            [this](const QString &message) {
-                status_->setText(QStringLiteral("<span style='color:#c62828'>%1</span>").arg(message.toHtmlEscaped()));
-            });
-    updateButtons();
-    updateChart();
 }
 
 void ComparePanel::addConfigurationRow(const QString &label, const QString &planner, const QString &params,
@@ -383,8 +402,53 @@ void ComparePanel::run()
 
 void ComparePanel::cancel()
 {
+    if (!controller_->isRunning())
+        return;
     controller_->cancel();
-    status_->setText(tr("Cancelling after the current run…"));
+    // A run under way is not interrupted (its record must be complete): say how long that can take.
+    const core::ComparisonSpec &spec = controller_->job().spec;
+    double longest = spec.timeLimit;
+    for (const auto &p : spec.planners)
+        longest = std::max(longest, p.timeLimit.value_or(spec.timeLimit));
+    status_->setText(tr("Cancelling: waiting for the current run to end (at most its %1 s time limit)…")
+                         .arg(QString::number(longest, 'g', 4)));
+    cancelButton_->setEnabled(false);
+}
+
+void ComparePanel::clearResults()
+{
+    records_.clear();
+    stale_ = false;
+    stats_->setRowCount(0);
+    stats_->setEnabled(true);
+    chart_->setEnabled(true);
+    status_->setText(tr("Tick planners, then Run."));
+    updateChart();
+    updateButtons();
+    emit bestPathsChanged();
+}
+
+void ComparePanel::updateStaleness()
+{
+    const auto &problems = controller_->job().problems;
+    const bool stale = !records_.empty() && !controller_->isRunning() &&
+                       (problems.empty() || problems.front()->scene() != document_->scene());
+    if (stale == stale_)
+        return;
+    stale_ = stale;
+    stats_->setEnabled(!stale_);
+    chart_->setEnabled(!stale_);
+    if (stale_)
+    {
+        finishedStatus_ = status_->text();
+        status_->setText(
+            tr("<span style='color:#757575'>These results were computed on the previous scene, which "
+               "has been edited since: Run again for this one (Undo brings that scene back).</span>"));
+    }
+    else
+        status_->setText(finishedStatus_);
+    updateButtons();
+    emit bestPathsChanged();
 }
 
 void ComparePanel::updateButtons()
@@ -392,7 +456,7 @@ void ComparePanel::updateButtons()
     const bool running = controller_->isRunning();
     runButton_->setEnabled(!running);
     cancelButton_->setEnabled(running);
-    exportButton_->setEnabled(!running && !records_.empty());
+    exportButton_->setEnabled(!running && !records_.empty() && !stale_);
     configs_->setEnabled(!running);
 }
 
@@ -415,6 +479,8 @@ void ComparePanel::onComparisonFinished()
         status_->setText(tr("Done: %1 runs.").arg(records_.size()));
     fillStatistics();
     updateChart();
+    stale_ = false;
+    updateStaleness();  // the scene may have been edited while the runs went on
     updateButtons();
     emit bestPathsChanged();
 }
@@ -530,7 +596,7 @@ void ComparePanel::updateChart()
 std::vector<view::PathView> ComparePanel::bestPaths() const
 {
     std::vector<view::PathView> out;
-    if (!showBest_->isChecked())
+    if (!showBest_->isChecked() || stale_)
         return out;
     const auto best = core::bestRuns(records_);
     std::vector<std::string> labels;
@@ -549,6 +615,10 @@ void ComparePanel::exportTo(const fs::path &dir) const
 {
     if (records_.empty())
         throw core::Error("export: no comparison to export yet");
+    if (stale_)
+        throw core::Error(
+            "export: the results were computed on the previous scene, which has been edited since; "
+            "run the comparison again (or undo the edits) to export");
     const core::LoadedComparison &job = controller_->job();
     fs::create_directories(dir / "runs");
     core::ComparisonSpec spec = job.spec;

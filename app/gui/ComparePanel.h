@@ -107,6 +107,13 @@ private:
     void fillStatistics();
     void updateChart();
     void updateButtons();
+    QWidget *buildSetup(QWidget *parent);
+    QWidget *buildResults(QWidget *parent);
+    void addRegistryRows();
+    /// Forgets the results (another file or a new scene was opened).
+    void clearResults();
+    /// Marks the results stale (greyed, not drawn, not exported) while the scene differs from the one they ran on.
+    void updateStaleness();
 
     SceneDocument *document_;
     CompareController *controller_;
@@ -124,6 +131,8 @@ private:
     QCheckBox *showBest_ = nullptr;
     QChartView *chart_ = nullptr;
     std::vector<core::RunRecord> records_;
+    bool stale_ = false;
+    QString finishedStatus_;  ///< the status line before the results went stale
 };
 
 }  // namespace pathlab::gui

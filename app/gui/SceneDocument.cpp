@@ -193,6 +193,7 @@ void SceneDocument::replaceDocument(const core::Scene &scene, fs::path path)
 {
     undo_.clear();
     path_ = std::move(path);
+    emit documentReplaced();
     planResult_.reset();
     emit planResultChanged();
     setSceneFromCommand(scene);

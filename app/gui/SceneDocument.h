@@ -173,6 +173,9 @@ signals:
     void sceneChanged();
     /// The file path or the modified flag changed.
     void fileStateChanged();
+    /// Another document took this one's place (open, new, recover): results of the old scene no longer apply.
+    /// Emitted before the new scene's sceneChanged().
+    void documentReplaced();
     void planResultChanged();
     /// problem() was rebuilt after a deferred endpoint edit (start/goal status, ghosts).
     void problemChanged();

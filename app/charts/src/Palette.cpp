@@ -10,9 +10,10 @@ namespace pathlab::charts
 namespace
 {
 
-// Tableau 10: distinct hues that stay readable on a light background; same order as render::paletteColor.
-constexpr std::array<std::uint32_t, kPaletteSize> kPalette = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd,
-                                                              0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
+// Tableau 10 with its red and brick brown replaced (dark teal, ochre): red means a collision in every view. Same
+// colours, same order as render::paletteColor.
+constexpr std::array<std::uint32_t, kPaletteSize> kPalette = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0x00695c, 0x9467bd,
+                                                              0x8c6d31, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
 
 // Planners that appear in nearly every comparison get fixed, distinct slots, so the paper's two planners and
 // the stock baselines never share a colour by accident of hashing.

@@ -7,9 +7,10 @@ namespace pathlab::render
 
 Rgba paletteColor(std::size_t index)
 {
-    // Tableau 10 (also matplotlib's default cycle): distinct hues that stay readable on a light background.
-    static constexpr std::array<std::uint32_t, 10> kPalette = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd,
-                                                               0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
+    // Tableau 10 with its red and brick brown replaced (dark teal, ochre), as charts::paletteColor: red is kept
+    // for collisions.
+    static constexpr std::array<std::uint32_t, 10> kPalette = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0x00695c, 0x9467bd,
+                                                               0x8c6d31, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
     return rgb(kPalette[index % kPalette.size()]);
 }
 

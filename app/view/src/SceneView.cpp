@@ -99,7 +99,8 @@ render::Scene makeRenderScene(const core::PlanningProblem &problem, const std::v
     const bool planar = problem.pointRobot() && problem.workspaceDimension() == 2;
 
     // Obstacles.
-    const render::Rgba obstacleColor = render::rgb(0xc8553d);
+    // Slate: obstacles must not read as the collision red (their colliding ones turn yellow in the app).
+    const render::Rgba obstacleColor = render::rgb(0x78869b);
     for (const core::SceneObstacle &o : coreScene.obstacles)
     {
         const bool lit = std::find(options.highlightObstacles.begin(), options.highlightObstacles.end(), o.name) !=

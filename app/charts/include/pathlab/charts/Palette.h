@@ -36,8 +36,8 @@ constexpr Rgba rgbHex(std::uint32_t hex, float alpha = 1.0F)
 /// Number of colours in the palette before paletteColor() cycles.
 inline constexpr std::size_t kPaletteSize = 10;
 
-/// The i-th colour (cycling) of Tableau 10 (matplotlib's default cycle: blue, orange, green, red, purple,
-/// brown, pink, grey, olive, cyan). Identical to `render::paletteColor`, so index-based colouring agrees
+/// The i-th colour (cycling) of Tableau 10 with its red and brown replaced, since red means a collision: blue,
+/// orange, green, dark teal, purple, ochre, pink, grey, olive, cyan. Identical to `render::paletteColor`, so index-based colouring agrees
 /// between the plots and the 3D views.
 Rgba paletteColor(std::size_t index);
 

@@ -39,7 +39,8 @@ constexpr Rgba rgb(std::uint32_t hex, float alpha = 1.0F)
 }
 
 /// The i-th colour (cycling) of a qualitative palette with good contrast on a light background, so that each
-/// planner keeps one colour across images (Tableau 10 order: blue, orange, green, red, purple, ...).
+/// planner keeps one colour across images (Tableau 10 with red and brown replaced, red being the collision
+/// colour: blue, orange, green, dark teal, purple, ...).
 Rgba paletteColor(std::size_t index);
 
 /// Shape of a Primitive.
