@@ -13,6 +13,10 @@
 #include <QtWidgets/QHeaderView>
 #include <QtWidgets/QMenuBar>
 #include <QtWidgets/QMessageBox>
+#include <QtWidgets/QScrollArea>
+#include <QtGui/QScreen>
+#include <QtWidgets/QAbstractSpinBox>
+#include <QtWidgets/QLineEdit>
 #include <QtWidgets/QStatusBar>
 #include <QtWidgets/QStyle>
 #include <QtWidgets/QToolBar>
@@ -25,6 +29,7 @@
 #include "PropertyPanel.h"
 #include "Viewport.h"
 #include "pathlab/core/SceneIO.h"
+#include "pathlab/charts/Palette.h"
 #include "pathlab/view/SceneView.h"
 
 #include <cstdio>
@@ -63,6 +68,26 @@ QString shapeName(const core::ObstacleGeometry &g)
         default:
             return QStringLiteral("wall");
     }
+}
+
+// A dock's content in a scroll area: a panel taller or wider than a laptop's dock scrolls instead of pushing the
+// window's minimum size past the screen.
+QScrollArea *scrollable(QWidget *panel, QWidget *parent)
+{
+    auto *area = new QScrollArea(parent);
+    area->setWidget(panel);
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    area->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    return area;
+}
+
+// True for the undo and redo keys, which a focused line edit would otherwise take for its own text.
+bool isUndoOrRedoKey(const QKeyEvent *key)
+{
+    const QKeySequence pressed(key->keyCombination());
+    return pressed == QKeySequence(Qt::CTRL | Qt::Key_Z) || pressed == QKeySequence(Qt::CTRL | Qt::Key_Y) ||
+           pressed == QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z);
 }
 
 render::Primitive marker(const Eigen::Vector3d &at, double radius, render::Rgba colour, const std::string &name)
@@ -106,6 +131,8 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), document_(new Sce
                 fitNext_ = false;
                 if (!document_->problemError().isEmpty())
                     statusBar()->showMessage(tr("The scene cannot be planned: %1").arg(document_->problemError()));
+                else if (statusBar()->currentMessage().startsWith(tr("The scene cannot be planned")))
+                    statusBar()->clearMessage();
             });
     connect(document_, &SceneDocument::fileStateChanged, this, &MainWindow::updateTitle);
     connect(document_, &SceneDocument::problemChanged, this,
@@ -142,13 +169,49 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent), document_(new Sce
     autosave_->start();
 
     QSettings settings;
-    resize(1500, 940);
+    sizeToScreen();
     restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+    qApp->installEventFilter(this);
     updateTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    qApp->removeEventFilter(this);
+}
+
+void MainWindow::sizeToScreen()
+{
+    const QScreen *s = screen() != nullptr ? screen() : QGuiApplication::primaryScreen();
+    if (s == nullptr)
+        return;
+    const QRect available = s->availableGeometry();
+    // Most of the screen, leaving room for the window frame; never more than 1600 x 1000.
+    const QSize size(std::min(available.width() * 92 / 100, 1600), std::min(available.height() * 90 / 100, 1000));
+    resize(size);
+    move(available.center() - QPoint(size.width() / 2, size.height() / 2));
+    resizeDocks({compareDock_}, {std::min(380, size.height() * 3 / 10)}, Qt::Vertical);
+    resizeDocks({treeDock_, planningDock_}, {std::min(260, size.width() / 5), std::min(340, size.width() / 4)},
+                Qt::Horizontal);
+}
+
+bool MainWindow::eventFilter(QObject *watched, QEvent *event)
+{
+    if (event->type() == QEvent::ShortcutOverride && isUndoOrRedoKey(static_cast<QKeyEvent *>(event)))
+    {
+        // A spin box or line edit of the Properties panel would take Ctrl+Z for its own text (and its edit is
+        // already in the document since Enter): the document's undo runs instead. Other fields keep theirs.
+        auto *widget = qobject_cast<QWidget *>(watched);
+        if (widget != nullptr && properties_->isAncestorOf(widget) &&
+            (qobject_cast<QLineEdit *>(widget) != nullptr || qobject_cast<QAbstractSpinBox *>(widget) != nullptr))
+        {
+            event->ignore();
+            return true;
+        }
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
 
 QList<QDockWidget *> MainWindow::docks() const
 {
@@ -164,7 +227,7 @@ void MainWindow::buildDocks()
     tree_ = new QTreeWidget(this);
     tree_->setObjectName(QStringLiteral("sceneTree"));
     tree_->setHeaderHidden(true);
-    tree_->setMinimumWidth(220);
+    tree_->setMinimumWidth(160);
     connect(tree_, &QTreeWidget::itemSelectionChanged, this, &MainWindow::onTreeSelection);
     treeDock_ = new QDockWidget(tr("Scene"), this);
     treeDock_->setObjectName(QStringLiteral("sceneDock"));
@@ -175,22 +238,22 @@ void MainWindow::buildDocks()
     properties_->setObjectName(QStringLiteral("propertyPanel"));
     propertyDock_ = new QDockWidget(tr("Properties"), this);
     propertyDock_->setObjectName(QStringLiteral("propertyDock"));
-    propertyDock_->setWidget(properties_);
+    propertyDock_->setWidget(scrollable(properties_, propertyDock_));
     addDockWidget(Qt::LeftDockWidgetArea, propertyDock_);
 
     planning_ = new PlanningPanel(document_, this);
     planning_->setObjectName(QStringLiteral("planningPanel"));
-    planning_->setMinimumWidth(300);
+    planning_->setMinimumWidth(240);
     planningDock_ = new QDockWidget(tr("Planning"), this);
     planningDock_->setObjectName(QStringLiteral("planningDock"));
-    planningDock_->setWidget(planning_);
+    planningDock_->setWidget(scrollable(planning_, planningDock_));
     addDockWidget(Qt::RightDockWidgetArea, planningDock_);
 
     compare_ = new ComparePanel(document_, this);
     compare_->setObjectName(QStringLiteral("comparePanel"));
     compareDock_ = new QDockWidget(tr("Compare"), this);
     compareDock_->setObjectName(QStringLiteral("compareDock"));
-    compareDock_->setWidget(compare_);
+    compareDock_->setWidget(scrollable(compare_, compareDock_));
     addDockWidget(Qt::BottomDockWidgetArea, compareDock_);
 
     log_ = new LogPanel(this);
@@ -201,186 +264,6 @@ void MainWindow::buildDocks()
     addDockWidget(Qt::BottomDockWidgetArea, logDock_);
     tabifyDockWidget(compareDock_, logDock_);
     compareDock_->raise();
-    resizeDocks({compareDock_}, {380}, Qt::Vertical);
-    resizeDocks({treeDock_, planningDock_}, {260, 340}, Qt::Horizontal);
-}
-
-void MainWindow::buildActions()
-{
-    QStyle *s = style();
-    QMenu *file = menuBar()->addMenu(tr("&File"));
-    QAction *newAction = file->addAction(s->standardIcon(QStyle::SP_FileIcon), tr("&New"), this,
-                                         [this]()
-                                         {
-                                             if (!maybeSave())
-                                                 return;
-                                             fitNext_ = true;
-                                             try
-                                             {
-                                                 document_->newScene();
-                                             }
-                                             catch (const std::exception &e)
-                                             {
-                                                 showError(tr("New scene"), QString::fromStdString(e.what()));
-                                             }
-                                         });
-    newAction->setShortcut(QKeySequence::New);
-    QAction *openAction =
-        file->addAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this, &MainWindow::openDialog);
-    openAction->setShortcut(QKeySequence::Open);
-    recentMenu_ = file->addMenu(tr("Open &Recent"));
-    rebuildRecentMenu();
-    file->addAction(tr("&Import MoveIt .scene…"), this, &MainWindow::importDialog);
-    file->addSeparator();
-    QAction *saveAction =
-        file->addAction(s->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), this, &MainWindow::saveDocument);
-    saveAction->setShortcut(QKeySequence::Save);
-    QAction *saveAsAction = file->addAction(tr("Save &As…"), this, &MainWindow::saveDocumentAs);
-    saveAsAction->setShortcut(QKeySequence::SaveAs);
-    file->addSeparator();
-    QAction *quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
-
-    QMenu *edit = menuBar()->addMenu(tr("&Edit"));
-    QAction *undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
-    undo->setShortcut(QKeySequence::Undo);
-    undo->setIcon(s->standardIcon(QStyle::SP_ArrowBack));
-    QAction *redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
-    redo->setIcon(s->standardIcon(QStyle::SP_ArrowForward));
-    edit->addAction(undo);
-    edit->addAction(redo);
-    edit->addSeparator();
-    QAction *addBox = edit->addAction(tr("Add &Box"), this,
-                                      [this]() {
-                                          select({Selection::Kind::Obstacle, document_->addObstacle(ShapeKind::Box)});
-                                      });
-    QAction *addSphere =
-        edit->addAction(tr("Add S&phere"), this,
-                        [this]() {
-                            select({Selection::Kind::Obstacle, document_->addObstacle(ShapeKind::Sphere)});
-                        });
-    QAction *addCylinder =
-        edit->addAction(tr("Add &Cylinder"), this,
-                        [this]() {
-                            select({Selection::Kind::Obstacle, document_->addObstacle(ShapeKind::Cylinder)});
-                        });
-    edit->addAction(tr("Add Bézier control &point"), this,
-                    [this]() {
-                        select({Selection::Kind::ControlPoint, document_->addControlPoint()});
-                    });
-    duplicateAction_ =
-        edit->addAction(tr("&Duplicate"), this,
-                        [this]()
-                        {
-                            if (selection_.kind == Selection::Kind::Obstacle)
-                                select({Selection::Kind::Obstacle, document_->duplicateObstacle(selection_.index)});
-                        });
-    duplicateAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
-    deleteAction_ = edit->addAction(s->standardIcon(QStyle::SP_TrashIcon), tr("De&lete"), this,
-                                    [this]()
-                                    {
-                                        if (selection_.kind == Selection::Kind::Obstacle)
-                                            document_->removeObstacle(selection_.index);
-                                        else if (selection_.kind == Selection::Kind::ControlPoint)
-                                            document_->removeControlPoint(selection_.index);
-                                        else
-                                            return;
-                                        select({});
-                                    });
-    deleteAction_->setShortcut(QKeySequence::Delete);
-    duplicateAction_->setEnabled(false);
-    deleteAction_->setEnabled(false);
-
-    viewMenu_ = menuBar()->addMenu(tr("&View"));
-    QToolBar *viewBar = new QToolBar(tr("View"), this);
-    viewBar->setObjectName(QStringLiteral("viewToolBar"));
-    for (auto [name, preset, key] : {std::tuple{tr("&Iso"), render::CameraPreset::Iso, Qt::Key_1},
-                                     std::tuple{tr("&Top"), render::CameraPreset::Top, Qt::Key_2},
-                                     std::tuple{tr("&Front"), render::CameraPreset::Front, Qt::Key_3},
-                                     std::tuple{tr("&Side"), render::CameraPreset::Side, Qt::Key_4}})
-    {
-        QAction *a = viewMenu_->addAction(name, this, [this, p = preset]() { viewport_->setPreset(p); });
-        a->setShortcut(QKeySequence(Qt::CTRL | key));
-        viewBar->addAction(a);
-    }
-    QAction *fit = viewMenu_->addAction(tr("Fit to &scene"), this, [this]() { viewport_->fitToScene(); });
-    fit->setShortcut(QKeySequence(Qt::Key_F));
-    viewBar->addAction(fit);
-    viewMenu_->addSeparator();
-    for (QDockWidget *d : docks())
-        viewMenu_->addAction(d->toggleViewAction());
-
-    QMenu *paper = menuBar()->addMenu(tr("&Paper"));
-    const fs::path paperDir = scenesFolder() / "paper";
-    QStringList files =
-        QDir(QString::fromStdString(paperDir.string())).entryList({QStringLiteral("*.yaml")}, QDir::Files, QDir::Name);
-    for (const QString &f : files)
-    {
-        const fs::path path = paperDir / f.toStdString();
-        QString title = QFileInfo(f).baseName();
-        try
-        {
-            const std::string description = core::loadScene(path).description;
-            if (!description.empty())
-                title += QStringLiteral(" — ") + QString::fromStdString(description);
-        }
-        catch (const std::exception &)
-        {
-        }
-        paper->addAction(title, this,
-                         [this, path]()
-                         {
-                             if (maybeSave())
-                                 openFile(path);
-                         });
-    }
-    if (files.isEmpty())
-        paper->addAction(tr("(no paper scenes found in %1)").arg(QString::fromStdString(paperDir.string())))
-            ->setEnabled(false);
-
-    QMenu *help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&Controls"), this,
-                    [this]()
-                    {
-                        QMessageBox::information(
-                            this, tr("Controls"),
-                            tr("<b>View</b>: left drag orbits, middle drag or Shift+left drag pans, the wheel zooms; "
-                               "Ctrl+1…4 iso/top/front/side, F fits the scene.<br><b>Select</b>: click an obstacle "
-                               "in the view or any item in the Scene tree.<br><b>Move</b>: Ctrl+drag moves the "
-                               "selected obstacle, control point or start/goal tool target on the horizontal "
-                               "plane; Ctrl+Shift+drag moves it up and down.<br>Every edit can be undone."));
-                    });
-    help->addAction(tr("&About PathLab"), this,
-                    [this]()
-                    {
-                        QMessageBox::about(
-                            this, tr("About PathLab"),
-                            tr("<b>PathLab</b> %1<br>Collision-free path planning for the Lab-Volt 5250 with OMPL.<br>"
-                               "OpenGL: %2")
-                                .arg(QCoreApplication::applicationVersion(), viewport_->glDescription()));
-                    });
-
-    QToolBar *main = addToolBar(tr("File and edit"));
-    main->setObjectName(QStringLiteral("mainToolBar"));
-    main->addAction(newAction);
-    main->addAction(openAction);
-    main->addAction(saveAction);
-    main->addSeparator();
-    main->addAction(undo);
-    main->addAction(redo);
-    main->addSeparator();
-    main->addAction(addBox);
-    main->addAction(addSphere);
-    main->addAction(addCylinder);
-    main->addAction(duplicateAction_);
-    main->addAction(deleteAction_);
-    main->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-    // Undo and redo texts name the edit ("Undo Move box1"): icons only, so the toolbar does not jump.
-    for (QAction *a : {undo, redo})
-        if (auto *button = qobject_cast<QToolButton *>(main->widgetForAction(a)))
-            button->setToolButtonStyle(Qt::ToolButtonIconOnly);
-    addToolBar(viewBar);
 }
 
 void MainWindow::rebuildTree()
@@ -466,20 +349,23 @@ void MainWindow::refreshView(bool fit)
     if (!problem)
         return;
     view::ViewOptions options;
-    std::vector<view::PathView> paths;
+    const std::vector<view::PathView> paths = viewPaths();
     const auto &result = document_->planResult();
-    if (result && !result->jointPath.empty())
-        paths.push_back({result->planner, result->jointPath, std::nullopt});
-    for (auto &p : compare_->bestPaths())
-        paths.push_back(std::move(p));
     const Selection &sel = selection_;
     std::optional<Eigen::Vector3d> anchor;
+    // The animation, when it is under way, shows even while an endpoint is selected (its marker stays).
+    const auto animated = planning_->animatedConfiguration();
+    const bool animating = animated && planning_->scrubber()->value() > 0;
+    if (animating)
+        options.robotAt = *animated;
     if (sel.kind == Selection::Kind::Start || sel.kind == Selection::Kind::Goal)
     {
         // Show the arm at the endpoint being edited, with whatever it hits highlighted.
         const std::vector<double> q =
             document_->endpointJoints(sel.kind == Selection::Kind::Start ? Endpoint::Start : Endpoint::Goal);
-        if (q.size() == problem->robot().dof())
+        if (q.size() == problem->robot().dof() && animating)
+            anchor = problem->toolPoint(q.data());
+        else if (q.size() == problem->robot().dof())
         {
             options.robotAt = q;
             const core::CollisionReport report = document_->checkConfiguration(q);
@@ -494,9 +380,7 @@ void MainWindow::refreshView(bool fit)
             anchor = problem->toolPoint(q.data());
         }
     }
-    else if (const auto q = planning_->animatedConfiguration(); q && planning_->scrubber()->value() > 0)
-        options.robotAt = *q;
-    else if (!problem->startStatus().valid)
+    else if (!animating && !problem->startStatus().valid)
     {
         // The arm is drawn at the start: show what makes the start unusable.
         for (const auto &pair : problem->startStatus().collision.pairs)
@@ -522,6 +406,7 @@ void MainWindow::refreshView(bool fit)
     if (sel.kind == Selection::Kind::Obstacle && anchor)
         options.highlightObstacles.push_back(document_->scene().obstacles[static_cast<std::size_t>(sel.index)].name);
     render::Scene scene = view::makeRenderScene(*problem, paths, options);
+    dropGhostsOnTheArm(scene);
     // A rim alone is easy to miss on a small link: colliding links turn red and colliding obstacles yellow.
     auto contains = [](const std::vector<std::string> &names, const std::string &name)
     {
@@ -549,6 +434,50 @@ void MainWindow::refreshView(bool fit)
     viewport_->setDragAnchor(anchor);
     viewport_->setPlanar(problem->workspaceDimension() == 2);
     viewport_->setRenderScene(std::move(scene), fit);
+}
+
+std::vector<view::PathView> MainWindow::viewPaths() const
+{
+    // The comparison's best paths in the colours of its table and charts, then the last plan, labelled as a
+    // plan and in a colour none of them has: one legend entry and one colour per path.
+    std::vector<view::PathView> paths = compare_->bestPaths();
+    const auto &result = document_->planResult();
+    if (!result || result->jointPath.empty())
+        return paths;
+    std::string label = result->planner;
+    const bool compared = std::any_of(paths.begin(), paths.end(), [&](const auto &p) { return p.label == label; });
+    if (compared)
+        label += " (plan)";
+    auto taken = [&](const render::Rgba &c)
+    {
+        return std::any_of(paths.begin(), paths.end(),
+                           [&](const view::PathView &p)
+                           { return p.color && p.color->r == c.r && p.color->g == c.g && p.color->b == c.b; });
+    };
+    render::Rgba colour = view::plannerColor(result->planner);
+    for (std::size_t i = 0; taken(colour) && i < charts::kPaletteSize; ++i)
+        colour = render::paletteColor(i);
+    paths.insert(paths.begin(), view::PathView{label, result->jointPath, colour});
+    return paths;
+}
+
+void MainWindow::dropGhostsOnTheArm(render::Scene &scene)
+{
+    // A translucent pose exactly where the solid arm is z-fights with it (flickering stripes) and tints it (a
+    // purple goal overlay reads as the collision red): the solid arm alone says where it is.
+    std::vector<const render::Primitive *> solid;
+    for (const auto &p : scene.primitives)
+        if (!p.ghost)
+            solid.push_back(&p);
+    std::erase_if(scene.primitives,
+                  [&](const render::Primitive &ghost)
+                  {
+                      return ghost.ghost && std::any_of(solid.begin(), solid.end(),
+                                                        [&](const render::Primitive *p) {
+                                                            return p->name == ghost.name && p->shape == ghost.shape &&
+                                                                   p->pose.isApprox(ghost.pose, 1e-9);
+                                                        });
+                  });
 }
 
 void MainWindow::onPrimitiveClicked(const QString &name)
@@ -598,15 +527,22 @@ void MainWindow::updateTitle()
 
 bool MainWindow::openFile(const fs::path &file)
 {
+    // The selection goes either way (the tree, Properties and the actions agree): the old scene's items are
+    // about to go, and after a failure what was selected may be half-edited.
+    select({});
     try
     {
         fitNext_ = true;
-        selection_ = {};
-        properties_->setSelection({});
         document_->open(file);
         addRecentFile(document_->filePath());
         setLastFolder(file);
-        log_->append(core::LogLevel::Info, tr("opened %1").arg(QString::fromStdString(file.string())));
+        const QString opened = QString::fromStdString(document_->filePath().string());
+        log_->append(core::LogLevel::Info, tr("opened %1").arg(opened));
+        // Replaces an earlier error; a bundled scene says it is kept as it is.
+        statusBar()->showMessage(isBundledScene(document_->filePath()) ?
+                                     tr("Opened %1: a bundled scene, saved with Save As").arg(opened) :
+                                     tr("Opened %1").arg(opened),
+                                 6000);
         return true;
     }
     catch (const std::exception &e)
@@ -715,7 +651,7 @@ bool MainWindow::maybeSave()
         return true;
     const auto answer = QMessageBox::warning(
         this, tr("Unsaved changes"), tr("%1 has unsaved changes. Save them?").arg(document_->displayName()),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);  // Enter changes nothing
     if (answer == QMessageBox::Save)
         return saveDocument();
     return answer == QMessageBox::Discard;
@@ -773,30 +709,35 @@ void MainWindow::rebuildRecentMenu()
 {
     recentMenu_->clear();
     const QStringList recent = QSettings().value(QStringLiteral("files/recent")).toStringList();
+    const QString home = QDir::homePath();
     for (const QString &path : recent)
+    {
+        // The file name and its folder (~ for home): two bezier_case1.yaml in different folders differ.
+        QString folder = QFileInfo(path).absolutePath();
+        if (folder.startsWith(home))
+            folder = QStringLiteral("~") + folder.mid(home.size());
         recentMenu_
-            ->addAction(QFileInfo(path).fileName(), this,
+            ->addAction(QStringLiteral("%1  —  %2").arg(QFileInfo(path).fileName(), folder), this,
                         [this, path]()
                         {
                             if (maybeSave())
                                 openFile(path.toStdString());
                         })
             ->setToolTip(path);
+    }
     recentMenu_->setEnabled(!recent.isEmpty());
 }
 
 bool MainWindow::openStartupScene(const QString &file)
 {
-    bool opened = false;
-    if (!file.isEmpty())
-        opened = openFile(file.toStdString());
+    // A file named on the command line that does not open gives an empty untitled scene, never a bundled one
+    // that could be edited in place; without a file the paper's first case opens (bundled: saved only as a copy).
     const auto first = scenesFolder() / "paper" / "bezier_case1.yaml";
-    if (!opened && fs::exists(first))
-        opened = openFile(first);
-    if (opened)
+    if (!file.isEmpty() ? openFile(file.toStdString()) : fs::exists(first) && openFile(first))
         return true;
     try
     {
+        fitNext_ = true;
         document_->newScene();
         return true;
     }

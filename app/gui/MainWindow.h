@@ -9,6 +9,7 @@
 #include <QtWidgets/QMainWindow>
 
 #include "SceneDocument.h"
+#include "pathlab/view/SceneView.h"
 
 QT_FORWARD_DECLARE_CLASS(QTreeWidget)
 QT_FORWARD_DECLARE_CLASS(QTreeWidgetItem)
@@ -16,6 +17,7 @@ QT_FORWARD_DECLARE_CLASS(QDockWidget)
 QT_FORWARD_DECLARE_CLASS(QMenu)
 QT_FORWARD_DECLARE_CLASS(QTimer)
 QT_FORWARD_DECLARE_CLASS(QAction)
+QT_FORWARD_DECLARE_CLASS(QToolBar)
 
 namespace pathlab::gui
 {
@@ -85,9 +87,20 @@ public:
 
 protected:
     void closeEvent(QCloseEvent *event) override;
+    /// Ctrl+Z, Ctrl+Y and Ctrl+Shift+Z in a property field undo and redo the document, not the field's text.
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     void buildActions();
+    void buildFileMenu();
+    void buildEditMenu();
+    void buildViewMenu();
+    void buildPlanningMenu();
+    void buildPaperMenu();
+    void buildHelpMenu();
+    void buildToolBars();
+    /// The first window's size: most of the screen, with the docks in proportion.
+    void sizeToScreen();
     void buildDocks();
     void rebuildTree();
     void syncTreeSelection();
@@ -100,6 +113,10 @@ private:
     void exportComparison();
     void addRecentFile(const std::filesystem::path &file);
     void rebuildRecentMenu();
+    /// The paths the view shows: each once in the legend and each in its own colour.
+    std::vector<view::PathView> viewPaths() const;
+    /// Removes translucent start/goal primitives lying exactly on the solid arm.
+    static void dropGhostsOnTheArm(render::Scene &scene);
     void onPrimitiveClicked(const QString &name);
     void onDragMoved(const Eigen::Vector3d &position, bool finished);
     void onTreeSelection();
@@ -122,6 +139,19 @@ private:
     QMenu *recentMenu_ = nullptr;
     QMenu *viewMenu_ = nullptr;
     QTimer *autosave_ = nullptr;
+    struct Actions
+    {
+        QAction *newScene = nullptr;
+        QAction *open = nullptr;
+        QAction *save = nullptr;
+        QAction *undo = nullptr;
+        QAction *redo = nullptr;
+        QAction *addBox = nullptr;
+        QAction *addSphere = nullptr;
+        QAction *addCylinder = nullptr;
+        QAction *plan = nullptr;
+        QToolBar *viewBar = nullptr;
+    } actions_;
     QAction *duplicateAction_ = nullptr;
     QAction *deleteAction_ = nullptr;
     Selection selection_;

@@ -192,7 +192,12 @@ private slots:
         options.robotAt = *q;
         options.ghosts = false;
         const render::Scene expected = view::makeRenderScene(*problem, {}, options);
-        const std::string tool = problem->robot().links().back().name;
+        // The outermost link that is drawn (the tool link itself may have no geometry).
+        std::string tool;
+        for (const auto &link : problem->robot().links())
+            for (const auto &p : expected.primitives)
+                if (!p.ghost && p.name == link.name)
+                    tool = link.name;
         auto solidPose = [&](const render::Scene &scene) -> std::optional<Eigen::Vector3d>
         {
             for (const auto &p : scene.primitives)
@@ -280,7 +285,7 @@ private slots:
         const Selection shown = window_->properties()->selection();
         QCOMPARE(shown.kind, window_->selection().kind);
         if (shown.kind == Selection::Kind::None)
-            QVERIFY2(items.isEmpty(), qPrintable(items.front()->text(0)));
+            QVERIFY2(items.isEmpty(), qPrintable(items.isEmpty() ? QString() : items.front()->text(0)));
         else
             QVERIFY(items.size() == 1 && items.front()->text(0).startsWith(QStringLiteral("Start")));
         window_->select({});
