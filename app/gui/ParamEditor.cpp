@@ -162,7 +162,12 @@ void ParamEditor::setPlanner(const std::string &planner, const ompl::base::Space
                 .arg(QString::fromStdString(param.name), QString::fromStdString(param.defaultValue),
                      param.range.empty() ? QString() : tr(", range %1").arg(QString::fromStdString(param.range))));
         setValueOf(field, param.defaultValue);
-        auto *label = new QLabel(QString::fromStdString(param.name), this);
+        // A long name (failed_expansion_score_factor) is elided in the middle rather than widening the dock; the
+        // tooltip has it in full.
+        auto *label = new QLabel(this);
+        const QString name = QString::fromStdString(param.name);
+        label->setText(
+            label->fontMetrics().elidedText(name, Qt::ElideMiddle, 18 * label->fontMetrics().averageCharWidth()));
         label->setToolTip(field.editor->toolTip());
         form_->addRow(label, field.editor);
         fields_.push_back(field);

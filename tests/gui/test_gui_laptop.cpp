@@ -105,6 +105,7 @@ private slots:
                 label = l;
         QVERIFY(label != nullptr);
         const int needed = label->fontMetrics().horizontalAdvance(QStringLiteral("failed_expansion_score_factor"));
+        QVERIFY2(label->sizeHint().width() < needed, "the full name sets the dock's width");
         if (label->width() < needed)
             QVERIFY2(label->text() != QStringLiteral("failed_expansion_score_factor"), "clipped, not elided");
         QVERIFY(planning->width() <= window_->width() / 2);

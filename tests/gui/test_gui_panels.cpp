@@ -57,6 +57,30 @@ private slots:
         QVERIFY2(status->text().isEmpty(), qPrintable(status->text()));
     }
 
+    // Issue 19, "what users expect": a joint value typed beside its slider sets that joint (degrees), one undo step.
+    void typedJointValueSetsTheJoint()
+    {
+        SceneDocument doc;
+        doc.open(test::paperScene("bezier_case1"));
+        PropertyPanel panel(&doc);
+        panel.setSelection({Selection::Kind::Start});
+        const std::vector<double> before = doc.endpointJoints(Endpoint::Start);
+        auto *base = field<QDoubleSpinBox>(panel, "jointValue0");
+        QVERIFY(std::abs(base->value() - before[0] * 180.0 / M_PI) < 0.06);
+        base->setValue(30.0);
+        const std::vector<double> after = doc.endpointJoints(Endpoint::Start);
+        QVERIFY(std::abs(after[0] - 30.0 * M_PI / 180.0) < 1e-9);
+        for (std::size_t j = 1; j < after.size(); ++j)
+            QCOMPARE(after[j], before[j]);
+        QCOMPARE(panel.jointSliders()[0]->value(),
+                 static_cast<int>(
+                     std::lround((after[0] - doc.problem()->robot().joints()[0].lower) /
+                                 (doc.problem()->robot().joints()[0].upper - doc.problem()->robot().joints()[0].lower) *
+                                 panel.jointSliders()[0]->maximum())));
+        doc.undoStack()->undo();
+        QCOMPARE(doc.endpointJoints(Endpoint::Start), before);
+    }
+
     // Issue 19, item 10: a sphere has no orientation to edit.
     void sphereShowsNoOrientation()
     {
