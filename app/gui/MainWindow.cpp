@@ -192,7 +192,8 @@ void MainWindow::sizeToScreen()
     resize(size);
     move(available.center() - QPoint(size.width() / 2, size.height() / 2));
     resizeDocks({compareDock_}, {std::min(380, size.height() * 3 / 10)}, Qt::Vertical);
-    resizeDocks({treeDock_, planningDock_}, {std::min(260, size.width() / 5), std::min(340, size.width() / 4)},
+    // The left docks wide enough for a joint's slider and typed value, the centre keeping over half the width.
+    resizeDocks({treeDock_, planningDock_}, {std::min(300, size.width() * 26 / 100), std::min(340, size.width() / 4)},
                 Qt::Horizontal);
 }
 
@@ -539,10 +540,11 @@ bool MainWindow::openFile(const fs::path &file)
         const QString opened = QString::fromStdString(document_->filePath().string());
         log_->append(core::LogLevel::Info, tr("opened %1").arg(opened));
         // Replaces an earlier error; a bundled scene says it is kept as it is.
-        statusBar()->showMessage(isBundledScene(document_->filePath()) ?
-                                     tr("Opened %1: a bundled scene, saved with Save As").arg(opened) :
-                                     tr("Opened %1").arg(opened),
-                                 6000);
+        statusBar()->showMessage(
+            isBundledScene(document_->filePath()) ?
+                tr("Opened %1: a bundled scene, so Save As keeps your changes in a copy").arg(opened) :
+                tr("Opened %1").arg(opened),
+            6000);
         return true;
     }
     catch (const std::exception &e)
