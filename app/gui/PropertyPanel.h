@@ -55,6 +55,7 @@ private:
     void commitSliders();
     void commitToolTarget();
     void commitJointValue(std::size_t joint);
+    void commitToolPose();
     void refreshRobotPage();
     void refreshObstaclePage();
     void refreshEndpointPage();
@@ -87,6 +88,8 @@ private:
     std::vector<QDoubleSpinBox *> sliderLabels_;  ///< the typed value beside each slider
     QLabel *collision_ = nullptr;
     QDoubleSpinBox *tool_[3] = {};
+    QDoubleSpinBox *toolAngle_[2] = {};  ///< tool pitch and roll (degrees)
+    QFormLayout *toolForm_ = nullptr;
     QLabel *ikStatus_ = nullptr;
     // Control point page.
     QDoubleSpinBox *point_[3] = {};
