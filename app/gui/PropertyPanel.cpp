@@ -159,20 +159,6 @@ QWidget *PropertyPanel::buildEndpointPage()
         connect(tool_[i], &QDoubleSpinBox::valueChanged, this, [this]() { commitToolTarget(); });
         form->addRow(tr("Tool %1").arg(QLatin1String(axes[i])), tool_[i]);
     }
-    // The tool's orientation (closed-form arms): pitch is the tool axis' elevation (−90° = gripper down).
-    const char *angles[2] = {"Tool pitch", "Tool roll"};
-    for (int i = 0; i < 2; ++i)
-    {
-        toolAngle_[i] = new QDoubleSpinBox(toolBox);
-        toolAngle_[i]->setObjectName(i == 0 ? QStringLiteral("toolPitch") : QStringLiteral("toolRoll"));
-        toolAngle_[i]->setRange(-180.0, 180.0);
-        toolAngle_[i]->setDecimals(1);
-        toolAngle_[i]->setSuffix(QStringLiteral(" °"));
-        toolAngle_[i]->setKeyboardTracking(false);
-        connect(toolAngle_[i], &QDoubleSpinBox::valueChanged, this, [this]() { commitToolPose(); });
-        form->addRow(tr(angles[i]), toolAngle_[i]);
-    }
-    toolForm_ = form;
     ikStatus_ = new QLabel(toolBox);
     ikStatus_->setObjectName(QStringLiteral("ikStatus"));
     ikStatus_->setWordWrap(true);
@@ -433,13 +419,6 @@ void PropertyPanel::refreshEndpointPage()
             tool_[i]->setEnabled(!(scene.planar() && i == 2));
         }
     }
-    const std::optional<core::ToolTarget> pose = document_->endpointToolPose(endpoint);
-    for (int i = 0; i < 2; ++i)
-    {
-        toolForm_->setRowVisible(toolAngle_[i], pose.has_value());
-        if (pose)
-            toolAngle_[i]->setValue((i == 0 ? *pose->pitch : *pose->roll) * kDeg);
-    }
 }
 
 void PropertyPanel::refreshPointPage()
@@ -545,25 +524,6 @@ void PropertyPanel::commitToolTarget()
                            .arg(p.y() * scale, 0, 'g', 6)
                            .arg(p.z() * scale, 0, 'g', 6)
                            .arg(unit));
-}
-
-void PropertyPanel::commitToolPose()
-{
-    if (updating_ || (selection_.kind != Selection::Kind::Start && selection_.kind != Selection::Kind::Goal))
-        return;
-    const Endpoint endpoint = selection_.kind == Selection::Kind::Start ? Endpoint::Start : Endpoint::Goal;
-    std::optional<core::ToolTarget> pose = document_->endpointToolPose(endpoint);
-    if (!pose)
-        return;
-    pose->pitch = toolAngle_[0]->value() / kDeg;
-    pose->roll = toolAngle_[1]->value() / kDeg;
-    const double pitch = toolAngle_[0]->value();
-    if (document_->setEndpointToolPose(endpoint, *pose))
-        return;
-    refresh();
-    ikStatus_->setText(tr("<span style='color:#c62828'>The tool cannot point at %1° pitch from here: no joint "
-                          "configuration within the limits reaches this pose.</span>")
-                           .arg(pitch, 0, 'f', 1));
 }
 
 void PropertyPanel::commitJointValue(std::size_t joint)

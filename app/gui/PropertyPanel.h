@@ -55,7 +55,6 @@ private:
     void commitSliders();
     void commitToolTarget();
     void commitJointValue(std::size_t joint);
-    void commitToolPose();
     void refreshRobotPage();
     void refreshObstaclePage();
     void refreshEndpointPage();
@@ -88,8 +87,6 @@ private:
     std::vector<QDoubleSpinBox *> sliderLabels_;  ///< the typed value beside each slider
     QLabel *collision_ = nullptr;
     QDoubleSpinBox *tool_[3] = {};
-    QDoubleSpinBox *toolAngle_[2] = {};  ///< tool pitch and roll (degrees)
-    QFormLayout *toolForm_ = nullptr;
     QLabel *ikStatus_ = nullptr;
     // Control point page.
     QDoubleSpinBox *point_[3] = {};

@@ -18,7 +18,6 @@
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/SceneIO.h"
-#include "pathlab/core/ToolKinematics5250.h"
 
 namespace pathlab::gui
 {
@@ -550,46 +549,6 @@ bool SceneDocument::setEndpointTool(Endpoint endpoint, const Eigen::Vector3d &to
     if (!ok)
         return false;
     setEndpointJoints(endpoint, q, mergeKey);
-    return true;
-}
-
-namespace
-{
-
-const core::LabVolt5250ToolKinematics *closedForm(const core::PlanningProblem *problem)
-{
-    return problem == nullptr ? nullptr :
-                                dynamic_cast<const core::LabVolt5250ToolKinematics *>(problem->toolKinematics().get());
-}
-
-}  // namespace
-
-std::optional<core::ToolTarget> SceneDocument::endpointToolPose(Endpoint endpoint) const
-{
-    const auto *kinematics = closedForm(problem_.get());
-    const std::vector<double> q = endpointJoints(endpoint);
-    if (kinematics == nullptr || q.size() != core::LabVolt5250Kinematics::kJoints)
-        return std::nullopt;
-    core::LabVolt5250Kinematics::Joints joints{};
-    std::copy(q.begin(), q.end(), joints.begin());
-    const core::LabVolt5250Kinematics::Target t = kinematics->kinematics().target(joints);
-    return core::ToolTarget{t.position, t.pitch, t.roll};
-}
-
-bool SceneDocument::setEndpointToolPose(Endpoint endpoint, const core::ToolTarget &pose, int mergeKey)
-{
-    const auto *kinematics = closedForm(problem_.get());
-    const std::optional<core::ToolTarget> current = endpointToolPose(endpoint);
-    if (kinematics == nullptr || !current)
-        return false;
-    const core::LabVolt5250Kinematics::Target target{pose.position, pose.pitch.value_or(*current->pitch),
-                                                     pose.roll.value_or(*current->roll)};
-    const core::LabVolt5250Kinematics::Result result = kinematics->kinematics().solve(target);
-    const int best = core::LabVolt5250Kinematics::nearest(result, endpointJoints(endpoint).data());
-    if (best < 0)
-        return false;
-    const auto &q = result[static_cast<std::size_t>(best)].q;
-    setEndpointJoints(endpoint, std::vector<double>(q.begin(), q.end()), mergeKey);
     return true;
 }
 

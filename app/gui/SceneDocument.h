@@ -137,13 +137,6 @@ public:
     /// from the current joints as seed, so the arm keeps its branch while dragging.
     /// @return false (and nothing changes) when the point is out of reach.
     bool setEndpointTool(Endpoint endpoint, const Eigen::Vector3d &toolPoint, int mergeKey = 0);
-    /// The start's or goal's tool pose as the scene format writes it (tool point, pitch, roll), from the closed-form
-    /// kinematics; unset for robots without one (point robots, arms other than the 5250).
-    std::optional<core::ToolTarget> endpointToolPose(Endpoint endpoint) const;
-    /// Start or goal from a full tool pose (point, pitch, roll; unset pitch or roll: kept as it is), by the
-    /// closed-form inverse kinematics, on the branch nearest the current joints.
-    /// @return false (and nothing changes) when the pose is out of reach or there is no closed form.
-    bool setEndpointToolPose(Endpoint endpoint, const core::ToolTarget &pose, int mergeKey = 0);
     void setControlPoint(int index, const Eigen::Vector3d &point, int mergeKey = 0);
     /// Adds a Bézier control point after the last one (creating the polygon from start to goal if none).
     int addControlPoint();

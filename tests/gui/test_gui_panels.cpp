@@ -81,28 +81,6 @@ private slots:
         QCOMPARE(doc.endpointJoints(Endpoint::Start), before);
     }
 
-    // Issue 19, "what users expect": the tool target's orientation. The paper's goal points the gripper down
-    // (pitch -90 deg); a typed pitch turns the tool about the same point.
-    void toolPitchIsEditable()
-    {
-        SceneDocument doc;
-        doc.open(test::paperScene("bezier_case1"));
-        PropertyPanel panel(&doc);
-        panel.setSelection({Selection::Kind::Goal});
-        auto *pitch = field<QDoubleSpinBox>(panel, "toolPitch");
-        QVERIFY2(std::abs(pitch->value() + 90.0) < 0.05, qPrintable(QString::number(pitch->value())));
-        const std::vector<double> before = doc.endpointJoints(Endpoint::Goal);
-        const Eigen::Vector3d point = doc.endpointToolPose(Endpoint::Goal)->position;
-        pitch->setValue(-60.0);
-        const auto pose = doc.endpointToolPose(Endpoint::Goal);
-        QVERIFY(pose.has_value());
-        QVERIFY2(std::abs(*pose->pitch * 180.0 / M_PI + 60.0) < 1e-6, qPrintable(QString::number(*pose->pitch)));
-        QVERIFY((pose->position - point).norm() < 1e-6);
-        doc.undoStack()->undo();
-        QCOMPARE(doc.endpointJoints(Endpoint::Goal), before);
-        QVERIFY(std::abs(pitch->value() + 90.0) < 0.05);
-    }
-
     // Issue 19, item 10: a sphere has no orientation to edit.
     void sphereShowsNoOrientation()
     {
