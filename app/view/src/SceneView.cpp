@@ -109,7 +109,8 @@ void addRobot(render::Scene &scene, const core::PlanningProblem &problem, const 
 // The scene's obstacles, one primitive each (one per part for a mesh). Planar scenes draw walls as floor slabs.
 void addObstacles(render::Scene &scene, const core::Scene &coreScene, const ViewOptions &options, bool planar)
 {
-    const render::Rgba obstacleColor = render::rgb(0xc8553d);
+    // Slate: obstacles must not read as the collision red (their colliding ones turn yellow in the app).
+    const render::Rgba obstacleColor = render::rgb(0x78869b);
     for (const core::SceneObstacle &o : coreScene.obstacles)
     {
         const bool lit = std::find(options.highlightObstacles.begin(), options.highlightObstacles.end(), o.name) !=
