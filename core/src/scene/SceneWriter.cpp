@@ -510,16 +510,13 @@ void saveScene(const Scene &scene, const std::filesystem::path &file, const Scen
         rebase(r->urdf, r->urdfPath);
         rebase(r->srdf, r->srdfPath);
     }
-    add("units", std::string("units: {length: ") + lengthUnitName(units_.length) +
-                     ", angle: " + angleUnitName(units_.angle) + "}\n");
-    if (!scene_.packages.empty())
-    {
-        std::string line = "packages: [";
-        for (std::size_t i = 0; i < scene_.packages.size(); ++i)
-            line += (i > 0 ? ", " : "") + yamlString(scene_.packages[i]);
-        add("packages", line + "]\n");
-    }
-    add("robot", "robot: " + robot() + "\n");
+    for (SceneObstacle &o : copy.obstacles)
+        if (auto *m = std::get_if<MeshShape>(&o.geometry))
+            rebase(m->file, m->path);
+    const std::vector<std::filesystem::path> folders = scene.packageFolders();
+    for (std::size_t i = 0; i < copy.packages.size(); ++i)
+        rebase(copy.packages[i], folders[i]);
+    writeFileAtomically(file, emitScene(copy, options), writer);
 }
 
 }  // namespace pathlab::core
