@@ -16,6 +16,8 @@
 
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Error.h"
+#include "pathlab/core/Mesh.h"
+#include "pathlab/core/SceneGeometry.h"
 #include "pathlab/core/SceneIO.h"
 
 namespace pathlab::gui
@@ -399,20 +401,37 @@ int SceneDocument::addObstacle(ShapeKind kind)
 namespace
 {
 
-// Half the side of an axis-aligned cube around the obstacle's position that holds it (m).
-double halfExtent(const core::SceneObstacle &o)
+// Half the side of an axis-aligned cube around the obstacle's position that holds it (m). A mesh that cannot be
+// read counts as a point here: the scene's own check reports it.
+double halfExtent(const core::Scene &scene, const core::SceneObstacle &o)
 {
     const bool turned = !o.rpy.isZero();
     return std::visit(
-        [turned](const auto &g) -> double
+        [&](const auto &g) -> double
         {
             using G = std::decay_t<decltype(g)>;
             if constexpr (std::is_same_v<G, core::BoxShape>)
                 return turned ? 0.5 * g.size.norm() : 0.5 * g.size.maxCoeff();
             else if constexpr (std::is_same_v<G, core::SphereShape>)
                 return g.radius;
-            else if constexpr (std::is_same_v<G, core::CylinderShape>)
+            else if constexpr (std::is_same_v<G, core::CylinderShape> || std::is_same_v<G, core::ConeShape>)
                 return turned ? std::hypot(g.radius, 0.5 * g.length) : std::max(g.radius, 0.5 * g.length);
+            else if constexpr (std::is_same_v<G, core::MeshShape>)
+            {
+                try
+                {
+                    const core::Shape shape = core::meshShape(scene, o, g);
+                    if (!shape.mesh || shape.mesh->bounds.isEmpty())
+                        return 0.0;
+                    const Eigen::AlignedBox3d &b = shape.mesh->bounds;
+                    return std::max(b.min().cwiseAbs().maxCoeff(), b.max().cwiseAbs().maxCoeff()) *
+                           (turned ? std::sqrt(3.0) : 1.0);
+                }
+                catch (const std::exception &)
+                {
+                    return 0.0;
+                }
+            }
             else
                 return std::max(g.from.norm(), g.to.norm()) + g.thickness + g.height;
         },
@@ -429,9 +448,10 @@ Eigen::Vector3d SceneDocument::freePlace(const Eigen::Vector3d &wanted, double s
     const Eigen::Vector3d centre = (wanted * 1000.0).array().round().matrix() / 1000.0;
     auto isFree = [&](const Eigen::Vector3d &p)
     {
-        return std::all_of(scene_.obstacles.begin(), scene_.obstacles.end(),
-                           [&](const core::SceneObstacle &o)
-                           { return (p - o.position).cwiseAbs().maxCoeff() >= 0.5 * size + halfExtent(o) - 1e-9; });
+        return std::all_of(
+            scene_.obstacles.begin(), scene_.obstacles.end(),
+            [&](const core::SceneObstacle &o)
+            { return (p - o.position).cwiseAbs().maxCoeff() >= 0.5 * size + halfExtent(scene_, o) - 1e-9; });
     };
     for (int ring = 0; ring < 20; ++ring)
         for (int dy = -ring; dy <= ring; ++dy)
