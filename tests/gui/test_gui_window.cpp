@@ -270,6 +270,8 @@ private slots:
     void sceneScreenshotIsNotBlank()
     {
         window_->select({Selection::Kind::Obstacle, 0});
+        // The status bar is the plain comparison area below: without the opening message, however long its path.
+        window_->statusBar()->clearMessage();
         QTest::qWait(100);
         const QImage shot = window_->grab().toImage();
         saveShot(shot, QStringLiteral("gui-scene.png"));

@@ -59,10 +59,13 @@ echo "== dlopen_planners by soname"
 cmake -S "$src/examples/dlopen_planners" -B "$work/dlopen" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$prefix" -DDLOPEN_PLANNERS_LOADER_DIRS="$libdir" "${hide[@]}" >/dev/null
 cmake --build "$work/dlopen" >/dev/null
-if strings "$work/dlopen/dlopen_planners" | grep -qF "$prefix"; then
+# The strings are read whole first: `strings | grep -q` under pipefail fails whenever grep's early exit kills
+# strings with SIGPIPE.
+names=$(strings "$work/dlopen/dlopen_planners")
+if grep -qF "$prefix" <<<"$names"; then
   echo "dlopen_planners has the library's path built in, not its soname"; exit 1
 fi
-strings "$work/dlopen/dlopen_planners" | grep -qx "libpathlab_planners.so.0" ||
+grep -qx "libpathlab_planners.so.0" <<<"$names" ||
   { echo "dlopen_planners does not name libpathlab_planners.so.0"; exit 1; }
 # LD_LIBRARY_PATH stands in for the ld.so.conf entry a standard prefix has.
 LD_LIBRARY_PATH="$libdir" "$work/dlopen/dlopen_planners"

@@ -23,6 +23,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/base/spaces/SO3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -211,19 +212,19 @@ inline Problem makeProblem(unsigned int dim, double lo, double hi, std::vector<S
     return {si, startAndGoal(si, start, goal), start, goal};
 }
 
-/// SO(2) from 0 to 1 rad, every state valid: a space that is no RealVectorStateSpace.
-inline Problem circleProblem()
+/// A problem in SO(3): joint-space curves cannot live there (quaternions are neither real vectors nor SO(2) angles).
+inline Problem rotationProblem()
 {
-    auto space = std::make_shared<ob::SO2StateSpace>();
+    auto space = std::make_shared<ob::SO3StateSpace>();
     auto si = std::make_shared<ob::SpaceInformation>(space);
     si->setStateValidityChecker([](const ob::State *) { return true; });
     si->setup();
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<ob::SO2StateSpace> start(space), goal(space);
-    start->value = 0.0;
-    goal->value = 1.0;
+    ob::ScopedState<ob::SO3StateSpace> start(space), goal(space);
+    start->setIdentity();
+    goal->setAxisAngle(0.0, 0.0, 1.0, 1.0);
     pdef->setStartAndGoalStates(start, goal);
-    return {si, pdef, Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 1.0)};
+    return {si, pdef, Eigen::VectorXd::Constant(3, 0.0), Eigen::VectorXd::Constant(3, 1.0)};
 }
 
 /// Independent re-check: every straight segment sampled at a tenth of the planner's resolution (the

@@ -349,15 +349,16 @@ TEST(BezierPaperStatusRule, BadInputIsUnsupportedNotTimeout)
         EXPECT_NE(planner.lastReport().message.find("at least two control points"), std::string::npos);
     }
     {
-        // Joint values need a RealVectorStateSpace.
-        SCOPED_TRACE("SO(2)");
-        const Problem p = circleProblem();
+        // Joint values need real vectors and SO(2) angles (issue 15 made SO(2) one of them).
+        SCOPED_TRACE("SO(3)");
+        const Problem p = rotationProblem();
         BezierPaper planner(p.si);
         planner.setProblemDefinition(p.pdef);
-        planner.setControlPoints({Eigen::VectorXd::Constant(1, 0.0), Eigen::VectorXd::Constant(1, 1.0)});
+        planner.setControlPoints({p.start, p.goal});
         EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::ABORT);
         EXPECT_EQ(planner.lastReport().outcome, SolveOutcome::UnsupportedProblem);
-        EXPECT_NE(planner.lastReport().message.find("need a RealVectorStateSpace"), std::string::npos);
+        EXPECT_NE(planner.lastReport().message.find("need a space of real vectors and SO2 angles"), std::string::npos)
+            << planner.lastReport().message;
     }
 }
 

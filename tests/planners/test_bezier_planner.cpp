@@ -315,13 +315,14 @@ TEST(BezierPlanner, TerminationConditionIsHonoured)
 
 TEST(BezierStatusRule, ASpaceTheCurvesCannotLiveInIsAbortNotTimeout)
 {
-    // Joint-space curves need a RealVectorStateSpace: on SO(2) without tool kinematics no amount of time helps.
-    const Problem p = circleProblem();
+    // Joint-space curves need real vectors and SO(2) angles: on SO(3) without tool kinematics no amount of time
+    // helps.
+    const Problem p = rotationProblem();
     Bezier planner(p.si);
     planner.setProblemDefinition(p.pdef);
     EXPECT_EQ(solveFor(planner, 1.0), ob::PlannerStatus::ABORT);
     EXPECT_EQ(planner.lastReport().outcome, SolveOutcome::UnsupportedProblem);
-    EXPECT_NE(planner.lastReport().message.find("need a RealVectorStateSpace"), std::string::npos)
+    EXPECT_NE(planner.lastReport().message.find("need a space of real vectors and SO2 angles"), std::string::npos)
         << planner.lastReport().message;
     EXPECT_EQ(planner.lastFailure().kind, BezierFailureKind::InvalidInput);
     EXPECT_EQ(planner.lastFailure().message, planner.lastReport().message);

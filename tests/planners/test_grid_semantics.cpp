@@ -18,6 +18,7 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SO3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
@@ -423,7 +424,9 @@ TEST(PlannerParameters, SetParamReturnsFalseOnAValueTheSetterRefuses)
     EXPECT_TRUE(workspace.params().setParam("workspace_min_x", "-2.5"));
 }
 
-TEST(PlannerStatuses, BezierOnSE2IsRefusedAsUnsupported)
+// Issue 18 found Bezier refusing SE(2) with TIMEOUT; since issue 15 its joint-space curves take SO(2) angles the
+// short way round, so SE(2) is a space it plans in, and a space it cannot take (SO(3)) is refused as unsupported.
+TEST(PlannerStatuses, BezierPlansInSE2TheShortWayRoundAndRefusesSO3AsUnsupported)
 {
     auto space = std::make_shared<ob::SE2StateSpace>();
     ob::RealVectorBounds bounds(2);
@@ -437,14 +440,40 @@ TEST(PlannerStatuses, BezierOnSE2IsRefusedAsUnsupported)
     ob::ScopedState<ob::SE2StateSpace> a(space);
     ob::ScopedState<ob::SE2StateSpace> b(space);
     a->setXY(1.0, 1.0);
+    a->setYaw(3.0);
     b->setXY(9.0, 9.0);
+    b->setYaw(-3.0);
     pdef->setStartAndGoalStates(a, b);
     pp::Bezier planner(si);
     planner.setProblemDefinition(pdef);
-    EXPECT_EQ(planner.solve(seconds(1.0)), ob::PlannerStatus::ABORT);
-    EXPECT_EQ(planner.lastReport().outcome, pp::SolveOutcome::UnsupportedProblem);
-    EXPECT_NE(planner.lastReport().message.find("need a RealVectorStateSpace"), std::string::npos)
-        << planner.lastReport().message;
+    ASSERT_EQ(planner.solve(seconds(1.0)), ob::PlannerStatus::EXACT_SOLUTION) << planner.lastReport().message;
+    auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    ASSERT_TRUE(path->check());
+    // The yaw turns 2*pi - 6 = 0.28 rad through +-pi, not 6 rad through 0.
+    double turned = 0.0;
+    for (std::size_t i = 1; i < path->getStateCount(); ++i)
+    {
+        const double from = path->getState(i - 1)->as<ob::SE2StateSpace::StateType>()->getYaw();
+        const double to = path->getState(i)->as<ob::SE2StateSpace::StateType>()->getYaw();
+        turned += std::abs(std::remainder(to - from, 2.0 * M_PI));
+    }
+    EXPECT_NEAR(turned, 2.0 * M_PI - 6.0, 1e-6);
+
+    auto rotations = std::make_shared<ob::SO3StateSpace>();
+    auto rsi = std::make_shared<ob::SpaceInformation>(rotations);
+    rsi->setStateValidityChecker([](const ob::State *) { return true; });
+    rsi->setup();
+    auto rpdef = std::make_shared<ob::ProblemDefinition>(rsi);
+    ob::ScopedState<ob::SO3StateSpace> r0(rotations), r1(rotations);
+    r0->setIdentity();
+    r1->setAxisAngle(0.0, 0.0, 1.0, 1.0);
+    rpdef->setStartAndGoalStates(r0, r1);
+    pp::Bezier refusing(rsi);
+    refusing.setProblemDefinition(rpdef);
+    EXPECT_EQ(refusing.solve(seconds(1.0)), ob::PlannerStatus::ABORT);
+    EXPECT_EQ(refusing.lastReport().outcome, pp::SolveOutcome::UnsupportedProblem);
+    EXPECT_NE(refusing.lastReport().message.find("need a space of real vectors and SO2 angles"), std::string::npos)
+        << refusing.lastReport().message;
 }
 
 TEST(PlannerStatuses, NoPathOnTheGridIsAbortNoPathAtResolution)
