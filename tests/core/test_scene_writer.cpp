@@ -112,14 +112,17 @@ TEST(SceneIO, RoundTripsScenesBuiltInCode)
 
 TEST(SceneIO, RoundTripsAwkwardStrings)
 {
+    // Names, awkward in YAML but valid (a control character such as a tab is refused in names: Names.h, issue 16);
+    // free text keeps even those (descriptions, below).
     for (const std::string &name :
          {std::string("null"), std::string("123"), std::string("my box"), std::string("a: b"), std::string("#x"),
-          std::string("- x"), std::string("tab\there"), std::string("B\xc3\xa9zier"), std::string("\"quoted\""),
-          std::string("back\\slash"), std::string(".inf"), std::string("true")})
+          std::string("- x"), std::string("B\xc3\xa9zier"), std::string("\"quoted\""), std::string("back\\slash"),
+          std::string(".inf"), std::string("true")})
     {
         SCOPED_TRACE(name);
         Scene s = parseText("robot: {urdf: a.urdf}\n");
-        s.name = name;
+        // Output files are named after the scene: a path separator is refused there, not in obstacle names.
+        s.name = name.find_first_of("/\\") == std::string::npos ? name : std::string("scene");
         s.obstacles.push_back(SceneObstacle{name, SphereShape{1.0}, {}, {}, {}, {}});
         expectRoundTrip(s);
     }
