@@ -490,38 +490,43 @@ std::string problemOf(const PathlabPlannerPlugin &plugin, std::size_t room = 1 <
 TEST(PluginTable, CountsPointersAndStringsAreChecked)
 {
     const PathlabPlannerEntry good[] = {{"Good", "one line", &allocateNone}};
-    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, good}), "");
-    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 0, nullptr}), "") << "an empty plugin is harmless";
-    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1000000, nullptr}),
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, good, PATHLAB_PLUGIN_OMPL_VERSION}), "");
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 0, nullptr, PATHLAB_PLUGIN_OMPL_VERSION}), "")
+        << "an empty plugin is harmless";
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1000000, nullptr, PATHLAB_PLUGIN_OMPL_VERSION}),
               "its table says it has 1000000 planners (expected 0 to 1000)");
-    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", -1, good}),
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", -1, good, PATHLAB_PLUGIN_OMPL_VERSION}),
               "its table says it has -1 planners (expected 0 to 1000)");
-    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 5, nullptr}),
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 5, nullptr, PATHLAB_PLUGIN_OMPL_VERSION}),
               "its table says it has 5 planners but their list is NULL");
-    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 3, good}, sizeof(PathlabPlannerEntry)),
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 3, good, PATHLAB_PLUGIN_OMPL_VERSION},
+                        sizeof(PathlabPlannerEntry)),
               "its list of 3 planners does not lie inside the library");
     const PathlabPlannerEntry noName[] = {{nullptr, "", &allocateNone}};
-    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, noName}), "planner 1 has no name (NULL)");
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, noName, PATHLAB_PLUGIN_OMPL_VERSION}),
+              "planner 1 has no name (NULL)");
     const PathlabPlannerEntry noAllocator[] = {{"A", "", nullptr}};
-    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, noAllocator}),
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, noAllocator, PATHLAB_PLUGIN_OMPL_VERSION}),
               "planner 1 ('A') has no allocator (NULL)");
     const PathlabPlannerEntry slash[] = {{"../x", "", &allocateNone}};
-    EXPECT_NE(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, slash}).find("path separator"), std::string::npos);
+    EXPECT_NE(
+        problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, slash, PATHLAB_PLUGIN_OMPL_VERSION}).find("path separator"),
+        std::string::npos);
     const std::string longName(300, 'n');
     const PathlabPlannerEntry tooLong[] = {{longName.c_str(), "", &allocateNone}};
-    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, tooLong}),
+    EXPECT_EQ(problemOf({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, tooLong, PATHLAB_PLUGIN_OMPL_VERSION}),
               "planner 1's name is not a string of at most 100 bytes");
     // A string running to the end of the library without a NUL is not read past it.
     const char unterminated[4] = {'a', 'b', 'c', 'd'};
     const PathlabPlannerEntry runsOff[] = {{"A", unterminated, &allocateNone}};
-    EXPECT_EQ(pathlab::core::pluginTableProblem({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, runsOff},
-                                                [&](const void *p) -> std::size_t
-                                                { return p == unterminated ? 4 : (p ? 4096 : 0); }),
+    EXPECT_EQ(pathlab::core::pluginTableProblem(
+                  {PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, runsOff, PATHLAB_PLUGIN_OMPL_VERSION},
+                  [&](const void *p) -> std::size_t { return p == unterminated ? 4 : (p ? 4096 : 0); }),
               "planner 1's description is not a string of at most 1000 bytes");
     // Pointers outside the library are refused before they are followed.
-    EXPECT_EQ(pathlab::core::pluginTableProblem({PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, good},
-                                                [&](const void *p) -> std::size_t
-                                                { return p == static_cast<const void *>(good) ? 4096 : 0; }),
+    EXPECT_EQ(pathlab::core::pluginTableProblem(
+                  {PATHLAB_PLUGIN_ABI_VERSION, "p", "1", 1, good, PATHLAB_PLUGIN_OMPL_VERSION},
+                  [&](const void *p) -> std::size_t { return p == static_cast<const void *>(good) ? 4096 : 0; }),
               "its pluginName points outside the plugin library");
 }
 

@@ -88,7 +88,7 @@ TEST(SceneIO, RoundTripsScenesBuiltInCode)
     Scene s;
     s.name = "built";
     s.units = {LengthUnit::Millimetre, AngleUnit::Degree};
-    s.robot.model = UrdfRobot{"arm.urdf", "/x/arm.urdf", "tcp"};
+    s.robot.model = UrdfRobot{.urdf = "arm.urdf", .urdfPath = "/x/arm.urdf", .toolLink = "tcp"};
     s.baseDir = "/x";
     SceneObstacle o;
     o.name = "odd";
@@ -228,7 +228,7 @@ TEST(SceneIO, EmitRefusesARobotWithoutUrdf)
     {
         EXPECT_CONTAINS(e.what(), "robot.urdf");
     }
-    s.robot.model = UrdfRobot{"arm.urdf", "/x/arm.urdf", "tcp"};
+    s.robot.model = UrdfRobot{.urdf = "arm.urdf", .urdfPath = "/x/arm.urdf", .toolLink = "tcp"};
     EXPECT_NO_THROW(emitScene(s));
 }
 

@@ -102,7 +102,8 @@ std::optional<SolveReport> LatticeGraph::begin(const ob::PlannerTerminationCondi
     // Lattice mode in a plain real-vector space: a lattice edge costs its offset's length (one table look-up, not a
     // virtual distance call). Any-angle searches keep the distance calls, so their order of equal-cost nodes, and
     // so their paths, stay as they were.
-    latticeCosts_ = !anyAngle_ && typeid(*si_->getStateSpace()) == typeid(ob::RealVectorStateSpace);
+    const ob::StateSpace &space = *si_->getStateSpace();
+    latticeCosts_ = !anyAngle_ && typeid(space) == typeid(ob::RealVectorStateSpace);
     goal_ = planner_.getProblemDefinition()->getGoal().get();
     goalRegion_ = goal_->hasType(ob::GOAL_REGION) ? dynamic_cast<const ob::GoalRegion *>(goal_) : nullptr;
     if (scratch_ == nullptr)
