@@ -21,6 +21,21 @@ using namespace pathlab::test;
 // ------------------------------------------------------------------------------------------------------------
 // Round trips and saving.
 
+namespace
+{
+
+/// The URDF robot "arm.urdf" resolved in /x, tool link "tcp".
+UrdfRobot armAtX()
+{
+    UrdfRobot robot;
+    robot.urdf = "arm.urdf";
+    robot.urdfPath = "/x/arm.urdf";
+    robot.toolLink = "tcp";
+    return robot;
+}
+
+}  // namespace
+
 TEST(SceneIO, EmitsTheIssueExampleAsWritten)
 {
     // Key order, flow style and numbers as documented in docs/scene-format.md: mm values come back as typed.
@@ -88,7 +103,7 @@ TEST(SceneIO, RoundTripsScenesBuiltInCode)
     Scene s;
     s.name = "built";
     s.units = {LengthUnit::Millimetre, AngleUnit::Degree};
-    s.robot.model = UrdfRobot{.urdf = "arm.urdf", .urdfPath = "/x/arm.urdf", .toolLink = "tcp"};
+    s.robot.model = armAtX();
     s.baseDir = "/x";
     SceneObstacle o;
     o.name = "odd";
@@ -228,7 +243,7 @@ TEST(SceneIO, EmitRefusesARobotWithoutUrdf)
     {
         EXPECT_CONTAINS(e.what(), "robot.urdf");
     }
-    s.robot.model = UrdfRobot{.urdf = "arm.urdf", .urdfPath = "/x/arm.urdf", .toolLink = "tcp"};
+    s.robot.model = armAtX();
     EXPECT_NO_THROW(emitScene(s));
 }
 
