@@ -52,6 +52,7 @@ QString number(double v, int precision = 3)
 
 }  // namespace
 
+// Over 120 lines: the panel's widgets built top to bottom in the order the user sees them, each wired as made.
 PlanningPanel::PlanningPanel(SceneDocument *document, QWidget *parent)
   : QWidget(parent), document_(document), controller_(new PlanController(this))
 {

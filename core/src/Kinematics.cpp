@@ -1,3 +1,5 @@
+// Over 800 lines: the 5250's closed form (labvolt5250.md's derivation, all branches) and the numerical IK share
+// the chain's frames and limits here; the split into one file each is left to a later change.
 #include "pathlab/core/Kinematics.h"
 
 #include <algorithm>
@@ -407,6 +409,8 @@ LabVolt5250Kinematics::Result LabVolt5250Kinematics::solve(const Eigen::Isometry
     return solveAt(azimuth, Target{x, pitch, roll});
 }
 
+// Over 120 lines: labvolt5250.md's closed-form steps in order (azimuth, wrist centre, elbow, pitch) with each
+// branch's refusal reason beside the step that refuses it.
 LabVolt5250Kinematics::Result LabVolt5250Kinematics::solvePosition(const Eigen::Vector3d &x,
                                                                    const PositionOptions &options) const
 {
@@ -739,6 +743,8 @@ NumericalIkResult NumericalIk::solvePose(const Eigen::Isometry3d &target, const 
     return solve(target, true, start);
 }
 
+// Over 120 lines: one restart loop whose damped-least-squares iterations, limit clamps and collision rejection
+// share the iterate and the best-so-far report.
 NumericalIkResult NumericalIk::solve(const Eigen::Isometry3d &target, bool withOrientation,
                                      const Eigen::VectorXd &start) const
 {
