@@ -392,12 +392,9 @@ TEST(PlannerParameters, SetParamReturnsFalseOnAValueTheSetterRefuses)
              {"lazy_edges", "2"},
          })
     {
-        const std::string before = [&]
-        {
-            std::string v;
-            p.getParam(name, v);
-            return v;
-        }();
+        // No lambda here: clang 14 cannot capture a structured binding.
+        std::string before;
+        p.getParam(name, before);
         EXPECT_FALSE(p.setParam(name, value)) << name << " = " << value;
         std::string after;
         p.getParam(name, after);
