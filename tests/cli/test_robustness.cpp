@@ -664,6 +664,10 @@ namespace
 // Issue 16, item 13: when plots fail, the tables stay and summary.md says what is missing (not only the exit code).
 TEST_F(Robustness, IncompleteReportsAreSaidInTheSummary)
 {
+    // The plots are drawn by pathlab-plot, built with the GUI (-DPATHLAB_BUILD_GUI=ON): without it there are no
+    // plots to fail (the sanitizer trees build no GUI).
+    if (!fs::exists(fs::path(PATHLAB_CLI).parent_path() / "pathlab-plot"))
+        GTEST_SKIP() << "pathlab-plot is not built here (PATHLAB_BUILD_GUI=OFF)";
     const fs::path dir = root_ / "incomplete";
     write(dir / "s.yaml", kPoint);
     write(dir / "out" / "plots", "a file where the plots folder goes\n");

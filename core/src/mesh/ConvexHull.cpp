@@ -1,6 +1,7 @@
 // Convex hulls of meshes through Qhull's reentrant C API (libqhull_r): what a `convex_hull: true` robot or
 // obstacle collides with.
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -83,6 +84,12 @@ std::shared_ptr<const TriangleMesh> convexHull(const TriangleMesh &mesh, const s
             points.insert(points.end(), {p.x(), p.y(), p.z()});
     if (points.size() < 12)
         fail("a convex hull needs at least 4 vertices, the mesh has " + std::to_string(points.size() / 3));
+    // Qhull divides by coordinate spans and squares them: a non-finite or astronomically large vertex crashes it
+    // (qh_normalize2; found by fuzz_mesh), so such meshes are refused before it sees them.
+    constexpr double kLargestCoordinate = 1e9;  // m: far beyond any robot or scene, far below overflow when squared
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (!std::isfinite(points[i]) || std::abs(points[i]) > kLargestCoordinate)
+            fail("vertex " + std::to_string(i / 3) + " has a coordinate that is not a finite number within 1e9 m");
 
     QhullRun run;
     char options[] = "qhull Qt";  // triangulated output
