@@ -9,6 +9,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "FileChunks.h"
 #include "pathlab/core/Error.h"
 #include "pathlab/core/SceneIO.h"
 
@@ -73,22 +74,8 @@ std::string fileContentHash(const std::filesystem::path &file)
         throw Error(file.string() + ": cannot hash it: not a regular file");
     }
     std::uint64_t hash = kFnvOffset;
-    char buffer[65536];
-    while (true)
-    {
-        const ssize_t n = ::read(fd, buffer, sizeof buffer);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n < 0)
-        {
-            const std::string why = std::strerror(errno);
-            ::close(fd);
-            throw Error(file.string() + ": cannot read to hash it: " + why);
-        }
-        if (n == 0)
-            break;
-        hash = mix(hash, std::string_view(buffer, static_cast<std::size_t>(n)));
-    }
+    detail::readChunks(fd, file.string() + ": cannot read to hash it",
+                       [&](std::string_view chunk) { hash = mix(hash, chunk); });
     ::close(fd);
     return hashText(hash);
 }

@@ -17,6 +17,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "ComparisonFormat.h"
+#include "FileChunks.h"
 #include "TextHelpers.h"
 #include "pathlab/core/AtomicFile.h"
 #include "pathlab/core/Error.h"
@@ -178,22 +179,8 @@ int openRegularFile(const std::filesystem::path &file, int flags, const char *wh
 std::string readAll(int fd, const std::filesystem::path &file)
 {
     std::string text;
-    char buffer[65536];
-    while (true)
-    {
-        const ssize_t n = ::read(fd, buffer, sizeof buffer);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n < 0)
-        {
-            const std::string why = std::strerror(errno);
-            ::close(fd);
-            throw Error(file.string() + ": cannot read run records: " + why);
-        }
-        if (n == 0)
-            break;
-        text.append(buffer, static_cast<std::size_t>(n));
-    }
+    detail::readChunks(fd, file.string() + ": cannot read run records",
+                       [&](std::string_view chunk) { text.append(chunk); });
     ::close(fd);
     return text;
 }
